@@ -1,0 +1,41 @@
+# splinelab: an interactive editor for spline curves. Layers link one way: curves <- io, curves <- render,
+# platform <- app; only app sees them all.
+cmake_minimum_required(VERSION 3.25)
+project(splinelab VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(SPLINELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SPLINELAB_BENCH "Build the benchmarks in bench/" ON)
+option(SPLINELAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+if(SPLINELAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_compile_options(-Wall -Wextra)
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+enable_testing()
+
+add_subdirectory(src/curves)
+add_subdirectory(src/io)
+add_subdirectory(src/render)
+add_subdirectory(src/platform)
+add_subdirectory(src/app)
+add_subdirectory(tests)
+if(SPLINELAB_BENCH)
+  add_subdirectory(bench)
+endif()

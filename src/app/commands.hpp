@@ -1,0 +1,48 @@
+// The command line's subcommands: each declares its options on a CLI11 app and runs from the parsed values.
+// Exit status: 0 success, 2 bad usage or bad input (one line on stderr), 1 anything else.
+#pragma once
+
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace splinelab {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+struct ExportArgs {
+    std::string doc;
+    std::string format;  // empty: csv
+    int samples = 0;     // 0: not given
+    double tolerance = 0;
+    std::string output;  // empty: stdout
+};
+void addExportOptions(CLI::App& cmd, ExportArgs& args);
+int runExport(const ExportArgs& args);
+
+struct RenderArgs {
+    std::string doc;
+    std::string output;
+    std::string size = "1280x720";
+    double mu = -1;      // < 0: not given
+    std::string show;    // empty: the default layers
+    std::string theme;   // empty: light
+};
+void addRenderOptions(CLI::App& cmd, RenderArgs& args);
+int runRender(const RenderArgs& args);
+
+struct EditorArgs {
+    std::string doc;     // empty: the bundled default document
+    std::string window = "1280x720";
+};
+void addEditorOptions(CLI::App& app, EditorArgs& args);
+int runEditor(const EditorArgs& args);
+
+// Prints "splinelab: <message>" on stderr as one line.
+void reportError(const std::string& message);
+
+}  // namespace splinelab

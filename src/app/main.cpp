@@ -1,0 +1,62 @@
+// splinelab's command line: `splinelab [DOC]` opens the editor; `export` and `render` work headless.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+
+#include "app/commands.hpp"
+
+#ifndef SPLINELAB_VERSION
+#define SPLINELAB_VERSION "0.0.0"
+#endif
+
+namespace splinelab {
+
+void reportError(const std::string& message) {
+    std::string line = message;
+    for (char& ch : line)
+        if (ch == '\n' || ch == '\r') ch = ' ';
+    std::fprintf(stderr, "splinelab: %s\n", line.c_str());
+}
+
+}  // namespace splinelab
+
+int main(int argc, char** argv) {
+    using namespace splinelab;
+    CLI::App app{"splinelab: an interactive editor for spline curves (interpolating and approximating)", "splinelab"};
+    app.set_version_flag("--version", "splinelab " SPLINELAB_VERSION);
+    app.require_subcommand(0, 1);
+
+    EditorArgs editorArgs;
+    addEditorOptions(app, editorArgs);
+
+    ExportArgs exportArgs;
+    CLI::App* exportCmd = app.add_subcommand("export", "Write the points of a document's curves (CSV, JSON, SVG, OBJ)");
+    addExportOptions(*exportCmd, exportArgs);
+
+    RenderArgs renderArgs;
+    CLI::App* renderCmd = app.add_subcommand("render", "Draw a document into a PNG, headless (no display needed)");
+    addRenderOptions(*renderCmd, renderArgs);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        reportError(std::string(e.what()) + " (see splinelab --help)");
+        return kExitBadInput;
+    }
+
+    try {
+        if (exportCmd->parsed()) return runExport(exportArgs);
+        if (renderCmd->parsed()) return runRender(renderArgs);
+        return runEditor(editorArgs);
+    } catch (const std::exception& e) {
+        reportError(std::string("internal error: ") + e.what());
+        return kExitFailure;
+    }
+}

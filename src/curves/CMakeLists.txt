@@ -1,0 +1,11 @@
+# The mathematics: std and GLM only. Nothing here may link GL, I/O or the other layers.
+add_library(splinelab_curves STATIC
+  bezier.cpp
+  cubic.cpp
+  hermite.cpp
+  interpolate.cpp
+  flatten.cpp
+  curve.cpp
+)
+target_include_directories(splinelab_curves PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(splinelab_curves PUBLIC glm::glm)

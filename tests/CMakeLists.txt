@@ -1,0 +1,18 @@
+# Tests mirror src/: one GoogleTest executable per area, registered with CTest test by test.
+include(GoogleTest)
+
+# splinelab_test(NAME SOURCES... LIBS libs...)
+function(splinelab_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SPLINELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPLINELAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+endfunction()
+
+foreach(area curves io render app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
