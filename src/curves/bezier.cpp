@@ -1,0 +1,133 @@
+// Bezier curves of any degree, by de Casteljau's construction (stable at any degree).
+#include "curves/bezier.hpp"
+
+#include <cmath>
+
+namespace splinelab {
+
+double binomial(int n, int k) {
+    if (k < 0 || k > n) return 0.0;
+    if (k > n - k) k = n - k;
+    double r = 1.0;
+    for (int j = 1; j <= k; ++j) r = r * (n - k + j) / j;
+    return r;  // exact while the intermediate products stay below 2^53
+}
+
+double bernsteinWeight(int n, int i, double mu) {
+    if (i < 0 || i > n) return 0.0;
+    return binomial(n, i) * std::pow(mu, i) * std::pow(1.0 - mu, n - i);
+}
+
+std::vector<double> bernsteinWeights(int n, double mu) {
+    // de Casteljau on the unit vectors: non-negative terms only, so the weights sum to one to rounding.
+    std::vector<double> w(static_cast<size_t>(n) + 1, 0.0);
+    w[0] = 1.0;
+    const double u = 1.0 - mu;
+    for (int j = 1; j <= n; ++j) {
+        double saved = 0.0;
+        for (int k = 0; k < j; ++k) {
+            const double tmp = w[static_cast<size_t>(k)];
+            w[static_cast<size_t>(k)] = saved + u * tmp;
+            saved = mu * tmp;
+        }
+        w[static_cast<size_t>(j)] = saved;
+    }
+    return w;
+}
+
+Point bezierEval(std::span<const Point> P, double mu) {
+    const size_t n = P.size();
+    if (n == 0) return Point(0.0);
+    if (n == 1) return P[0];
+    if (n <= 16) {
+        Point tmp[16];
+        for (size_t i = 0; i < n; ++i) tmp[i] = P[i];
+        for (size_t level = n - 1; level > 0; --level)
+            for (size_t i = 0; i < level; ++i) tmp[i] = tmp[i] + mu * (tmp[i + 1] - tmp[i]);
+        return tmp[0];
+    }
+    std::vector<Point> tmp(P.begin(), P.end());
+    for (size_t level = n - 1; level > 0; --level)
+        for (size_t i = 0; i < level; ++i) tmp[i] = tmp[i] + mu * (tmp[i + 1] - tmp[i]);
+    return tmp[0];
+}
+
+Point bernsteinBlend(std::span<const Point> P, double mu) {
+    const int n = static_cast<int>(P.size()) - 1;
+    Point sum(0.0);
+    for (int i = 0; i <= n; ++i) sum += P[static_cast<size_t>(i)] * bernsteinWeight(n, i, mu);
+    return sum;
+}
+
+std::vector<std::vector<Point>> deCasteljauLevels(std::span<const Point> P, double mu) {
+    std::vector<std::vector<Point>> levels;
+    if (P.empty()) return levels;
+    levels.emplace_back(P.begin(), P.end());
+    while (levels.back().size() > 1) {
+        const std::vector<Point>& prev = levels.back();
+        std::vector<Point> next(prev.size() - 1);
+        for (size_t i = 0; i + 1 < prev.size(); ++i) next[i] = prev[i] + mu * (prev[i + 1] - prev[i]);
+        levels.push_back(std::move(next));
+    }
+    return levels;
+}
+
+std::vector<Point> bezierDerivative(std::span<const Point> P) {
+    if (P.size() < 2) return {Point(0.0)};
+    const double n = static_cast<double>(P.size() - 1);
+    std::vector<Point> d(P.size() - 1);
+    for (size_t i = 0; i + 1 < P.size(); ++i) d[i] = n * (P[i + 1] - P[i]);
+    return d;
+}
+
+Point bezierDeriv(std::span<const Point> P, double mu) {
+    if (P.size() < 2) return Point(0.0);
+    const std::vector<Point> d = bezierDerivative(P);
+    return bezierEval(d, mu);
+}
+
+BezierHalves bezierSplit(std::span<const Point> P, double mu) {
+    BezierHalves h;
+    if (P.empty()) return h;
+    const size_t n = P.size();
+    h.left.resize(n);
+    h.right.resize(n);
+    std::vector<Point> tmp(P.begin(), P.end());
+    h.left[0] = tmp[0];
+    h.right[n - 1] = tmp[n - 1];
+    for (size_t level = 1; level < n; ++level) {
+        for (size_t i = 0; i + level < n; ++i) tmp[i] = tmp[i] + mu * (tmp[i + 1] - tmp[i]);
+        h.left[level] = tmp[0];
+        h.right[n - 1 - level] = tmp[n - 1 - level];
+    }
+    return h;
+}
+
+std::vector<Point> bezierSubsegment(std::span<const Point> P, double a, double b) {
+    if (P.empty()) return {};
+    if (a == 0.0 && b == 1.0) return {P.begin(), P.end()};
+    // Blossoming by two splits: keep [a, 1], then its left part up to (b - a) / (1 - a).
+    if (a == 1.0) {
+        return std::vector<Point>(P.size(), bezierEval(P, 1.0));
+    }
+    std::vector<Point> right = a == 0.0 ? std::vector<Point>(P.begin(), P.end()) : bezierSplit(P, a).right;
+    const double s = (b - a) / (1.0 - a);
+    if (s == 1.0) return right;
+    return bezierSplit(right, s).left;
+}
+
+std::vector<Point> bezierElevate(std::span<const Point> P) {
+    if (P.empty()) return {};
+    const size_t n = P.size() - 1;  // degree
+    std::vector<Point> Q(n + 2);
+    Q[0] = P[0];
+    Q[n + 1] = P[n];
+    const double d = static_cast<double>(n + 1);
+    for (size_t i = 1; i <= n; ++i) {
+        const double a = static_cast<double>(i) / d;
+        Q[i] = a * P[i - 1] + (1.0 - a) * P[i];
+    }
+    return Q;
+}
+
+}  // namespace splinelab
