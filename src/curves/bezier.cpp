@@ -38,7 +38,8 @@ std::vector<double> bernsteinWeights(int n, double mu) {
 Point bezierEval(std::span<const Point> P, double mu) {
     const size_t n = P.size();
     if (n == 0) return Point(0.0);
-    if (n == 1) return P[0];
+    if (n == 1 || mu == 0.0) return P[0];
+    if (mu == 1.0) return P[n - 1];  // the ends are interpolated exactly, not to rounding
     if (n <= 16) {
         Point tmp[16];
         for (size_t i = 0; i < n; ++i) tmp[i] = P[i];

@@ -1,0 +1,43 @@
+// Helpers for curve tests: distances and an independent Bernstein evaluation in extended precision.
+#pragma once
+
+#include <cmath>
+#include <span>
+
+#include "curves/point.hpp"
+
+namespace splinelab::test {
+
+inline double dist(const Point& a, const Point& b) {
+    const Point d = a - b;
+    return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+}
+
+// C(n,i) mu^i (1-mu)^(n-i) from factorials in long double: written here independently of the library.
+inline long double bernsteinLD(int n, int i, long double mu) {
+    long double c = 1.0L;
+    for (int k = 1; k <= i; ++k) c = c * (n - i + k) / k;
+    return c * std::pow(mu, static_cast<long double>(i)) * std::pow(1.0L - mu, static_cast<long double>(n - i));
+}
+
+inline Point bernsteinSumLD(std::span<const Point> P, double mu) {
+    const int n = static_cast<int>(P.size()) - 1;
+    long double x = 0, y = 0, z = 0;
+    for (int i = 0; i <= n; ++i) {
+        const long double w = bernsteinLD(n, i, mu);
+        x += w * P[static_cast<size_t>(i)].x;
+        y += w * P[static_cast<size_t>(i)].y;
+        z += w * P[static_cast<size_t>(i)].z;
+    }
+    return Point(static_cast<double>(x), static_cast<double>(y), static_cast<double>(z));
+}
+
+inline double segmentDistance(const Point& p, const Point& a, const Point& b) {
+    const Point ab = b - a;
+    const double l2 = ab.x * ab.x + ab.y * ab.y + ab.z * ab.z;
+    double s = l2 > 0 ? ((p - a).x * ab.x + (p - a).y * ab.y + (p - a).z * ab.z) / l2 : 0.0;
+    s = s < 0 ? 0 : (s > 1 ? 1 : s);
+    return dist(p, a + s * ab);
+}
+
+}  // namespace splinelab::test
