@@ -1,0 +1,9 @@
+# The splinelab executable: the CLI dispatch and its subcommands. Sources are listed one by one.
+add_executable(splinelab
+  main.cpp
+  export_command.cpp
+  stubs_render_editor.cpp
+)
+target_include_directories(splinelab PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(splinelab PRIVATE SPLINELAB_VERSION="${PROJECT_VERSION}")
+target_link_libraries(splinelab PRIVATE splinelab_io splinelab_curves CLI11::CLI11)

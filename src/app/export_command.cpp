@@ -1,0 +1,103 @@
+// `splinelab export DOC [--format csv|json|svg|obj] [--samples N | --tolerance T] [-o FILE]`.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "app/commands.hpp"
+#include "io/atomic_file.hpp"
+#include "io/document.hpp"
+#include "io/export.hpp"
+
+namespace splinelab {
+namespace {
+
+inline constexpr int kMaxSamples = 10'000'000;  // per curve; a bound on memory, far above any use
+
+}  // namespace
+
+void addExportOptions(CLI::App& cmd, ExportArgs& args) {
+    cmd.add_option("DOC", args.doc, "The splinelab document (JSON) to export")->required();
+    cmd.add_option("-f,--format", args.format, "Output format: csv (default; header curve,t,x,y[,z]), json, svg or obj")
+        ->type_name("FORMAT")
+        ->check(CLI::IsMember({"csv", "json", "svg", "obj"}));
+    CLI::Option* samples =
+        cmd.add_option("-n,--samples", args.samples,
+                       "N >= 2 points per curve at evenly spaced parameters over its whole domain, ends included "
+                       "(parabola: evenly spaced x)")
+            ->type_name("N")
+            ->check(CLI::Range(2, kMaxSamples));
+    CLI::Option* tolerance =
+        cmd.add_option("-t,--tolerance", args.tolerance,
+                       "Adaptive flattening: every point of a curve lies within T (world units, T > 0) of its polyline. "
+                       "Default when neither --samples nor --tolerance is given: the view's diagonal / 6000, "
+                       "about 0.25 px when the view fills a 1280x720 picture")
+            ->type_name("T")
+            ->check(CLI::Validator(
+                [](std::string& text) -> std::string {
+                    double v = 0;
+                    try {
+                        std::size_t used = 0;
+                        v = std::stod(text, &used);
+                        if (used != text.size()) return "tolerance must be a number, got " + text;
+                    } catch (const std::exception&) {
+                        return "tolerance must be a number, got " + text;
+                    }
+                    if (!std::isfinite(v) || !(v > 0)) return "tolerance must be a finite number > 0, got " + text;
+                    return {};
+                },
+                "T > 0"));
+    samples->excludes(tolerance);
+    cmd.add_option("-o,--output", args.output,
+                   "Write to FILE (atomically: a failure leaves FILE as it was) instead of standard output")
+        ->type_name("FILE");
+}
+
+int runExport(const ExportArgs& args) {
+    const LoadResult loaded = loadDocument(args.doc);
+    if (!loaded.document) {
+        reportError(loaded.error);
+        return kExitBadInput;
+    }
+    const auto format = exportFormatFromName(args.format.empty() ? "csv" : args.format);
+    if (!format) {
+        reportError("unknown format \"" + args.format + "\" (expected csv, json, svg or obj)");
+        return kExitBadInput;
+    }
+    ExportSampling sampling;
+    if (args.samples != 0) {
+        if (args.samples < 2 || args.samples > kMaxSamples) {
+            reportError("--samples must be between 2 and " + std::to_string(kMaxSamples));
+            return kExitBadInput;
+        }
+        sampling.samples = args.samples;
+    } else if (args.tolerance != 0) {
+        if (!std::isfinite(args.tolerance) || !(args.tolerance > 0)) {
+            reportError("--tolerance must be a finite number > 0");
+            return kExitBadInput;
+        }
+        sampling.tolerance = args.tolerance;
+    } else {
+        sampling.tolerance = defaultExportTolerance(effectiveView(*loaded.document));
+    }
+
+    const std::string text = exportDocument(*loaded.document, *format, sampling);
+
+    if (args.output.empty()) {
+        const std::size_t written = std::fwrite(text.data(), 1, text.size(), stdout);
+        if (written != text.size() || std::fflush(stdout) != 0) {
+            reportError("cannot write the export to standard output");
+            return kExitBadInput;
+        }
+        return kExitOk;
+    }
+    const WriteResult w = writeFileAtomic(args.output, text);
+    if (!w.ok) {
+        reportError(w.error);
+        return kExitBadInput;
+    }
+    return kExitOk;
+}
+
+}  // namespace splinelab

@@ -1,0 +1,11 @@
+# The document layer: JSON documents and the exporters. Depends on the mathematics only (no GL, no app).
+add_library(splinelab_io STATIC
+  bounded_json.cpp
+  number_format.cpp
+  atomic_file.cpp
+  document.cpp
+  export_points.cpp
+  export_svg.cpp
+)
+target_include_directories(splinelab_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(splinelab_io PUBLIC splinelab_curves nlohmann_json::nlohmann_json)

@@ -1,0 +1,491 @@
+// The splinelab document, JSON version 1: a loader that checks every rule before it builds anything, a
+// stable exact writer, atomic saving, and the view that fits a document.
+//
+// [SECTION] Messages and places
+// [SECTION] Reading numbers and points
+// [SECTION] Checking one curve
+// [SECTION] Checking the document
+// [SECTION] Loading
+// [SECTION] Saving
+// [SECTION] The effective view
+//
+// Decisions the format leaves open, made here:
+// - Unknown keys are ignored (a later minor addition can be read by this program); a "splinelab" version
+//   newer than kDocumentVersion is refused, so nothing is silently dropped from a newer format.
+// - Duplicate keys are refused (JSON leaves their meaning open).
+// - "tangents" and "closed": true belong to hermite curves; on another kind they are refused (a
+//   tangent that would be lost on saving is better reported than ignored). "closed": false is accepted
+//   on every kind.
+// - "tangents": [null, null, ...] is read as no tangents at all (the saved document then has none).
+// - Coordinates must be finite and at most 1e100 in magnitude, so that squared distances stay finite.
+// - Files larger than 256 MiB and nesting deeper than 64 levels are refused before they are parsed.
+#include "io/document.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <system_error>
+
+#include <glm/common.hpp>
+
+#include "io/atomic_file.hpp"
+#include "io/bounded_json.hpp"
+#include "io/number_format.hpp"
+
+namespace splinelab {
+namespace {
+
+using nlohmann::json;
+
+inline constexpr std::uintmax_t kMaxDocumentBytes = 256u << 20;  // 256 MiB
+inline constexpr double kMaxCoordinate = 1e100;
+
+//-----------------------------------------------------------------------------
+// [SECTION] Messages and places
+//-----------------------------------------------------------------------------
+
+// A problem and the JSON path where it was found; the first one stops the check.
+struct Problem {
+    std::string place;
+    std::string message;
+};
+
+std::string typeName(const json& j) {
+    switch (j.type()) {
+        case json::value_t::null: return "null";
+        case json::value_t::object: return "an object";
+        case json::value_t::array: return "an array";
+        case json::value_t::string: return "a string";
+        case json::value_t::boolean: return "a boolean";
+        case json::value_t::number_integer:
+        case json::value_t::number_unsigned:
+        case json::value_t::number_float: return "a number";
+        default: return "a value of another type";
+    }
+}
+
+std::string kindList() {
+    std::string s;
+    for (CurveKind k : kAllKinds) {
+        if (!s.empty()) s += ", ";
+        s += kindName(k);
+    }
+    return s;
+}
+
+std::string at(const std::string& base, std::size_t i) { return base + "[" + std::to_string(i) + "]"; }
+std::string member(const std::string& base, const char* key) { return base.empty() ? key : base + "." + key; }
+
+//-----------------------------------------------------------------------------
+// [SECTION] Reading numbers and points
+//-----------------------------------------------------------------------------
+
+// A JSON number as a double, checked finite and in range.
+std::optional<Problem> readNumber(const json& j, const std::string& place, double& out) {
+    if (!j.is_number()) return Problem{place, "expected a number, got " + typeName(j)};
+    out = j.get<double>();
+    if (!std::isfinite(out)) return Problem{place, "expected a finite number"};
+    if (std::abs(out) > kMaxCoordinate)
+        return Problem{place, formatShortest(out) + " is out of range (coordinates are limited to 1e100 in magnitude)"};
+    return std::nullopt;
+}
+
+// [x, y] or [x, y, z]; dim receives 2 or 3.
+std::optional<Problem> readPoint(const json& j, const std::string& place, Point& out, int& dim) {
+    if (!j.is_array() || (j.size() != 2 && j.size() != 3)) {
+        std::string got = j.is_array() ? std::to_string(j.size()) + " numbers" : typeName(j);
+        if (j.is_array() && j.size() == 1) got = "1 number";
+        return Problem{place, "expected 2 or 3 numbers, got " + got};
+    }
+    double v[3] = {0, 0, 0};
+    for (std::size_t k = 0; k < j.size(); ++k)
+        if (auto p = readNumber(j[k], at(place, k), v[k])) return p;
+    out = Point(v[0], v[1], v[2]);
+    dim = static_cast<int>(j.size());
+    return std::nullopt;
+}
+
+std::optional<Problem> readBool(const json& obj, const char* key, const std::string& base, bool& out) {
+    const auto it = obj.find(key);
+    if (it == obj.end()) return std::nullopt;
+    if (!it->is_boolean()) return Problem{member(base, key), "expected true or false, got " + typeName(*it)};
+    out = it->get<bool>();
+    return std::nullopt;
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Checking one curve
+//-----------------------------------------------------------------------------
+
+// The count rule of each kind, in this layer's words (curveProblem is asked afterwards, as a second opinion).
+std::optional<std::string> countProblem(CurveKind kind, std::size_t n) {
+    const std::string got = ", got " + std::to_string(n);
+    switch (kind) {
+        case CurveKind::Bezier:
+            if (n < 2) return "a bezier needs at least 2 control points" + got;
+            break;
+        case CurveKind::BezierSpline:
+            if (n < 4 || (n - 1) % 3 != 0) return "a bezier-spline needs 3k+1 points (4, 7, 10, ...)" + got;
+            break;
+        case CurveKind::Hermite:
+            if (n < 2) return "a hermite curve needs at least 2 knots" + got;
+            break;
+        case CurveKind::Quadratic:
+            if (n != 3) return "a quadratic needs exactly 3 points" + got;
+            break;
+        case CurveKind::Parabola:
+            if (n != 3) return "a parabola needs exactly 3 points" + got;
+            break;
+        case CurveKind::Polynomial:
+            if (n < 2) return "a polynomial needs at least 2 knots" + got;
+            break;
+    }
+    return std::nullopt;
+}
+
+std::optional<Problem> readCurve(const json& j, const std::string& base, Curve& c) {
+    if (!j.is_object()) return Problem{base, "expected a curve (an object), got " + typeName(j)};
+
+    if (const auto it = j.find("name"); it != j.end()) {
+        if (!it->is_string()) return Problem{member(base, "name"), "expected a string, got " + typeName(*it)};
+        c.name = it->get<std::string>();
+    }
+
+    const auto kindIt = j.find("kind");
+    if (kindIt == j.end()) return Problem{member(base, "kind"), "missing (one of " + kindList() + ")"};
+    if (!kindIt->is_string())
+        return Problem{member(base, "kind"), "expected a string (one of " + kindList() + "), got " + typeName(*kindIt)};
+    const std::string kindText = kindIt->get<std::string>();
+    const auto kind = kindFromName(kindText);
+    if (!kind) return Problem{member(base, "kind"), "unknown kind \"" + kindText + "\" (expected one of " + kindList() + ")"};
+    c.kind = *kind;
+
+    const std::string pointsPlace = member(base, "points");
+    const auto pointsIt = j.find("points");
+    if (pointsIt == j.end()) return Problem{pointsPlace, "missing (an array of [x, y] or [x, y, z])"};
+    if (!pointsIt->is_array()) return Problem{pointsPlace, "expected an array of points, got " + typeName(*pointsIt)};
+    const json& pts = *pointsIt;
+    c.points.reserve(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        Point p;
+        int dim = 0;
+        if (auto prob = readPoint(pts[i], at(pointsPlace, i), p, dim)) return prob;
+        if (i == 0) {
+            c.dim = dim;
+        } else if (dim != c.dim) {
+            return Problem{at(pointsPlace, i), std::to_string(dim) + "D point in a curve whose first point is " +
+                                                   std::to_string(c.dim) + "D (all points of a curve have 2 or all 3 numbers)"};
+        }
+        c.points.push_back(p);
+    }
+    if (auto prob = countProblem(c.kind, c.points.size())) return Problem{pointsPlace, *prob};
+
+    if (c.kind == CurveKind::Parabola) {
+        if (c.dim != 2) return Problem{pointsPlace, "a parabola y = f(x) is 2D; its points need 2 numbers, not 3"};
+        for (std::size_t a = 0; a < 3; ++a)
+            for (std::size_t b = a + 1; b < 3; ++b)
+                if (c.points[a].x == c.points[b].x)
+                    return Problem{at(pointsPlace, b), "a parabola needs 3 distinct x; points[" + std::to_string(a) +
+                                                           "] and points[" + std::to_string(b) + "] both have x = " +
+                                                           formatShortest(c.points[a].x)};
+    }
+
+    if (auto prob = readBool(j, "closed", base, c.closed)) return prob;
+    if (c.closed && c.kind != CurveKind::Hermite)
+        return Problem{member(base, "closed"), "only hermite curves can be closed (this one is " + kindText + ")"};
+    if (auto prob = readBool(j, "hidden", base, c.hidden)) return prob;
+
+    if (const auto it = j.find("tangents"); it != j.end()) {
+        const std::string tPlace = member(base, "tangents");
+        if (c.kind != CurveKind::Hermite)
+            return Problem{tPlace, "only hermite curves have tangents (this one is " + kindText + ")"};
+        if (!it->is_array())
+            return Problem{tPlace, "expected an array with one tangent (or null) per knot, got " + typeName(*it)};
+        if (it->size() != c.points.size())
+            return Problem{tPlace, "expected " + std::to_string(c.points.size()) + " entries (one per knot, null for the default), got " +
+                                       std::to_string(it->size())};
+        bool anyGiven = false;
+        c.tangents.assign(c.points.size(), std::nullopt);
+        for (std::size_t i = 0; i < it->size(); ++i) {
+            const json& t = (*it)[i];
+            if (t.is_null()) continue;
+            Point v;
+            int dim = 0;
+            if (auto prob = readPoint(t, at(tPlace, i), v, dim)) return prob;
+            if (dim != c.dim)
+                return Problem{at(tPlace, i), "expected " + std::to_string(c.dim) + " numbers (the curve is " +
+                                                  std::to_string(c.dim) + "D), got " + std::to_string(dim)};
+            c.tangents[i] = v;
+            anyGiven = true;
+        }
+        if (!anyGiven) c.tangents.clear();  // all default: the same curve as no tangents
+    }
+
+    if (auto prob = curveProblem(c)) return Problem{base, *prob};
+    return std::nullopt;
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Checking the document
+//-----------------------------------------------------------------------------
+
+std::optional<Problem> readView(const json& j, Box2& view) {
+    if (!j.is_object()) return Problem{"view", "expected an object {\"min\": [x, y], \"max\": [x, y]}, got " + typeName(j)};
+    glm::dvec2 corner[2];
+    const char* keys[2] = {"min", "max"};
+    for (int k = 0; k < 2; ++k) {
+        const std::string place = std::string("view.") + keys[k];
+        const auto it = j.find(keys[k]);
+        if (it == j.end()) return Problem{place, "missing (expected [x, y])"};
+        if (!it->is_array() || it->size() != 2)
+            return Problem{place, "expected 2 numbers [x, y], got " +
+                                      (it->is_array() ? std::to_string(it->size()) + " numbers" : typeName(*it))};
+        for (std::size_t a = 0; a < 2; ++a)
+            if (auto prob = readNumber((*it)[a], at(place, a), corner[k][static_cast<int>(a)])) return prob;
+    }
+    if (!(corner[0].x < corner[1].x) || !(corner[0].y < corner[1].y))
+        return Problem{"view", "min must be below and left of max (y up), got min [" + formatShortest(corner[0].x) + ", " +
+                                   formatShortest(corner[0].y) + "] and max [" + formatShortest(corner[1].x) + ", " +
+                                   formatShortest(corner[1].y) + "]"};
+    view.min = corner[0];
+    view.max = corner[1];
+    return std::nullopt;
+}
+
+std::optional<Problem> readDocument(const json& j, Document& doc) {
+    if (!j.is_object())
+        return Problem{"", "expected a splinelab document (a JSON object with \"splinelab\" and \"curves\"), got " + typeName(j)};
+
+    const auto vIt = j.find("splinelab");
+    if (vIt == j.end()) return Problem{"splinelab", "missing (the format version, 1; is this a splinelab document?)"};
+    double version = 0;
+    if (!vIt->is_number() || !std::isfinite(version = vIt->get<double>()) || version != std::floor(version))
+        return Problem{"splinelab", "expected the format version as a whole number (1), got " +
+                                        (vIt->is_number() ? vIt->dump() : typeName(*vIt))};
+    if (version > kDocumentVersion)
+        return Problem{"splinelab", "version " + vIt->dump() + " is newer than this program reads (" +
+                                        std::to_string(kDocumentVersion) + ")"};
+    if (version < 1) return Problem{"splinelab", "version " + vIt->dump() + " does not exist (this program reads 1)"};
+
+    if (const auto it = j.find("view"); it != j.end()) {
+        Box2 view;
+        if (auto prob = readView(*it, view)) return prob;
+        doc.view = view;
+    }
+
+    const auto cIt = j.find("curves");
+    if (cIt == j.end()) return Problem{"curves", "missing (an array of curves, possibly empty)"};
+    if (!cIt->is_array()) return Problem{"curves", "expected an array of curves, got " + typeName(*cIt)};
+    doc.curves.reserve(cIt->size());
+    for (std::size_t i = 0; i < cIt->size(); ++i) {
+        Curve c;
+        if (auto prob = readCurve((*cIt)[i], at("curves", i), c)) return prob;
+        doc.curves.push_back(std::move(c));
+    }
+    return std::nullopt;
+}
+
+LoadResult failed(std::string_view source, const std::string& placeAndMessage) {
+    LoadResult r;
+    r.error = std::string(source) + ": " + placeAndMessage;
+    return r;
+}
+
+// Saving's helpers.
+void appendNumber(std::string& out, double v) {
+    if (std::isfinite(v)) appendShortest(out, v);
+    else out += "null";  // not representable in JSON; the loader refuses it, saveDocumentAtomic refuses earlier
+}
+
+void appendPoint(std::string& out, const Point& p, int dim) {
+    out += '[';
+    appendNumber(out, p.x);
+    out += ", ";
+    appendNumber(out, p.y);
+    if (dim == 3) {
+        out += ", ";
+        appendNumber(out, p.z);
+    }
+    out += ']';
+}
+
+void appendString(std::string& out, const std::string& s) {
+    // nlohmann escapes quotes, backslashes and control characters; invalid UTF-8 becomes U+FFFD.
+    out += json(s).dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+std::optional<std::string> unsaveableProblem(const Document& doc) {
+    auto finite = [](const Point& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); };
+    if (doc.view && !(std::isfinite(doc.view->min.x) && std::isfinite(doc.view->min.y) && std::isfinite(doc.view->max.x) &&
+                      std::isfinite(doc.view->max.y)))
+        return "the view has a number that is not finite";
+    for (std::size_t i = 0; i < doc.curves.size(); ++i) {
+        const Curve& c = doc.curves[i];
+        for (const Point& p : c.points)
+            if (!finite(p)) return "curve " + std::to_string(i) + " has a point that is not finite";
+        for (const auto& t : c.tangents)
+            if (t && !finite(*t)) return "curve " + std::to_string(i) + " has a tangent that is not finite";
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+//-----------------------------------------------------------------------------
+// [SECTION] Loading
+//-----------------------------------------------------------------------------
+
+LoadResult parseDocument(std::string_view text, std::string_view sourceName) {
+    try {
+        if (text.size() > kMaxDocumentBytes)
+            return failed(sourceName, "the document is larger than 256 MiB");
+        if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
+            return failed(sourceName, "the file is empty (expected a splinelab JSON document)");
+        BoundedJsonResult parsed = parseBoundedJson(text);
+        if (!parsed.value) return failed(sourceName, parsed.error);
+        Document doc;
+        if (auto prob = readDocument(*parsed.value, doc))
+            return failed(sourceName, prob->place.empty() ? prob->message : prob->place + ": " + prob->message);
+        LoadResult r;
+        r.document = std::move(doc);
+        return r;
+    } catch (const std::exception& e) {  // bad_alloc and the like: still a value
+        return failed(sourceName, std::string("cannot load: ") + e.what());
+    }
+}
+
+LoadResult loadDocument(const std::string& path) {
+    try {
+        std::error_code ec;
+        const auto status = std::filesystem::status(path, ec);
+        if (ec || !std::filesystem::exists(status)) return failed(path, "cannot open: no such file");
+        if (std::filesystem::is_directory(status)) return failed(path, "cannot open: it is a folder, not a document");
+        if (std::filesystem::is_regular_file(status)) {
+            const auto size = std::filesystem::file_size(path, ec);
+            if (!ec && size > kMaxDocumentBytes)
+                return failed(path, "the file is " + std::to_string(size >> 20) + " MiB, larger than the 256 MiB a document may be");
+        }
+        std::FILE* f = std::fopen(path.c_str(), "rb");
+        if (!f) return failed(path, std::string("cannot open: ") + std::strerror(errno));
+        std::string text;
+        char buf[1 << 16];
+        std::size_t n = 0;
+        while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
+            text.append(buf, n);
+            if (text.size() > kMaxDocumentBytes) {  // a pipe or a file that grew: stop reading early
+                std::fclose(f);
+                return failed(path, "the document is larger than 256 MiB");
+            }
+        }
+        const bool readError = std::ferror(f) != 0;
+        const int err = errno;
+        std::fclose(f);
+        if (readError) return failed(path, std::string("cannot read: ") + std::strerror(err));
+        return parseDocument(text, path);
+    } catch (const std::exception& e) {
+        return failed(path, std::string("cannot load: ") + e.what());
+    }
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Saving
+//-----------------------------------------------------------------------------
+
+std::string serializeDocument(const Document& doc) {
+    std::string out;
+    out += "{\n  \"splinelab\": ";
+    out += std::to_string(kDocumentVersion);
+    if (doc.view) {
+        out += ",\n  \"view\": {\"min\": ";
+        appendPoint(out, Point(doc.view->min, 0), 2);
+        out += ", \"max\": ";
+        appendPoint(out, Point(doc.view->max, 0), 2);
+        out += "}";
+    }
+    out += ",\n  \"curves\": [";
+    for (std::size_t i = 0; i < doc.curves.size(); ++i) {
+        const Curve& c = doc.curves[i];
+        const int dim = c.dim == 3 ? 3 : 2;
+        out += i == 0 ? "\n" : ",\n";
+        out += "    {";
+        if (!c.name.empty()) {
+            out += "\"name\": ";
+            appendString(out, c.name);
+            out += ", ";
+        }
+        out += "\"kind\": \"";
+        out += kindName(c.kind);
+        out += "\"";
+        if (c.kind == CurveKind::Hermite) out += c.closed ? ", \"closed\": true" : ", \"closed\": false";
+        if (c.hidden) out += ", \"hidden\": true";
+        out += ",\n     \"points\": [";
+        for (std::size_t k = 0; k < c.points.size(); ++k) {
+            if (k) out += ", ";
+            appendPoint(out, c.points[k], dim);
+        }
+        out += "]";
+        const bool anyTangent = std::any_of(c.tangents.begin(), c.tangents.end(), [](const auto& t) { return t.has_value(); });
+        if (anyTangent) {
+            out += ",\n     \"tangents\": [";
+            for (std::size_t k = 0; k < c.tangents.size(); ++k) {
+                if (k) out += ", ";
+                if (c.tangents[k]) appendPoint(out, *c.tangents[k], dim);
+                else out += "null";
+            }
+            out += "]";
+        }
+        out += "}";
+    }
+    out += doc.curves.empty() ? "]\n}\n" : "\n  ]\n}\n";
+    return out;
+}
+
+SaveResult saveDocumentAtomic(const Document& doc, const std::string& path) {
+    SaveResult r;
+    try {
+        if (auto prob = unsaveableProblem(doc)) {
+            r.error = "cannot save " + path + ": " + *prob;
+            return r;
+        }
+        const WriteResult w = writeFileAtomic(path, serializeDocument(doc));
+        r.ok = w.ok;
+        r.error = w.error;
+    } catch (const std::exception& e) {
+        r.error = "cannot save " + path + ": " + e.what();
+    }
+    return r;
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] The effective view
+//-----------------------------------------------------------------------------
+
+// All points fitted with a margin of 10% of the larger extent on every side. A document whose points are
+// all on one spot gets a square of half-width max(1, 1e-3 |coordinate|) around it (the relative part keeps
+// the box non-empty in floating point far from the origin); one with no points at all gets [-1, 1]^2.
+Box2 effectiveView(const Document& doc) {
+    if (doc.view) return *doc.view;
+    glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    bool any = false;
+    for (const Curve& c : doc.curves)
+        for (const Point& p : c.points) {
+            if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+            lo = glm::min(lo, glm::dvec2(p.x, p.y));
+            hi = glm::max(hi, glm::dvec2(p.x, p.y));
+            any = true;
+        }
+    if (!any) return Box2{{-1, -1}, {1, 1}};
+    const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
+    double margin = 0.1 * extent;
+    if (!(extent > 0)) {
+        const double magnitude = std::max({std::abs(lo.x), std::abs(lo.y), std::abs(hi.x), std::abs(hi.y)});
+        margin = std::max(1.0, 1e-3 * magnitude);
+    }
+    return Box2{lo - margin, hi + margin};
+}
+
+}  // namespace splinelab

@@ -1,0 +1,51 @@
+// The exporters of `splinelab export`: every curve of a document as points (CSV, JSON, OBJ) or as an SVG
+// drawing whose paths are the curves' exact Bezier forms where they have one.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "curves/curve.hpp"
+#include "io/document.hpp"
+
+namespace splinelab {
+
+enum class ExportFormat { Csv, Json, Svg, Obj };
+std::optional<ExportFormat> exportFormatFromName(std::string_view name);  // "csv", "json", "svg", "obj"
+
+// The tolerance used when none is asked for: the view's diagonal / 6000, which is about 0.25 px when the
+// view fills a 1280x720 picture (whose diagonal is 1469 px), the width of invisible anti-aliased error.
+inline constexpr double kDefaultToleranceDivisor = 6000;
+double defaultExportTolerance(const Box2& view);
+
+// How points are chosen: samples >= 2 evenly spaced parameters over the curve's domain (ends included),
+// or, when samples == 0, the adaptive flattening within tolerance (> 0, world units).
+struct ExportSampling {
+    int samples = 0;
+    double tolerance = 0;
+};
+
+// The points of every curve in document order (hidden curves included: export is about the document).
+// A 2D curve's points get z = 0.
+std::vector<std::vector<FlatVertex>> exportPoints(const Document& doc, const ExportSampling& sampling);
+
+// "curve,t,x,y" (",z" when the document has a 3D curve), one row per point, numbers in shortest round-trip form.
+std::string exportCsv(const Document& doc, const std::vector<std::vector<FlatVertex>>& points);
+// {"splinelab-export": 1, "curves": [{"index", "name", "kind", "dim", "closed", "t": [...], "points": [[x, y(, z)], ...]}]}
+std::string exportJson(const Document& doc, const std::vector<std::vector<FlatVertex>>& points);
+// "v x y z" for every point, then one "l i j ..." (1-based) per curve, preceded by "o curve-<index>".
+std::string exportObj(const Document& doc, const std::vector<std::vector<FlatVertex>>& points);
+
+// One <path> per curve over viewBox effectiveView(doc), y flipped: svg_y = view.max.y - y, so the view's top
+// edge is svg y = 0 and the viewBox is "min.x 0 width height". Pieces of degree 1, 2, 3 of curveBezierPieces
+// become exact L, Q, C commands; a curve with a piece of higher degree becomes a polyline: sampleCurve's
+// points when sampling.samples >= 2, else flattenCurve within sampling.tolerance (the default when 0).
+// 3D curves are projected on x, y. The picture's longer side is 1000 px.
+std::string exportSvg(const Document& doc, const ExportSampling& sampling);
+
+// The whole export as text in the given format.
+std::string exportDocument(const Document& doc, ExportFormat format, const ExportSampling& sampling);
+
+}  // namespace splinelab
