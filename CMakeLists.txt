@@ -21,6 +21,12 @@ endif()
 
 add_compile_options(-Wall -Wextra)
 
+if(SPLINELAB_FUZZ)
+  # libFuzzer instruments the code it explores; the fuzz targets link the fuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
@@ -29,6 +35,14 @@ find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
 
 enable_testing()
+
+if(SPLINELAB_FUZZ)
+  # A fuzzing build needs only the layers a document passes through.
+  add_subdirectory(src/curves)
+  add_subdirectory(src/io)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(src/curves)
 add_subdirectory(src/io)

@@ -1,11 +1,12 @@
 #!/bin/sh
-# Installs what is needed, builds splinelab, and runs the whole test suite (GUI tests under a private Xvfb).
+# Installs what is needed, builds splinelab, and runs the whole test suite: the tests (GUI ones under a private
+# Xvfb when there is no display), the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer, and
+# the document fuzzers for a bounded time. SPLINELAB_QUICK=1 runs the first part only.
 set -eu
 cd "$(dirname "$0")/.."
 sh scripts/setup-debian.sh
 BUILD=${SPLINELAB_BUILD:-build}
-cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
-cmake --build "$BUILD" -j "$(nproc)"
+JOBS=$(nproc)
 
 XVFB_PID=""
 cleanup() { if [ -n "$XVFB_PID" ]; then kill "$XVFB_PID" 2>/dev/null || true; fi; }
@@ -24,4 +25,20 @@ if [ -z "${DISPLAY:-}" ]; then
   while [ $i -lt 50 ] && [ ! -e "/tmp/.X11-unix/X${DISPLAY#:}" ]; do sleep 0.1; i=$((i + 1)); done
 fi
 
+echo "== build and test ($BUILD)"
+cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake --build "$BUILD" -j "$JOBS"
 ctest --test-dir "$BUILD" --output-on-failure -j 2 --timeout 600
+
+if [ "${SPLINELAB_QUICK:-0}" = 1 ]; then exit 0; fi
+
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and test ($BUILD-asan)"
+cmake -S . -B "$BUILD-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSPLINELAB_SANITIZE=ON -DSPLINELAB_BENCH=OFF
+cmake --build "$BUILD-asan" -j "$JOBS"
+ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1" \
+LSAN_OPTIONS="suppressions=$(pwd)/tests/sanitizer/lsan.supp:print_suppressions=0" \
+UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+  ctest --test-dir "$BUILD-asan" --output-on-failure -j 2 --timeout 900
+
+echo "== fuzzing the document loader"
+sh scripts/fuzz.sh "${SPLINELAB_FUZZ_SECONDS:-60}"

@@ -1,0 +1,6 @@
+# libFuzzer targets for the document loader (build with clang and -DSPLINELAB_FUZZ=ON; see scripts/fuzz.sh).
+foreach(target document_fuzz roundtrip_fuzz)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE splinelab_io)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
