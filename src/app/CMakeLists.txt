@@ -2,8 +2,11 @@
 add_executable(splinelab
   main.cpp
   export_command.cpp
+  render_command.cpp
+  headless_ui.cpp
   stubs_render_editor.cpp
 )
 target_include_directories(splinelab PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(splinelab PRIVATE SPLINELAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(splinelab PRIVATE splinelab_io splinelab_curves CLI11::CLI11)
+target_link_libraries(splinelab PRIVATE splinelab_render splinelab_platform splinelab_png splinelab_imgui_gl splinelab_gl)

@@ -1,19 +1,10 @@
-// Placeholders for the render and editor commands until their own sources land; delete this file (and its
-// line in CMakeLists.txt) when render_command.cpp and the editor provide these functions.
+// Placeholders for the editor command until its own sources land; delete this file (and its line in
+// CMakeLists.txt) when the editor provides these functions. (render lives in render_command.cpp.)
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
 
 namespace splinelab {
-
-void addRenderOptions(CLI::App& cmd, RenderArgs& args) {
-    cmd.add_option("DOC", args.doc, "The document to draw")->required();
-    cmd.add_option("-o,--output", args.output, "The PNG to write")->required();
-}
-int runRender(const RenderArgs&) {
-    reportError("render is not available in this build yet");
-    return kExitFailure;
-}
 
 void addEditorOptions(CLI::App& app, EditorArgs& args) { app.add_option("DOC", args.doc, "The document to edit"); }
 int runEditor(const EditorArgs&) {

@@ -1,0 +1,345 @@
+// The GL backend of the renderer: shader programs, the per-curve stroke cache, and the two-pass stroke
+// drawing that composites each batch as the union of its capsules.
+//
+// [SECTION] Shaders
+// [SECTION] Offscreen buffers
+// [SECTION] Drawing
+#include "render/renderer.hpp"
+
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <cassert>
+#include <optional>
+#include <string_view>
+
+namespace splinelab {
+
+namespace shaders {
+extern const std::string_view stroke_vert_glsl, stroke_frag_glsl, marker_vert_glsl, marker_frag_glsl;
+}
+
+static_assert(sizeof(StrokeSegment) == 5 * sizeof(float), "StrokeSegment is uploaded as it is");
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Shaders
+// ---------------------------------------------------------------------------------------------------------
+
+GLuint compileShader(GLenum type, std::string_view source, std::string_view name, std::string& error) {
+    const GLuint s = glCreateShader(type);
+    const char* text = source.data();
+    const GLint length = static_cast<GLint>(source.size());
+    glShaderSource(s, 1, &text, &length);
+    glCompileShader(s);
+    GLint ok = GL_FALSE;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[1024] = {};
+        glGetShaderInfoLog(s, sizeof log, nullptr, log);
+        error = std::string("shader ") + std::string(name) + " does not compile: " + log;
+        glDeleteShader(s);
+        return 0;
+    }
+    return s;
+}
+
+GLuint linkProgram(std::string_view vs, std::string_view fs, std::string_view name, std::string& error) {
+    const GLuint v = compileShader(GL_VERTEX_SHADER, vs, name, error);
+    if (!v) return 0;
+    const GLuint f = compileShader(GL_FRAGMENT_SHADER, fs, name, error);
+    if (!f) {
+        glDeleteShader(v);
+        return 0;
+    }
+    const GLuint p = glCreateProgram();
+    glAttachShader(p, v);
+    glAttachShader(p, f);
+    glLinkProgram(p);
+    glDeleteShader(v);
+    glDeleteShader(f);
+    GLint ok = GL_FALSE;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[1024] = {};
+        glGetProgramInfoLog(p, sizeof log, nullptr, log);
+        error = std::string("program ") + std::string(name) + " does not link: " + log;
+        glDeleteProgram(p);
+        return 0;
+    }
+    return p;
+}
+
+struct GpuMarker {
+    glm::vec2 centre;
+    glm::vec3 shape;  // radius, shape, outline width
+    glm::vec4 fill, outline;
+};
+static_assert(sizeof(GpuMarker) == 13 * sizeof(float));
+
+struct CurveCacheEntry {
+    std::optional<Curve> curve;  // what the stroke was built from
+    ViewTransform view;
+    double tolerancePx = 0;
+    GLuint vbo = 0;
+    GLsizei count = 0;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+    GLuint strokeProgram = 0, markerProgram = 0;
+    GLint sViewport = -1, sHalfWidth = -1, sAlphaScale = -1, sColour = -1, sDash = -1, mViewport = -1;
+    GLuint strokeVao = 0, markerVao = 0, streamVbo = 0;
+    GLuint fbo = 0, colourRb = 0, depthRb = 0;
+    int fboWidth = 0, fboHeight = 0;
+    std::vector<CurveCacheEntry> curves;
+
+    ~Impl() {
+        for (CurveCacheEntry& e : curves)
+            if (e.vbo) glDeleteBuffers(1, &e.vbo);
+        if (fbo) glDeleteFramebuffers(1, &fbo);
+        if (colourRb) glDeleteRenderbuffers(1, &colourRb);
+        if (depthRb) glDeleteRenderbuffers(1, &depthRb);
+        if (streamVbo) glDeleteBuffers(1, &streamVbo);
+        if (strokeVao) glDeleteVertexArrays(1, &strokeVao);
+        if (markerVao) glDeleteVertexArrays(1, &markerVao);
+        if (strokeProgram) glDeleteProgram(strokeProgram);
+        if (markerProgram) glDeleteProgram(markerProgram);
+    }
+
+    // -----------------------------------------------------------------------------------------------------
+    // [SECTION] Offscreen buffers
+    // -----------------------------------------------------------------------------------------------------
+
+    // Our own colour + depth/stencil buffers at the target's size: the picture does not depend on how the
+    // window's or OSMesa's framebuffer was configured, so a golden image shows what a user sees.
+    void ensureFramebuffer(int w, int h) {
+        if (fbo && w == fboWidth && h == fboHeight) return;
+        if (!fbo) {
+            glGenFramebuffers(1, &fbo);
+            glGenRenderbuffers(1, &colourRb);
+            glGenRenderbuffers(1, &depthRb);
+        }
+        glBindRenderbuffer(GL_RENDERBUFFER, colourRb);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+        glBindRenderbuffer(GL_RENDERBUFFER, depthRb);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colourRb);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depthRb);
+        assert(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
+        fboWidth = w;
+        fboHeight = h;
+    }
+
+    // -----------------------------------------------------------------------------------------------------
+    // [SECTION] Drawing
+    // -----------------------------------------------------------------------------------------------------
+
+    // Each segment is a capsule whose fragment writes its coverage as depth. Pass 1 keeps the best coverage
+    // per pixel in the depth buffer; pass 2 draws only fragments with that coverage, the first one per pixel
+    // (stencil). So a batch blends once per pixel: joins of any angle show no seams, gaps or dark spots.
+    void drawStrokes(GLuint vbo, GLsizei count, const StrokeStyle& style, glm::vec2 viewport) {
+        if (count == 0) return;
+        glDepthMask(GL_TRUE);
+        glStencilMask(0xFF);
+        glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+
+        glUseProgram(strokeProgram);
+        glUniform2f(sViewport, viewport.x, viewport.y);
+        glUniform1f(sHalfWidth, std::max(style.widthPx, 1.0f) * 0.5f);
+        glUniform1f(sAlphaScale, std::clamp(style.widthPx, 0.0f, 1.0f));
+        glUniform4f(sColour, style.colour.r, style.colour.g, style.colour.b, style.colour.a);
+        glUniform2f(sDash, style.dashPx, style.gapPx);
+        glBindVertexArray(strokeVao);
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        const GLsizei stride = sizeof(StrokeSegment);
+        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(0));
+        glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(2 * sizeof(float)));
+        glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(4 * sizeof(float)));
+
+        glEnable(GL_DEPTH_TEST);
+        glEnable(GL_STENCIL_TEST);
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glDepthFunc(GL_LESS);
+        glStencilFunc(GL_ALWAYS, 0, 0xFF);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count);
+
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glDepthMask(GL_FALSE);
+        glDepthFunc(GL_EQUAL);
+        glStencilFunc(GL_NOTEQUAL, 1, 0xFF);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count);
+
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_STENCIL_TEST);
+        glDepthMask(GL_TRUE);
+    }
+
+    void drawMarkers(const MarkerBatch& batch, glm::vec2 viewport) {
+        if (batch.markers.empty()) return;
+        std::vector<GpuMarker> data;
+        data.reserve(batch.markers.size());
+        for (const Marker& m : batch.markers)
+            data.push_back({m.centre, {m.radiusPx, static_cast<float>(m.shape), m.outlineWidthPx}, m.fill, m.outline});
+        glBindBuffer(GL_ARRAY_BUFFER, streamVbo);
+        glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(GpuMarker), data.data(), GL_STREAM_DRAW);
+        glUseProgram(markerProgram);
+        glUniform2f(mViewport, viewport.x, viewport.y);
+        glBindVertexArray(markerVao);
+        const GLsizei stride = sizeof(GpuMarker);
+        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, centre)));
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, shape)));
+        glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, fill)));
+        glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, outline)));
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(data.size()));
+    }
+
+    // The cached stroke of curve i, rebuilt when the curve, the view or the tolerance changed.
+    const CurveCacheEntry& curveStroke(std::span<const Curve> all, int i, const ViewTransform& view, double tol,
+                                       RenderStats& stats) {
+        if (curves.size() < all.size()) curves.resize(all.size());
+        CurveCacheEntry& e = curves[i];
+        if (e.curve && *e.curve == all[i] && e.view == view && e.tolerancePx == tol) return e;
+        const PixelPolyline poly = flattenToPixels(all[i], view, tol);
+        const std::vector<StrokeSegment> segs = strokeSegments(poly.points);
+        if (!e.vbo) glGenBuffers(1, &e.vbo);
+        glBindBuffer(GL_ARRAY_BUFFER, e.vbo);
+        glBufferData(GL_ARRAY_BUFFER, segs.size() * sizeof(StrokeSegment), segs.data(), GL_DYNAMIC_DRAW);
+        e.curve = all[i];
+        e.view = view;
+        e.tolerancePx = tol;
+        e.count = static_cast<GLsizei>(segs.size());
+        ++stats.curveUploads;
+        return e;
+    }
+};
+
+std::unique_ptr<Renderer> Renderer::create(std::string& error) {
+    std::unique_ptr<Renderer> r(new Renderer);
+    r->impl_ = std::make_unique<Impl>();
+    Impl& m = *r->impl_;
+    m.strokeProgram = linkProgram(shaders::stroke_vert_glsl, shaders::stroke_frag_glsl, "stroke", error);
+    if (!m.strokeProgram) return nullptr;
+    m.markerProgram = linkProgram(shaders::marker_vert_glsl, shaders::marker_frag_glsl, "marker", error);
+    if (!m.markerProgram) return nullptr;
+    m.sViewport = glGetUniformLocation(m.strokeProgram, "uViewport");
+    m.sHalfWidth = glGetUniformLocation(m.strokeProgram, "uHalfWidth");
+    m.sAlphaScale = glGetUniformLocation(m.strokeProgram, "uAlphaScale");
+    m.sColour = glGetUniformLocation(m.strokeProgram, "uColour");
+    m.sDash = glGetUniformLocation(m.strokeProgram, "uDash");
+    m.mViewport = glGetUniformLocation(m.markerProgram, "uViewport");
+
+    glGenBuffers(1, &m.streamVbo);
+    glGenVertexArrays(1, &m.strokeVao);
+    glBindVertexArray(m.strokeVao);
+    for (GLuint a = 0; a < 3; ++a) {
+        glEnableVertexAttribArray(a);
+        glVertexAttribDivisor(a, 1);
+    }
+    glGenVertexArrays(1, &m.markerVao);
+    glBindVertexArray(m.markerVao);
+    for (GLuint a = 0; a < 4; ++a) {
+        glEnableVertexAttribArray(a);
+        glVertexAttribDivisor(a, 1);
+    }
+    glBindVertexArray(0);
+    if (glGetError() != GL_NO_ERROR) {
+        error = "OpenGL error while setting up the renderer";
+        return nullptr;
+    }
+    return r;
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::clearCurveCache() {
+    for (CurveCacheEntry& e : impl_->curves) e.curve.reset();
+}
+
+void Renderer::draw(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style,
+                    RenderTarget target) {
+    Impl& m = *impl_;
+    stats_ = {};
+    const int w = std::max(target.width, 1), h = std::max(target.height, 1);
+    const glm::vec2 viewport(w, h);
+    m.ensureFramebuffer(w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
+    glViewport(0, 0, w, h);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glStencilMask(0xFF);
+
+    const SceneGeometry scene = buildSceneGeometry(curves, view, style);
+    glClearColor(scene.background.r, scene.background.g, scene.background.b, 1);
+    glClearDepth(1);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    // Premultiplied colour; the destination alpha stays 1 over the opaque background.
+    glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+
+    for (const DrawItem& item : scene.items) {
+        if (const auto* strokes = std::get_if<StrokeBatch>(&item)) {
+            glBindBuffer(GL_ARRAY_BUFFER, m.streamVbo);
+            glBufferData(GL_ARRAY_BUFFER, strokes->segments.size() * sizeof(StrokeSegment), strokes->segments.data(),
+                         GL_STREAM_DRAW);
+            m.drawStrokes(m.streamVbo, static_cast<GLsizei>(strokes->segments.size()), strokes->style, viewport);
+            stats_.strokeSegments += static_cast<int>(strokes->segments.size());
+        } else if (const auto* ref = std::get_if<CurveStrokeRef>(&item)) {
+            const CurveCacheEntry& e = m.curveStroke(curves, ref->curve, view, style.tolerancePx, stats_);
+            m.drawStrokes(e.vbo, e.count, ref->style, viewport);
+            stats_.strokeSegments += e.count;
+        } else if (const auto* markers = std::get_if<MarkerBatch>(&item)) {
+            m.drawMarkers(*markers, viewport);
+            stats_.markers += static_cast<int>(markers->markers.size());
+        }
+    }
+    glDisable(GL_BLEND);
+    glBindVertexArray(0);
+    glUseProgram(0);
+
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+}
+
+ImageTarget::ImageTarget(int width, int height) : width_(std::max(width, 1)), height_(std::max(height, 1)) {
+    glGenTextures(1, &texture_);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width_, height_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glGenFramebuffers(1, &framebuffer_);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+    assert(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
+}
+
+ImageTarget::~ImageTarget() {
+    glDeleteFramebuffers(1, &framebuffer_);
+    glDeleteTextures(1, &texture_);
+}
+
+std::vector<std::uint8_t> readPixelsRgba(RenderTarget target) {
+    const int w = std::max(target.width, 1), h = std::max(target.height, 1);
+    std::vector<std::uint8_t> bottomUp(static_cast<size_t>(w) * h * 4), out(bottomUp.size());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
+    const size_t row = static_cast<size_t>(w) * 4;
+    for (int y = 0; y < h; ++y) std::copy_n(bottomUp.data() + (h - 1 - y) * row, row, out.data() + y * row);
+    return out;
+}
+
+}  // namespace splinelab

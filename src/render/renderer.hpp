@@ -1,0 +1,81 @@
+// The OpenGL 3.3 core renderer: draws curves with a ViewTransform and a SceneStyle into a RenderTarget.
+// It never creates a context: src/platform makes one (window or OSMesa) and loads GL first.
+//
+// Typical use (headless; the editor does the same with Window and RenderTarget{0, fbWidth, fbHeight}):
+//   auto ctx = OffscreenContext::create(err);               // src/platform
+//   auto renderer = Renderer::create(err);
+//   ImageTarget image(1280, 720);
+//   renderer->draw(doc.curves, ViewTransform::fit(effectiveView(doc), {1280, 720}), style, image.target());
+//   std::vector<std::uint8_t> rgba = readPixelsRgba(image.target());
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "curves/curve.hpp"
+#include "render/scene_geometry.hpp"
+#include "render/scene_style.hpp"
+#include "render/view_transform.hpp"
+
+namespace splinelab {
+
+// Where to draw: a framebuffer object (0: the window's default framebuffer) and its size in pixels.
+// Only its colour is written (by a blit), so it needs no depth or stencil buffer.
+struct RenderTarget {
+    unsigned framebuffer = 0;
+    int width = 0, height = 0;
+};
+
+struct RenderStats {
+    int curveUploads = 0;     // curves re-flattened and re-uploaded in the last draw (the others were cached)
+    int strokeSegments = 0;   // segments drawn, curves included
+    int markers = 0;
+};
+
+class Renderer {
+public:
+    // Compiles the embedded shaders; needs a current GL 3.3 core context with GL loaded.
+    // nullptr + one-line error on failure.
+    static std::unique_ptr<Renderer> create(std::string& error);
+    ~Renderer();  // frees GL objects: call with the same context current
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Draws the whole scene (clears to the theme's background) into target. view.size should equal the
+    // target's size. Each curve's flattened stroke is cached by index and rebuilt only when that curve,
+    // the view or the tolerance changed, so an edit to one curve re-uploads one curve.
+    // Leaves GL_FRAMEBUFFER bound to target.framebuffer, blending off, and the viewport set to the target.
+    void draw(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style, RenderTarget target);
+
+    void clearCurveCache();                       // forget every cached curve stroke
+    const RenderStats& lastStats() const { return stats_; }
+
+private:
+    Renderer() = default;
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+    RenderStats stats_;
+};
+
+// An offscreen colour target: a framebuffer object with an RGBA8 texture (for headless rendering and tests).
+class ImageTarget {
+public:
+    ImageTarget(int width, int height);  // needs a current context
+    ~ImageTarget();
+    ImageTarget(const ImageTarget&) = delete;
+    ImageTarget& operator=(const ImageTarget&) = delete;
+    RenderTarget target() const { return {framebuffer_, width_, height_}; }
+    unsigned texture() const { return texture_; }
+
+private:
+    unsigned framebuffer_ = 0, texture_ = 0;
+    int width_ = 0, height_ = 0;
+};
+
+// The target's pixels as RGBA8, top row first (PNG order): width * height * 4 bytes.
+std::vector<std::uint8_t> readPixelsRgba(RenderTarget target);
+
+}  // namespace splinelab

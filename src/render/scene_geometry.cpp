@@ -1,0 +1,342 @@
+// Builds a scene's strokes and markers in pixel space: grid, control polygons, de Casteljau's construction,
+// curves, Hermite handles, points and the editor's highlights.
+//
+// [SECTION] Palette
+// [SECTION] Curves in pixel space
+// [SECTION] Picking helpers
+// [SECTION] Grid
+// [SECTION] Scene
+#include "render/scene_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "curves/bezier.hpp"
+#include "render/stroke_font.hpp"
+
+namespace splinelab {
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Palette
+// ---------------------------------------------------------------------------------------------------------
+
+namespace {
+
+constexpr Rgba hex(unsigned rgb, float alpha = 1) {
+    return {((rgb >> 16) & 0xff) / 255.0f, ((rgb >> 8) & 0xff) / 255.0f, (rgb & 0xff) / 255.0f, alpha};
+}
+
+// Viridis at 0, 1/4, 1/2, 3/4, 1: perceptually uniform, lightness increasing, safe for colour-blind viewers.
+Rgba viridis(float t) {
+    static const Rgba stops[] = {hex(0x440154), hex(0x3B528B), hex(0x21918C), hex(0x5EC962), hex(0xFDE725)};
+    t = std::clamp(t, 0.0f, 1.0f) * 4;
+    const int i = std::min(static_cast<int>(t), 3);
+    const float f = t - i;
+    return stops[i] * (1 - f) + stops[i + 1] * f;
+}
+
+Palette makePalette(Theme theme) {
+    Palette p;
+    p.theme = theme;
+    if (theme == Theme::Light) {
+        p.background = hex(0xFFFFFF);
+        p.gridMinor = hex(0xF0F0F0);
+        p.gridMajor = hex(0xDCDCDC);
+        p.axis = hex(0x9A9A9A);
+        p.label = hex(0x6E6E6E);
+        p.polygon = hex(0x8C8C8C);
+        p.handle = hex(0x505050);
+        p.ink = hex(0x000000);
+        p.pointOfMu = hex(0xD55E00);  // vermillion
+        // Okabe-Ito: blue, vermillion, bluish green, reddish purple, orange, sky blue.
+        p.curves = {hex(0x0072B2), hex(0xD55E00), hex(0x009E73), hex(0xCC79A7), hex(0xE69F00), hex(0x56B4E9)};
+    } else {
+        p.background = hex(0x1B1B1D);
+        p.gridMinor = hex(0x252528);
+        p.gridMajor = hex(0x36363A);
+        p.axis = hex(0x7A7A80);
+        p.label = hex(0xA8A8AE);
+        p.polygon = hex(0x8E8E94);
+        p.handle = hex(0xC8C8C8);
+        p.ink = hex(0xFFFFFF);
+        p.pointOfMu = hex(0xF0E442);  // yellow
+        // Okabe-Ito, light ones first on a dark ground: sky blue, orange, bluish green, reddish purple, yellow, vermillion.
+        p.curves = {hex(0x56B4E9), hex(0xE69F00), hex(0x009E73), hex(0xCC79A7), hex(0xF0E442), hex(0xD55E00)};
+    }
+    return p;
+}
+
+}  // namespace
+
+Rgba Palette::constructionLevel(int level, int levels) const {
+    const float t = levels <= 1 ? 0.0f : float(level) / float(levels - 1);
+    // Keep the ramp's far end readable against the background.
+    return theme == Theme::Light ? viridis(0.70f * t) : viridis(0.30f + 0.70f * t);
+}
+
+const Palette& paletteFor(Theme theme) {
+    static const Palette light = makePalette(Theme::Light), dark = makePalette(Theme::Dark);
+    return theme == Theme::Light ? light : dark;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Curves in pixel space
+// ---------------------------------------------------------------------------------------------------------
+
+PixelPolyline flattenToPixels(const Curve& c, const ViewTransform& view, double tolPx) {
+    PixelPolyline out;
+    if (curveProblem(c)) return out;
+    std::vector<FlatVertex> flat;
+    std::vector<Point> ctrl;
+    bool first = true;
+    for (const BezierPiece& piece : curveBezierPieces(c)) {
+        ctrl.clear();
+        for (const Point& p : piece.ctrl) {
+            const glm::dvec2 q = view.worldToPixel(p);
+            ctrl.push_back({q.x, q.y, 0});
+        }
+        out.pieceStart.push_back(first ? 0 : static_cast<int>(flat.size()) - 1);
+        flattenBezier(ctrl, tolPx, piece.t0, piece.t1, flat, first);
+        first = false;
+    }
+    out.points.reserve(flat.size());
+    for (const FlatVertex& v : flat) out.points.push_back({v.p.x, v.p.y});
+    return out;
+}
+
+std::vector<StrokeSegment> strokeSegments(std::span<const glm::dvec2> polyline) {
+    std::vector<StrokeSegment> out;
+    if (polyline.size() == 1) out.push_back({glm::vec2(polyline[0]), glm::vec2(polyline[0]), 0});
+    double s = 0;
+    for (size_t i = 1; i < polyline.size(); ++i) {
+        out.push_back({glm::vec2(polyline[i - 1]), glm::vec2(polyline[i]), static_cast<float>(s)});
+        s += glm::length(polyline[i] - polyline[i - 1]);
+    }
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Picking helpers
+// ---------------------------------------------------------------------------------------------------------
+
+bool isOnCurvePoint(const Curve& c, int index) {
+    const int n = static_cast<int>(c.points.size());
+    switch (c.kind) {
+    case CurveKind::Bezier: return index == 0 || index == n - 1;
+    case CurveKind::BezierSpline: return index % 3 == 0;
+    default: return true;
+    }
+}
+
+std::vector<Point> hermiteHandlePositions(const Curve& c) {
+    std::vector<Point> out;
+    if (c.kind != CurveKind::Hermite || curveProblem(c)) return out;
+    const std::vector<Point> tangents = curveTangents(c);
+    for (size_t i = 0; i < c.points.size() && i < tangents.size(); ++i) out.push_back(c.points[i] + tangents[i] / 3.0);
+    return out;
+}
+
+Point hermiteHandlePosition(const Curve& c, int knot) {
+    const std::vector<Point> handles = hermiteHandlePositions(c);
+    return knot >= 0 && knot < static_cast<int>(handles.size()) ? handles[knot] : c.points.at(knot);
+}
+
+std::optional<ConstructionPatch> constructionPatch(const Curve& c, double mu) {
+    if (curveProblem(c)) return std::nullopt;
+    mu = std::clamp(mu, 0.0, 1.0);
+    if (c.kind == CurveKind::Bezier) return ConstructionPatch{c.points, mu};
+    if (c.kind != CurveKind::BezierSpline) return std::nullopt;
+    const int k = (static_cast<int>(c.points.size()) - 1) / 3;
+    const int j = std::min(static_cast<int>(std::floor(mu * k)), k - 1);
+    return ConstructionPatch{std::vector<Point>(c.points.begin() + 3 * j, c.points.begin() + 3 * j + 4), mu * k - j};
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Grid
+// ---------------------------------------------------------------------------------------------------------
+
+namespace {
+
+constexpr double kGridTargetPx = 70;     // major lines at least this far apart
+constexpr double kMinorMinPx = 8;        // minor lines only when at least this far apart
+constexpr double kLabelHeightPx = 9;
+
+std::string formatGridValue(double v, int decimals) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    std::string s = buf;
+    if (s.find_first_not_of("-0.") == std::string::npos) s = "0";  // no "-0"
+    return s;
+}
+
+void addLine(StrokeBatch& b, glm::dvec2 a, glm::dvec2 c) { b.segments.push_back({glm::vec2(a), glm::vec2(c), 0}); }
+
+void addPolyline(StrokeBatch& b, std::span<const glm::dvec2> pts) {
+    for (const StrokeSegment& s : strokeSegments(pts)) b.segments.push_back(s);
+}
+
+// Grid lines sit on pixel centres, so 1 px lines stay crisp.
+double crisp(double p) { return std::floor(p) + 0.5; }
+
+void buildGrid(const ViewTransform& view, const Palette& pal, std::vector<DrawItem>& items) {
+    const Box2 vis = view.visibleWorld();
+    const double raw = kGridTargetPx / view.scale;
+    const double base = std::pow(10.0, std::floor(std::log10(raw)));
+    const double m = raw / base;
+    const int mant = m <= 1 ? 1 : m <= 2 ? 2 : m <= 5 ? 5 : 10;
+    const double step = mant * base;
+    const int minorDiv = mant == 2 ? 4 : 5;
+    const double minor = step / minorDiv;
+    const int decimals = step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+    const double W = view.size.x, H = view.size.y;
+
+    StrokeBatch minorLines{{pal.gridMinor, 1}, {}}, majorLines{{pal.gridMajor, 1}, {}}, axes{{pal.axis, 1}, {}};
+    StrokeBatch labels{{pal.label, 1.1f}, {}};
+
+    if (minor * view.scale >= kMinorMinPx) {
+        for (long long i = static_cast<long long>(std::ceil(vis.min.x / minor)); i * minor <= vis.max.x; ++i)
+            if (i % minorDiv != 0) {
+                const double x = crisp(view.worldToPixel(glm::dvec2(i * minor, 0)).x);
+                addLine(minorLines, {x, 0}, {x, H});
+            }
+        for (long long i = static_cast<long long>(std::ceil(vis.min.y / minor)); i * minor <= vis.max.y; ++i)
+            if (i % minorDiv != 0) {
+                const double y = crisp(view.worldToPixel(glm::dvec2(0, i * minor)).y);
+                addLine(minorLines, {0, y}, {W, y});
+            }
+    }
+    const glm::dvec2 origin = view.worldToPixel(glm::dvec2(0, 0));
+    const double labelRow = std::clamp(origin.y + 4, 2.0, H - 2 - kLabelHeightPx);
+    for (long long i = static_cast<long long>(std::ceil(vis.min.x / step)); i * step <= vis.max.x; ++i) {
+        const double x = crisp(view.worldToPixel(glm::dvec2(i * step, 0)).x);
+        addLine(i == 0 ? axes : majorLines, {x, 0}, {x, H});
+        const std::string text = formatGridValue(i * step, decimals);
+        for (const auto& line : strokeText(text, {x + 3, labelRow}, kLabelHeightPx)) addPolyline(labels, line);
+    }
+    for (long long i = static_cast<long long>(std::ceil(vis.min.y / step)); i * step <= vis.max.y; ++i) {
+        const double y = crisp(view.worldToPixel(glm::dvec2(0, i * step)).y);
+        addLine(i == 0 ? axes : majorLines, {0, y}, {W, y});
+        if (i == 0) continue;  // the x labels already show 0 at the origin
+        const std::string text = formatGridValue(i * step, decimals);
+        const double col = std::clamp(origin.x + 4, 2.0, W - 2 - strokeTextWidth(text, kLabelHeightPx));
+        for (const auto& line : strokeText(text, {col, y - 3 - kLabelHeightPx}, kLabelHeightPx)) addPolyline(labels, line);
+    }
+    for (StrokeBatch* b : {&minorLines, &majorLines, &axes, &labels})
+        if (!b->segments.empty()) items.push_back(std::move(*b));
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Scene
+// ---------------------------------------------------------------------------------------------------------
+
+bool isBezierKind(CurveKind k) { return k == CurveKind::Bezier || k == CurveKind::BezierSpline; }
+
+glm::dvec2 px(const ViewTransform& view, const Point& p) { return view.worldToPixel(p); }
+
+}  // namespace
+
+SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style) {
+    const Palette& pal = paletteFor(style.theme);
+    const Layers& L = style.layers;
+    SceneGeometry g;
+    g.background = pal.background;
+    std::vector<DrawItem>& items = g.items;
+    const int count = static_cast<int>(curves.size());
+    auto visible = [&](int i) { return !curves[i].hidden && !curveProblem(curves[i]); };
+    const float thin = 1.25f;
+    const float r = style.pointRadiusPx;
+
+    if (L.grid) buildGrid(view, pal, items);
+
+    if (L.polygon)
+        for (int i = 0; i < count; ++i) {
+            if (!visible(i) || !isBezierKind(curves[i].kind)) continue;
+            std::vector<glm::dvec2> poly;
+            for (const Point& p : curves[i].points) poly.push_back(px(view, p));
+            items.push_back(StrokeBatch{{pal.polygon, thin, 5, 4}, strokeSegments(poly)});
+        }
+
+    MarkerBatch constructionPoints, pointOfMu;
+    if (L.construction)
+        for (int i = 0; i < count; ++i) {
+            if (!visible(i) || (style.selectedCurve >= 0 && style.selectedCurve != i)) continue;
+            const std::optional<ConstructionPatch> patch = constructionPatch(curves[i], style.mu);
+            if (!patch) continue;
+            const auto levels = deCasteljauLevels(patch->ctrl, patch->localMu);
+            const int n = static_cast<int>(levels.size()) - 1;  // the degree
+            // Level 0 is the control polygon: drawn here only when the polygon layer does not draw it.
+            for (int l = L.polygon ? 1 : 0; l < n; ++l) {
+                const Rgba colour = pal.constructionLevel(l, n);
+                std::vector<glm::dvec2> poly;
+                for (const Point& p : levels[l]) poly.push_back(px(view, p));
+                items.push_back(StrokeBatch{{colour, thin}, strokeSegments(poly)});
+                if (l > 0)
+                    for (const glm::dvec2& q : poly)
+                        constructionPoints.markers.push_back({glm::vec2(q), 3.5f, MarkerShape::Disc, colour, pal.background, 1});
+            }
+            pointOfMu.markers.push_back({glm::vec2(px(view, levels[n][0])), r + 1.5f, MarkerShape::Disc, pal.pointOfMu, pal.ink, 1.5f});
+        }
+
+    if (L.curve)
+        for (int i = 0; i < count; ++i)
+            if (visible(i))
+                items.push_back(CurveStrokeRef{i, {pal.curveColour(i), style.lineWidthPx + (i == style.selectedCurve ? 1.5f : 0.0f)}});
+
+    if (L.tangents) {
+        StrokeBatch lines{{pal.handle, thin}, {}};
+        MarkerBatch ends;
+        for (int i = 0; i < count; ++i) {
+            if (!visible(i) || curves[i].kind != CurveKind::Hermite) continue;
+            const std::vector<Point> handles = hermiteHandlePositions(curves[i]);
+            for (size_t k = 0; k < handles.size(); ++k) {
+                addLine(lines, px(view, curves[i].points[k]), px(view, handles[k]));
+                ends.markers.push_back({glm::vec2(px(view, handles[k])), r - 0.5f, MarkerShape::Diamond, pal.handle, pal.background, 1});
+            }
+        }
+        if (!lines.segments.empty()) items.push_back(std::move(lines));
+        if (!ends.markers.empty()) items.push_back(std::move(ends));
+    }
+
+    if (!constructionPoints.markers.empty()) items.push_back(std::move(constructionPoints));
+
+    if (L.points) {
+        MarkerBatch points;
+        for (int i = 0; i < count; ++i) {
+            if (!visible(i)) continue;
+            const Rgba colour = pal.curveColour(i);
+            for (int k = 0; k < static_cast<int>(curves[i].points.size()); ++k) {
+                const glm::vec2 q(px(view, curves[i].points[k]));
+                if (isOnCurvePoint(curves[i], k))
+                    points.markers.push_back({q, r, MarkerShape::Disc, colour, pal.background, 1.5f});
+                else
+                    points.markers.push_back({q, r * 0.85f, MarkerShape::Square, pal.background, colour, 2});
+            }
+        }
+        if (!points.markers.empty()) items.push_back(std::move(points));
+    }
+
+    if (!pointOfMu.markers.empty()) items.push_back(std::move(pointOfMu));
+
+    // The editor's highlights: rings around selected points (solid) and the hovered one (faint).
+    MarkerBatch rings;
+    auto ring = [&](const PointRef& ref, float alpha) {
+        if (ref.curve < 0 || ref.curve >= count || !visible(ref.curve)) return;
+        const Curve& c = curves[ref.curve];
+        if (ref.index < 0 || ref.index >= static_cast<int>(c.points.size())) return;
+        if (ref.handle ? !(L.tangents && c.kind == CurveKind::Hermite) : !L.points) return;
+        const Point p = ref.handle ? hermiteHandlePosition(c, ref.index) : c.points[ref.index];
+        Rgba ink = pal.ink;
+        ink.a = alpha;
+        rings.markers.push_back({glm::vec2(px(view, p)), r + 4, MarkerShape::Disc, Rgba(0), ink, 2});
+    };
+    for (const PointRef& ref : style.selectedPoints) ring(ref, 1);
+    if (style.hovered) ring(*style.hovered, 0.45f);
+    if (!rings.markers.empty()) items.push_back(std::move(rings));
+    return g;
+}
+
+}  // namespace splinelab

@@ -1,0 +1,120 @@
+// A scene turned into drawing primitives in pixel space: stroke batches and markers, in drawing order.
+// No GL (NanoVG's split): the GL backend in renderer.cpp only uploads and draws what this builds, and
+// tests and the editor's picking read the same positions.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <variant>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include "curves/curve.hpp"
+#include "render/scene_style.hpp"
+#include "render/view_transform.hpp"
+
+namespace splinelab {
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Colours: Okabe-Ito, safe for colour-blind viewers, ordered so neighbours also differ in lightness
+// ---------------------------------------------------------------------------------------------------------
+
+using Rgba = glm::vec4;  // straight (not premultiplied) alpha, components in [0, 1]
+
+struct Palette {
+    Rgba background, gridMinor, gridMajor, axis, label, polygon, handle, ink, pointOfMu;
+    std::vector<Rgba> curves;  // curve i uses curves[i % size]
+    Rgba curveColour(int i) const { return curves[static_cast<size_t>(i) % curves.size()]; }
+    Rgba constructionLevel(int level, int levels) const;  // graded (viridis-like ramp, lightness monotonic)
+    Theme theme = Theme::Light;
+};
+const Palette& paletteFor(Theme theme);
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Primitives
+// ---------------------------------------------------------------------------------------------------------
+
+struct StrokeSegment {
+    glm::vec2 a, b;  // pixels
+    float s0 = 0;    // length along the stroke at a, for dashes
+};
+struct StrokeStyle {
+    Rgba colour{0, 0, 0, 1};
+    float widthPx = 1;
+    float dashPx = 0, gapPx = 0;  // dashPx == 0: solid
+    bool operator==(const StrokeStyle&) const = default;
+};
+// Segments of one colour and width, drawn as the union of round-capped capsules: overlaps at joins are not
+// blended twice, so joins have neither gaps nor spikes nor dark knots.
+struct StrokeBatch {
+    StrokeStyle style;
+    std::vector<StrokeSegment> segments;
+};
+// The stroke of document curve `curve`, whose segments the renderer caches per curve (see curveStroke).
+struct CurveStrokeRef {
+    int curve = -1;
+    StrokeStyle style;
+};
+
+enum class MarkerShape : int { Disc = 0, Square = 1, Diamond = 2 };
+struct Marker {
+    glm::vec2 centre;       // pixels
+    float radiusPx = 4;     // outer radius (half side for squares)
+    MarkerShape shape = MarkerShape::Disc;
+    Rgba fill{0, 0, 0, 1};  // alpha 0: hollow
+    Rgba outline{0, 0, 0, 1};
+    float outlineWidthPx = 1.5f;
+};
+struct MarkerBatch {
+    std::vector<Marker> markers;
+};
+
+using DrawItem = std::variant<StrokeBatch, CurveStrokeRef, MarkerBatch>;
+
+struct SceneGeometry {
+    Rgba background;
+    std::vector<DrawItem> items;  // in drawing order: grid, polygons, construction, curves, handles, points
+};
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Building
+// ---------------------------------------------------------------------------------------------------------
+
+// Everything but the curves' own segments (those come from curveStroke, cached by the renderer).
+SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style);
+
+// A curve flattened in pixel space: its exact Bezier pieces mapped to pixels (affine maps commute with
+// Bezier) and flattened to tolPx, so the polyline is within tolPx of the true curve at this zoom.
+struct PixelPolyline {
+    std::vector<glm::dvec2> points;
+    std::vector<int> pieceStart;  // index in points of each Bezier piece's first vertex (for per-patch updates)
+};
+PixelPolyline flattenToPixels(const Curve& c, const ViewTransform& view, double tolPx);  // empty if invalid
+std::vector<StrokeSegment> strokeSegments(std::span<const glm::dvec2> polyline);       // with running lengths
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] What the editor picks and drags (world units)
+// ---------------------------------------------------------------------------------------------------------
+
+// True when points[index] lies on the curve: every point of an interpolating kind, the ends of a Bezier,
+// the joints (index % 3 == 0) of a bezier-spline. Drawn as discs; the others as hollow squares.
+bool isOnCurvePoint(const Curve& c, int index);
+
+// The Hermite gradient handle of knot i: points[i] + gradient[i] / 3 (the inner Bezier control point of the
+// equivalent cubic patch). Only for hermite curves; index in range.
+Point hermiteHandlePosition(const Curve& c, int knot);
+std::vector<Point> hermiteHandlePositions(const Curve& c);  // all knots at once; empty unless hermite
+// The gradient that puts knot's handle at `handle`: 3 (handle - knot). What a handle drag writes.
+inline Point gradientFromHandle(const Point& knot, const Point& handle) { return 3.0 * (handle - knot); }
+
+// The patch de Casteljau's construction shows at mu in [0, 1] over the whole curve, and its local
+// parameter: patch j = min(floor(mu k), k - 1) of a chain of k patches, local mu k - j. Bezier kinds only.
+struct ConstructionPatch {
+    std::vector<Point> ctrl;  // the patch's control points (world)
+    double localMu = 0;
+};
+std::optional<ConstructionPatch> constructionPatch(const Curve& c, double mu);
+
+}  // namespace splinelab

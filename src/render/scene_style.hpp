@@ -1,0 +1,52 @@
+// What the renderer should show and how: layers, theme, widths, tolerance, mu, and the editor's selection.
+// No GL: the editor's panels edit these values directly.
+#pragma once
+
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "curves/flatten.hpp"
+
+namespace splinelab {
+
+enum class Theme { Light, Dark };
+
+struct Layers {
+    bool curve = true;          // the curves themselves
+    bool points = true;         // knots (on the curve: filled discs) and control points (off it: hollow squares)
+    bool polygon = true;        // Bezier kinds: the control polygon, thin and dashed
+    bool construction = false;  // Bezier kinds: de Casteljau's construction at mu and the point P(mu)
+    bool tangents = true;       // Hermite: gradient handles from each knot to knot + gradient / 3
+    bool grid = true;           // grid lines, axes and numeric labels
+    bool operator==(const Layers&) const = default;
+};
+
+// Names as the command line spells them ("curve", "points", "polygon", "construction", "tangents", "grid");
+// sets the layer and returns true, or returns false for an unknown name.
+bool setLayerByName(Layers& layers, std::string_view name, bool on);
+
+// A point the user can pick: curve `curve`'s points[index], or with handle = true the Hermite gradient
+// handle of knot `index` (see hermiteHandlePosition in render/scene_geometry.hpp).
+struct PointRef {
+    int curve = -1;
+    int index = -1;
+    bool handle = false;
+    bool operator==(const PointRef&) const = default;
+};
+
+struct SceneStyle {
+    Theme theme = Theme::Light;
+    Layers layers;
+    float lineWidthPx = 2.5f;                      // the curves' width; construction and polygon are thinner
+    float pointRadiusPx = 5.5f;                    // markers of knots and control points
+    double tolerancePx = kDefaultPixelTolerance;   // flattening: the drawn curve is within this of the truth
+    double mu = 0.5;                               // construction parameter in [0, 1] over the whole curve:
+                                                   // a chain of k patches shows the patch holding mu * k
+    int selectedCurve = -1;                        // drawn wider; its construction alone is drawn when >= 0
+    std::vector<PointRef> selectedPoints;          // ringed
+    std::optional<PointRef> hovered;               // ringed lightly: what a click would pick
+    bool operator==(const SceneStyle&) const = default;
+};
+
+}  // namespace splinelab
