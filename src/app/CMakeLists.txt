@@ -1,4 +1,5 @@
 # The splinelab executable: the CLI dispatch and its subcommands. Sources are listed one by one.
+add_subdirectory(editor)
 add_executable(splinelab
   main.cpp
   export_command.cpp

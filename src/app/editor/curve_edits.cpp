@@ -1,0 +1,228 @@
+// Point insertion, appending, deletion and moves on one curve, each checked to leave a valid curve.
+#include "app/editor/curve_edits.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <glm/geometric.hpp>
+
+#include "curves/bezier.hpp"
+#include "curves/hermite.hpp"
+
+namespace splinelab {
+
+namespace {
+
+// A parameter this close to a joint is the joint: splitting there would add a zero-length patch.
+constexpr double kJointEpsilon = 1e-9;
+
+CurveEditResult refuse(std::string message) { return CurveEditResult{std::nullopt, std::move(message), -1}; }
+
+CurveEditResult checked(Curve c, std::string message, int newIndex) {
+    if (auto problem = curveProblem(c)) return refuse("refused: it would make the curve invalid (" + *problem + ")");
+    return CurveEditResult{std::move(c), std::move(message), newIndex};
+}
+
+Point flat(const Curve& c, Point p) {
+    if (c.dim == 2) p.z = 0.0;
+    return p;
+}
+
+// Hermite basis on [0, 1]: P(v) = h00 p0 + h10 t0 + h01 p1 + h11 t1.
+struct HermiteBasis {
+    double h00, h10, h01, h11;
+};
+HermiteBasis hermiteBasis(double v) {
+    const double v2 = v * v, v3 = v2 * v;
+    return {2 * v3 - 3 * v2 + 1, v3 - 2 * v2 + v, -2 * v3 + 3 * v2, v3 - v2};
+}
+
+CurveEditResult insertIntoHermite(const Curve& c, double t) {
+    const int n = static_cast<int>(c.points.size());
+    const int patches = hermitePatchCount(n, c.closed);
+    t = std::clamp(t, 0.0, static_cast<double>(patches));
+    int j = std::min(static_cast<int>(std::floor(t)), patches - 1);
+    const double s = t - j;
+    if (s < kJointEpsilon || s > 1 - kJointEpsilon) return refuse("there is a knot here already");
+    const std::vector<Point> T = curveTangents(c);
+    const size_t a = static_cast<size_t>(j), b = static_cast<size_t>((j + 1) % n);
+    const CubicCoeffs patch = hermitePatchCoeffs(c.points[a], T[a], c.points[b], T[b]);
+    const Point m = flat(c, patch.eval(s));
+    const Point g = flat(c, bestSplitGradient(c.points[a], T[a], c.points[b], T[b], s));
+
+    Curve r = c;
+    std::vector<std::optional<Point>> tangents = c.tangents;
+    if (tangents.empty()) tangents.assign(static_cast<size_t>(n), std::nullopt);
+    // Freeze the two neighbours: their default (central-difference) gradients would change with the new knot.
+    tangents[a] = flat(c, T[a]);
+    tangents[b] = flat(c, T[b]);
+    const size_t at = a + 1;
+    r.points.insert(r.points.begin() + static_cast<std::ptrdiff_t>(at), m);
+    tangents.insert(tangents.begin() + static_cast<std::ptrdiff_t>(at), g);
+    r.tangents = std::move(tangents);
+    return checked(std::move(r), "new knot; the other patches are unchanged", static_cast<int>(at));
+}
+
+}  // namespace
+
+Point bestSplitGradient(const Point& p0, const Point& t0, const Point& p1, const Point& t1, double s, int samples) {
+    const CubicCoeffs patch = hermitePatchCoeffs(p0, t0, p1, t1);
+    const Point m = patch.eval(s);
+    // The new curve is linear in the unknown gradient g: left(v) = h00 p0 + h10 t0 + h01 m + h11 g on the
+    // old [0, s], right(w) = h00 m + h10 g + h01 p1 + h11 t1 on the old [s, 1]. Least squares per component.
+    Point num(0.0);
+    double den = 0.0;
+    for (int i = 0; i < samples; ++i) {
+        const double v = (i + 0.5) / samples;
+        const HermiteBasis L = hermiteBasis(v);
+        const Point restL = L.h00 * p0 + L.h10 * t0 + L.h01 * m;
+        num += L.h11 * (patch.eval(s * v) - restL);
+        den += L.h11 * L.h11;
+        const HermiteBasis R = hermiteBasis(v);
+        const Point restR = R.h00 * m + R.h01 * p1 + R.h11 * t1;
+        num += R.h10 * (patch.eval(s + (1 - s) * v) - restR);
+        den += R.h10 * R.h10;
+    }
+    return den > 0 ? num / den : patch.deriv(s);
+}
+
+CurveEditResult insertPointAt(const Curve& c, double t) {
+    if (auto problem = curveProblem(c)) return refuse("the curve is invalid: " + *problem);
+    switch (c.kind) {
+        case CurveKind::Bezier: {
+            Curve r = c;
+            r.points = bezierElevate(c.points);
+            for (Point& p : r.points) p = flat(c, p);
+            return checked(std::move(r),
+                           "degree raised to " + std::to_string(r.points.size() - 1) + ": the same curve, one more control point",
+                           -1);
+        }
+        case CurveKind::BezierSpline: {
+            const int patches = static_cast<int>(c.points.size() - 1) / 3;
+            t = std::clamp(t, 0.0, static_cast<double>(patches));
+            const int j = std::min(static_cast<int>(std::floor(t)), patches - 1);
+            const double mu = t - j;
+            if (mu < kJointEpsilon || mu > 1 - kJointEpsilon) return refuse("there is a joint here already");
+            const auto first = c.points.begin() + 3 * j;
+            const BezierHalves h = bezierSplit(std::span<const Point>(&*first, 4), mu);
+            Curve r = c;
+            std::vector<Point> mid = h.left;
+            mid.insert(mid.end(), h.right.begin() + 1, h.right.end());  // 7 points replace 4
+            for (Point& p : mid) p = flat(c, p);
+            mid.front() = *first;                                      // the old joints, bit for bit
+            mid.back() = *(first + 3);
+            r.points.erase(r.points.begin() + 3 * j, r.points.begin() + 3 * j + 4);
+            r.points.insert(r.points.begin() + 3 * j, mid.begin(), mid.end());
+            return checked(std::move(r), "patch split: the same curve, one more joint", 3 * j + 3);
+        }
+        case CurveKind::Hermite: return insertIntoHermite(c, t);
+        case CurveKind::Polynomial: {
+            const int n = static_cast<int>(c.points.size()) - 1;
+            t = std::clamp(t, 0.0, 1.0);
+            const double k = t * n;
+            const double nearest = std::round(k);
+            if (std::abs(k - nearest) < kJointEpsilon * n) return refuse("there is a knot here already");
+            const int at = static_cast<int>(std::floor(k)) + 1;
+            Curve r = c;
+            r.points.insert(r.points.begin() + at, flat(c, curveEval(c, t)));
+            return checked(std::move(r),
+                           "new knot: the polynomial now has degree " + std::to_string(n + 1) +
+                               " and passes through every knot, but its shape between them changes",
+                           at);
+        }
+        case CurveKind::Quadratic:
+        case CurveKind::Parabola:
+            return refuse(std::string(kindName(c.kind)) + " has exactly 3 points: switch its kind to add one");
+    }
+    return refuse("cannot insert here");
+}
+
+CurveEditResult appendPoint(const Curve& c, const Point& point) {
+    if (auto problem = curveProblem(c)) return refuse("the curve is invalid: " + *problem);
+    const Point p = flat(c, point);
+    Curve r = c;
+    switch (c.kind) {
+        case CurveKind::Bezier:
+        case CurveKind::Polynomial: r.points.push_back(p); break;
+        case CurveKind::Hermite:
+            r.points.push_back(p);
+            if (!r.tangents.empty()) r.tangents.push_back(std::nullopt);
+            break;
+        case CurveKind::BezierSpline: {
+            const Point last = c.points.back(), prev = c.points[c.points.size() - 2];
+            const double reach = glm::length(p - last) / 3;
+            const Point out = last - prev;
+            const double outLength = glm::length(out);
+            // The new patch leaves the joint along the previous patch's end direction (a smooth joint).
+            const Point c1 = outLength > 0 ? last + out * (reach / outLength) : last + (p - last) / 3.0;
+            const Point c2 = p + (last - p) / 3.0;
+            r.points.insert(r.points.end(), {flat(c, c1), flat(c, c2), p});
+            break;
+        }
+        case CurveKind::Quadratic:
+        case CurveKind::Parabola:
+            return refuse(std::string(kindName(c.kind)) + " has exactly 3 points: switch its kind to add one");
+    }
+    return checked(std::move(r), "point appended", static_cast<int>(r.points.size()) - 1);
+}
+
+CurveEditResult deletePoints(const Curve& c, std::span<const int> points, std::span<const int> handles) {
+    const int n = static_cast<int>(c.points.size());
+    std::set<int> remove;
+    for (int i : points) {
+        if (i < 0 || i >= n) continue;
+        if (c.kind == CurveKind::BezierSpline) {
+            if (i % 3 != 0)
+                return refuse("a bezier-spline handle cannot go alone: delete a joint to merge its two patches");
+            const int lo = i == n - 1 ? i - 2 : (i == 0 ? 0 : i - 1);
+            for (int k = lo; k < lo + 3; ++k) remove.insert(k);
+        } else {
+            remove.insert(i);
+        }
+    }
+    Curve r = c;
+    std::vector<std::optional<Point>> tangents = c.tangents;
+    for (int i : handles)
+        if (i >= 0 && static_cast<size_t>(i) < tangents.size()) tangents[static_cast<size_t>(i)] = std::nullopt;
+    for (auto it = remove.rbegin(); it != remove.rend(); ++it) {
+        r.points.erase(r.points.begin() + *it);
+        if (!tangents.empty()) tangents.erase(tangents.begin() + *it);
+    }
+    if (std::all_of(tangents.begin(), tangents.end(), [](const auto& t) { return !t; })) tangents.clear();
+    r.tangents = std::move(tangents);
+    if (r.kind == CurveKind::Parabola || r.kind == CurveKind::Quadratic) {
+        if (!remove.empty()) return refuse(std::string(kindName(c.kind)) + " keeps exactly 3 points");
+    }
+    if (auto problem = curveProblem(r)) return refuse("refused: " + *problem);
+    const size_t removed = remove.size();
+    std::string what = removed == 1 ? "1 point deleted" : std::to_string(removed) + " points deleted";
+    if (removed == 0) what = "gradient reset to the default";
+    return CurveEditResult{std::move(r), what, -1};
+}
+
+Point pointPosition(const Curve& c, const PointRef& ref) {
+    const Point& knot = c.points[static_cast<size_t>(ref.index)];
+    if (!ref.handle) return knot;
+    const std::vector<Point> T = curveTangents(c);
+    return knot + T[static_cast<size_t>(ref.index)] / 3.0;
+}
+
+std::vector<Point> handlePositions(const Curve& c) {
+    std::vector<Point> out = curveTangents(c);
+    for (size_t i = 0; i < out.size(); ++i) out[i] = c.points[i] + out[i] / 3.0;
+    return out;
+}
+
+void setPointPosition(Curve& c, const PointRef& ref, const Point& position) {
+    const Point p = flat(c, position);
+    const size_t i = static_cast<size_t>(ref.index);
+    if (!ref.handle) {
+        c.points[i] = p;
+        return;
+    }
+    if (c.tangents.empty()) c.tangents.assign(c.points.size(), std::nullopt);
+    c.tangents[i] = 3.0 * (p - c.points[i]);
+}
+
+}  // namespace splinelab

@@ -1,0 +1,55 @@
+// Edits of one curve as pure functions: insert a point without changing the shape, append, delete, move.
+// Each returns a valid curve or a message saying why it refuses; none changes its argument.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "curves/curve.hpp"
+#include "render/scene_style.hpp"
+
+namespace splinelab {
+
+struct CurveEditResult {
+    std::optional<Curve> curve;  // nullopt: refused, see message
+    std::string message;         // what happened or why not, for the status line
+    int newIndex = -1;           // the point that was added (to select it), -1 when none
+};
+
+// Inserts a point at parameter t of the curve's domain:
+// - bezier: degree elevation (one more control point, the same curve exactly);
+// - bezier-spline: the patch holding t split there by de Casteljau (3 more points, the same curve exactly);
+// - hermite: a new knot P(t), the neighbouring knots' gradients frozen (explicit) so every other patch stays
+//   exactly as it was; the new knot's gradient minimises the squared distance to the old patch (a single
+//   gradient per knot cannot reproduce both halves exactly unless the split is at an end);
+// - polynomial: a new knot P(t) between its neighbours; the curve passes through all old knots and the new
+//   one but is another polynomial (of one degree more);
+// - quadratic, parabola: refused (exactly 3 points).
+CurveEditResult insertPointAt(const Curve& c, double t);
+
+// Appends a point at the end (double-click on empty canvas): bezier, polynomial, hermite get one more
+// point; bezier-spline gets a patch whose first handle continues the last one smoothly; quadratic and
+// parabola refuse.
+CurveEditResult appendPoint(const Curve& c, const Point& p);
+
+// Deletes points (indices into points) and resets handles (knot indices whose explicit gradient goes back
+// to the default). A bezier-spline joint takes its two handles with it (the patches around it merge); a
+// bezier-spline handle alone cannot go. Refuses when the result would be invalid (a parabola keeps 3 points).
+CurveEditResult deletePoints(const Curve& c, std::span<const int> points, std::span<const int> handles);
+
+// The world position of a pickable point: points[index], or the gradient handle knot + gradient / 3.
+Point pointPosition(const Curve& c, const PointRef& ref);
+// The gradient handle of every knot (hermite only; empty otherwise): points[i] + gradient[i] / 3.
+std::vector<Point> handlePositions(const Curve& c);
+// Moves one point to a world position (2D curves keep z = 0). A handle move makes that knot's gradient
+// explicit: gradient = 3 (handle - knot). No validity check: see curveProblem.
+void setPointPosition(Curve& c, const PointRef& ref, const Point& position);
+
+// The Hermite patch pieces of the insertion (exposed for tests): the squared-error minimising gradient at
+// the new knot of patch (p0, t0, p1, t1) split at s in (0, 1), measured at `samples` points per half.
+Point bestSplitGradient(const Point& p0, const Point& t0, const Point& p1, const Point& t1, double s,
+                        int samples = 64);
+
+}  // namespace splinelab

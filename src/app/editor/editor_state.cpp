@@ -1,0 +1,714 @@
+// The editor's state and tools: selection, dragging, insertion, deletion, kinds, history, view and files.
+//
+// [SECTION] State and selection
+// [SECTION] Moving points
+// [SECTION] Pointer tools
+// [SECTION] Edits
+// [SECTION] History
+// [SECTION] View
+// [SECTION] Files
+// [SECTION] The lecture tour
+#include "app/editor/editor_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "app/editor/curve_edits.hpp"
+#include "io/atomic_file.hpp"
+
+namespace splinelab {
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] State and selection
+// ---------------------------------------------------------------------------------------------------------
+
+namespace {
+
+std::string fileNameOf(const std::string& path) {
+    if (path.empty()) return "untitled";
+    return std::filesystem::path(path).filename().string();
+}
+
+bool refExists(const Document& doc, const PointRef& r) {
+    if (r.curve < 0 || r.curve >= static_cast<int>(doc.curves.size())) return false;
+    const Curve& c = doc.curves[static_cast<size_t>(r.curve)];
+    if (r.index < 0 || r.index >= static_cast<int>(c.points.size())) return false;
+    return !r.handle || c.kind == CurveKind::Hermite;
+}
+
+Curve& curveAt(EditorState& s, int i) { return s.doc.curves[static_cast<size_t>(i)]; }
+bool validCurveIndex(const EditorState& s, int i) { return i >= 0 && i < static_cast<int>(s.doc.curves.size()); }
+
+}  // namespace
+
+EditorState makeEditorState(Document doc, std::string path, glm::ivec2 size) {
+    EditorState s;
+    s.view.size = glm::max(size, glm::ivec2(1));
+    adoptDocument(s, std::move(doc), std::move(path));
+    s.status = {};
+    return s;
+}
+
+void setStatus(EditorState& s, std::string text, bool error) { s.status = {std::move(text), error}; }
+
+std::string windowTitle(const EditorState& s) {
+    std::string title = s.displayName + (s.dirty() ? "*" : "");
+    if (s.tourIndex >= 0 && s.path.empty())
+        title = "tour " + std::to_string(s.tourIndex + 1) + "/" + std::to_string(s.tour.size()) + ": " + title;
+    return title + " - splinelab";
+}
+
+bool isSelected(const EditorState& s, const PointRef& ref) {
+    return std::find(s.style.selectedPoints.begin(), s.style.selectedPoints.end(), ref) != s.style.selectedPoints.end();
+}
+
+void selectCurve(EditorState& s, int curve) {
+    s.style.selectedCurve = validCurveIndex(s, curve) ? curve : -1;
+    s.style.selectedPoints.clear();
+}
+
+void clearSelection(EditorState& s) {
+    s.style.selectedPoints.clear();
+    s.style.selectedCurve = -1;
+}
+
+void validateSelection(EditorState& s) {
+    auto& sel = s.style.selectedPoints;
+    sel.erase(std::remove_if(sel.begin(), sel.end(), [&](const PointRef& r) { return !refExists(s.doc, r); }),
+              sel.end());
+    if (!validCurveIndex(s, s.style.selectedCurve)) s.style.selectedCurve = -1;
+    if (s.style.hovered && !refExists(s.doc, *s.style.hovered)) s.style.hovered.reset();
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Moving points
+// ---------------------------------------------------------------------------------------------------------
+
+namespace {
+
+PointDrag beginPointDrag(const EditorState& s, glm::dvec2 pixel, const PointRef& primary) {
+    PointDrag d;
+    d.startPixel = pixel;
+    d.primary = primary;
+    std::set<std::pair<int, int>> movingKnots;
+    for (const PointRef& r : s.style.selectedPoints)
+        if (!r.handle) movingKnots.insert({r.curve, r.index});
+    std::set<int> wholeCurves;
+    for (const PointRef& r : s.style.selectedPoints) {
+        if (!refExists(s.doc, r)) continue;
+        const Curve& c = s.doc.curves[static_cast<size_t>(r.curve)];
+        // A handle whose knot moves too keeps its gradient: it travels with the knot.
+        if (r.handle && movingKnots.count({r.curve, r.index})) continue;
+        PointDrag::Moved m{r, pointPosition(c, r), std::nullopt};
+        if (r.handle) {
+            if (static_cast<size_t>(r.index) < c.tangents.size() && c.tangents[static_cast<size_t>(r.index)])
+                m.startTangent = *c.tangents[static_cast<size_t>(r.index)];
+            else
+                wholeCurves.insert(r.curve);
+        }
+        d.moved.push_back(m);
+    }
+    for (int ci : wholeCurves) d.curvesBefore.emplace_back(ci, s.doc.curves[static_cast<size_t>(ci)]);
+    return d;
+}
+
+bool finitePoint(const Point& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+// Moves every point of the drag to start + delta. A step that would make a curve invalid (two parabola
+// knots on one x, a coordinate overflowing) is not taken: the points stay where the last good step put them.
+bool applyDragDelta(EditorState& s, PointDrag& d, const Point& delta) {
+    struct Undo {
+        PointRef ref;
+        Point point;
+        std::optional<Point> tangent;
+        bool tangentsWereEmpty;
+    };
+    std::vector<Undo> previous;
+    previous.reserve(d.moved.size());
+    std::set<int> touched;
+    bool ok = true;
+    for (const PointDrag::Moved& m : d.moved) {
+        Curve& c = curveAt(s, m.ref.curve);
+        const size_t i = static_cast<size_t>(m.ref.index);
+        previous.push_back({m.ref, c.points[i], i < c.tangents.size() ? c.tangents[i] : std::nullopt, c.tangents.empty()});
+        const Point target = m.start + delta;
+        if (!finitePoint(target)) ok = false;
+        setPointPosition(c, m.ref, target);
+        touched.insert(m.ref.curve);
+    }
+    for (int ci : touched)
+        if (curveAt(s, ci).kind == CurveKind::Parabola && curveProblem(curveAt(s, ci))) ok = false;
+    if (!ok) {
+        for (auto it = previous.rbegin(); it != previous.rend(); ++it) {
+            Curve& c = curveAt(s, it->ref.curve);
+            const size_t i = static_cast<size_t>(it->ref.index);
+            if (it->ref.handle) {
+                if (it->tangentsWereEmpty) c.tangents.clear();
+                else c.tangents[i] = it->tangent;
+            } else {
+                c.points[i] = it->point;
+            }
+        }
+        return false;
+    }
+    d.changed = true;
+    return true;
+}
+
+// The one undo step of a finished drag: point edits, or whole curves where a default gradient became explicit.
+std::vector<DocumentChange> dragChanges(const EditorState& s, const PointDrag& d) {
+    std::vector<DocumentChange> changes;
+    std::set<int> whole;
+    for (const auto& [ci, before] : d.curvesBefore) {
+        whole.insert(ci);
+        const Curve& now = s.doc.curves[static_cast<size_t>(ci)];
+        if (now != before) changes.push_back(CurveEdit{ci, before, now});
+    }
+    for (const PointDrag::Moved& m : d.moved) {
+        if (whole.count(m.ref.curve)) continue;
+        const Curve& c = s.doc.curves[static_cast<size_t>(m.ref.curve)];
+        const size_t i = static_cast<size_t>(m.ref.index);
+        if (m.ref.handle) {
+            const Point now = *c.tangents[i];
+            if (now != *m.startTangent) changes.push_back(PointEdit{m.ref, *m.startTangent, now});
+        } else if (c.points[i] != m.start) {
+            changes.push_back(PointEdit{m.ref, m.start, c.points[i]});
+        }
+    }
+    return changes;
+}
+
+std::string pointsLabel(const char* verb, size_t n) {
+    return std::string(verb) + (n == 1 ? " 1 point" : " " + std::to_string(n) + " points");
+}
+
+Point snapToGrid(const Point& p, double step) {
+    return Point(std::round(p.x / step) * step, std::round(p.y / step) * step, p.z);
+}
+
+}  // namespace
+
+double gridSnapStep(const ViewTransform& view) {
+    // The rule of buildGrid in render/scene_geometry.cpp: major lines at least 70 px apart on a 1-2-5
+    // sequence, minor lines (a fifth, or a quarter of a 2) drawn when at least 8 px apart.
+    const double raw = 70.0 / view.scale;
+    const double base = std::pow(10.0, std::floor(std::log10(raw)));
+    const double m = raw / base;
+    const int mant = m <= 1 ? 1 : m <= 2 ? 2 : m <= 5 ? 5 : 10;
+    const double step = mant * base;
+    const double minor = step / (mant == 2 ? 4 : 5);
+    return minor * view.scale >= 8 ? minor : step;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Pointer tools
+// ---------------------------------------------------------------------------------------------------------
+
+void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
+    if (s.drag) pointerUp(s);
+    PickOptions opt = s.pick;
+    opt.preferredCurve = s.style.selectedCurve;
+    opt.points = s.style.layers.points;
+    opt.handles = s.style.layers.tangents;
+    auto& sel = s.style.selectedPoints;
+    if (const auto ref = pickPoint(s.doc.curves, s.view, pixel, opt)) {
+        const bool selected = isSelected(s, *ref);
+        if (mods.shift) {
+            if (selected) sel.erase(std::find(sel.begin(), sel.end(), *ref));
+            else sel.push_back(*ref);
+        } else if (!selected) {
+            sel = {*ref};
+        }
+        s.style.selectedCurve = ref->curve;
+        if (isSelected(s, *ref)) s.drag = beginPointDrag(s, pixel, *ref);
+        return;
+    }
+    if (const auto hit = pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selectedCurve)) {
+        if (!mods.shift || hit->curve != s.style.selectedCurve) sel.clear();
+        s.style.selectedCurve = hit->curve;
+        return;
+    }
+    if (!mods.shift) sel.clear();
+}
+
+void pointerMove(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
+    if (s.drag) {
+        const glm::dvec2 w0 = s.view.pixelToWorld(s.drag->startPixel), w1 = s.view.pixelToWorld(pixel);
+        Point delta(w1.x - w0.x, w1.y - w0.y, 0.0);
+        if (mods.ctrl) {
+            const auto primary = std::find_if(s.drag->moved.begin(), s.drag->moved.end(),
+                                              [&](const PointDrag::Moved& m) { return m.ref == s.drag->primary; });
+            // The primary point may be a handle riding on its knot; then the knot snaps.
+            const Point start = primary != s.drag->moved.end()
+                                    ? primary->start
+                                    : pointPosition(curveAt(s, s.drag->primary.curve),
+                                                    PointRef{s.drag->primary.curve, s.drag->primary.index, false});
+            const Point snapped = snapToGrid(start + delta, gridSnapStep(s.view));
+            delta = Point(snapped.x - start.x, snapped.y - start.y, 0.0);
+        }
+        applyDragDelta(s, *s.drag, delta);
+        return;
+    }
+    PickOptions opt = s.pick;
+    opt.preferredCurve = s.style.selectedCurve;
+    opt.points = s.style.layers.points;
+    opt.handles = s.style.layers.tangents;
+    s.style.hovered = pickPoint(s.doc.curves, s.view, pixel, opt);
+}
+
+void pointerUp(EditorState& s) {
+    if (!s.drag) return;
+    const PointDrag d = std::move(*s.drag);
+    s.drag.reset();
+    if (!d.changed) return;
+    auto changes = dragChanges(s, d);
+    if (changes.empty()) return;
+    const size_t n = d.moved.size();
+    s.history.record(pointsLabel("move", n), std::move(changes));
+}
+
+void cancelDrag(EditorState& s) {
+    if (!s.drag) return;
+    PointDrag d = std::move(*s.drag);
+    s.drag.reset();
+    for (const auto& [ci, before] : d.curvesBefore) curveAt(s, ci) = before;
+    std::set<int> whole;
+    for (const auto& cb : d.curvesBefore) whole.insert(cb.first);
+    for (const PointDrag::Moved& m : d.moved) {
+        if (whole.count(m.ref.curve)) continue;
+        Curve& c = curveAt(s, m.ref.curve);
+        if (m.ref.handle) c.tangents[static_cast<size_t>(m.ref.index)] = m.startTangent;
+        else c.points[static_cast<size_t>(m.ref.index)] = m.start;
+    }
+}
+
+void doubleClick(EditorState& s, glm::dvec2 pixel) {
+    if (s.drag) cancelDrag(s);
+    PickOptions opt = s.pick;
+    opt.preferredCurve = s.style.selectedCurve;
+    opt.points = s.style.layers.points;
+    opt.handles = s.style.layers.tangents;
+    if (pickPoint(s.doc.curves, s.view, pixel, opt)) return;
+    if (const auto hit = pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selectedCurve)) {
+        insertAt(s, hit->curve, hit->t);
+        return;
+    }
+    if (!validCurveIndex(s, s.style.selectedCurve)) {
+        setStatus(s, "select a curve first: a double-click on empty canvas appends a point to it", true);
+        return;
+    }
+    const glm::dvec2 w = s.view.pixelToWorld(pixel);
+    appendTo(s, s.style.selectedCurve, Point(w.x, w.y, 0.0));
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Edits
+// ---------------------------------------------------------------------------------------------------------
+
+namespace {
+
+bool recordCurveChange(EditorState& s, int ci, Curve after, std::string label) {
+    Curve before = curveAt(s, ci);
+    if (before == after) return false;
+    curveAt(s, ci) = after;
+    s.history.record(std::move(label), {CurveEdit{ci, std::move(before), std::move(after)}});
+    return true;
+}
+
+std::string curveLabel(const EditorState& s, int ci) {
+    const Curve& c = s.doc.curves[static_cast<size_t>(ci)];
+    return c.name.empty() ? "curve " + std::to_string(ci) : c.name;
+}
+
+}  // namespace
+
+bool nudgeSelection(EditorState& s, glm::dvec2 pixelDelta) {
+    if (s.drag || s.style.selectedPoints.empty()) return false;
+    validateSelection(s);
+    PointDrag d = beginPointDrag(s, {0, 0}, s.style.selectedPoints.front());
+    const Point delta(s.view.pixelsToWorld(pixelDelta.x), -s.view.pixelsToWorld(pixelDelta.y), 0.0);
+    if (!applyDragDelta(s, d, delta)) {
+        setStatus(s, "cannot move there: the curve would be invalid", true);
+        return false;
+    }
+    auto changes = dragChanges(s, d);
+    if (changes.empty()) return false;
+    s.history.record(pointsLabel("nudge", d.moved.size()), std::move(changes));
+    return true;
+}
+
+bool deleteSelection(EditorState& s) {
+    validateSelection(s);
+    if (s.style.selectedPoints.empty()) {
+        setStatus(s, "nothing selected to delete", true);
+        return false;
+    }
+    std::map<int, std::pair<std::vector<int>, std::vector<int>>> perCurve;  // points, handles
+    for (const PointRef& r : s.style.selectedPoints)
+        (r.handle ? perCurve[r.curve].second : perCurve[r.curve].first).push_back(r.index);
+    std::vector<DocumentChange> changes;
+    std::string message;
+    for (const auto& [ci, which] : perCurve) {
+        CurveEditResult r = deletePoints(curveAt(s, ci), which.first, which.second);
+        if (!r.curve) {
+            setStatus(s, curveLabel(s, ci) + ": " + r.message, true);
+            return false;
+        }
+        message = r.message;
+        changes.push_back(CurveEdit{ci, curveAt(s, ci), *r.curve});
+    }
+    for (const DocumentChange& c : changes) applyChange(s.doc, c, true);
+    s.history.record(perCurve.size() == 1 ? message : "delete points", std::move(changes));
+    s.style.selectedPoints.clear();
+    s.style.hovered.reset();
+    setStatus(s, perCurve.size() == 1 ? message : "points deleted");
+    return true;
+}
+
+bool setPoint(EditorState& s, const PointRef& ref, const Point& value) {
+    if (!refExists(s.doc, ref)) return false;
+    Curve c = curveAt(s, ref.curve);
+    const size_t i = static_cast<size_t>(ref.index);
+    if (ref.handle) {
+        if (c.tangents.empty()) c.tangents.assign(c.points.size(), std::nullopt);
+        c.tangents[i] = c.dim == 2 ? Point(value.x, value.y, 0.0) : value;
+    } else {
+        c.points[i] = c.dim == 2 ? Point(value.x, value.y, 0.0) : value;
+    }
+    if (auto problem = curveProblem(c)) {
+        setStatus(s, "refused: " + *problem, true);
+        return false;
+    }
+    return recordCurveChange(s, ref.curve, std::move(c), ref.handle ? "edit a gradient" : "edit a point");
+}
+
+bool setTangentDefault(EditorState& s, int curve, int knot) {
+    if (!validCurveIndex(s, curve)) return false;
+    const int handles[] = {knot};
+    CurveEditResult r = deletePoints(curveAt(s, curve), {}, handles);
+    if (!r.curve) return false;
+    return recordCurveChange(s, curve, std::move(*r.curve), "reset a gradient");
+}
+
+bool insertAt(EditorState& s, int curve, double t) {
+    if (!validCurveIndex(s, curve)) return false;
+    CurveEditResult r = insertPointAt(curveAt(s, curve), t);
+    setStatus(s, r.message, !r.curve);
+    if (!r.curve) return false;
+    recordCurveChange(s, curve, std::move(*r.curve), "insert a point");
+    s.style.selectedCurve = curve;
+    s.style.selectedPoints.clear();
+    if (r.newIndex >= 0) s.style.selectedPoints.push_back(PointRef{curve, r.newIndex, false});
+    return true;
+}
+
+bool appendTo(EditorState& s, int curve, const Point& world) {
+    if (!validCurveIndex(s, curve)) return false;
+    CurveEditResult r = appendPoint(curveAt(s, curve), world);
+    setStatus(s, r.message, !r.curve);
+    if (!r.curve) return false;
+    recordCurveChange(s, curve, std::move(*r.curve), "append a point");
+    s.style.selectedCurve = curve;
+    s.style.selectedPoints = {PointRef{curve, r.newIndex, false}};
+    return true;
+}
+
+bool addCurve(EditorState& s, CurveKind kind) {
+    const Box2 vis = s.view.visibleWorld();
+    const glm::dvec2 c = (vis.min + vis.max) * 0.5;
+    const double r = std::min(vis.max.x - vis.min.x, vis.max.y - vis.min.y) / 5;
+    auto at = [&](double x, double y) { return Point(c.x + x * r, c.y + y * r, 0.0); };
+    Curve curve;
+    curve.kind = kind;
+    switch (kind) {
+        case CurveKind::Bezier: curve.points = {at(-1, -0.5), at(-0.5, 1), at(0.5, 1), at(1, -0.5)}; break;
+        case CurveKind::BezierSpline:
+            curve.points = {at(-1, 0), at(-0.8, 0.8), at(-0.3, 0.8), at(0, 0), at(0.3, -0.8), at(0.8, -0.8), at(1, 0)};
+            break;
+        case CurveKind::Hermite: curve.points = {at(-1, -0.3), at(0, 0.6), at(1, -0.3)}; break;
+        case CurveKind::Quadratic:
+        case CurveKind::Parabola: curve.points = {at(-1, -0.5), at(0, 0.5), at(1, -0.5)}; break;
+        case CurveKind::Polynomial: curve.points = {at(-1, 0), at(-0.33, 0.7), at(0.33, -0.7), at(1, 0)}; break;
+    }
+    curve.name = std::string(kindName(kind)) + " " + std::to_string(s.doc.curves.size());
+    if (auto problem = curveProblem(curve)) {  // only when the view is degenerate
+        setStatus(s, "cannot add a curve here: " + *problem, true);
+        return false;
+    }
+    const int index = static_cast<int>(s.doc.curves.size());
+    s.doc.curves.push_back(curve);
+    s.history.record("add a " + std::string(kindName(kind)), {CurveEdit{index, std::nullopt, curve}});
+    selectCurve(s, index);
+    setStatus(s, "added " + curve.name);
+    return true;
+}
+
+bool removeCurve(EditorState& s, int curve) {
+    if (!validCurveIndex(s, curve)) return false;
+    Curve before = curveAt(s, curve);
+    s.doc.curves.erase(s.doc.curves.begin() + curve);
+    s.history.record("delete a curve", {CurveEdit{curve, std::move(before), std::nullopt}});
+    clearSelection(s);
+    s.style.hovered.reset();
+    return true;
+}
+
+bool renameCurve(EditorState& s, int curve, const std::string& name) {
+    if (!validCurveIndex(s, curve)) return false;
+    Curve c = curveAt(s, curve);
+    c.name = name;
+    return recordCurveChange(s, curve, std::move(c), "rename a curve");
+}
+
+bool setCurveHidden(EditorState& s, int curve, bool hidden) {
+    if (!validCurveIndex(s, curve)) return false;
+    Curve c = curveAt(s, curve);
+    c.hidden = hidden;
+    return recordCurveChange(s, curve, std::move(c), hidden ? "hide a curve" : "show a curve");
+}
+
+bool setCurveClosed(EditorState& s, int curve, bool closed) {
+    if (!validCurveIndex(s, curve) || curveAt(s, curve).kind != CurveKind::Hermite) return false;
+    Curve c = curveAt(s, curve);
+    c.closed = closed;
+    if (auto problem = curveProblem(c)) {
+        setStatus(s, "refused: " + *problem, true);
+        return false;
+    }
+    return recordCurveChange(s, curve, std::move(c), closed ? "close a curve" : "open a curve");
+}
+
+bool changeKind(EditorState& s, int curve, CurveKind kind, bool keepShape) {
+    if (!validCurveIndex(s, curve)) return false;
+    const Curve& c = curveAt(s, curve);
+    const std::string from(kindName(c.kind)), to(kindName(kind));
+    if (c.kind == kind) return false;
+    std::optional<Curve> r = keepShape ? convertKeepShape(c, kind) : std::optional<Curve>(reinterpretKeepPoints(c, kind));
+    if (!r) {
+        setStatus(s, "no exact conversion from " + from + " to " + to + " for this curve: try keep points", true);
+        return false;
+    }
+    if (auto problem = curveProblem(*r)) {
+        setStatus(s, "refused: as " + to + ", " + *problem, true);
+        return false;
+    }
+    recordCurveChange(s, curve, std::move(*r), (keepShape ? "convert to " : "reinterpret as ") + to);
+    s.style.selectedPoints.clear();
+    validateSelection(s);
+    setStatus(s, keepShape ? from + " converted to " + to + ": the same shape"
+                           : "the same points read as " + to + ": see how the curve changes");
+    return true;
+}
+
+bool replaceCurve(EditorState& s, int curve, Curve replacement, const std::string& label) {
+    if (!validCurveIndex(s, curve)) return false;
+    if (auto problem = curveProblem(replacement)) {
+        setStatus(s, "refused: " + *problem, true);
+        return false;
+    }
+    const bool changed = recordCurveChange(s, curve, std::move(replacement), label);
+    validateSelection(s);
+    return changed;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] History
+// ---------------------------------------------------------------------------------------------------------
+
+bool undo(EditorState& s) {
+    if (s.drag) cancelDrag(s);
+    const HistoryStep* step = s.history.undo(s.doc);
+    if (!step) {
+        setStatus(s, "nothing to undo");
+        return false;
+    }
+    validateSelection(s);
+    setStatus(s, "undone: " + step->label);
+    return true;
+}
+
+bool redo(EditorState& s) {
+    if (s.drag) cancelDrag(s);
+    const HistoryStep* step = s.history.redo(s.doc);
+    if (!step) {
+        setStatus(s, "nothing to redo");
+        return false;
+    }
+    validateSelection(s);
+    setStatus(s, "redone: " + step->label);
+    return true;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] View
+// ---------------------------------------------------------------------------------------------------------
+
+void fitView(EditorState& s) {
+    s.view = ViewTransform::fit(effectiveView(s.doc), s.view.size);
+    s.viewFollowsDocument = true;
+}
+
+void resizeView(EditorState& s, glm::ivec2 framebufferSize) {
+    const glm::ivec2 size = glm::max(framebufferSize, glm::ivec2(1));
+    if (size == s.view.size) return;
+    if (s.viewFollowsDocument) {
+        s.view.size = size;
+        fitView(s);
+    } else {
+        s.view = s.view.resized(size);
+    }
+}
+
+void zoomAt(EditorState& s, glm::dvec2 pixel, double factor) {
+    if (!(factor > 0) || !std::isfinite(factor)) return;
+    const ViewTransform v = s.view.zoomedAbout(pixel, factor);
+    if (!(v.scale > 1e-200 && v.scale < 1e200) || !std::isfinite(v.center.x) || !std::isfinite(v.center.y)) return;
+    s.view = v;
+    s.viewFollowsDocument = false;
+}
+
+void panBy(EditorState& s, glm::dvec2 pixelDelta) {
+    const ViewTransform v = s.view.panned(pixelDelta);
+    if (!std::isfinite(v.center.x) || !std::isfinite(v.center.y)) return;
+    s.view = v;
+    s.viewFollowsDocument = false;
+}
+
+void advanceAnimation(EditorState& s, double seconds) {
+    if (!s.playing || !(seconds > 0)) return;
+    s.style.mu = std::fmod(s.style.mu + seconds * s.playSpeed, 1.0);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Files
+// ---------------------------------------------------------------------------------------------------------
+
+void adoptDocument(EditorState& s, Document doc, std::string path) {
+    s.drag.reset();
+    s.pan.reset();
+    s.doc = std::move(doc);
+    s.path = std::move(path);
+    s.displayName = fileNameOf(s.path);
+    s.history.clear();
+    s.savedId = s.history.currentId();
+    clearSelection(s);
+    s.style.hovered.reset();
+    fitView(s);
+}
+
+bool openDocument(EditorState& s, const std::string& path) {
+    LoadResult r = loadDocument(path);
+    if (!r.document) {
+        setStatus(s, r.error.empty() ? "cannot open " + path : r.error, true);
+        return false;
+    }
+    // An opened file leaves the tour (the tour's stops stay as they were for a later start).
+    s.tour.clear();
+    s.tourIndex = -1;
+    adoptDocument(s, std::move(*r.document), path);
+    setStatus(s, "opened " + path);
+    return true;
+}
+
+bool saveDocument(EditorState& s) {
+    if (s.path.empty()) {
+        setStatus(s, "this document has no file yet: use Save as (Ctrl+Shift+S)", true);
+        return false;
+    }
+    return saveDocumentAs(s, s.path);
+}
+
+bool saveDocumentAs(EditorState& s, const std::string& path) {
+    if (path.empty()) {
+        setStatus(s, "give a file name to save to", true);
+        return false;
+    }
+    const SaveResult r = saveDocumentAtomic(s.doc, path);
+    if (!r.ok) {
+        setStatus(s, r.error.empty() ? "cannot save " + path : r.error, true);
+        return false;
+    }
+    s.path = path;
+    s.displayName = fileNameOf(path);
+    s.savedId = s.history.currentId();
+    setStatus(s, "saved " + path);
+    return true;
+}
+
+bool exportTo(EditorState& s, const std::string& path, ExportFormat format) {
+    if (path.empty()) {
+        setStatus(s, "give a file name to export to", true);
+        return false;
+    }
+    const ExportSampling sampling{0, defaultExportTolerance(effectiveView(s.doc))};
+    const WriteResult w = writeFileAtomic(path, exportDocument(s.doc, format, sampling));
+    if (!w.ok) {
+        setStatus(s, w.error.empty() ? "cannot write " + path : w.error, true);
+        return false;
+    }
+    setStatus(s, "exported " + path);
+    return true;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] The lecture tour
+// ---------------------------------------------------------------------------------------------------------
+
+namespace {
+
+void stashTourStop(EditorState& s) {
+    if (s.tourIndex < 0 || s.tourIndex >= static_cast<int>(s.tour.size())) return;
+    TourStop& t = s.tour[static_cast<size_t>(s.tourIndex)];
+    if (s.drag) cancelDrag(s);
+    t.document = std::move(s.doc);
+    t.history = std::move(s.history);
+    t.savedId = s.savedId;
+    t.path = s.path;
+    t.layers = s.style.layers;
+    t.mu = s.style.mu;
+}
+
+}  // namespace
+
+void startTour(EditorState& s, std::vector<TourStop> stops) {
+    s.tour = std::move(stops);
+    s.tourIndex = -1;
+    if (s.tour.empty()) return;
+    goToTourStop(s, 0);
+}
+
+bool goToTourStop(EditorState& s, int index) {
+    if (s.tour.empty()) return false;
+    index = std::clamp(index, 0, static_cast<int>(s.tour.size()) - 1);
+    if (index == s.tourIndex) return false;
+    stashTourStop(s);
+    TourStop& t = s.tour[static_cast<size_t>(index)];
+    s.tourIndex = index;
+    s.drag.reset();
+    s.pan.reset();
+    s.doc = std::move(t.document);
+    t.document = {};
+    s.history = std::move(t.history);
+    t.history = History(s.history.limits());
+    s.savedId = t.savedId;
+    s.path = t.path;
+    s.displayName = t.path.empty() ? t.sourceName : fileNameOf(t.path);
+    s.style.layers = t.layers;
+    s.style.mu = t.mu;
+    clearSelection(s);
+    s.style.hovered.reset();
+    fitView(s);
+    setStatus(s, t.title);
+    return true;
+}
+
+bool anyTourStopDirty(const EditorState& s) {
+    for (size_t i = 0; i < s.tour.size(); ++i)
+        if (static_cast<int>(i) != s.tourIndex && s.tour[i].history.currentId() != s.tour[i].savedId) return true;
+    return s.dirty();
+}
+
+}  // namespace splinelab

@@ -1,0 +1,190 @@
+// The editor without a window: the open document, its file, history, view, selection and the tools that
+// act on them. The window and the panels translate input into these calls; tests call them directly.
+//
+// [SECTION] State
+// [SECTION] Pointer tools (pixel coordinates are framebuffer pixels, as in ViewTransform)
+// [SECTION] Edits (each one undo step)
+// [SECTION] History
+// [SECTION] View
+// [SECTION] Files
+// [SECTION] The lecture tour
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "app/editor/history.hpp"
+#include "app/editor/picking.hpp"
+#include "io/document.hpp"
+#include "io/export.hpp"
+#include "render/scene_style.hpp"
+#include "render/view_transform.hpp"
+
+namespace splinelab {
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] State
+// ---------------------------------------------------------------------------------------------------------
+
+struct Modifiers {
+    bool shift = false;  // adds to the selection
+    bool ctrl = false;   // snaps to the grid while dragging
+};
+
+// A drag in progress: the points it moves and where they started, so that every step moves them from
+// their original positions (no drift) and the whole drag becomes one undo step.
+struct PointDrag {
+    glm::dvec2 startPixel{0, 0};
+    PointRef primary;                  // the point under the mouse: it is the one that snaps
+    struct Moved {
+        PointRef ref;
+        Point start;                   // world position at the start (handle: handle position)
+        std::optional<Point> startTangent;  // handles: the explicit gradient before, if there was one
+    };
+    std::vector<Moved> moved;
+    std::vector<std::pair<int, Curve>> curvesBefore;  // curves whose change is not a point edit (a default
+                                                      // gradient made explicit), as they were
+    bool changed = false;
+};
+
+struct PanDrag {
+    glm::dvec2 lastPixel{0, 0};
+};
+
+// One stop of the lecture tour: a figure, what it shows, and the user's edits of it.
+struct TourStop {
+    std::string title;
+    std::string text;
+    std::string sourceName;  // e.g. "lecture/de-casteljau.json"
+    std::string path;        // once saved as a file
+    Document document;
+    History history;
+    std::uint64_t savedId = 0;
+    Layers layers;
+    double mu = 0.5;
+};
+
+struct StatusLine {
+    std::string text;
+    bool error = false;
+};
+
+struct EditorState {
+    Document doc;
+    std::string path;               // where Save writes; empty: not saved yet (Save asks for a path)
+    std::string displayName = "untitled";
+    History history;
+    std::uint64_t savedId = 0;      // history id of the state last saved or loaded
+    SceneStyle style;               // theme, layers, widths, tolerance, mu, selection, hover: what the renderer reads
+    ViewTransform view;             // framebuffer pixels
+    bool viewFollowsDocument = true;  // no zoom or pan yet: a resize refits the document's view, as render does
+    PickOptions pick;               // radius in framebuffer pixels (the window scales it by the DPI factor)
+    StatusLine status;
+    bool playing = false;           // mu animates
+    double playSpeed = 0.25;        // mu per second
+    std::optional<PointDrag> drag;
+    std::optional<PanDrag> pan;
+    std::vector<TourStop> tour;     // empty unless the bundled tour is open
+    int tourIndex = -1;
+
+    bool dirty() const { return history.currentId() != savedId; }
+};
+
+// A fresh editor on a document (as opened from path, or untitled when path is empty), its view fitted to size.
+EditorState makeEditorState(Document doc, std::string path, glm::ivec2 size);
+
+void setStatus(EditorState& s, std::string text, bool error = false);
+std::string windowTitle(const EditorState& s);  // "name.json* - splinelab": the unsaved mark is '*'
+
+bool isSelected(const EditorState& s, const PointRef& ref);
+void selectCurve(EditorState& s, int curve);    // -1: none; clears the point selection
+void clearSelection(EditorState& s);
+void validateSelection(EditorState& s);         // drops references that no longer exist (after undo, delete...)
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Pointer tools (pixel coordinates are framebuffer pixels, as in ViewTransform)
+// ---------------------------------------------------------------------------------------------------------
+
+// Left button down: picks a point (selects it, shift toggles it in the selection, and starts a drag of the
+// selection), else a curve (selects it), else clears the point selection (the selected curve stays, so a
+// double-click on empty canvas can append to it).
+void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods);
+// Mouse moved: drags the selection (Ctrl snaps the point under the mouse to the grid) or updates the hover.
+void pointerMove(EditorState& s, glm::dvec2 pixel, Modifiers mods);
+// Left button up: ends the drag; a drag that moved something is one undo step.
+void pointerUp(EditorState& s);
+// Escape during a drag: everything goes back to where it was, nothing is recorded.
+void cancelDrag(EditorState& s);
+// Double-click: on a curve inserts a point there (see insertPointAt); on empty canvas appends a point to the
+// selected curve. On a point it does nothing more than the click did.
+void doubleClick(EditorState& s, glm::dvec2 pixel);
+
+// The grid spacing the renderer draws at this zoom: the minor lines when they are drawn, else the major ones.
+double gridSnapStep(const ViewTransform& view);
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Edits (each one undo step; on refusal the document is unchanged and the status says why)
+// ---------------------------------------------------------------------------------------------------------
+
+bool nudgeSelection(EditorState& s, glm::dvec2 pixelDelta);   // arrow keys: moves by pixels (y down)
+bool deleteSelection(EditorState& s);                         // points; selected handles reset their gradient
+bool setPoint(EditorState& s, const PointRef& ref, const Point& value);  // numeric field: position or, for a
+                                                                         // handle, the gradient itself
+bool setTangentDefault(EditorState& s, int curve, int knot);  // back to the central difference
+bool insertAt(EditorState& s, int curve, double t);
+bool appendTo(EditorState& s, int curve, const Point& world);
+bool addCurve(EditorState& s, CurveKind kind);                // a small example of the kind, centred in view
+bool removeCurve(EditorState& s, int curve);
+bool renameCurve(EditorState& s, int curve, const std::string& name);
+bool setCurveHidden(EditorState& s, int curve, bool hidden);
+bool setCurveClosed(EditorState& s, int curve, bool closed);  // hermite only
+// Switches a curve's kind: keepShape uses the exact conversion (refused when none exists); otherwise the same
+// points are read as the other kind (counts adjusted minimally).
+bool changeKind(EditorState& s, int curve, CurveKind kind, bool keepShape);
+// Replaces a curve by another (a general edit, e.g. from a panel); refused when the new curve is invalid.
+bool replaceCurve(EditorState& s, int curve, Curve replacement, const std::string& label);
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] History
+// ---------------------------------------------------------------------------------------------------------
+
+bool undo(EditorState& s);
+bool redo(EditorState& s);
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] View
+// ---------------------------------------------------------------------------------------------------------
+
+void fitView(EditorState& s);                                 // the document's view, as render maps it
+void resizeView(EditorState& s, glm::ivec2 framebufferSize);  // sizes below 1x1 become 1x1 (minimised windows)
+void zoomAt(EditorState& s, glm::dvec2 pixel, double factor);
+void panBy(EditorState& s, glm::dvec2 pixelDelta);
+void advanceAnimation(EditorState& s, double seconds);        // mu while playing, wrapping over [0, 1]
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Files
+// ---------------------------------------------------------------------------------------------------------
+
+// Loads path; on failure the open document is untouched and the status shows the loader's message.
+bool openDocument(EditorState& s, const std::string& path);
+// Replaces the open document by an already loaded one (a new history).
+void adoptDocument(EditorState& s, Document doc, std::string path);
+bool saveDocument(EditorState& s);                             // to s.path; refused when there is none
+bool saveDocumentAs(EditorState& s, const std::string& path);  // then s.path = path
+bool exportTo(EditorState& s, const std::string& path, ExportFormat format);  // as `splinelab export` writes it
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] The lecture tour
+// ---------------------------------------------------------------------------------------------------------
+
+// Opens the tour (stops as given); the first stop becomes the open document.
+void startTour(EditorState& s, std::vector<TourStop> stops);
+// Shows stop i (clamped); the current stop keeps its edits and history for when the user comes back.
+bool goToTourStop(EditorState& s, int index);
+bool anyTourStopDirty(const EditorState& s);
+
+}  // namespace splinelab

@@ -1,0 +1,127 @@
+// Picking by distance in pixel space: linear scans today; issue 5's spatial index replaces the scans behind
+// the same two functions.
+#include "app/editor/picking.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+#include "app/editor/curve_edits.hpp"
+
+namespace splinelab {
+
+namespace {
+
+struct Best {
+    double d2 = std::numeric_limits<double>::infinity();
+    std::optional<PointRef> ref;
+    void offer(double dist2, const PointRef& r) {
+        if (dist2 <= d2) {  // <=: later candidates (drawn on top) win ties
+            d2 = dist2;
+            ref = r;
+        }
+    }
+};
+
+void scanCurve(const Curve& c, int ci, const ViewTransform& view, glm::dvec2 pixel, const PickOptions& o, Best& best) {
+    const double r2 = o.radiusPx * o.radiusPx;
+    auto consider = [&](const Point& p, const PointRef& ref) {
+        const glm::dvec2 d = view.worldToPixel(p) - pixel;
+        const double d2 = glm::dot(d, d);
+        if (d2 <= r2) best.offer(d2, ref);
+    };
+    if (o.handles && c.kind == CurveKind::Hermite && !curveProblem(c)) {
+        const std::vector<Point> h = handlePositions(c);
+        for (size_t i = 0; i < h.size(); ++i) consider(h[i], PointRef{ci, static_cast<int>(i), true});
+    }
+    if (o.points)
+        for (size_t i = 0; i < c.points.size(); ++i) consider(c.points[i], PointRef{ci, static_cast<int>(i), false});
+}
+
+}  // namespace
+
+std::optional<PointRef> pickPoint(std::span<const Curve> curves, const ViewTransform& view, glm::dvec2 pixel,
+                                  const PickOptions& options) {
+    const int n = static_cast<int>(curves.size());
+    if (options.preferredCurve >= 0 && options.preferredCurve < n && !curves[options.preferredCurve].hidden) {
+        Best preferred;
+        scanCurve(curves[options.preferredCurve], options.preferredCurve, view, pixel, options, preferred);
+        if (preferred.ref) return preferred.ref;
+    }
+    Best best;
+    for (int i = 0; i < n; ++i)
+        if (!curves[i].hidden) scanCurve(curves[i], i, view, pixel, options, best);
+    return best.ref;
+}
+
+namespace {
+
+// Distance from p to segment ab and the segment parameter of the nearest point.
+double segmentDistance2(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b, double& along) {
+    const glm::dvec2 ab = b - a;
+    const double l2 = glm::dot(ab, ab);
+    along = l2 > 0 ? std::clamp(glm::dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+    const glm::dvec2 d = a + along * ab - p;
+    return glm::dot(d, d);
+}
+
+std::optional<CurveHit> nearestOnCurve(const Curve& c, int ci, const ViewTransform& view, glm::dvec2 pixel,
+                                       double radiusPx) {
+    if (c.hidden || curveProblem(c)) return std::nullopt;
+    const std::vector<FlatVertex> poly = flattenCurve(c, view.pixelsToWorld(0.25));
+    if (poly.size() < 2) return std::nullopt;
+    double bestD2 = std::numeric_limits<double>::infinity(), bestT = poly.front().t;
+    size_t bestSeg = 0;
+    for (size_t i = 0; i + 1 < poly.size(); ++i) {
+        double along = 0;
+        const double d2 = segmentDistance2(pixel, view.worldToPixel(poly[i].p), view.worldToPixel(poly[i + 1].p), along);
+        if (d2 < bestD2) {
+            bestD2 = d2;
+            bestSeg = i;
+            bestT = poly[i].t + along * (poly[i + 1].t - poly[i].t);
+        }
+    }
+    // Refine on the true curve by golden-section search within the segment's parameter interval
+    // (the distance is unimodal there at the flattening's tolerance).
+    double lo = poly[bestSeg].t, hi = poly[bestSeg + 1].t;
+    auto dist2At = [&](double t) {
+        const glm::dvec2 d = view.worldToPixel(curveEval(c, t)) - pixel;
+        return glm::dot(d, d);
+    };
+    const double phi = (std::sqrt(5.0) - 1) / 2;
+    double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
+    double f1 = dist2At(x1), f2 = dist2At(x2);
+    const double span = std::max(1.0, curveDomain(c).t1 - curveDomain(c).t0);
+    for (int it = 0; it < 200 && hi - lo > 1e-13 * span; ++it) {
+        if (f1 < f2) {
+            hi = x2, x2 = x1, f2 = f1;
+            x1 = hi - phi * (hi - lo), f1 = dist2At(x1);
+        } else {
+            lo = x1, x1 = x2, f1 = f2;
+            x2 = lo + phi * (hi - lo), f2 = dist2At(x2);
+        }
+    }
+    const double refined = 0.5 * (lo + hi);
+    const double t = dist2At(refined) <= dist2At(bestT) ? refined : bestT;
+    const double d = std::sqrt(dist2At(t));
+    if (d > radiusPx) return std::nullopt;
+    return CurveHit{ci, t, d, curveEval(c, t)};
+}
+
+}  // namespace
+
+std::optional<CurveHit> pickCurve(std::span<const Curve> curves, const ViewTransform& view, glm::dvec2 pixel,
+                                  double radiusPx, int preferredCurve) {
+    const int n = static_cast<int>(curves.size());
+    if (preferredCurve >= 0 && preferredCurve < n)
+        if (auto hit = nearestOnCurve(curves[preferredCurve], preferredCurve, view, pixel, radiusPx)) return hit;
+    std::optional<CurveHit> best;
+    for (int i = 0; i < n; ++i)
+        if (auto hit = nearestOnCurve(curves[i], i, view, pixel, radiusPx))
+            if (!best || hit->distancePx <= best->distancePx) best = hit;
+    return best;
+}
+
+}  // namespace splinelab

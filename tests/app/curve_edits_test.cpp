@@ -1,0 +1,268 @@
+// Insertion, appending and deletion on one curve: what stays exactly the same, what is refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "app/editor/curve_edits.hpp"
+#include "curves/hermite.hpp"
+#include "editor_test_support.hpp"
+
+namespace splinelab {
+namespace {
+
+using test::makeCurve;
+
+double dist(const Point& a, const Point& b) { return glm::length(a - b); }
+
+Curve sampleSpline() {
+    return makeCurve(CurveKind::BezierSpline, {Point(0, 0, 0), Point(1, 2, 0), Point(3, 2, 0), Point(4, 0, 0),
+                                               Point(5, -2, 0), Point(7, -1, 0), Point(8, 1, 0)});
+}
+
+Curve sampleHermite() {
+    return makeCurve(CurveKind::Hermite, {Point(0, 0, 0), Point(2, 3, 0), Point(5, 1, 0), Point(7, 4, 0)});
+}
+
+// ---- insertion -------------------------------------------------------------------------------------------
+
+TEST(InsertPoint, BezierIsDegreeElevationTheSameCurve) {
+    const Curve c = makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(1, 3, 0), Point(4, 3, 0), Point(6, -1, 0), Point(8, 2, 0)});
+    const CurveEditResult r = insertPointAt(c, 0.37);
+    ASSERT_TRUE(r.curve) << r.message;
+    EXPECT_EQ(r.curve->points.size(), c.points.size() + 1);
+    for (int i = 0; i <= 200; ++i) {
+        const double t = i / 200.0;
+        EXPECT_LT(dist(curveEval(*r.curve, t), curveEval(c, t)), 1e-9) << t;
+    }
+}
+
+TEST(InsertPoint, BezierSplineSplitsThePatchExactly) {
+    const Curve c = sampleSpline();
+    const double t = 1.3;  // patch 1 at local 0.3
+    const CurveEditResult r = insertPointAt(c, t);
+    ASSERT_TRUE(r.curve) << r.message;
+    ASSERT_EQ(r.curve->points.size(), 10u);
+    EXPECT_EQ(r.newIndex, 6);
+    EXPECT_LT(dist(r.curve->points[6], curveEval(c, t)), 1e-12);
+    // Old parameter -> new: patch 0 unchanged, patch 1 becomes patches 1 ([1, 1.3]) and 2 ([1.3, 2]).
+    for (int i = 0; i <= 400; ++i) {
+        const double u = 2.0 * i / 400;
+        double v = u;
+        if (u > 1 && u <= 1.3) v = 1 + (u - 1) / 0.3;
+        else if (u > 1.3) v = 2 + (u - 1.3) / 0.7;
+        EXPECT_LT(dist(curveEval(*r.curve, v), curveEval(c, u)), 1e-9) << u;
+    }
+    for (int k : {0, 3, 9}) EXPECT_EQ(r.curve->points[static_cast<size_t>(k)], c.points[static_cast<size_t>(k == 9 ? 6 : k)]);
+}
+
+TEST(InsertPoint, BezierSplineRefusesAtAJoint) {
+    const CurveEditResult r = insertPointAt(sampleSpline(), 1.0);
+    EXPECT_FALSE(r.curve);
+    EXPECT_FALSE(r.message.empty());
+}
+
+// The squared error of a split patch with gradient g at the new knot, sampled at (i + 0.5) / N in each half:
+// written here from the Hermite basis, independently of the editor's code.
+double splitError(const Curve& old, int patch, double s, const Point& g, int N = 64) {
+    const std::vector<Point> T = curveTangents(old);
+    const size_t a = static_cast<size_t>(patch), b = (a + 1) % old.points.size();
+    auto H = [](const Point& p0, const Point& t0, const Point& p1, const Point& t1, double v) {
+        return (2 * v * v * v - 3 * v * v + 1) * p0 + (v * v * v - 2 * v * v + v) * t0 + (-2 * v * v * v + 3 * v * v) * p1 +
+               (v * v * v - v * v) * t1;
+    };
+    const Point m = H(old.points[a], T[a], old.points[b], T[b], s);
+    double e = 0;
+    for (int i = 0; i < N; ++i) {
+        const double v = (i + 0.5) / N;
+        const Point target1 = H(old.points[a], T[a], old.points[b], T[b], s * v);
+        const Point target2 = H(old.points[a], T[a], old.points[b], T[b], s + (1 - s) * v);
+        const Point d1 = H(old.points[a], T[a], m, g, v) - target1;
+        const Point d2 = H(m, g, old.points[b], T[b], v) - target2;
+        e += glm::dot(d1, d1) + glm::dot(d2, d2);
+    }
+    return e;
+}
+
+void checkHermiteInsertion(const Curve& c, double t) {
+    const int j = static_cast<int>(std::floor(t));
+    const double s = t - j;
+    const CurveEditResult r = insertPointAt(c, t);
+    ASSERT_TRUE(r.curve) << r.message;
+    const Curve& h = *r.curve;
+    ASSERT_EQ(h.points.size(), c.points.size() + 1);
+    EXPECT_EQ(r.newIndex, j + 1);
+    EXPECT_LT(dist(h.points[static_cast<size_t>(j + 1)], curveEval(c, t)), 1e-12);  // on the old curve
+    // Every old knot is still a knot, in order.
+    for (size_t i = 0, k = 0; i < h.points.size(); ++i) {
+        if (static_cast<int>(i) == j + 1) continue;
+        EXPECT_EQ(h.points[i], c.points[k++]);
+    }
+    // Patches other than j are exactly as they were (the neighbours' gradients were frozen).
+    const Domain d = curveDomain(c);
+    for (int i = 0; i <= 600; ++i) {
+        const double u = d.t1 * i / 600;
+        if (u > j && u < j + 1) continue;
+        const double v = u <= j ? u : u + 1;
+        EXPECT_LT(dist(curveEval(h, v), curveEval(c, u)), 1e-9) << u;
+    }
+    // The new gradient minimises the split patch's squared error: no small change of it does better.
+    const Point g = *h.tangents[static_cast<size_t>(j + 1)];
+    const double e0 = splitError(c, j, s, g);
+    for (const Point& dir : {Point(1, 0, 0), Point(-1, 0, 0), Point(0, 1, 0), Point(0, -1, 0)})
+        EXPECT_GE(splitError(c, j, s, g + 1e-3 * dir), e0);
+    // ... and it is at least as good as the plain derivative there.
+    EXPECT_LE(e0, splitError(c, j, s, curveDeriv(c, t)));
+}
+
+TEST(InsertPoint, HermiteNewKnotKeepsOtherPatchesExactly) {
+    checkHermiteInsertion(sampleHermite(), 1.4);
+    checkHermiteInsertion(sampleHermite(), 0.25);
+    checkHermiteInsertion(sampleHermite(), 2.9);
+}
+
+TEST(InsertPoint, HermiteWithExplicitTangentsAndClosed) {
+    Curve c = sampleHermite();
+    c.tangents = {Point(3, 0, 0), std::nullopt, Point(0, -4, 0), std::nullopt};
+    checkHermiteInsertion(c, 1.6);
+    Curve closed = sampleHermite();
+    closed.closed = true;
+    checkHermiteInsertion(closed, 3.5);  // the closing patch, from the last knot to the first
+}
+
+TEST(InsertPoint, HermiteRefusesAtAKnot) { EXPECT_FALSE(insertPointAt(sampleHermite(), 2.0).curve); }
+
+TEST(InsertPoint, PolynomialGetsANewKnotOnTheOldCurve) {
+    const Curve c = makeCurve(CurveKind::Polynomial, {Point(0, 0, 0), Point(1, 2, 0), Point(3, -1, 0), Point(4, 1, 0)});
+    const double t = 0.5;  // between knots 1 (t = 1/3) and 2 (t = 2/3)
+    const CurveEditResult r = insertPointAt(c, t);
+    ASSERT_TRUE(r.curve) << r.message;
+    const Curve& p = *r.curve;
+    ASSERT_EQ(p.points.size(), 5u);
+    EXPECT_EQ(r.newIndex, 2);
+    EXPECT_LT(dist(p.points[2], curveEval(c, t)), 1e-12);
+    // The new polynomial interpolates every knot at i / 4.
+    for (int i = 0; i <= 4; ++i) EXPECT_LT(dist(curveEval(p, i / 4.0), p.points[static_cast<size_t>(i)]), 1e-9);
+}
+
+TEST(InsertPoint, QuadraticAndParabolaRefuse) {
+    const Curve q = makeCurve(CurveKind::Quadratic, {Point(0, 0, 0), Point(1, 2, 0), Point(2, 0, 0)});
+    const CurveEditResult r = insertPointAt(q, 0.3);
+    EXPECT_FALSE(r.curve);
+    EXPECT_NE(r.message.find("3 points"), std::string::npos);
+    Curve p = q;
+    p.kind = CurveKind::Parabola;
+    EXPECT_FALSE(insertPointAt(p, 0.3).curve);
+}
+
+TEST(InsertPoint, ThreeDimensionalBezierSplineKeepsZ) {
+    Curve c = makeCurve(CurveKind::BezierSpline, {Point(0, 0, 0), Point(1, 1, 2), Point(2, 1, 3), Point(3, 0, 1)});
+    c.dim = 3;
+    const CurveEditResult r = insertPointAt(c, 0.5);
+    ASSERT_TRUE(r.curve) << r.message;
+    EXPECT_LT(dist(r.curve->points[3], curveEval(c, 0.5)), 1e-12);
+    EXPECT_NE(r.curve->points[3].z, 0.0);
+}
+
+// ---- appending -------------------------------------------------------------------------------------------
+
+TEST(AppendPoint, EveryKindThatCanGrow) {
+    const Point p(10, 10, 0);
+    for (CurveKind k : {CurveKind::Bezier, CurveKind::Polynomial, CurveKind::Hermite}) {
+        const Curve c = makeCurve(k, {Point(0, 0, 0), Point(1, 1, 0)});
+        const CurveEditResult r = appendPoint(c, p);
+        ASSERT_TRUE(r.curve) << kindName(k) << ": " << r.message;
+        EXPECT_EQ(r.curve->points.back(), p);
+        EXPECT_EQ(r.newIndex, 2);
+    }
+}
+
+TEST(AppendPoint, BezierSplineGetsASmoothPatch) {
+    const Curve c = sampleSpline();
+    const CurveEditResult r = appendPoint(c, Point(12, 3, 0));
+    ASSERT_TRUE(r.curve) << r.message;
+    ASSERT_EQ(r.curve->points.size(), 10u);
+    EXPECT_EQ(r.curve->points.back(), Point(12, 3, 0));
+    // The joint is smooth: the new first handle lies on the ray of the old last handle through the joint.
+    const Point in = c.points[6] - c.points[5], out = r.curve->points[7] - c.points[6];
+    EXPECT_NEAR(in.x * out.y - in.y * out.x, 0.0, 1e-12);
+    EXPECT_GT(glm::dot(in, out), 0.0);
+}
+
+TEST(AppendPoint, HermiteWithTangentsKeepsOnePerKnot) {
+    Curve c = sampleHermite();
+    c.tangents = {Point(1, 0, 0), std::nullopt, std::nullopt, std::nullopt};
+    const CurveEditResult r = appendPoint(c, Point(9, 0, 0));
+    ASSERT_TRUE(r.curve) << r.message;
+    EXPECT_EQ(r.curve->tangents.size(), r.curve->points.size());
+}
+
+TEST(AppendPoint, FixedCountKindsRefuse) {
+    EXPECT_FALSE(appendPoint(makeCurve(CurveKind::Quadratic, {Point(0, 0, 0), Point(1, 2, 0), Point(2, 0, 0)}), Point(3, 3, 0)).curve);
+}
+
+// ---- deletion ---------------------------------------------------------------------------------------------
+
+TEST(DeletePoints, ParabolaKeepsThreePoints) {
+    const Curve c = makeCurve(CurveKind::Parabola, {Point(0, 0, 0), Point(1, 2, 0), Point(2, 0, 0)});
+    const int which[] = {1};
+    const CurveEditResult r = deletePoints(c, which, {});
+    EXPECT_FALSE(r.curve);
+    EXPECT_NE(r.message.find("3 points"), std::string::npos);
+}
+
+TEST(DeletePoints, BezierKeepsTwoPoints) {
+    const Curve c = makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(1, 2, 0), Point(2, 0, 0)});
+    const int one[] = {1};
+    const CurveEditResult r = deletePoints(c, one, {});
+    ASSERT_TRUE(r.curve);
+    EXPECT_EQ(r.curve->points, (std::vector<Point>{Point(0, 0, 0), Point(2, 0, 0)}));
+    const int two[] = {0, 1};
+    EXPECT_FALSE(deletePoints(c, two, {}).curve);
+}
+
+TEST(DeletePoints, BezierSplineJointTakesItsHandles) {
+    const Curve c = sampleSpline();
+    const int joint[] = {3};
+    const CurveEditResult r = deletePoints(c, joint, {});
+    ASSERT_TRUE(r.curve) << r.message;
+    EXPECT_EQ(r.curve->points, (std::vector<Point>{c.points[0], c.points[1], c.points[5], c.points[6]}));
+    const int end[] = {6};
+    const CurveEditResult e = deletePoints(c, end, {});
+    ASSERT_TRUE(e.curve) << e.message;
+    EXPECT_EQ(e.curve->points, (std::vector<Point>(c.points.begin(), c.points.begin() + 4)));
+    const int handle[] = {2};
+    EXPECT_FALSE(deletePoints(c, handle, {}).curve);
+    const int both[] = {0, 6};
+    EXPECT_FALSE(deletePoints(c, both, {}).curve);  // nothing would be left of either patch
+}
+
+TEST(DeletePoints, HermiteKnotAndHandle) {
+    Curve c = sampleHermite();
+    c.tangents = {Point(1, 0, 0), std::nullopt, Point(0, 1, 0), std::nullopt};
+    const int knot[] = {0};
+    const CurveEditResult r = deletePoints(c, knot, {});
+    ASSERT_TRUE(r.curve) << r.message;
+    EXPECT_EQ(r.curve->points.size(), 3u);
+    EXPECT_EQ(r.curve->tangents, (std::vector<std::optional<Point>>{std::nullopt, Point(0, 1, 0), std::nullopt}));
+    const int handle[] = {1};  // the explicit gradient, now of knot 1
+    const CurveEditResult h = deletePoints(*r.curve, {}, std::span<const int>(handle, 1));
+    ASSERT_TRUE(h.curve);
+    EXPECT_TRUE(h.curve->tangents.empty());  // every gradient is the default again: none stored
+}
+
+// ---- positions ----------------------------------------------------------------------------------------------
+
+TEST(PointPosition, HandleIsKnotPlusGradientOverThree) {
+    Curve c = sampleHermite();
+    const std::vector<Point> T = curveTangents(c);
+    EXPECT_EQ(pointPosition(c, PointRef{0, 1, true}), c.points[1] + T[1] / 3.0);
+    setPointPosition(c, PointRef{0, 1, true}, Point(4, 4, 0));
+    ASSERT_EQ(c.tangents.size(), 4u);
+    EXPECT_EQ(*c.tangents[1], 3.0 * (Point(4, 4, 0) - c.points[1]));
+    EXPECT_LT(dist(pointPosition(c, PointRef{0, 1, true}), Point(4, 4, 0)), 1e-12);
+}
+
+}  // namespace
+}  // namespace splinelab

@@ -1,0 +1,364 @@
+// The editor's tools on its state, as the window drives them: drags, selection, snapping, insertion by
+// double-click, deletion, kinds, curves, undo and redo, view and tour.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <glm/geometric.hpp>
+
+#include "app/editor/curve_edits.hpp"
+#include "app/editor/editor_state.hpp"
+#include "editor_test_support.hpp"
+
+namespace splinelab {
+namespace {
+
+using test::makeCurve;
+using test::px;
+using test::stateWith;
+
+Curve hermite3() { return makeCurve(CurveKind::Hermite, {Point(100, 100, 0), Point(400, 400, 0), Point(700, 150, 0)}, "h"); }
+Curve spline7() {
+    return makeCurve(CurveKind::BezierSpline, {Point(100, 300, 0), Point(150, 450, 0), Point(250, 450, 0), Point(300, 300, 0),
+                                               Point(350, 150, 0), Point(450, 150, 0), Point(500, 300, 0)},
+                     "s");
+}
+
+void drag(EditorState& s, glm::dvec2 from, glm::dvec2 to, Modifiers mods = {}, int steps = 5) {
+    pointerDown(s, from, mods);
+    for (int i = 1; i <= steps; ++i) pointerMove(s, from + (to - from) * (double(i) / steps), mods);
+    pointerUp(s);
+}
+
+TEST(EditorDrag, MovesTheKnotByThePixelDeltaThroughTheView) {
+    // The view [0, 10] x [0, 5] in an 800 x 600 window: 80 px per unit; a drag by (dx, dy) pixels moves a
+    // point by (dx / 80, -dy / 80) world units (pixel rows grow downwards, y grows upwards).
+    Document doc;
+    doc.view = Box2{{0, 0}, {10, 5}};
+    doc.curves = {makeCurve(CurveKind::Hermite, {Point(2, 1, 0), Point(5, 4, 0), Point(8, 1, 0)})};
+    EditorState s = makeEditorState(doc, "", {800, 600});
+    const glm::dvec2 knot = s.view.worldToPixel(glm::dvec2(5, 4));
+    EXPECT_NEAR(knot.x, 400, 1e-12);
+    EXPECT_NEAR(knot.y, 300 - 80 * (4 - 2.5), 1e-12);
+    drag(s, knot, knot + glm::dvec2(40, 24));
+    const Point moved = s.doc.curves[0].points[1];
+    EXPECT_NEAR(moved.x, 5 + 40 / 80.0, 1e-12);
+    EXPECT_NEAR(moved.y, 4 - 24 / 80.0, 1e-12);
+    EXPECT_EQ(s.history.undoCount(), 1u);  // the whole drag is one step
+    EXPECT_TRUE(s.dirty());
+    ASSERT_TRUE(undo(s));
+    EXPECT_EQ(s.doc, doc);
+    EXPECT_FALSE(s.dirty());
+}
+
+TEST(EditorDrag, AClickWithoutMovingRecordsNothing) {
+    EditorState s = stateWith({hermite3()});
+    pointerDown(s, px(400, 400), {});
+    pointerUp(s);
+    EXPECT_EQ(s.history.undoCount(), 0u);
+    ASSERT_EQ(s.style.selectedPoints.size(), 1u);
+    EXPECT_EQ(s.style.selectedPoints[0], (PointRef{0, 1, false}));
+    EXPECT_EQ(s.style.selectedCurve, 0);
+}
+
+TEST(EditorDrag, ShiftClickAddsAndTheDragMovesAllSelected) {
+    EditorState s = stateWith({hermite3(), spline7()});
+    pointerDown(s, px(100, 100), {});
+    pointerUp(s);
+    pointerDown(s, px(300, 300), {true, false});  // the spline's middle joint
+    pointerUp(s);
+    ASSERT_EQ(s.style.selectedPoints.size(), 2u);
+    drag(s, px(300, 300), px(330, 280));
+    EXPECT_EQ(s.doc.curves[0].points[0], Point(130, 80, 0));
+    EXPECT_EQ(s.doc.curves[1].points[3], Point(330, 280, 0));
+    EXPECT_EQ(s.history.undoCount(), 1u);
+    undo(s);
+    EXPECT_EQ(s.doc.curves[0], hermite3());
+    EXPECT_EQ(s.doc.curves[1], spline7());
+    pointerDown(s, px(300, 300), {true, false});  // shift-click on a selected point takes it out
+    pointerUp(s);
+    EXPECT_EQ(s.style.selectedPoints.size(), 1u);
+}
+
+TEST(EditorDrag, CtrlSnapsTheDraggedPointToTheGrid) {
+    EditorState s = stateWith({hermite3()});
+    const double step = gridSnapStep(s.view);
+    ASSERT_GT(step, 0);
+    drag(s, px(400, 400), px(433, 377), {false, true});
+    const Point p = s.doc.curves[0].points[1];
+    EXPECT_NEAR(std::remainder(p.x, step), 0.0, 1e-9);
+    EXPECT_NEAR(std::remainder(p.y, step), 0.0, 1e-9);
+    EXPECT_LE(std::abs(p.x - 433), step / 2 + 1e-9);
+    EXPECT_LE(std::abs(p.y - 377), step / 2 + 1e-9);
+}
+
+TEST(EditorDrag, GridStepFollowsTheRenderersRule) {
+    // 70 px / scale on a 1-2-5 sequence, minor lines a fifth (a quarter of a 2) when at least 8 px apart.
+    EXPECT_DOUBLE_EQ(gridSnapStep(ViewTransform::fit(Box2{{0, 0}, {800, 600}}, {800, 600})), 20);  // 100 / 5
+    EXPECT_DOUBLE_EQ(gridSnapStep(ViewTransform::fit(Box2{{0, 0}, {10, 5}}, {800, 600})), 0.2);    // 1 / 5 at 80 px
+}
+
+TEST(EditorDrag, AParabolaNeverGetsTwoKnotsOnOneX) {
+    const Curve p = makeCurve(CurveKind::Parabola, {Point(100, 100, 0), Point(400, 400, 0), Point(700, 100, 0)});
+    EditorState s = stateWith({p});
+    pointerDown(s, px(400, 400), {});
+    pointerMove(s, px(300, 400), {});
+    pointerMove(s, px(100, 300), {});  // the x of knot 0: refused, stays at the last good place
+    EXPECT_EQ(s.doc.curves[0].points[1], Point(300, 400, 0));
+    pointerUp(s);
+    EXPECT_FALSE(curveProblem(s.doc.curves[0]));
+}
+
+TEST(EditorDrag, AHandleDragMakesTheGradientExplicitAndUndoRestoresTheDefault) {
+    const Curve h = hermite3();
+    EditorState s = stateWith({h});
+    const Point handle = pointPosition(h, PointRef{0, 1, true});
+    drag(s, px(handle.x, handle.y), px(handle.x + 30, handle.y));
+    ASSERT_EQ(s.doc.curves[0].tangents.size(), 3u);
+    const Point expected = curveTangents(h)[1] + Point(90, 0, 0);  // 3 x the handle's move
+    EXPECT_LT(glm::length(*s.doc.curves[0].tangents[1] - expected), 1e-9);
+    EXPECT_FALSE(s.doc.curves[0].tangents[0]);
+    undo(s);
+    EXPECT_EQ(s.doc.curves[0], h);  // tangents empty again, not three defaults
+}
+
+TEST(EditorDrag, EscapeCancels) {
+    EditorState s = stateWith({hermite3()});
+    pointerDown(s, px(400, 400), {});
+    pointerMove(s, px(450, 450), {});
+    cancelDrag(s);
+    EXPECT_EQ(s.doc.curves[0], hermite3());
+    EXPECT_EQ(s.history.undoCount(), 0u);
+}
+
+TEST(EditorHover, ShowsWhatAClickWouldPick) {
+    EditorState s = stateWith({hermite3()});
+    pointerMove(s, px(703, 152), {});
+    ASSERT_TRUE(s.style.hovered);
+    EXPECT_EQ(*s.style.hovered, (PointRef{0, 2, false}));
+    pointerMove(s, px(600, 500), {});
+    EXPECT_FALSE(s.style.hovered);
+}
+
+TEST(EditorNudge, ArrowKeysMoveByPixels) {
+    EditorState s = stateWith({hermite3()});
+    pointerDown(s, px(700, 150), {});
+    pointerUp(s);
+    ASSERT_TRUE(nudgeSelection(s, {1, 0}));
+    ASSERT_TRUE(nudgeSelection(s, {0, -10}));  // up by 10 px
+    EXPECT_EQ(s.doc.curves[0].points[2], Point(701, 160, 0));
+    EXPECT_EQ(s.history.undoCount(), 2u);
+}
+
+TEST(EditorDoubleClick, OnACurveInsertsWithoutChangingTheShape) {
+    const Curve c = spline7();
+    EditorState s = stateWith({c});
+    const Point on = curveEval(c, 0.5);
+    doubleClick(s, px(on.x, on.y));
+    const Curve& r = s.doc.curves[0];
+    ASSERT_EQ(r.points.size(), 10u) << s.status.text;
+    EXPECT_LT(glm::length(r.points[3] - on), 1e-6);  // the new joint is where the user clicked
+    // The same shape: every point of the old curve is on the new one (old patch 0 = new patches 0 and 1).
+    for (int i = 0; i <= 100; ++i) {
+        const double u = 2.0 * i / 100;
+        double best = 1e300;
+        for (int k = 0; k <= 3000; ++k) best = std::min(best, glm::length(curveEval(r, 3.0 * k / 3000) - curveEval(c, u)));
+        EXPECT_LT(best, 0.1) << u;
+    }
+    EXPECT_EQ(s.style.selectedPoints, (std::vector<PointRef>{PointRef{0, 3, false}}));
+    undo(s);
+    EXPECT_EQ(s.doc.curves[0], c);
+}
+
+TEST(EditorDoubleClick, OnEmptyCanvasAppendsToTheSelectedCurve) {
+    EditorState s = stateWith({hermite3()});
+    doubleClick(s, px(750, 550));
+    EXPECT_TRUE(s.status.error);  // nothing selected yet
+    EXPECT_EQ(s.doc.curves[0].points.size(), 3u);
+    selectCurve(s, 0);
+    pointerDown(s, px(750, 550), {});  // the first click of a double-click keeps the curve selected
+    pointerUp(s);
+    doubleClick(s, px(750, 550));
+    ASSERT_EQ(s.doc.curves[0].points.size(), 4u);
+    EXPECT_EQ(s.doc.curves[0].points[3], Point(750, 550, 0));
+}
+
+TEST(EditorDelete, RefusalLeavesEverythingAsItWas) {
+    const Curve q = makeCurve(CurveKind::Quadratic, {Point(100, 100, 0), Point(400, 400, 0), Point(700, 100, 0)});
+    EditorState s = stateWith({q, hermite3()});
+    s.style.selectedPoints = {PointRef{1, 0, false}, PointRef{0, 1, false}};
+    EXPECT_FALSE(deleteSelection(s));
+    EXPECT_TRUE(s.status.error);
+    EXPECT_EQ(s.doc.curves[0], q);
+    EXPECT_EQ(s.doc.curves[1], hermite3());  // not half done
+    EXPECT_EQ(s.history.undoCount(), 0u);
+    s.style.selectedPoints = {PointRef{1, 0, false}};
+    EXPECT_TRUE(deleteSelection(s));
+    EXPECT_EQ(s.doc.curves[1].points.size(), 2u);
+    EXPECT_TRUE(s.style.selectedPoints.empty());
+}
+
+TEST(EditorKinds, KeepShapeAndKeepPoints) {
+    const Curve h = hermite3();
+    EditorState s = stateWith({h});
+    ASSERT_TRUE(changeKind(s, 0, CurveKind::BezierSpline, true)) << s.status.text;
+    const Curve& b = s.doc.curves[0];
+    EXPECT_EQ(b.kind, CurveKind::BezierSpline);
+    for (int i = 0; i <= 100; ++i) EXPECT_LT(glm::length(curveEval(b, 0.02 * i) - curveEval(h, 0.02 * i)), 1e-9);
+    undo(s);
+    ASSERT_TRUE(changeKind(s, 0, CurveKind::Bezier, false));
+    EXPECT_EQ(s.doc.curves[0].points, h.points);  // the same points, now approximated
+    EXPECT_EQ(s.doc.curves[0].kind, CurveKind::Bezier);
+    undo(s);
+    EXPECT_EQ(s.doc.curves[0], h);
+}
+
+TEST(EditorKinds, NoExactConversionIsRefused) {
+    const Curve c = makeCurve(CurveKind::Bezier, {Point(100, 100, 0), Point(200, 500, 0), Point(300, 100, 0), Point(400, 500, 0),
+                                                  Point(500, 100, 0)});
+    EditorState s = stateWith({c});
+    EXPECT_FALSE(changeKind(s, 0, CurveKind::Quadratic, true));  // a quartic is not a quadratic
+    EXPECT_TRUE(s.status.error);
+    EXPECT_EQ(s.doc.curves[0], c);
+}
+
+TEST(EditorCurves, AddRenameHideRemoveAndUndoThemAll) {
+    EditorState s = stateWith({hermite3()});
+    const Document original = s.doc;
+    for (CurveKind k : kAllKinds) {
+        ASSERT_TRUE(addCurve(s, k)) << kindName(k) << ": " << s.status.text;
+        EXPECT_FALSE(curveProblem(s.doc.curves.back()));
+        EXPECT_EQ(s.style.selectedCurve, static_cast<int>(s.doc.curves.size()) - 1);
+    }
+    EXPECT_TRUE(renameCurve(s, 0, "renamed"));
+    EXPECT_TRUE(setCurveHidden(s, 1, true));
+    EXPECT_TRUE(removeCurve(s, 2));
+    EXPECT_EQ(s.doc.curves.size(), 6u);
+    EXPECT_EQ(s.doc.curves[0].name, "renamed");
+    EXPECT_TRUE(s.doc.curves[1].hidden);
+    while (undo(s)) {
+    }
+    EXPECT_EQ(s.doc, original);
+    EXPECT_FALSE(s.dirty());
+}
+
+TEST(EditorHistory, DirtyFollowsTheSavedState) {
+    EditorState s = stateWith({hermite3()});
+    EXPECT_FALSE(s.dirty());
+    nudgeSelection(s, {1, 0});  // nothing selected: no change
+    EXPECT_FALSE(s.dirty());
+    s.style.selectedPoints = {PointRef{0, 0, false}};
+    nudgeSelection(s, {1, 0});
+    EXPECT_TRUE(s.dirty());
+    s.savedId = s.history.currentId();  // as saving does
+    EXPECT_FALSE(s.dirty());
+    undo(s);
+    EXPECT_TRUE(s.dirty());
+    redo(s);
+    EXPECT_FALSE(s.dirty());
+    EXPECT_NE(windowTitle(s).find("untitled -"), std::string::npos);
+    undo(s);
+    EXPECT_NE(windowTitle(s).find("untitled* -"), std::string::npos);
+}
+
+TEST(EditorHistory, BoundedAt256Steps) {
+    EditorState s = stateWith({hermite3()});
+    s.style.selectedPoints = {PointRef{0, 0, false}};
+    for (int i = 0; i < 300; ++i) ASSERT_TRUE(nudgeSelection(s, {1, 0}));
+    EXPECT_EQ(s.history.undoCount(), 256u);
+    EXPECT_LE(s.history.bytes(), s.history.limits().maxBytes);
+    while (undo(s)) {
+    }
+    EXPECT_EQ(s.doc.curves[0].points[0], Point(100 + 300 - 256, 100, 0));
+}
+
+// Random edit sequences of every tool: undoing all gives back the original document exactly, redoing all
+// the final one (issue 6's property, in a small seeded form).
+TEST(EditorHistory, RandomEditsUndoAndRedoExactly) {
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+        std::mt19937 rng(seed);
+        auto uni = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+        auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+        EditorState s = stateWith({hermite3(), spline7(),
+                                   makeCurve(CurveKind::Polynomial, {Point(100, 500, 0), Point(300, 550, 0), Point(500, 520, 0)}),
+                                   makeCurve(CurveKind::Parabola, {Point(100, 50, 0), Point(400, 250, 0), Point(700, 60, 0)})});
+        const Document original = s.doc;
+        for (int step = 0; step < 60; ++step) {
+            const int ci = pick(static_cast<int>(s.doc.curves.size()));
+            const Curve& c = s.doc.curves[static_cast<size_t>(ci)];
+            const Domain d = curveDomain(c);
+            switch (pick(7)) {
+                case 0: {
+                    const PointRef r{ci, pick(static_cast<int>(c.points.size())), c.kind == CurveKind::Hermite && pick(2) == 1};
+                    const Point p = pointPosition(c, r);
+                    selectCurve(s, ci);
+                    drag(s, s.view.worldToPixel(p), s.view.worldToPixel(p) + glm::dvec2(uni(-40, 40), uni(-40, 40)));
+                    break;
+                }
+                case 1: insertAt(s, ci, uni(d.t0, d.t1)); break;
+                case 2:
+                    s.style.selectedPoints = {PointRef{ci, pick(static_cast<int>(c.points.size())), false}};
+                    deleteSelection(s);
+                    break;
+                case 3: changeKind(s, ci, kAllKinds[pick(6)], pick(2) == 0); break;
+                case 4: appendTo(s, ci, Point(uni(0, 800), uni(0, 600), 0)); break;
+                case 5: addCurve(s, kAllKinds[pick(6)]); break;
+                case 6:
+                    if (s.doc.curves.size() > 1) removeCurve(s, ci);
+                    break;
+            }
+            for (const Curve& k : s.doc.curves) ASSERT_FALSE(curveProblem(k)) << "seed " << seed << " step " << step;
+        }
+        const Document final = s.doc;
+        while (undo(s)) {
+        }
+        EXPECT_EQ(s.doc, original) << "seed " << seed;
+        while (redo(s)) {
+        }
+        EXPECT_EQ(s.doc, final) << "seed " << seed;
+    }
+}
+
+TEST(EditorView, ResizeToNothingAndZoomAboutTheCursor) {
+    EditorState s = stateWith({hermite3()});
+    resizeView(s, {0, 0});
+    EXPECT_EQ(s.view.size, glm::ivec2(1, 1));
+    resizeView(s, {800, 600});
+    EXPECT_EQ(s.view, ViewTransform::fit(Box2{{0, 0}, {800, 600}}, {800, 600}));  // still as render maps it
+    const glm::dvec2 cursor{123, 456};
+    const glm::dvec2 before = s.view.pixelToWorld(cursor);
+    zoomAt(s, cursor, 1.25);
+    const glm::dvec2 after = s.view.pixelToWorld(cursor);
+    EXPECT_NEAR(before.x, after.x, 1e-9);
+    EXPECT_NEAR(before.y, after.y, 1e-9);
+    EXPECT_DOUBLE_EQ(s.view.scale, 1.25);
+    panBy(s, {10, 0});
+    fitView(s);
+    EXPECT_EQ(s.view, ViewTransform::fit(Box2{{0, 0}, {800, 600}}, {800, 600}));
+}
+
+TEST(EditorTour, EveryStopKeepsItsEdits) {
+    EditorState s = stateWith({});
+    std::vector<TourStop> stops(2);
+    stops[0].title = "first";
+    stops[0].document.view = Box2{{0, 0}, {800, 600}};
+    stops[0].document.curves = {hermite3()};
+    stops[1].title = "second";
+    stops[1].document.curves = {spline7()};
+    startTour(s, stops);
+    EXPECT_EQ(s.tourIndex, 0);
+    s.style.selectedPoints = {PointRef{0, 0, false}};
+    nudgeSelection(s, {5, 0});
+    EXPECT_TRUE(s.dirty());
+    goToTourStop(s, 1);
+    EXPECT_EQ(s.doc.curves[0], spline7());
+    EXPECT_FALSE(s.dirty());
+    EXPECT_TRUE(anyTourStopDirty(s));
+    goToTourStop(s, 0);
+    EXPECT_EQ(s.doc.curves[0].points[0], Point(105, 100, 0));
+    ASSERT_TRUE(undo(s));  // and its history
+    EXPECT_EQ(s.doc.curves[0], hermite3());
+}
+
+}  // namespace
+}  // namespace splinelab
