@@ -28,7 +28,7 @@ struct ExportSampling {
 };
 
 // The points of every curve in document order (hidden curves included: export is about the document).
-// A 2D curve's points get z = 0.
+// Every point is curveEval(curve, t) at its t exactly; a 2D curve's points get z = 0.
 std::vector<std::vector<FlatVertex>> exportPoints(const Document& doc, const ExportSampling& sampling);
 
 // "curve,t,x,y" (",z" when the document has a 3D curve), one row per point, numbers in shortest round-trip form.

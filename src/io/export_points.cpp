@@ -49,8 +49,12 @@ std::vector<std::vector<FlatVertex>> exportPoints(const Document& doc, const Exp
     const double tol = sampling.tolerance > 0 ? sampling.tolerance : defaultExportTolerance(effectiveView(doc));
     for (const Curve& c : doc.curves) {
         std::vector<FlatVertex> v = sampling.samples >= 2 ? sampleCurve(c, sampling.samples) : flattenCurve(c, tol);
-        if (c.dim != 3)
-            for (FlatVertex& fv : v) fv.p.z = 0;
+        // Every row states the curve at its t: flattening computes vertices from the Bezier pieces, which
+        // agree with curveEval only to rounding, so the point is taken from curveEval itself.
+        for (FlatVertex& fv : v) {
+            fv.p = curveEval(c, fv.t);
+            if (c.dim != 3) fv.p.z = 0;
+        }
         all.push_back(std::move(v));
     }
     return all;

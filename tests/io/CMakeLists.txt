@@ -1,0 +1,6 @@
+splinelab_test(io_tests
+  SOURCES document_load_test.cpp document_save_test.cpp export_test.cpp export_cli_test.cpp
+  LIBS splinelab_io)
+# The CLI tests run the real executable.
+add_dependencies(io_tests splinelab)
+target_compile_definitions(io_tests PRIVATE SPLINELAB_EXE="$<TARGET_FILE:splinelab>")

@@ -1,0 +1,246 @@
+// Saving documents: round trips, the written form (implicit tangents stay implicit), atomic saving, and the
+// effective view.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "io/document.hpp"
+#include "io_test_support.hpp"
+
+using namespace splinelab;
+using namespace splinelab::iotest;
+
+namespace {
+
+Curve curve(CurveKind kind, std::vector<Point> points, int dim = 2) {
+    Curve c;
+    c.kind = kind;
+    c.dim = dim;
+    c.points = std::move(points);
+    return c;
+}
+
+// Numbers that a careless writer would not bring back: thirds, 0.1, the smallest denormal, the largest
+// allowed magnitude, 17 significant digits.
+Document awkwardDocument() {
+    Document d;
+    d.view = Box2{{-0.1, 1.0 / 3}, {1e100, 123456789.12345679}};
+    Curve h = curve(CurveKind::Hermite, {Point(0.1, 0.2, 0), Point(1.0 / 3, 2.0 / 3, 0), Point(M_PI, -M_E, 0), Point(5e-324, -1e100, 0)});
+    h.name = "quote \" backslash \\ newline \n tab \t nul-free control \x01 unicode \xC3\xA9\xE2\x82\xAC\xF0\x9F\x98\x80";
+    h.tangents = {std::nullopt, Point(1e-17, -0.30000000000000004, 0), std::nullopt, Point(7, 8, 0)};
+    h.closed = true;
+    h.hidden = true;
+    d.curves.push_back(h);
+    Curve b3 = curve(CurveKind::Bezier, {Point(0, 0, -0.5), Point(1, 2, 3), Point(4.000000000000001, 5, 6)}, 3);
+    b3.name = "3D";
+    d.curves.push_back(b3);
+    Curve h3 = curve(CurveKind::Hermite, {Point(0, 0, 0), Point(1, 1, 1), Point(2, 0, 3)}, 3);
+    h3.tangents = {Point(0, 0, 1), std::nullopt, std::nullopt};
+    d.curves.push_back(h3);
+    d.curves.push_back(curve(CurveKind::BezierSpline, {Point(0, 0, 0), Point(1, 1, 0), Point(2, 1, 0), Point(3, 0, 0)}));
+    d.curves.push_back(curve(CurveKind::Quadratic, {Point(0, 0, 0), Point(1, 1, 0), Point(2, 0, 0)}));
+    d.curves.push_back(curve(CurveKind::Parabola, {Point(0, 0, 0), Point(-1, 1, 0), Point(2, 4, 0)}));
+    d.curves.push_back(curve(CurveKind::Polynomial, {Point(0, 0, 0), Point(1, 1, 0), Point(2, 0, 0), Point(3, 3, 0)}));
+    return d;
+}
+
+TEST(SaveDocument, ProgrammaticDocumentLoadsBackEqual) {
+    const Document d = awkwardDocument();
+    const std::string text = serializeDocument(d);
+    const LoadResult r = parseDocument(text, "saved.json");
+    ASSERT_TRUE(r.document) << r.error << "\n" << text;
+    EXPECT_EQ(*r.document, d);
+    // Bit for bit, not merely ==: the sign of zero and the denormal survive.
+    EXPECT_TRUE(std::signbit(r.document->curves[1].points[0].z));
+    EXPECT_EQ(r.document->curves[0].points[3].x, 5e-324);
+}
+
+TEST(SaveDocument, LoadSaveLoadIsStable) {
+    const std::string text = R"({"splinelab": 1, "curves": [
+      {"kind": "hermite", "points": [[0, 0], [1, 1], [2, 0]], "tangents": [null, [1, 0], null], "closed": false},
+      {"kind": "bezier", "points": [[0.1, 0.2, 0.3], [1e-7, 2.5e10, -3]], "name": "b"},
+      {"kind": "parabola", "points": [[2, 4], [-1, 1], [0, 0]], "hidden": false, "extra": [1, 2]}]})";
+    const LoadResult first = parseDocument(text, "a.json");
+    ASSERT_TRUE(first.document) << first.error;
+    const std::string saved = serializeDocument(*first.document);
+    const LoadResult second = parseDocument(saved, "b.json");
+    ASSERT_TRUE(second.document) << second.error;
+    EXPECT_EQ(*second.document, *first.document);
+    EXPECT_EQ(serializeDocument(*second.document), saved) << "saving is stable";
+}
+
+TEST(SaveDocument, ImplicitTangentsStayImplicit) {
+    Document d;
+    d.curves.push_back(curve(CurveKind::Hermite, {Point(0, 0, 0), Point(1, 1, 0), Point(2, 0, 0)}));
+    Curve allDefault = d.curves[0];
+    allDefault.tangents = {std::nullopt, std::nullopt, std::nullopt};
+    d.curves.push_back(allDefault);
+    Curve partial = d.curves[0];
+    partial.tangents = {std::nullopt, Point(1, 0.5, 0), std::nullopt};
+    d.curves.push_back(partial);
+
+    const nlohmann::json j = nlohmann::json::parse(serializeDocument(d));
+    EXPECT_FALSE(j["curves"][0].contains("tangents"));
+    EXPECT_FALSE(j["curves"][1].contains("tangents"));
+    EXPECT_EQ(j["curves"][2]["tangents"], nlohmann::json::parse("[null, [1, 0.5], null]"));
+}
+
+TEST(SaveDocument, WrittenForm) {
+    Document d;
+    d.view = Box2{{0, 0}, {800, 600}};
+    Curve c2 = curve(CurveKind::Bezier, {Point(1, 2, 0), Point(3, 4, 0)});
+    c2.name = "two";
+    d.curves.push_back(c2);
+    d.curves.push_back(curve(CurveKind::Polynomial, {Point(1, 2, 0), Point(3, 4, 5)}, 3));
+    const std::string text = serializeDocument(d);
+    const nlohmann::json j = nlohmann::json::parse(text);
+    EXPECT_EQ(j["splinelab"], 1);
+    EXPECT_EQ(j["view"], nlohmann::json::parse(R"({"min": [0, 0], "max": [800, 600]})"));
+    EXPECT_EQ(j["curves"][0]["points"], nlohmann::json::parse("[[1, 2], [3, 4]]")) << "2D points have 2 numbers";
+    EXPECT_EQ(j["curves"][1]["points"], nlohmann::json::parse("[[1, 2, 0], [3, 4, 5]]")) << "3D points have 3";
+    EXPECT_EQ(j["curves"][0]["name"], "two");
+    EXPECT_EQ(j["curves"][0]["kind"], "bezier");
+    EXPECT_FALSE(j["curves"][0].contains("hidden")) << "only written when true";
+    EXPECT_FALSE(j["curves"][0].contains("closed")) << "only hermite curves carry closed";
+    EXPECT_FALSE(j["curves"][1].contains("name")) << "an empty name is not written";
+    EXPECT_NE(text.find("[1, 2], [3, 4]"), std::string::npos) << "points inline:\n" << text;
+    EXPECT_EQ(text.back(), '\n');
+}
+
+TEST(SaveDocument, NumbersAreShortest) {
+    Document d;
+    d.curves.push_back(curve(CurveKind::Bezier, {Point(0.1, 100, 0), Point(1e21, 1.0 / 3, 0)}));
+    const std::string text = serializeDocument(d);
+    EXPECT_NE(text.find("[0.1, 100]"), std::string::npos) << text;
+    EXPECT_NE(text.find("[1e+21, 0.3333333333333333]"), std::string::npos) << text;
+}
+
+TEST(SaveDocumentAtomic, WritesAFileThatLoadsBack) {
+    ScratchDir dir;
+    const auto path = (dir / "doc.json").string();
+    const Document d = awkwardDocument();
+    const SaveResult s = saveDocumentAtomic(d, path);
+    ASSERT_TRUE(s.ok) << s.error;
+    EXPECT_TRUE(s.error.empty());
+    const LoadResult r = loadDocument(path);
+    ASSERT_TRUE(r.document) << r.error;
+    EXPECT_EQ(*r.document, d);
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"doc.json"}) << "no temporary file left behind";
+}
+
+TEST(SaveDocumentAtomic, ReplacesAnExistingFile) {
+    ScratchDir dir;
+    const auto path = (dir / "doc.json").string();
+    writeText(path, "old");
+    Document d;
+    d.curves.push_back(curve(CurveKind::Bezier, {Point(0, 0, 0), Point(1, 1, 0)}));
+    ASSERT_TRUE(saveDocumentAtomic(d, path).ok);
+    EXPECT_EQ(readText(path), serializeDocument(d));
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"doc.json"});
+}
+
+TEST(SaveDocumentAtomic, FailureInAMissingFolderCreatesNothing) {
+    ScratchDir dir;
+    const auto path = (dir / "no-such-folder" / "doc.json").string();
+    const SaveResult s = saveDocumentAtomic(Document{}, path);
+    EXPECT_FALSE(s.ok);
+    EXPECT_EQ(s.error, "cannot write " + path + ": No such file or directory");
+    EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(SaveDocumentAtomic, OverAFolderFails) {
+    ScratchDir dir;
+    std::filesystem::create_directory(dir / "sub");
+    const SaveResult s = saveDocumentAtomic(Document{}, (dir / "sub").string());
+    EXPECT_FALSE(s.ok);
+    EXPECT_NE(s.error.find("it is a folder"), std::string::npos) << s.error;
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"sub"});
+}
+
+TEST(SaveDocumentAtomic, UnsaveableDocumentLeavesTheOldFileIntact) {
+    ScratchDir dir;
+    const auto path = (dir / "doc.json").string();
+    writeText(path, "the old contents");
+    Document d;
+    d.curves.push_back(curve(CurveKind::Bezier, {Point(0, 0, 0), Point(std::numeric_limits<double>::quiet_NaN(), 1, 0)}));
+    const SaveResult s = saveDocumentAtomic(d, path);
+    EXPECT_FALSE(s.ok);
+    EXPECT_EQ(s.error, "cannot save " + path + ": curve 0 has a point that is not finite");
+    EXPECT_EQ(readText(path), "the old contents");
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"doc.json"});
+}
+
+TEST(SaveDocumentAtomic, ReadOnlyFolderLeavesTheOldFileIntact) {
+    if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
+    ScratchDir dir;
+    const auto path = (dir / "doc.json").string();
+    writeText(path, "the old contents");
+    std::filesystem::permissions(dir.path(), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+    const SaveResult s = saveDocumentAtomic(Document{}, path);
+    std::filesystem::permissions(dir.path(), std::filesystem::perms::owner_all);
+    EXPECT_FALSE(s.ok);
+    EXPECT_EQ(s.error, "cannot write " + path + ": Permission denied");
+    EXPECT_EQ(readText(path), "the old contents");
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"doc.json"});
+}
+
+// ---- effectiveView ----
+
+TEST(EffectiveView, TheDocumentsViewWhenItHasOne) {
+    Document d;
+    d.view = Box2{{1, 2}, {3, 4}};
+    d.curves.push_back(curve(CurveKind::Bezier, {Point(-100, -100, 0), Point(100, 100, 0)}));
+    EXPECT_EQ(effectiveView(d), (Box2{{1, 2}, {3, 4}}));
+}
+
+TEST(EffectiveView, AllPointsWithTenPercentOfTheLargerExtent) {
+    Document d;
+    d.curves.push_back(curve(CurveKind::Bezier, {Point(0, 0, 0), Point(10, 5, 0)}));
+    d.curves.push_back(curve(CurveKind::Quadratic, {Point(2, 1, 9), Point(3, -1, 9), Point(4, 1, 9)}, 3));
+    const Box2 v = effectiveView(d);
+    EXPECT_DOUBLE_EQ(v.min.x, -1);
+    EXPECT_DOUBLE_EQ(v.min.y, -2);
+    EXPECT_DOUBLE_EQ(v.max.x, 11);
+    EXPECT_DOUBLE_EQ(v.max.y, 6);
+}
+
+TEST(EffectiveView, HiddenCurvesCount) {
+    Document d;
+    Curve c = curve(CurveKind::Bezier, {Point(0, 0, 0), Point(10, 10, 0)});
+    c.hidden = true;
+    d.curves.push_back(c);
+    EXPECT_DOUBLE_EQ(effectiveView(d).max.x, 11);
+}
+
+TEST(EffectiveView, AHorizontalLineGetsHeight) {
+    Document d;
+    d.curves.push_back(curve(CurveKind::Bezier, {Point(0, 3, 0), Point(10, 3, 0)}));
+    const Box2 v = effectiveView(d);
+    EXPECT_DOUBLE_EQ(v.min.y, 2);
+    EXPECT_DOUBLE_EQ(v.max.y, 4);
+}
+
+TEST(EffectiveView, ASinglePointGetsANonEmptyBox) {
+    Document d;
+    d.curves.push_back(curve(CurveKind::Bezier, {Point(3, 4, 0), Point(3, 4, 0)}));
+    EXPECT_EQ(effectiveView(d), (Box2{{2, 3}, {4, 5}}));
+}
+
+TEST(EffectiveView, ASinglePointFarAwayStaysNonEmpty) {
+    Document d;
+    d.curves.push_back(curve(CurveKind::Bezier, {Point(1e60, -1e60, 0), Point(1e60, -1e60, 0)}));
+    const Box2 v = effectiveView(d);
+    EXPECT_LT(v.min.x, v.max.x);
+    EXPECT_LT(v.min.y, v.max.y);
+    EXPECT_LT(v.min.x, 1e60);
+    EXPECT_GT(v.max.x, 1e60);
+}
+
+TEST(EffectiveView, NoPointsAtAll) {
+    EXPECT_EQ(effectiveView(Document{}), (Box2{{-1, -1}, {1, 1}}));
+}
+
+}  // namespace
