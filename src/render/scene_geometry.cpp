@@ -293,7 +293,9 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
             if (!visible(i) || curves[i].kind != CurveKind::Hermite) continue;
             const std::vector<Point> handles = hermiteHandlePositions(curves[i]);
             for (size_t k = 0; k < handles.size(); ++k) {
-                addLine(lines, px(view, curves[i].points[k]), px(view, handles[k]));
+                // The whole gradient line through the knot; the forward end (the draggable handle) is marked.
+                const Point back = 2.0 * curves[i].points[k] - handles[k];
+                addLine(lines, px(view, back), px(view, handles[k]));
                 ends.markers.push_back({glm::vec2(px(view, handles[k])), r - 0.5f, MarkerShape::Diamond, pal.handle, pal.background, 1});
             }
         }

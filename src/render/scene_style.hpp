@@ -17,7 +17,7 @@ struct Layers {
     bool points = true;         // knots (on the curve: filled discs) and control points (off it: hollow squares)
     bool polygon = true;        // Bezier kinds: the control polygon, thin and dashed
     bool construction = false;  // Bezier kinds: de Casteljau's construction at mu and the point P(mu)
-    bool tangents = true;       // Hermite: gradient handles from each knot to knot + gradient / 3
+    bool tangents = true;       // Hermite: gradient lines knot -+ gradient / 3, the handle (knot + gradient / 3) marked
     bool grid = true;           // grid lines, axes and numeric labels
     bool operator==(const Layers&) const = default;
 };

@@ -1,0 +1,160 @@
+// Scene geometry without GL: flattening in pixel space meets the tolerance, handles sit at knot + gradient / 3,
+// markers tell knots from control points, and the construction uses the patch holding mu * k.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "curves/curve.hpp"
+#include "render/scene_geometry.hpp"
+
+namespace splinelab {
+namespace {
+
+Curve bezier(std::vector<Point> pts, CurveKind kind = CurveKind::Bezier) {
+    Curve c;
+    c.kind = kind;
+    c.points = std::move(pts);
+    return c;
+}
+
+// Independent de Casteljau, so the test does not trust the code it checks.
+Point casteljau(std::vector<Point> p, double t) {
+    for (size_t n = p.size(); n > 1; --n)
+        for (size_t i = 0; i + 1 < n; ++i) p[i] = (1 - t) * p[i] + t * p[i + 1];
+    return p[0];
+}
+
+double distanceToPolyline(glm::dvec2 q, const std::vector<glm::dvec2>& poly) {
+    double best = 1e300;
+    for (size_t i = 1; i < poly.size(); ++i) {
+        const glm::dvec2 a = poly[i - 1], ab = poly[i] - a;
+        const double len2 = glm::dot(ab, ab);
+        const double h = len2 > 0 ? std::clamp(glm::dot(q - a, ab) / len2, 0.0, 1.0) : 0.0;
+        best = std::min(best, glm::length(q - (a + h * ab)));
+    }
+    return best;
+}
+
+TEST(FlattenToPixels, WithinTheToleranceAtEveryZoom) {
+    const Curve c = bezier({{0, 0, 0}, {1, 3, 0}, {4, -2, 0}, {5, 1, 0}});
+    for (const double zoom : {0.01, 1.0, 100.0, 1e4}) {
+        ViewTransform v = ViewTransform::fit({{0, -1}, {5, 2}}, {1000, 600});
+        v = v.zoomedAbout({500, 300}, zoom);
+        const PixelPolyline poly = flattenToPixels(c, v, 0.25);
+        ASSERT_GE(poly.points.size(), 2u);
+        for (int i = 0; i <= 400; ++i) {
+            const glm::dvec2 truth = v.worldToPixel(casteljau(c.points, i / 400.0));
+            EXPECT_LE(distanceToPolyline(truth, poly.points), 0.25 + 1e-6) << "zoom " << zoom << " at " << i;
+        }
+    }
+}
+
+TEST(FlattenToPixels, RecordsWhereEachPieceStarts) {
+    const Curve c = bezier({{0, 0, 0}, {1, 1, 0}, {2, 1, 0}, {3, 0, 0}, {4, -1, 0}, {5, -1, 0}, {6, 0, 0}},
+                           CurveKind::BezierSpline);
+    const ViewTransform v = ViewTransform::fit({{0, -1}, {6, 1}}, {600, 200});
+    const PixelPolyline poly = flattenToPixels(c, v, 0.25);
+    ASSERT_EQ(poly.pieceStart.size(), 2u);
+    EXPECT_EQ(poly.pieceStart[0], 0);
+    const glm::dvec2 joint = v.worldToPixel(c.points[3]);
+    EXPECT_NEAR(poly.points[poly.pieceStart[1]].x, joint.x, 1e-9);
+    EXPECT_NEAR(poly.points[poly.pieceStart[1]].y, joint.y, 1e-9);
+}
+
+TEST(FlattenToPixels, InvalidCurveGivesNothing) {
+    const Curve c = bezier({{0, 0, 0}, {1, 1, 0}}, CurveKind::BezierSpline);  // needs 3k+1 points
+    EXPECT_TRUE(flattenToPixels(c, ViewTransform{}, 0.25).points.empty());
+}
+
+TEST(StrokeSegments, CarryRunningLengths) {
+    const std::vector<glm::dvec2> poly{{0, 0}, {3, 4}, {3, 10}};
+    const auto segs = strokeSegments(poly);
+    ASSERT_EQ(segs.size(), 2u);
+    EXPECT_FLOAT_EQ(segs[0].s0, 0);
+    EXPECT_FLOAT_EQ(segs[1].s0, 5);
+}
+
+TEST(HermiteHandles, AtKnotPlusGradientOverThree) {
+    Curve c;
+    c.kind = CurveKind::Hermite;
+    c.points = {{0, 0, 0}, {4, 2, 0}, {8, 0, 0}};
+    c.tangents = {Point(3, 6, 0), std::nullopt, std::nullopt};
+    const Point h0 = hermiteHandlePosition(c, 0);
+    EXPECT_DOUBLE_EQ(h0.x, 1);
+    EXPECT_DOUBLE_EQ(h0.y, 2);
+    const Point h1 = hermiteHandlePosition(c, 1);  // central difference (8 - 0, 0 - 0) / 2 = (4, 0)
+    EXPECT_DOUBLE_EQ(h1.x, 4 + 4.0 / 3);
+    EXPECT_DOUBLE_EQ(h1.y, 2);
+    const Point g = gradientFromHandle(c.points[0], h0);
+    EXPECT_DOUBLE_EQ(g.x, 3);
+    EXPECT_DOUBLE_EQ(g.y, 6);
+    EXPECT_TRUE(hermiteHandlePositions(bezier({{0, 0, 0}, {1, 1, 0}})).empty());
+}
+
+TEST(OnCurvePoints, KnotsVersusControlPoints) {
+    const Curve b = bezier({{0, 0, 0}, {1, 1, 0}, {2, 1, 0}, {3, 0, 0}});
+    EXPECT_TRUE(isOnCurvePoint(b, 0));
+    EXPECT_FALSE(isOnCurvePoint(b, 1));
+    EXPECT_FALSE(isOnCurvePoint(b, 2));
+    EXPECT_TRUE(isOnCurvePoint(b, 3));
+    const Curve s = bezier({{0, 0, 0}, {1, 1, 0}, {2, 1, 0}, {3, 0, 0}, {4, -1, 0}, {5, -1, 0}, {6, 0, 0}},
+                           CurveKind::BezierSpline);
+    EXPECT_TRUE(isOnCurvePoint(s, 3));
+    EXPECT_FALSE(isOnCurvePoint(s, 4));
+    Curve q = bezier({{0, 0, 0}, {1, 1, 0}, {2, 0, 0}}, CurveKind::Quadratic);
+    EXPECT_TRUE(isOnCurvePoint(q, 1));
+}
+
+TEST(ConstructionPatch, ChainUsesThePatchHoldingMuTimesK) {
+    const Curve s = bezier({{0, 0, 0}, {1, 1, 0}, {2, 1, 0}, {3, 0, 0}, {4, -1, 0}, {5, -1, 0}, {6, 0, 0}},
+                           CurveKind::BezierSpline);
+    const auto a = constructionPatch(s, 0.25);  // mu k = 0.5: patch 0 at 0.5
+    ASSERT_TRUE(a);
+    EXPECT_DOUBLE_EQ(a->localMu, 0.5);
+    EXPECT_EQ(a->ctrl.front(), s.points[0]);
+    const auto b = constructionPatch(s, 0.75);  // mu k = 1.5: patch 1 at 0.5
+    ASSERT_TRUE(b);
+    EXPECT_DOUBLE_EQ(b->localMu, 0.5);
+    EXPECT_EQ(b->ctrl.front(), s.points[3]);
+    const auto e = constructionPatch(s, 1.0);  // the end belongs to the last patch
+    ASSERT_TRUE(e);
+    EXPECT_DOUBLE_EQ(e->localMu, 1.0);
+    EXPECT_EQ(e->ctrl.back(), s.points[6]);
+    Curve h;
+    h.kind = CurveKind::Hermite;
+    h.points = {{0, 0, 0}, {1, 0, 0}};
+    EXPECT_FALSE(constructionPatch(h, 0.5));
+}
+
+TEST(SceneGeometry, LayersSwitchItemsOff) {
+    const std::vector<Curve> curves{bezier({{0, 0, 0}, {1, 1, 0}, {2, 0, 0}})};
+    const ViewTransform v = ViewTransform::fit({{0, 0}, {2, 1}}, {200, 100});
+    SceneStyle style;
+    style.layers = Layers{false, false, false, false, false, false};
+    EXPECT_TRUE(buildSceneGeometry(curves, v, style).items.empty());
+    style.layers.curve = true;
+    const SceneGeometry g = buildSceneGeometry(curves, v, style);
+    ASSERT_EQ(g.items.size(), 1u);
+    EXPECT_TRUE(std::holds_alternative<CurveStrokeRef>(g.items[0]));
+}
+
+TEST(SceneGeometry, HiddenCurvesAreNotDrawn) {
+    std::vector<Curve> curves{bezier({{0, 0, 0}, {1, 1, 0}, {2, 0, 0}})};
+    curves[0].hidden = true;
+    SceneStyle style;
+    style.layers = Layers{true, true, true, true, true, false};
+    EXPECT_TRUE(buildSceneGeometry(curves, ViewTransform::fit({{0, 0}, {2, 1}}, {200, 100}), style).items.empty());
+}
+
+TEST(Palette, ThemesDifferAndCurvesAreDistinct) {
+    const Palette& light = paletteFor(Theme::Light);
+    const Palette& dark = paletteFor(Theme::Dark);
+    EXPECT_NE(light.background, dark.background);
+    for (size_t i = 0; i < light.curves.size(); ++i)
+        for (size_t j = i + 1; j < light.curves.size(); ++j) EXPECT_NE(light.curves[i], light.curves[j]);
+}
+
+}  // namespace
+}  // namespace splinelab
