@@ -5,9 +5,10 @@ add_executable(splinelab
   export_command.cpp
   render_command.cpp
   headless_ui.cpp
-  stubs_render_editor.cpp
+  editor_window.cpp
+  editor_panels.cpp
 )
 target_include_directories(splinelab PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(splinelab PRIVATE SPLINELAB_VERSION="${PROJECT_VERSION}")
-target_link_libraries(splinelab PRIVATE splinelab_io splinelab_curves CLI11::CLI11)
+target_link_libraries(splinelab PRIVATE splinelab_editor splinelab_io splinelab_curves CLI11::CLI11)
 target_link_libraries(splinelab PRIVATE splinelab_render splinelab_platform splinelab_png splinelab_imgui_gl splinelab_gl)

@@ -1,0 +1,61 @@
+// Reads the tour description and loads each stop's bundled document through the document loader.
+#include "app/editor/tour.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace splinelab {
+
+bool layersFromList(std::string_view list, Layers& layers) {
+    Layers l{false, false, false, false, false, false};
+    size_t start = 0;
+    while (start <= list.size()) {
+        const size_t comma = std::min(list.find(',', start), list.size());
+        const std::string_view name = list.substr(start, comma - start);
+        if (name == "curve") l.curve = true;
+        else if (name == "points") l.points = true;
+        else if (name == "polygon") l.polygon = true;
+        else if (name == "construction") l.construction = true;
+        else if (name == "tangents") l.tangents = true;
+        else if (name == "grid") l.grid = true;
+        else return false;
+        start = comma + 1;
+    }
+    layers = l;
+    return true;
+}
+
+TourResult parseTour(std::string_view text, const BundledLookup& lookup) {
+    using nlohmann::json;
+    TourResult r;
+    const json j = json::parse(text, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) return {{}, "tour.json: not a JSON object"};
+    if (!j.contains("splinelab-tour") || j["splinelab-tour"] != 1) return {{}, "tour.json: expected \"splinelab-tour\": 1"};
+    if (!j.contains("stops") || !j["stops"].is_array()) return {{}, "tour.json: stops: expected an array"};
+    for (size_t i = 0; i < j["stops"].size(); ++i) {
+        const json& s = j["stops"][i];
+        const std::string place = "tour.json: stops[" + std::to_string(i) + "]";
+        if (!s.is_object() || !s.contains("document") || !s["document"].is_string())
+            return {{}, place + ".document: expected a string"};
+        TourStop stop;
+        stop.sourceName = s["document"].get<std::string>();
+        stop.title = s.value("title", stop.sourceName);
+        stop.text = s.value("text", "");
+        if (s.contains("show") && (!s["show"].is_string() || !layersFromList(s["show"].get<std::string>(), stop.layers)))
+            return {{}, place + ".show: expected a comma list of curve, points, polygon, construction, tangents, grid"};
+        if (s.contains("mu")) {
+            if (!s["mu"].is_number() || !(s["mu"].get<double>() >= 0 && s["mu"].get<double>() <= 1))
+                return {{}, place + ".mu: expected a number in [0, 1]"};
+            stop.mu = s["mu"].get<double>();
+        }
+        const std::optional<std::string_view> docText = lookup(stop.sourceName);
+        if (!docText) return {{}, place + ".document: no bundled document " + stop.sourceName};
+        LoadResult loaded = parseDocument(*docText, stop.sourceName);
+        if (!loaded.document) return {{}, loaded.error};
+        stop.document = std::move(*loaded.document);
+        r.stops.push_back(std::move(stop));
+    }
+    if (r.stops.empty()) return {{}, "tour.json: no stops"};
+    return r;
+}
+
+}  // namespace splinelab

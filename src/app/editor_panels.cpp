@@ -1,0 +1,602 @@
+// The editor's panels in Dear ImGui, acting on EditorState through its tools (every edit one undo step).
+//
+// [SECTION] Help text
+// [SECTION] Small helpers
+// [SECTION] File and tour panel
+// [SECTION] Curves panel
+// [SECTION] Selected curve: kind, points and gradients
+// [SECTION] mu, the patch's coefficients and the Bernstein weights
+// [SECTION] View settings
+// [SECTION] Dialogs
+// [SECTION] Entry point
+#include "app/editor_panels.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "curves/bezier.hpp"
+#include "curves/hermite.hpp"
+
+namespace splinelab {
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Help text
+// ---------------------------------------------------------------------------------------------------------
+
+const char* editorHelpText() {
+    return "Mouse\n"
+           "  Left-drag a knot, control point or gradient handle    move it (the selection moves together)\n"
+           "  Click                                                 select a point, or a curve by its line\n"
+           "  Shift+click                                           add a point to the selection (again: remove)\n"
+           "  Ctrl while dragging                                   snap to the grid\n"
+           "  Double-click on a curve                               insert a point there (same shape)\n"
+           "  Double-click on empty canvas                          append a point to the selected curve\n"
+           "  Wheel                                                 zoom about the cursor\n"
+           "  Middle-drag, or Space+left-drag                       pan\n"
+           "  Drop a file on the window                             open it\n"
+           "\n"
+           "Keys\n"
+           "  Delete / Backspace     delete the selected points (a selected handle: default gradient)\n"
+           "  Arrows (Shift: x10)    nudge the selection by a pixel\n"
+           "  Escape                 cancel a drag, clear the selection\n"
+           "  F or Home              fit the view to the document\n"
+           "  Tab                    hide or show the panels\n"
+           "  P                      play or pause mu\n"
+           "  PageUp / PageDown      previous / next stop of the lecture tour\n"
+           "  Ctrl+Z                 undo\n"
+           "  Ctrl+Shift+Z, Ctrl+Y   redo\n"
+           "  Ctrl+S                 save (atomically)\n"
+           "  Ctrl+Shift+S           save as\n"
+           "  Ctrl+O                 open\n"
+           "  Ctrl+E                 export (CSV, JSON, SVG, OBJ)\n"
+           "  F1 or ?                this help\n"
+           "  Closing the window with unsaved changes asks first.\n";
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Small helpers
+// ---------------------------------------------------------------------------------------------------------
+
+namespace {
+
+constexpr const char* kFormatNames[] = {"csv", "json", "svg", "obj"};
+constexpr ExportFormat kFormats[] = {ExportFormat::Csv, ExportFormat::Json, ExportFormat::Svg, ExportFormat::Obj};
+
+std::string curveTitle(const Curve& c, int i) {
+    return (c.name.empty() ? "curve " + std::to_string(i) : c.name) + "  (" + std::string(kindName(c.kind)) + ")";
+}
+
+// The kind a curve switches to between interpolating and approximating: its natural counterpart.
+CurveKind switchTarget(CurveKind k) {
+    switch (k) {
+        case CurveKind::Bezier: return CurveKind::Polynomial;
+        case CurveKind::BezierSpline: return CurveKind::Hermite;
+        case CurveKind::Hermite: return CurveKind::BezierSpline;
+        case CurveKind::Polynomial:
+        case CurveKind::Quadratic:
+        case CurveKind::Parabola: return CurveKind::Bezier;
+    }
+    return CurveKind::Bezier;
+}
+
+void openDialog(EditorUi& ui, EditorDialog d) {
+    ui.dialog = d;
+    ui.dialogJustOpened = true;
+}
+
+std::string withExtension(const std::string& path, const char* ext) {
+    if (path.empty()) return std::string("curves.") + ext;
+    return std::filesystem::path(path).replace_extension(ext).string();
+}
+
+// Runs what waited for the unsaved-changes question.
+void runPending(EditorState& s, EditorUi& ui) {
+    const PendingAction p = ui.pending;
+    ui.pending = PendingAction::None;
+    switch (p) {
+        case PendingAction::Quit: ui.quitNow = true; break;
+        case PendingAction::Open:
+            ui.pathField = s.path;
+            openDialog(ui, EditorDialog::Open);
+            break;
+        case PendingAction::OpenPath: openDocument(s, ui.pendingPath); break;
+        case PendingAction::None: break;
+    }
+}
+
+}  // namespace
+
+void requestQuit(EditorState& s, EditorUi& ui) {
+    ui.pending = PendingAction::Quit;
+    if (anyTourStopDirty(s)) openDialog(ui, EditorDialog::Unsaved);
+    else runPending(s, ui);
+}
+
+void requestOpen(EditorState& s, EditorUi& ui, const std::string& path) {
+    ui.pending = path.empty() ? PendingAction::Open : PendingAction::OpenPath;
+    ui.pendingPath = path;
+    if (anyTourStopDirty(s)) openDialog(ui, EditorDialog::Unsaved);
+    else runPending(s, ui);
+}
+
+void requestSaveAs(EditorState& s, EditorUi& ui) {
+    ui.pathField = s.path.empty() ? (std::filesystem::current_path() / "curves.json").string() : s.path;
+    openDialog(ui, EditorDialog::SaveAs);
+}
+
+void requestExport(EditorState& s, EditorUi& ui) {
+    ui.pathField = withExtension(s.path, kFormatNames[ui.exportFormat]);
+    openDialog(ui, EditorDialog::Export);
+}
+
+bool requestSave(EditorState& s, EditorUi& ui) {
+    if (s.path.empty()) {
+        requestSaveAs(s, ui);
+        return false;
+    }
+    return saveDocument(s);
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] File and tour panel
+// ---------------------------------------------------------------------------------------------------------
+
+void filePanel(EditorState& s, EditorUi& ui) {
+    ImGui::TextUnformatted((s.displayName + (s.dirty() ? " *" : "")).c_str());
+    if (ImGui::Button("Save")) requestSave(s, ui);
+    ImGui::SameLine();
+    if (ImGui::Button("Save as")) requestSaveAs(s, ui);
+    ImGui::SameLine();
+    if (ImGui::Button("Open")) requestOpen(s, ui, "");
+    ImGui::SameLine();
+    if (ImGui::Button("Export")) requestExport(s, ui);
+    ImGui::BeginDisabled(!s.history.canUndo());
+    if (ImGui::Button("Undo")) undo(s);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!s.history.canRedo());
+    if (ImGui::Button("Redo")) redo(s);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", s.history.canUndo() ? ("last: " + s.history.undoLabel()).c_str() : "no edits");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("?")) ui.helpVisible = !ui.helpVisible;
+}
+
+void tourPanel(EditorState& s) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const float width = std::min(380.0f, io.DisplaySize.x * 0.4f);
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width - 10, 10), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(width, 0), ImGuiCond_Always);
+    ImGui::Begin("Lecture tour", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoResize);
+    const TourStop& t = s.tour[static_cast<size_t>(s.tourIndex)];
+    ImGui::BeginDisabled(s.tourIndex == 0);
+    if (ImGui::Button("< Previous")) goToTourStop(s, s.tourIndex - 1);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::Text("%d / %d", s.tourIndex + 1, static_cast<int>(s.tour.size()));
+    ImGui::SameLine();
+    ImGui::BeginDisabled(s.tourIndex + 1 >= static_cast<int>(s.tour.size()));
+    if (ImGui::Button("Next >")) goToTourStop(s, s.tourIndex + 1);
+    ImGui::EndDisabled();
+    const TourStop& shown = s.tour[static_cast<size_t>(s.tourIndex)];
+    (void)t;
+    ImGui::Separator();
+    ImGui::TextWrapped("%s", shown.title.c_str());
+    ImGui::Spacing();
+    ImGui::TextWrapped("%s", shown.text.c_str());
+    ImGui::TextDisabled("PageUp / PageDown: previous / next");
+    ImGui::End();
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Curves panel
+// ---------------------------------------------------------------------------------------------------------
+
+void curvesPanel(EditorState& s, EditorUi& ui) {
+    if (!ImGui::CollapsingHeader("Curves", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const int n = static_cast<int>(s.doc.curves.size());
+    ImGui::BeginChild("curve list", ImVec2(0, std::min(6, std::max(n, 1)) * ImGui::GetFrameHeightWithSpacing() + 4), true);
+    for (int i = 0; i < n; ++i) {
+        ImGui::PushID(i);
+        bool visible = !s.doc.curves[static_cast<size_t>(i)].hidden;
+        if (ImGui::Checkbox("##visible", &visible)) setCurveHidden(s, i, !visible);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("show or hide");
+        ImGui::SameLine();
+        if (ImGui::Selectable(curveTitle(s.doc.curves[static_cast<size_t>(i)], i).c_str(), s.style.selectedCurve == i))
+            selectCurve(s, i);
+        ImGui::PopID();
+    }
+    ImGui::EndChild();
+    ImGui::SetNextItemWidth(140);
+    const char* current = kindName(kAllKinds[ui.newCurveKind]).data();
+    if (ImGui::BeginCombo("##newkind", current)) {
+        for (int k = 0; k < 6; ++k)
+            if (ImGui::Selectable(kindName(kAllKinds[k]).data(), k == ui.newCurveKind)) ui.newCurveKind = k;
+        ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Add curve")) addCurve(s, kAllKinds[ui.newCurveKind]);
+    const int sel = s.style.selectedCurve;
+    if (sel < 0 || sel >= n) return;
+    ImGui::SameLine();
+    if (ImGui::Button("Delete curve")) {
+        removeCurve(s, sel);
+        return;
+    }
+    if (ui.renameFieldCurve != sel || (!ImGui::IsAnyItemActive() && ui.renameField != s.doc.curves[static_cast<size_t>(sel)].name)) {
+        ui.renameField = s.doc.curves[static_cast<size_t>(sel)].name;
+        ui.renameFieldCurve = sel;
+    }
+    ImGui::SetNextItemWidth(200);
+    if (ImGui::InputText("name", &ui.renameField, ImGuiInputTextFlags_EnterReturnsTrue) || ImGui::IsItemDeactivatedAfterEdit())
+        renameCurve(s, sel, ui.renameField);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Selected curve: kind, points and gradients
+// ---------------------------------------------------------------------------------------------------------
+
+void kindPanel(EditorState& s, EditorUi& ui, int ci) {
+    const Curve& c = s.doc.curves[static_cast<size_t>(ci)];
+    ImGui::Text("%s: %s", std::string(kindName(c.kind)).c_str(), isInterpolating(c.kind) ? "interpolating" : "approximating");
+    const CurveKind target = switchTarget(c.kind);
+    const std::string to(kindName(target));
+    ImGui::TextUnformatted(isInterpolating(c.kind) ? "Make it approximating:" : "Make it interpolating:");
+    if (ImGui::Button(("keep shape -> " + to).c_str())) changeKind(s, ci, target, true);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the exact conversion: the same curve with other points");
+    ImGui::SameLine();
+    if (ImGui::Button(("keep points -> " + to).c_str())) changeKind(s, ci, target, false);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the same points read as %s: see the difference", to.c_str());
+    ImGui::SetNextItemWidth(140);
+    if (ImGui::BeginCombo("##anykind", kindName(kAllKinds[ui.convertKind]).data())) {
+        for (int k = 0; k < 6; ++k)
+            if (ImGui::Selectable(kindName(kAllKinds[k]).data(), k == ui.convertKind)) ui.convertKind = k;
+        ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("keep shape")) changeKind(s, ci, kAllKinds[ui.convertKind], true);
+    ImGui::SameLine();
+    if (ImGui::Button("keep points")) changeKind(s, ci, kAllKinds[ui.convertKind], false);
+    if (s.doc.curves[static_cast<size_t>(ci)].kind == CurveKind::Hermite) {
+        bool closed = s.doc.curves[static_cast<size_t>(ci)].closed;
+        if (ImGui::Checkbox("closed", &closed)) setCurveClosed(s, ci, closed);
+    }
+}
+
+void pointsPanel(EditorState& s, int ci) {
+    if (!ImGui::CollapsingHeader("Points and gradients", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const Curve& c0 = s.doc.curves[static_cast<size_t>(ci)];
+    const bool hermite = c0.kind == CurveKind::Hermite;
+    const int n = static_cast<int>(c0.points.size());
+    const std::vector<Point> tangents = hermite ? curveTangents(c0) : std::vector<Point>{};
+    const int rows = hermite ? 2 * n : n;
+    ImGui::BeginChild("points", ImVec2(0, std::min(rows, 10) * ImGui::GetFrameHeightWithSpacing() + 4), true);
+    ImGuiListClipper clipper;  // a curve of 100,000 knots draws only the visible rows
+    clipper.Begin(rows);
+    while (clipper.Step()) {
+        for (int row = clipper.DisplayStart; row < clipper.DisplayEnd; ++row) {
+            const Curve& c = s.doc.curves[static_cast<size_t>(ci)];
+            if (static_cast<int>(c.points.size()) != n) break;  // an edit changed the count: next frame
+            const int i = hermite ? row / 2 : row;
+            const bool handle = hermite && row % 2 == 1;
+            ImGui::PushID(row);
+            const PointRef ref{ci, i, handle};
+            const bool selected = isSelected(s, ref);
+            double v[3];
+            const Point p = handle ? tangents[static_cast<size_t>(i)] : c.points[static_cast<size_t>(i)];
+            v[0] = p.x, v[1] = p.y, v[2] = p.z;
+            char label[32];
+            std::snprintf(label, sizeof label, handle ? "P'%d" : "P%d", i);
+            if (ImGui::Selectable(label, selected, 0, ImVec2(44, 0))) s.style.selectedPoints = {ref};
+            ImGui::SameLine();
+            ImGui::SetNextItemWidth(hermite && handle ? -80 : -1);
+            if (ImGui::InputScalarN("##v", ImGuiDataType_Double, v, c.dim, nullptr, nullptr, "%.6g",
+                                    ImGuiInputTextFlags_EnterReturnsTrue))
+                setPoint(s, ref, Point(v[0], v[1], c.dim == 3 ? v[2] : 0.0));
+            if (handle) {
+                ImGui::SameLine();
+                const bool explicitTangent =
+                    static_cast<size_t>(i) < c.tangents.size() && c.tangents[static_cast<size_t>(i)].has_value();
+                if (explicitTangent) {
+                    if (ImGui::SmallButton("default")) setTangentDefault(s, ci, i);
+                } else {
+                    ImGui::TextDisabled("central");
+                }
+            }
+            ImGui::PopID();
+        }
+    }
+    ImGui::EndChild();
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] mu, the patch's coefficients and the Bernstein weights
+// ---------------------------------------------------------------------------------------------------------
+
+struct PatchAtMu {
+    std::vector<Point> ctrl;  // the patch's Bezier form
+    double localMu = 0;
+    int index = 0, count = 0;
+};
+
+// The Bezier piece that mu in [0, 1] over the whole curve falls in (the renderer's rule: piece floor(mu k)).
+std::optional<PatchAtMu> patchAtMu(const Curve& c, double mu) {
+    const std::vector<BezierPiece> pieces = curveBezierPieces(c);
+    if (pieces.empty()) return std::nullopt;
+    const int k = static_cast<int>(pieces.size());
+    const int j = std::min(static_cast<int>(std::floor(mu * k)), k - 1);
+    return PatchAtMu{pieces[static_cast<size_t>(j)].ctrl, mu * k - j, j, k};
+}
+
+void coefficientsPanel(const Curve& c, double mu) {
+    const std::optional<PatchAtMu> patch = patchAtMu(c, mu);
+    if (!patch) return;
+    std::vector<Point> P = patch->ctrl;
+    while (P.size() < 4) P = bezierElevate(P);
+    ImGui::Text("patch %d of %d, local mu = %.4f", patch->index + 1, patch->count, patch->localMu);
+    if (P.size() != 4) {
+        ImGui::TextDisabled("degree %d: not a cubic patch (no a0..a3 form)", static_cast<int>(P.size()) - 1);
+        return;
+    }
+    // The geometry vector (P_i, P'_i, P_i+1, P'_i+1) of the patch's Hermite form: P' = 3 (P1 - P0), 3 (P3 - P2).
+    const Point G[4] = {P[0], 3.0 * (P[1] - P[0]), P[3], 3.0 * (P[3] - P[2])};
+    const Mat4 Hinv = hermiteInverseMatrix();
+    const char* gNames[4] = {"P_i", "P'_i", "P_i+1", "P'_i+1"};
+    ImGui::TextUnformatted("(a0 a1 a2 a3)^T = H^-1 (P_i P'_i P_i+1 P'_i+1)^T");
+    if (ImGui::BeginTable("coeffs", 9, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_BordersInnerV)) {
+        for (int r = 0; r < 4; ++r) {
+            ImGui::TableNextRow();
+            Point a(0.0);
+            for (int k = 0; k < 4; ++k) a += Hinv[static_cast<size_t>(r)][static_cast<size_t>(k)] * G[k];
+            ImGui::TableNextColumn();
+            ImGui::Text("a%d =", r);
+            for (int k = 0; k < 4; ++k) {
+                ImGui::TableNextColumn();
+                ImGui::Text("%3.0f", Hinv[static_cast<size_t>(r)][static_cast<size_t>(k)]);
+            }
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(gNames[r]);
+            ImGui::TableNextColumn();
+            ImGui::Text("(%.4g, %.4g)", G[r].x, G[r].y);
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted("->");
+            ImGui::TableNextColumn();
+            ImGui::Text("(%.4g, %.4g)", a.x, a.y);
+        }
+        ImGui::EndTable();
+    }
+}
+
+void bernsteinPlot(const Curve& c, double mu) {
+    const std::optional<PatchAtMu> patch = patchAtMu(c, mu);
+    if (!patch) return;
+    const int n = static_cast<int>(patch->ctrl.size()) - 1;
+    const std::vector<double> w = bernsteinWeights(n, patch->localMu);
+    ImGui::Text("Bernstein weights of degree %d at mu = %.3f (they sum to 1)", n, patch->localMu);
+    const ImVec2 size(ImGui::GetContentRegionAvail().x, 110);
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("bernstein", size);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), ImGui::GetColorU32(ImGuiCol_Border));
+    auto at = [&](double x, double y) {
+        return ImVec2(origin.x + 4 + static_cast<float>(x) * (size.x - 8), origin.y + size.y - 4 - static_cast<float>(y) * (size.y - 8));
+    };
+    constexpr int kSamples = 64;
+    for (int i = 0; i <= n; ++i) {
+        const float hue = n > 0 ? static_cast<float>(i) / (n + 1) : 0.0f;
+        float r, g, b;
+        ImGui::ColorConvertHSVtoRGB(hue, 0.75f, 0.8f, r, g, b);
+        const ImU32 col = ImGui::GetColorU32(ImVec4(r, g, b, 1));
+        ImVec2 pts[kSamples + 1];
+        for (int k = 0; k <= kSamples; ++k) {
+            const double x = static_cast<double>(k) / kSamples;
+            pts[k] = at(x, bernsteinWeight(n, i, x));
+        }
+        dl->AddPolyline(pts, kSamples + 1, col, 0, 1.5f);
+        dl->AddCircleFilled(at(patch->localMu, w[static_cast<size_t>(i)]), 3.5f, col);
+    }
+    dl->AddLine(at(patch->localMu, 0), at(patch->localMu, 1), ImGui::GetColorU32(ImGuiCol_Text), 1.0f);
+    std::string values;
+    for (int i = 0; i <= n && i < 12; ++i) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%sB%d=%.3f", i ? "  " : "", i, w[static_cast<size_t>(i)]);
+        values += buf;
+    }
+    ImGui::TextWrapped("%s", values.c_str());
+}
+
+void muPanel(EditorState& s) {
+    if (!ImGui::CollapsingHeader("mu and de Casteljau", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const double lo = 0, hi = 1;
+    ImGui::SetNextItemWidth(-70);
+    ImGui::SliderScalar("##mu", ImGuiDataType_Double, &s.style.mu, &lo, &hi, "mu = %.3f");
+    ImGui::SameLine();
+    if (ImGui::Button(s.playing ? "Pause" : "Play", ImVec2(60, 0))) {
+        s.playing = !s.playing;
+        if (s.playing) s.style.layers.construction = true;
+    }
+    const int ci = s.style.selectedCurve;
+    if (ci < 0 || ci >= static_cast<int>(s.doc.curves.size())) {
+        ImGui::TextDisabled("select a curve to see its patch at mu");
+        return;
+    }
+    const Curve& c = s.doc.curves[static_cast<size_t>(ci)];
+    if (curveProblem(c)) return;
+    coefficientsPanel(c, s.style.mu);
+    bernsteinPlot(c, s.style.mu);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] View settings
+// ---------------------------------------------------------------------------------------------------------
+
+void viewPanel(EditorState& s) {
+    if (!ImGui::CollapsingHeader("Layers and drawing")) return;
+    Layers& L = s.style.layers;
+    ImGui::Checkbox("curve", &L.curve);
+    ImGui::SameLine();
+    ImGui::Checkbox("points", &L.points);
+    ImGui::SameLine();
+    ImGui::Checkbox("polygon", &L.polygon);
+    ImGui::Checkbox("construction", &L.construction);
+    ImGui::SameLine();
+    ImGui::Checkbox("tangents", &L.tangents);
+    ImGui::SameLine();
+    ImGui::Checkbox("grid", &L.grid);
+    const double tlo = 0.01, thi = 5;
+    ImGui::SliderScalar("tolerance px", ImGuiDataType_Double, &s.style.tolerancePx, &tlo, &thi, "%.3f",
+                        ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("line width px", &s.style.lineWidthPx, 0.5f, 12.0f, "%.1f");
+    int theme = s.style.theme == Theme::Dark ? 1 : 0;
+    ImGui::RadioButton("light", &theme, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("dark", &theme, 1);
+    s.style.theme = theme == 1 ? Theme::Dark : Theme::Light;
+    if (ImGui::Button("Fit view (F)")) fitView(s);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Dialogs
+// ---------------------------------------------------------------------------------------------------------
+
+bool pathDialog(const char* title, EditorUi& ui, const char* action, bool withFormat) {
+    bool accepted = false;
+    if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        if (withFormat) {
+            for (int k = 0; k < 4; ++k) {
+                if (k) ImGui::SameLine();
+                if (ImGui::RadioButton(kFormatNames[k], ui.exportFormat == k)) {
+                    ui.exportFormat = k;
+                    ui.pathField = std::filesystem::path(ui.pathField).replace_extension(kFormatNames[k]).string();
+                }
+            }
+        }
+        if (ui.dialogJustOpened) ImGui::SetKeyboardFocusHere();
+        ui.dialogJustOpened = false;
+        ImGui::SetNextItemWidth(460);
+        if (ImGui::InputText("##path", &ui.pathField, ImGuiInputTextFlags_EnterReturnsTrue)) accepted = true;
+        if (ImGui::Button(action)) accepted = true;
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+            ui.dialog = EditorDialog::None;
+            ImGui::CloseCurrentPopup();
+        }
+        if (accepted) {
+            ui.dialog = EditorDialog::None;
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+    return accepted;
+}
+
+void dialogs(EditorState& s, EditorUi& ui) {
+    const char* names[] = {"", "Save as", "Open", "Export", "Unsaved changes"};
+    const char* name = names[static_cast<int>(ui.dialog)];
+    if (ui.dialog != EditorDialog::None && !ImGui::IsPopupOpen(name)) ImGui::OpenPopup(name);
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.4f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    switch (ui.dialog) {
+        case EditorDialog::SaveAs:
+            if (pathDialog(name, ui, "Save", false) && saveDocumentAs(s, ui.pathField) && ui.pending != PendingAction::None)
+                runPending(s, ui);
+            break;
+        case EditorDialog::Open:
+            if (pathDialog(name, ui, "Open", false)) openDocument(s, ui.pathField);
+            break;
+        case EditorDialog::Export:
+            if (pathDialog(name, ui, "Export", true)) exportTo(s, ui.pathField, kFormats[ui.exportFormat]);
+            break;
+        case EditorDialog::Unsaved:
+            if (ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+                ImGui::TextUnformatted(s.dirty() ? (s.displayName + " has unsaved changes.").c_str()
+                                                 : "A stop of the tour has unsaved changes.");
+                if (s.dirty()) {
+                    if (ImGui::Button(s.path.empty() ? "Save as..." : "Save")) {
+                        ImGui::CloseCurrentPopup();
+                        ui.dialog = EditorDialog::None;
+                        if (s.path.empty()) requestSaveAs(s, ui);  // the pending action runs after saving
+                        else if (saveDocument(s)) runPending(s, ui);
+                    }
+                    ImGui::SameLine();
+                }
+                if (ImGui::Button("Discard changes")) {
+                    ImGui::CloseCurrentPopup();
+                    ui.dialog = EditorDialog::None;
+                    runPending(s, ui);
+                }
+                ImGui::SameLine();
+                if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+                    ImGui::CloseCurrentPopup();
+                    ui.dialog = EditorDialog::None;
+                    ui.pending = PendingAction::None;
+                }
+                ImGui::EndPopup();
+            }
+            break;
+        case EditorDialog::None: break;
+    }
+}
+
+void helpWindow(EditorUi& ui) {
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    ImGui::Begin("Help: gestures and shortcuts", &ui.helpVisible, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextUnformatted(editorHelpText());
+    ImGui::End();
+}
+
+void statusLine(const EditorState& s) {
+    if (s.status.text.empty()) return;
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(10, io.DisplaySize.y - 10), ImGuiCond_Always, ImVec2(0, 1));
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    ImGui::Begin("##status", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
+    if (s.status.error) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.84f, 0.19f, 0.15f, 1));
+    ImGui::TextUnformatted(s.status.text.c_str());
+    if (s.status.error) ImGui::PopStyleColor();
+    ImGui::End();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Entry point
+// ---------------------------------------------------------------------------------------------------------
+
+void drawEditorPanels(EditorState& s, EditorUi& ui) {
+    if (ui.panelsVisible) {
+        const ImGuiIO& io = ImGui::GetIO();
+        ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+        // As tall as its contents, never taller than the window (then it scrolls).
+        ImGui::SetNextWindowSizeConstraints(ImVec2(420, 0), ImVec2(420, std::max(100.0f, io.DisplaySize.y - 60)));
+        ImGui::SetNextWindowBgAlpha(0.92f);
+        ImGui::Begin("splinelab", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize);
+        filePanel(s, ui);
+        curvesPanel(s, ui);
+        const int ci = s.style.selectedCurve;
+        if (ci >= 0 && ci < static_cast<int>(s.doc.curves.size())) {
+            if (ImGui::CollapsingHeader("Kind", ImGuiTreeNodeFlags_DefaultOpen)) kindPanel(s, ui, ci);
+            if (s.style.selectedCurve == ci && ci < static_cast<int>(s.doc.curves.size())) pointsPanel(s, ci);
+        }
+        muPanel(s);
+        viewPanel(s);
+        ImGui::End();
+        if (s.tourIndex >= 0 && s.tourIndex < static_cast<int>(s.tour.size())) tourPanel(s);
+        statusLine(s);
+    }
+    if (ui.helpVisible) helpWindow(ui);
+    if (!ui.headless) dialogs(s, ui);
+}
+
+}  // namespace splinelab

@@ -1,0 +1,45 @@
+// The editor's Dear ImGui panels: curves, kind switch, mu, layers, numbers, patch coefficients, Bernstein
+// weights, files, tour, help, and the dialogs. Drawn by the window and, headless, by `render --show ui`.
+#pragma once
+
+#include <string>
+
+#include "app/editor/editor_state.hpp"
+
+namespace splinelab {
+
+enum class EditorDialog { None, SaveAs, Open, Export, Unsaved };
+enum class PendingAction { None, Quit, Open, OpenPath };  // what waits for the unsaved-changes answer
+
+// What the panels show and ask, beside the editor's state.
+struct EditorUi {
+    bool panelsVisible = true;    // Tab
+    bool helpVisible = false;     // F1 or ?
+    bool headless = false;        // render --show ui: a picture, nothing is acted on
+    EditorDialog dialog = EditorDialog::None;
+    PendingAction pending = PendingAction::None;
+    std::string pendingPath;      // for PendingAction::OpenPath (a dropped file)
+    bool quitNow = false;         // set when the window may close
+    std::string pathField;        // the dialogs' text field
+    int exportFormat = 0;         // csv, json, svg, obj
+    int newCurveKind = 2;         // index into kAllKinds (hermite)
+    int convertKind = 0;
+    std::string renameField;
+    int renameFieldCurve = -1;
+    bool dialogJustOpened = false;
+};
+
+// Between ImGui::NewFrame() and ImGui::Render(): the panels (when visible), the help, the open dialog.
+void drawEditorPanels(EditorState& s, EditorUi& ui);
+
+// Requests from the window's shortcuts; each asks about unsaved changes first where it would lose them.
+void requestQuit(EditorState& s, EditorUi& ui);
+void requestOpen(EditorState& s, EditorUi& ui, const std::string& path);  // empty path: the Open dialog
+void requestSaveAs(EditorState& s, EditorUi& ui);
+void requestExport(EditorState& s, EditorUi& ui);
+bool requestSave(EditorState& s, EditorUi& ui);  // Save, or Save as when the document has no file yet
+
+// Every gesture and shortcut, as the help window lists them (also for the README).
+const char* editorHelpText();
+
+}  // namespace splinelab
