@@ -12,3 +12,5 @@ target_include_directories(splinelab PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(splinelab PRIVATE SPLINELAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(splinelab PRIVATE splinelab_editor splinelab_io splinelab_curves CLI11::CLI11)
 target_link_libraries(splinelab PRIVATE splinelab_render splinelab_platform splinelab_png splinelab_imgui_gl splinelab_gl)
+# At the top of the build folder, where the README's first command (./build/splinelab) finds it.
+set_target_properties(splinelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -15,7 +15,9 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <vector>
@@ -52,6 +54,16 @@ struct InputEvent {
 
 struct EventQueue {
     std::vector<InputEvent> events;
+    // The cursor as the last motion event left it. glfwGetCursorPos asks the X server for the position now,
+    // which, when a press, a move and a release arrive in one frame, is already past the press.
+    glm::dvec2 cursor{0, 0};
+    // Dear ImGui 1.86 reads key state once per frame: a key pressed and released within one frame would never
+    // be seen down. Such releases reach ImGui only after the next NewFrame (see forwardDeferredReleases).
+    std::vector<int> pressedThisFrame;
+    struct Release {
+        int key, scancode, mods;
+    };
+    std::vector<Release> deferredReleases;
 };
 
 EventQueue& queueOf(GLFWwindow* w) { return *static_cast<EventQueue*>(glfwGetWindowUserPointer(w)); }
@@ -65,12 +77,13 @@ glm::dvec2 cursorOf(GLFWwindow* w) {
 void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
     ImGui_ImplGlfw_MouseButtonCallback(w, button, action, mods);
     InputEvent e{InputEvent::Button};
-    e.button = button, e.action = action, e.mods = mods, e.pos = cursorOf(w);
+    e.button = button, e.action = action, e.mods = mods, e.pos = queueOf(w).cursor;
     queueOf(w).events.push_back(std::move(e));
 }
 void onCursor(GLFWwindow* w, double x, double y) {
     InputEvent e{InputEvent::Move};
     e.pos = {x, y};
+    queueOf(w).cursor = e.pos;
     queueOf(w).events.push_back(std::move(e));
 }
 void onScroll(GLFWwindow* w, double dx, double dy) {
@@ -80,7 +93,12 @@ void onScroll(GLFWwindow* w, double dx, double dy) {
     queueOf(w).events.push_back(std::move(e));
 }
 void onKey(GLFWwindow* w, int key, int scancode, int action, int mods) {
-    ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+    EventQueue& q = queueOf(w);
+    if (action == GLFW_PRESS) q.pressedThisFrame.push_back(key);
+    if (action == GLFW_RELEASE && std::find(q.pressedThisFrame.begin(), q.pressedThisFrame.end(), key) != q.pressedThisFrame.end())
+        q.deferredReleases.push_back({key, scancode, mods});
+    else
+        ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
     InputEvent e{InputEvent::Key};
     e.key = key, e.action = action, e.mods = mods;
     queueOf(w).events.push_back(std::move(e));
@@ -97,6 +115,14 @@ void onDrop(GLFWwindow* w, int count, const char** paths) {
         if (paths[i]) e.paths.emplace_back(paths[i]);
     queueOf(w).events.push_back(std::move(e));
 }
+// After ImGui::NewFrame has seen this frame's presses.
+void forwardDeferredReleases(GLFWwindow* w, EventQueue& q) {
+    q.pressedThisFrame.clear();
+    std::vector<EventQueue::Release> releases = std::move(q.deferredReleases);
+    q.deferredReleases.clear();
+    for (const EventQueue::Release& r : releases) ImGui_ImplGlfw_KeyCallback(w, r.key, r.scancode, GLFW_RELEASE, r.mods);
+}
+
 void onFocus(GLFWwindow* w, int focused) { ImGui_ImplGlfw_WindowFocusCallback(w, focused); }
 void onCursorEnter(GLFWwindow* w, int entered) { ImGui_ImplGlfw_CursorEnterCallback(w, entered); }
 
@@ -123,7 +149,7 @@ double now() {
 }
 
 void handleCanvasEvent(EditorState& s, EditorUi& ui, CanvasInput& in, const InputEvent& e, glm::dvec2 scale,
-                       GLFWwindow* w) {
+                       GLFWwindow* w, glm::dvec2 cursor) {
     const ImGuiIO& io = ImGui::GetIO();
     const bool overUi = io.WantCaptureMouse || ui.dialog != EditorDialog::None;
     const glm::dvec2 pixel = e.pos * scale;  // framebuffer pixels, as the ViewTransform
@@ -175,7 +201,7 @@ void handleCanvasEvent(EditorState& s, EditorUi& ui, CanvasInput& in, const Inpu
             return;
         case InputEvent::Scroll:
             if (overUi || e.pos.y == 0) return;
-            zoomAt(s, cursorOf(w) * scale, std::pow(1.15, e.pos.y));
+            zoomAt(s, cursor * scale, std::pow(1.15, e.pos.y));
             return;
         default: return;
     }
@@ -333,6 +359,8 @@ int runEditor(const EditorArgs& args) {
     glfwSetDropCallback(w, onDrop);
     glfwSetWindowFocusCallback(w, onFocus);
     glfwSetCursorEnterCallback(w, onCursorEnter);
+    queue.cursor = cursorOf(w);
+    glm::dvec2 cursor = queue.cursor;  // where the events processed so far left the cursor
 
     EditorUi ui;
     CanvasInput input;
@@ -365,6 +393,7 @@ int runEditor(const EditorArgs& args) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
+        forwardDeferredReleases(w, queue);
         std::vector<InputEvent> events = std::move(queue.events);
         queue.events.clear();
         for (const InputEvent& e : events) {
@@ -372,7 +401,8 @@ int runEditor(const EditorArgs& args) {
             else if (e.type == InputEvent::Drop) {
                 if (!e.paths.empty()) requestOpen(s, ui, e.paths.front());
             } else {
-                handleCanvasEvent(s, ui, input, e, scale, w);
+                if (e.type == InputEvent::Move) cursor = e.pos;
+                handleCanvasEvent(s, ui, input, e, scale, w, cursor);
             }
         }
         const double t = now();
