@@ -15,7 +15,12 @@ double binomial(int n, int k) {
 
 double bernsteinWeight(int n, int i, double mu) {
     if (i < 0 || i > n) return 0.0;
-    return binomial(n, i) * std::pow(mu, i) * std::pow(1.0 - mu, n - i);
+    if (n <= 60) return binomial(n, i) * std::pow(mu, i) * std::pow(1.0 - mu, n - i);
+    // Large degrees: in logarithms, so that a huge binomial times tiny powers does not overflow to inf * 0.
+    if (mu <= 0.0) return i == 0 ? 1.0 : 0.0;
+    if (mu >= 1.0) return i == n ? 1.0 : 0.0;
+    const double logC = std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0);
+    return std::exp(logC + i * std::log(mu) + (n - i) * std::log1p(-mu));
 }
 
 std::vector<double> bernsteinWeights(int n, double mu) {

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <glm/geometric.hpp>
+
 #include "curves/bezier.hpp"
 #include "curves/cubic.hpp"
 #include "curves/hermite.hpp"
@@ -64,6 +66,13 @@ std::optional<std::string> curveProblem(const Curve& c) {
         case CurveKind::Polynomial:
         case CurveKind::Hermite:
             if (n < 2) return kind + " needs at least 2 points, got " + std::to_string(n);
+            if (c.kind == CurveKind::Polynomial && n > kMaxPolynomialKnots)
+                return "polynomial through more than " + std::to_string(kMaxPolynomialKnots) + " knots (got " +
+                       std::to_string(n) + "): at equispaced knots its values cannot be computed to any useful "
+                       "accuracy; use hermite or bezier-spline";
+            if (c.kind == CurveKind::Bezier && n > kMaxBezierPoints)
+                return "bezier of more than " + std::to_string(kMaxBezierPoints) + " points (got " + std::to_string(n) +
+                       "); use bezier-spline";
             break;
         case CurveKind::BezierSpline:
             if (n < 4 || (n - 1) % 3 != 0) return kind + " needs 3k+1 points (k >= 1), got " + std::to_string(n);
@@ -117,6 +126,17 @@ std::vector<Point> curveTangents(const Curve& c) {
 
 namespace {
 
+// One knot's gradient, in O(1): evaluating a patch of a long spline must not resolve every gradient.
+Point tangentAt(const Curve& c, size_t i) {
+    if (i < c.tangents.size() && c.tangents[i]) return *c.tangents[i];
+    const std::span<const Point> K(c.points);
+    const size_t n = K.size();
+    if (c.closed) return (K[(i + 1) % n] - K[(i + n - 1) % n]) / 2.0;
+    if (i == 0) return K[1] - K[0];
+    if (i == n - 1) return K[n - 1] - K[n - 2];
+    return (K[i + 1] - K[i - 1]) / 2.0;
+}
+
 // Patch index and local parameter for piecewise kinds with unit-length patches on [0, count].
 std::pair<int, double> patchAt(double t, int count) {
     if (count <= 0) return {0, 0.0};
@@ -140,10 +160,9 @@ Point curveEval(const Curve& c, double t) {
         case CurveKind::Hermite: {
             const int count = hermitePatchCount(static_cast<int>(n), c.closed);
             if (count == 0) return c.points[0];
-            const std::vector<Point> tan = curveTangents(c);
             const auto [j, mu] = patchAt(t, count);
             const size_t a = static_cast<size_t>(j), b = (a + 1) % n;
-            return hermitePatchCoeffs(c.points[a], tan[a], c.points[b], tan[b]).eval(mu);
+            return hermitePatchCoeffs(c.points[a], tangentAt(c, a), c.points[b], tangentAt(c, b)).eval(mu);
         }
         case CurveKind::Quadratic:
             if (n != 3) break;
@@ -170,10 +189,9 @@ Point curveDeriv(const Curve& c, double t) {
         }
         case CurveKind::Hermite: {
             const int count = hermitePatchCount(static_cast<int>(n), c.closed);
-            const std::vector<Point> tan = curveTangents(c);
             const auto [j, mu] = patchAt(t, count);
             const size_t a = static_cast<size_t>(j), b = (a + 1) % n;
-            return hermitePatchCoeffs(c.points[a], tan[a], c.points[b], tan[b]).deriv(mu);
+            return hermitePatchCoeffs(c.points[a], tangentAt(c, a), c.points[b], tangentAt(c, b)).deriv(mu);
         }
         case CurveKind::Quadratic: {
             if (n != 3) break;
@@ -257,7 +275,19 @@ std::vector<BezierPiece> curveBezierPieces(const Curve& c) {
             }
             break;
         }
-        case CurveKind::Polynomial: pieces.push_back({polynomialToBezier(c.points), 0.0, 1.0}); break;
+        case CurveKind::Polynomial: {
+            // One piece per knot interval, so that every knot is a joint.
+            const std::vector<Point> B = polynomialToBezier(c.points);
+            const size_t m = n - 1;
+            for (size_t i = 0; i < m; ++i) {
+                const double a = static_cast<double>(i) / m, b = static_cast<double>(i + 1) / m;
+                BezierPiece piece{bezierSubsegment(B, a, b), a, b};
+                piece.ctrl.front() = c.points[i];
+                piece.ctrl.back() = c.points[i + 1];
+                pieces.push_back(std::move(piece));
+            }
+            break;
+        }
     }
     return pieces;
 }
@@ -274,15 +304,99 @@ std::vector<FlatVertex> sampleCurve(const Curve& c, int n) {
     return out;
 }
 
-std::vector<FlatVertex> flattenCurve(const Curve& c, double tol) {
+namespace {
+
+double segDistance(const Point& p, const Point& a, const Point& b) {
+    const Point ab = b - a;
+    const double l2 = glm::dot(ab, ab);
+    double s = l2 > 0 ? glm::dot(p - a, ab) / l2 : 0.0;
+    s = std::clamp(s, 0.0, 1.0);
+    const Point d = p - (a + s * ab);
+    return std::sqrt(glm::dot(d, d));
+}
+
+// High-degree polynomials: halve each knot interval until 15 interior samples lie within tol of the chord.
+// True when every point lies beyond one and the same side of the box: the curve between them is out of sight.
+bool allBeyondOneSide(std::span<const Point> pts, const Box2& box) {
+    bool left = true, right = true, below = true, above = true;
+    for (const Point& p : pts) {
+        left = left && p.x < box.min.x;
+        right = right && p.x > box.max.x;
+        below = below && p.y < box.min.y;
+        above = above && p.y > box.max.y;
+    }
+    return left || right || below || above;
+}
+
+void flattenPolynomialSampled(const Curve& c, double tol, const AxisMap& map, const std::optional<Box2>& clip,
+                              std::vector<FlatVertex>& out) {
+    const size_t m = c.points.size() - 1;
+    auto at = [&](double t) { return map.apply(polynomialEval(c.points, t)); };
+    struct Span {
+        double a, b;
+        Point pa, pb;
+        int depth;
+    };
+    out.push_back({map.apply(c.points[0]), 0.0});
+    std::vector<Span> stack;
+    for (size_t i = 0; i < m; ++i) {
+        const double a = static_cast<double>(i) / m, b = static_cast<double>(i + 1) / m;
+        stack.push_back({a, b, map.apply(c.points[i]), map.apply(c.points[i + 1]), 0});
+        while (!stack.empty()) {
+            const Span s = stack.back();
+            stack.pop_back();
+            bool ok = s.depth >= 40 || out.size() >= kMaxSampledFlattenVertices;
+            if (!ok) {
+                Point samples[17];
+                samples[0] = s.pa;
+                samples[16] = s.pb;
+                for (int k = 1; k < 16; ++k) samples[k] = at(s.a + (s.b - s.a) * k / 16.0);
+                ok = clip && allBeyondOneSide(samples, *clip);
+                for (int k = 1; k < 16 && !ok; ++k)
+                    if (segDistance(samples[k], s.pa, s.pb) > tol) break;
+                    else if (k == 15) ok = true;
+            }
+            if (ok) {
+                out.push_back({s.pb, s.b});
+                continue;
+            }
+            const double mid = 0.5 * (s.a + s.b);
+            const Point pm = at(mid);
+            stack.push_back({mid, s.b, pm, s.pb, s.depth + 1});
+            stack.push_back({s.a, mid, s.pa, pm, s.depth + 1});
+        }
+    }
+}
+
+}  // namespace
+
+std::vector<FlatVertex> flattenCurveMapped(const Curve& c, double tol, const AxisMap& map,
+                                           const std::optional<Box2>& clip) {
     std::vector<FlatVertex> out;
+    if (curveProblem(c)) return out;
+    if (c.kind == CurveKind::Polynomial && c.points.size() > static_cast<size_t>(kMaxPolynomialBezierDegree) + 1) {
+        flattenPolynomialSampled(c, tol, map, clip, out);
+        return out;
+    }
     const std::vector<BezierPiece> pieces = curveBezierPieces(c);
-    for (size_t i = 0; i < pieces.size(); ++i)
-        flattenBezier(pieces[i].ctrl, tol, pieces[i].t0, pieces[i].t1, out, i == 0);
+    std::vector<Point> ctrl;
+    for (size_t i = 0; i < pieces.size(); ++i) {
+        ctrl.clear();
+        for (const Point& p : pieces[i].ctrl) ctrl.push_back(map.apply(p));
+        if (clip && allBeyondOneSide(ctrl, *clip)) {
+            // Off screen: a chord (its ends are on the curve) is all that is needed to keep joints and parameters.
+            if (i == 0) out.push_back({ctrl.front(), pieces[i].t0});
+            out.push_back({ctrl.back(), pieces[i].t1});
+            continue;
+        }
+        flattenBezier(ctrl, tol, pieces[i].t0, pieces[i].t1, out, i == 0);
+    }
     if (c.kind == CurveKind::Polynomial)  // vertices on the barycentric form, not on its rounded Bezier form
-        for (FlatVertex& v : out) v.p = polynomialEval(c.points, v.t);
+        for (FlatVertex& v : out) v.p = map.apply(polynomialEval(c.points, v.t));
     return out;
 }
+
+std::vector<FlatVertex> flattenCurve(const Curve& c, double tol) { return flattenCurveMapped(c, tol, AxisMap{}); }
 
 // ---------------------------------------------------------------------------------------------------------
 // Conversions

@@ -54,7 +54,32 @@ struct BezierPiece {
 std::vector<BezierPiece> curveBezierPieces(const Curve& c);
 
 std::vector<FlatVertex> sampleCurve(const Curve& c, int n);  // n >= 2 evenly spaced parameters, ends included
+
+// Limits past which a curve is refused with a message rather than computed badly.
+inline constexpr size_t kMaxPolynomialKnots = 64;     // degree 63: beyond, equispaced interpolation cannot be computed
+                                                      // usefully (Lebesgue constant > 10^16)
+inline constexpr size_t kMaxBezierPoints = 1025;      // degree 1024: binomials stay finite
+inline constexpr int kMaxPolynomialBezierDegree = 20; // above it the Bezier form loses digits (see curve.cpp)
+
+// A per-axis affine map p -> p * scale + offset (world to pixels is one: scale (s, -s, 1)). Bezier curves
+// commute with affine maps, so flattening the mapped control points flattens the mapped curve.
+struct AxisMap {
+    Point scale{1.0, 1.0, 1.0};
+    Point offset{0.0, 0.0, 0.0};
+    Point apply(const Point& p) const { return p * scale + offset; }
+};
+
+// Flattening: every point of the curve lies within tol of the polyline segment that stands for it; vertices
+// are on the curve with their parameter; the ends and every joint (curveJoints) are vertices. Polynomials of
+// degree above kMaxPolynomialBezierDegree are flattened from barycentric evaluations, checked on 15 interior
+// samples per segment (a measured, not a proven bound: their Bezier form is too ill-conditioned to bound them).
 std::vector<FlatVertex> flattenCurve(const Curve& c, double tol);
+// The same for the mapped curve (tol in mapped units, e.g. pixels); vertices are mapped points. With a clip box
+// (mapped x, y), parts of the curve provably outside it (every control point beyond one side) are not refined:
+// what is off screen costs nothing, however far a curve swings out.
+std::vector<FlatVertex> flattenCurveMapped(const Curve& c, double tol, const AxisMap& map,
+                                           const std::optional<Box2>& clip = std::nullopt);
+inline constexpr size_t kMaxSampledFlattenVertices = size_t(1) << 18;  // per curve, the sampled polynomial path
 
 // The same shape as another kind, where an exact conversion exists (nullopt otherwise, with no change).
 std::optional<Curve> convertKeepShape(const Curve& c, CurveKind target);

@@ -65,18 +65,23 @@ Point polynomialEval(std::span<const Point> knots, double mu) {
     const int n = static_cast<int>(knots.size()) - 1;
     if (n < 0) return Point(0.0);
     if (n == 0) return knots[0];
+    // The rounding error of the barycentric formula grows with the Lebesgue constant of equispaced knots
+    // (about 2^n / (e n log n)); extended precision keeps it below the tolerances we draw at up to degree 63.
     const std::vector<double> w = equispacedWeights(n);
-    Point num(0.0);
-    double den = 0.0;
+    long double num[3] = {0, 0, 0};
+    long double den = 0.0L;
+    const long double m = mu;
     for (int i = 0; i <= n; ++i) {
-        const double xi = static_cast<double>(i) / n;
-        const double d = mu - xi;
-        if (d == 0.0) return knots[static_cast<size_t>(i)];
-        const double r = w[static_cast<size_t>(i)] / d;
-        num += r * knots[static_cast<size_t>(i)];
+        const long double d = m - static_cast<long double>(i) / n;
+        if (d == 0.0L || static_cast<double>(i) / n == mu) return knots[static_cast<size_t>(i)];
+        const long double r = w[static_cast<size_t>(i)] / d;
+        const Point& k = knots[static_cast<size_t>(i)];
+        num[0] += r * k.x;
+        num[1] += r * k.y;
+        num[2] += r * k.z;
         den += r;
     }
-    return num / den;
+    return Point(static_cast<double>(num[0] / den), static_cast<double>(num[1] / den), static_cast<double>(num[2] / den));
 }
 
 Point polynomialDeriv(std::span<const Point> knots, double mu) {

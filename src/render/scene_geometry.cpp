@@ -90,21 +90,22 @@ const Palette& paletteFor(Theme theme) {
 PixelPolyline flattenToPixels(const Curve& c, const ViewTransform& view, double tolPx) {
     PixelPolyline out;
     if (curveProblem(c)) return out;
-    std::vector<FlatVertex> flat;
-    std::vector<Point> ctrl;
-    bool first = true;
-    for (const BezierPiece& piece : curveBezierPieces(c)) {
-        ctrl.clear();
-        for (const Point& p : piece.ctrl) {
-            const glm::dvec2 q = view.worldToPixel(p);
-            ctrl.push_back({q.x, q.y, 0});
-        }
-        out.pieceStart.push_back(first ? 0 : static_cast<int>(flat.size()) - 1);
-        flattenBezier(ctrl, tolPx, piece.t0, piece.t1, flat, first);
-        first = false;
-    }
+    // world -> pixel is per-axis affine: x * s + (W/2 - cx s), y * (-s) + (H/2 + cy s).
+    AxisMap map;
+    map.scale = Point(view.scale, -view.scale, 1.0);
+    map.offset = Point(view.size.x * 0.5 - view.center.x * view.scale, view.size.y * 0.5 + view.center.y * view.scale, 0.0);
+    // What lies beyond the image (with a margin wider than any stroke) is not refined.
+    const double margin = 64.0;
+    const Box2 clip{{-margin, -margin}, {view.size.x + margin, view.size.y + margin}};
+    const std::vector<FlatVertex> flat = flattenCurveMapped(c, tolPx, map, clip);
     out.points.reserve(flat.size());
     for (const FlatVertex& v : flat) out.points.push_back({v.p.x, v.p.y});
+    const std::vector<double> joints = curveJoints(c);
+    size_t k = 0;
+    for (size_t j = 0; j + 1 < joints.size(); ++j) {
+        while (k < flat.size() && flat[k].t < joints[j]) ++k;
+        out.pieceStart.push_back(static_cast<int>(std::min(k, flat.empty() ? size_t(0) : flat.size() - 1)));
+    }
     return out;
 }
 
