@@ -8,31 +8,24 @@
 
 using namespace splinelab;
 using splinelab::test::dist;
+using splinelab::test::makeCurve;
 
 namespace {
 
-Curve make(CurveKind k, std::vector<Point> pts, int dim = 2) {
-    Curve c;
-    c.kind = k;
-    c.dim = dim;
-    c.points = std::move(pts);
-    return c;
-}
-
 std::vector<Curve> oneOfEachKind() {
     return {
-        make(CurveKind::Bezier, {Point(0, 0, 0), Point(100, 200, 0), Point(300, 250, 0), Point(400, 0, 0), Point(500, 90, 0)}),
-        make(CurveKind::Bezier, {Point(0, 0, 0), Point(100, 200, 0), Point(300, 250, 0), Point(400, 0, 0)}),
-        make(CurveKind::Bezier, {Point(0, 0, 0), Point(100, 200, 0), Point(300, 250, 0)}),
-        make(CurveKind::BezierSpline, {Point(0, 0, 0), Point(50, 100, 0), Point(100, 100, 0), Point(150, 0, 0),
+        makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(100, 200, 0), Point(300, 250, 0), Point(400, 0, 0), Point(500, 90, 0)}),
+        makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(100, 200, 0), Point(300, 250, 0), Point(400, 0, 0)}),
+        makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(100, 200, 0), Point(300, 250, 0)}),
+        makeCurve(CurveKind::BezierSpline, {Point(0, 0, 0), Point(50, 100, 0), Point(100, 100, 0), Point(150, 0, 0),
                                        Point(200, -100, 0), Point(250, -100, 0), Point(300, 0, 0)}),
-        make(CurveKind::Hermite, {Point(0, 0, 0), Point(100, 150, 0), Point(250, 100, 0), Point(300, 0, 0)}),
-        make(CurveKind::Quadratic, {Point(0, 0, 0), Point(150, 200, 0), Point(300, 50, 0)}),
-        make(CurveKind::Parabola, {Point(40, 10, 0), Point(-20, 80, 0), Point(100, -30, 0)}),
-        make(CurveKind::Polynomial, {Point(0, 0, 0), Point(80, 120, 0), Point(160, -40, 0), Point(240, 90, 0),
+        makeCurve(CurveKind::Hermite, {Point(0, 0, 0), Point(100, 150, 0), Point(250, 100, 0), Point(300, 0, 0)}),
+        makeCurve(CurveKind::Quadratic, {Point(0, 0, 0), Point(150, 200, 0), Point(300, 50, 0)}),
+        makeCurve(CurveKind::Parabola, {Point(40, 10, 0), Point(-20, 80, 0), Point(100, -30, 0)}),
+        makeCurve(CurveKind::Polynomial, {Point(0, 0, 0), Point(80, 120, 0), Point(160, -40, 0), Point(240, 90, 0),
                                      Point(320, 0, 0)}),
-        make(CurveKind::Quadratic, {Point(0, 0, 5), Point(150, 200, -20), Point(300, 50, 30)}, 3),
-        make(CurveKind::Hermite, {Point(0, 0, 0), Point(10, 15, 5), Point(25, 10, -5)}, 3),
+        makeCurve(CurveKind::Quadratic, {Point(0, 0, 5), Point(150, 200, -20), Point(300, 50, 30)}, 3),
+        makeCurve(CurveKind::Hermite, {Point(0, 0, 0), Point(10, 15, 5), Point(25, 10, -5)}, 3),
     };
 }
 
@@ -53,16 +46,16 @@ TEST(CurveKinds, NamesRoundTrip) {
 }
 
 TEST(CurveProblem, CountsAndValues) {
-    EXPECT_EQ(curveProblem(make(CurveKind::BezierSpline, {Point(0.0), Point(1.0), Point(2.0), Point(3.0), Point(4.0)}, 3)),
+    EXPECT_EQ(curveProblem(makeCurve(CurveKind::BezierSpline, {Point(0.0), Point(1.0), Point(2.0), Point(3.0), Point(4.0)}, 3)),
               "bezier-spline needs 3k+1 points (k >= 1), got 5");
-    EXPECT_EQ(curveProblem(make(CurveKind::Bezier, {Point(0.0)}, 3)), "bezier needs at least 2 points, got 1");
-    EXPECT_EQ(curveProblem(make(CurveKind::Quadratic, {Point(0.0), Point(1.0)}, 3)), "quadratic needs exactly 3 points, got 2");
-    EXPECT_EQ(curveProblem(make(CurveKind::Parabola, {Point(1, 0, 0), Point(2, 1, 0), Point(1, 5, 0)})),
+    EXPECT_EQ(curveProblem(makeCurve(CurveKind::Bezier, {Point(0.0)}, 3)), "bezier needs at least 2 points, got 1");
+    EXPECT_EQ(curveProblem(makeCurve(CurveKind::Quadratic, {Point(0.0), Point(1.0)}, 3)), "quadratic needs exactly 3 points, got 2");
+    EXPECT_EQ(curveProblem(makeCurve(CurveKind::Parabola, {Point(1, 0, 0), Point(2, 1, 0), Point(1, 5, 0)})),
               "parabola needs 3 points of distinct x; points 0 and 2 share x = 1");
-    EXPECT_EQ(curveProblem(make(CurveKind::Parabola, {Point(1, 0, 1), Point(2, 1, 0), Point(3, 5, 0)}, 3)),
+    EXPECT_EQ(curveProblem(makeCurve(CurveKind::Parabola, {Point(1, 0, 1), Point(2, 1, 0), Point(3, 5, 0)}, 3)),
               "parabola is y = a2 x^2 + a1 x + a0: its points must be 2D");
-    EXPECT_EQ(curveProblem(make(CurveKind::Bezier, {Point(0.0), Point(NAN, 0, 0)}, 3)), "points[1]: not a finite number");
-    Curve h = make(CurveKind::Hermite, {Point(0.0), Point(1, 0, 0)});
+    EXPECT_EQ(curveProblem(makeCurve(CurveKind::Bezier, {Point(0.0), Point(NAN, 0, 0)}, 3)), "points[1]: not a finite number");
+    Curve h = makeCurve(CurveKind::Hermite, {Point(0.0), Point(1, 0, 0)});
     h.tangents = {Point(1, 0, 0)};
     EXPECT_EQ(curveProblem(h), "tangents: expected one per knot (2), got 1");
     for (const Curve& c : oneOfEachKind()) EXPECT_FALSE(curveProblem(c).has_value()) << kindName(c.kind);
@@ -107,7 +100,7 @@ TEST(CurveEval, ApproximatingKindsInterpolateOnlyTheEnds) {
 }
 
 TEST(CurveEval, ClosedHermiteWrapsAround) {
-    Curve c = make(CurveKind::Hermite, {Point(0, 0, 0), Point(100, 0, 0), Point(100, 100, 0), Point(0, 100, 0)});
+    Curve c = makeCurve(CurveKind::Hermite, {Point(0, 0, 0), Point(100, 0, 0), Point(100, 100, 0), Point(0, 100, 0)});
     c.closed = true;
     EXPECT_LT(dist(curveEval(c, 4.0), c.points[0]), 1e-12);
     EXPECT_LT(dist(curveEval(c, 3.0), c.points[3]), 1e-12);

@@ -12,16 +12,9 @@
 
 using namespace splinelab;
 using splinelab::test::dist;
+using splinelab::test::makeCurve;
 
 namespace {
-
-Curve make(CurveKind k, std::vector<Point> pts, int dim = 2) {
-    Curve c;
-    c.kind = k;
-    c.dim = dim;
-    c.points = std::move(pts);
-    return c;
-}
 
 bool finite(const Point& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
@@ -54,28 +47,28 @@ void expectAllFinite(const Curve& c, double tol, const char* what) {
 }  // namespace
 
 TEST(Robustness, CoincidentKnotsAndZeroGradients) {
-    expectAllFinite(make(CurveKind::Hermite, {Point(5, 5, 0), Point(5, 5, 0), Point(5, 5, 0)}), 0.25, "coincident hermite");
-    Curve h = make(CurveKind::Hermite, {Point(0, 0, 0), Point(100, 0, 0), Point(100, 100, 0)});
+    expectAllFinite(makeCurve(CurveKind::Hermite, {Point(5, 5, 0), Point(5, 5, 0), Point(5, 5, 0)}), 0.25, "coincident hermite");
+    Curve h = makeCurve(CurveKind::Hermite, {Point(0, 0, 0), Point(100, 0, 0), Point(100, 100, 0)});
     h.tangents = {Point(0.0), Point(0.0), Point(0.0)};
     expectAllFinite(h, 0.25, "zero gradients");
     // Zero gradients make straight patches between knots: the patch is the chord.
     EXPECT_LT(dist(curveEval(h, 0.5), Point(50, 0, 0)), 1e-12);
-    expectAllFinite(make(CurveKind::Polynomial, {Point(1, 1, 0), Point(1, 1, 0)}), 0.25, "coincident polynomial");
-    expectAllFinite(make(CurveKind::Quadratic, {Point(1, 1, 0), Point(1, 1, 0), Point(1, 1, 0)}), 0.25, "point quadratic");
+    expectAllFinite(makeCurve(CurveKind::Polynomial, {Point(1, 1, 0), Point(1, 1, 0)}), 0.25, "coincident polynomial");
+    expectAllFinite(makeCurve(CurveKind::Quadratic, {Point(1, 1, 0), Point(1, 1, 0), Point(1, 1, 0)}), 0.25, "point quadratic");
 }
 
 TEST(Robustness, CollinearControlPoints) {
-    expectAllFinite(make(CurveKind::Bezier, {Point(0, 0, 0), Point(10, 10, 0), Point(-5, -5, 0), Point(20, 20, 0)}), 0.25,
+    expectAllFinite(makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(10, 10, 0), Point(-5, -5, 0), Point(20, 20, 0)}), 0.25,
                     "collinear");
 }
 
 TEST(Robustness, CoordinatesNearTenToTheSevenAndTenToTheMinusSeven) {
-    expectAllFinite(make(CurveKind::Bezier, {Point(1e7, 1e7, 0), Point(1e7 + 3, 1e7 + 9, 0), Point(1e7 + 7, 1e7 - 4, 0),
+    expectAllFinite(makeCurve(CurveKind::Bezier, {Point(1e7, 1e7, 0), Point(1e7 + 3, 1e7 + 9, 0), Point(1e7 + 7, 1e7 - 4, 0),
                                              Point(1e7 + 10, 1e7, 0)}),
                     0.25, "near 1e7");
-    expectAllFinite(make(CurveKind::Hermite, {Point(1e-7, 0, 0), Point(2e-7, 3e-7, 0), Point(4e-7, 1e-7, 0)}), 1e-9,
+    expectAllFinite(makeCurve(CurveKind::Hermite, {Point(1e-7, 0, 0), Point(2e-7, 3e-7, 0), Point(4e-7, 1e-7, 0)}), 1e-9,
                     "near 1e-7");
-    const Curve tiny = make(CurveKind::Parabola, {Point(1e-7, 1e-7, 0), Point(2e-7, 3e-7, 0), Point(4e-7, 1e-7, 0)});
+    const Curve tiny = makeCurve(CurveKind::Parabola, {Point(1e-7, 1e-7, 0), Point(2e-7, 3e-7, 0), Point(4e-7, 1e-7, 0)});
     expectAllFinite(tiny, 1e-10, "tiny parabola");
     EXPECT_LT(std::abs(curveEval(tiny, 2e-7).y - 3e-7), 1e-20);
 }
@@ -83,7 +76,7 @@ TEST(Robustness, CoordinatesNearTenToTheSevenAndTenToTheMinusSeven) {
 TEST(Robustness, BezierOfDegreeSixty) {
     std::vector<Point> P;
     for (int i = 0; i <= 60; ++i) P.push_back(Point(i * 10.0, std::sin(i) * 300, std::cos(i) * 100));
-    const Curve c = make(CurveKind::Bezier, P, 3);
+    const Curve c = makeCurve(CurveKind::Bezier, P, 3);
     expectAllFinite(c, 0.25, "degree 60");
     for (double mu : {0.1, 0.5, 0.9}) EXPECT_LT(dist(curveEval(c, mu), splinelab::test::bernsteinSumLD(P, mu)), 1e-9);
     double sum = 0;
@@ -98,7 +91,7 @@ TEST(Robustness, PolynomialThroughFortyKnotsOscillatesAndStaysOnTheCurve) {
     std::uniform_real_distribution<double> u(0, 500);
     std::vector<Point> K;
     for (int i = 0; i < 40; ++i) K.push_back(Point(i * 20.0, u(rng), 0));
-    const Curve c = make(CurveKind::Polynomial, K);
+    const Curve c = makeCurve(CurveKind::Polynomial, K);
     expectAllFinite(c, 0.25, "40 knots");
     for (int i = 0; i < 40; ++i) EXPECT_EQ(curveEval(c, i / 39.0), K[static_cast<size_t>(i)]);
     // The oscillation is the mathematics: between the first knots the interpolant leaves the knots' range by
@@ -133,27 +126,27 @@ TEST(Robustness, PolynomialThroughFortyKnotsOscillatesAndStaysOnTheCurve) {
 TEST(Robustness, PolynomialKnotLimitIsAClearRefusal) {
     std::vector<Point> K(kMaxPolynomialKnots + 1, Point(0.0));
     for (size_t i = 0; i < K.size(); ++i) K[i].x = static_cast<double>(i);
-    const auto problem = curveProblem(make(CurveKind::Polynomial, K));
+    const auto problem = curveProblem(makeCurve(CurveKind::Polynomial, K));
     ASSERT_TRUE(problem.has_value());
     EXPECT_NE(problem->find("more than 64 knots"), std::string::npos) << *problem;
 }
 
 TEST(Robustness, ParabolaWithNearlyEqualX) {
-    const Curve c = make(CurveKind::Parabola, {Point(1, 0, 0), Point(1 + 1e-12, 1, 0), Point(2, 0, 0)});
+    const Curve c = makeCurve(CurveKind::Parabola, {Point(1, 0, 0), Point(1 + 1e-12, 1, 0), Point(2, 0, 0)});
     if (auto problem = curveProblem(c)) {
         SUCCEED() << *problem;
     } else {
         expectAllFinite(c, 0.25, "nearly equal x");
         EXPECT_NEAR(curveEval(c, 1 + 1e-12).y, 1.0, 1e-3);
     }
-    const Curve worse = make(CurveKind::Parabola, {Point(1, 0, 0), Point(std::nextafter(1.0, 2.0), 1e300, 0), Point(2, 0, 0)});
+    const Curve worse = makeCurve(CurveKind::Parabola, {Point(1, 0, 0), Point(std::nextafter(1.0, 2.0), 1e300, 0), Point(2, 0, 0)});
     EXPECT_TRUE(curveProblem(worse).has_value());
 }
 
 TEST(Robustness, ThreeDimensionalCurveInAPlaneStaysInThePlane) {
     // The plane x + y + z = 10.
     auto onPlane = [](double a, double b) { return Point(a, b, 10 - a - b); };
-    const Curve c = make(CurveKind::Hermite, {onPlane(0, 0), onPlane(3, 1), onPlane(5, 5), onPlane(1, 7)}, 3);
+    const Curve c = makeCurve(CurveKind::Hermite, {onPlane(0, 0), onPlane(3, 1), onPlane(5, 5), onPlane(1, 7)}, 3);
     expectAllFinite(c, 0.01, "plane");
     for (const FlatVertex& v : flattenCurve(c, 0.01)) EXPECT_NEAR(v.p.x + v.p.y + v.p.z, 10.0, 1e-12);
 }

@@ -3,10 +3,20 @@
 
 #include <cmath>
 #include <span>
+#include <vector>
 
+#include "curves/curve.hpp"
 #include "curves/point.hpp"
 
 namespace splinelab::test {
+
+inline Curve makeCurve(CurveKind k, std::vector<Point> pts, int dim = 2) {
+    Curve c;
+    c.kind = k;
+    c.dim = dim;
+    c.points = std::move(pts);
+    return c;
+}
 
 inline double dist(const Point& a, const Point& b) {
     const Point d = a - b;
