@@ -1,0 +1,21 @@
+#!/bin/sh
+# Reproduces the tables of docs/benchmarks.md: a Release build in build-bench (or $BUILD), the flattening benchmark
+# (ours, Wang's uniform, Cairo, AGG on the same 10,000 seeded cubics, in one run), then the whole
+# `splinelab export DOC --tolerance 0.25 --format csv` against the same job done with Cairo (needs hyperfine).
+set -eu
+cd "$(dirname "$0")/.."
+BUILD=${BUILD:-build-bench}
+cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DSPLINELAB_BENCH=ON >/dev/null
+cmake --build "$BUILD" -j2 --target flatten_bench make_cubic_document cairo_export_csv splinelab >/dev/null
+"$BUILD/bench/flatten_bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+    --benchmark_out="$BUILD/flatten_bench.json" --benchmark_out_format=json
+"$BUILD/bench/make_cubic_document" "$BUILD/cubics.json"
+if command -v hyperfine >/dev/null 2>&1; then
+    hyperfine -N -w 3 -r 20 --output=null --export-json "$BUILD/export_bench.json" \
+        "$BUILD/splinelab export $BUILD/cubics.json --tolerance 0.25 --format csv" \
+        "$BUILD/bench/cairo_export_csv $BUILD/cubics.json 0.25"
+    python3 bench/bench_table.py "$BUILD/flatten_bench.json" "$BUILD/export_bench.json"
+else
+    echo "hyperfine not found (apt-get install hyperfine): export comparison skipped" >&2
+    python3 bench/bench_table.py "$BUILD/flatten_bench.json"
+fi
