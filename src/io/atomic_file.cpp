@@ -2,7 +2,10 @@
 #include "io/atomic_file.hpp"
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
+#include <optional>
+#include <algorithm>
 #include <filesystem>
 #include <vector>
 
@@ -15,6 +18,48 @@ namespace {
 
 std::string failure(const std::string& what, const std::string& path, int err) {
     return "cannot " + what + " " + path + ": " + std::strerror(err);
+}
+
+// The fault SPLINELAB_TEST_FAIL_WRITE asks for (see atomic_file.hpp); nullopt in normal use.
+struct InjectedFault {
+    enum Stage { Open, Write, Fsync, Close, Rename } stage;
+    std::size_t afterBytes = 0;  // Write: the bytes that are written before the failure
+    int err = EIO;
+};
+
+std::optional<InjectedFault> injectedFault() {
+    const char* env = std::getenv(kFailWriteEnv);
+    if (!env || !*env) return std::nullopt;
+    const std::string_view spec(env);
+    const std::size_t colon = spec.rfind(':');
+    if (colon == std::string_view::npos) return std::nullopt;
+    const std::string_view stage = spec.substr(0, colon), errName = spec.substr(colon + 1);
+    static const std::pair<const char*, int> kErrors[] = {{"ENOSPC", ENOSPC}, {"EDQUOT", EDQUOT}, {"EACCES", EACCES},
+                                                          {"EPERM", EPERM},   {"EROFS", EROFS},   {"EIO", EIO},
+                                                          {"EXDEV", EXDEV},   {"ENOTDIR", ENOTDIR}};
+    InjectedFault f{InjectedFault::Open};
+    bool known = false;
+    for (const auto& [name, value] : kErrors)
+        if (errName == name) f.err = value, known = true;
+    if (!known) return std::nullopt;
+    if (stage == "open") f.stage = InjectedFault::Open;
+    else if (stage == "fsync") f.stage = InjectedFault::Fsync;
+    else if (stage == "close") f.stage = InjectedFault::Close;
+    else if (stage == "rename") f.stage = InjectedFault::Rename;
+    else if (stage.substr(0, 6) == "write@" && stage.size() > 6 &&
+             stage.substr(6).find_first_not_of("0123456789") == std::string_view::npos && stage.size() <= 6 + 18) {
+        f.stage = InjectedFault::Write;
+        f.afterBytes = std::strtoull(std::string(stage.substr(6)).c_str(), nullptr, 10);
+    } else {
+        return std::nullopt;
+    }
+    return f;
+}
+
+bool failsAt(const std::optional<InjectedFault>& f, InjectedFault::Stage stage) {
+    if (!f || f->stage != stage) return false;
+    errno = f->err;
+    return true;
 }
 
 mode_t currentUmask() {
@@ -43,7 +88,8 @@ WriteResult writeFileAtomic(const std::string& path, std::string_view bytes) {
     std::string tmpl = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
     std::vector<char> name(tmpl.begin(), tmpl.end());
     name.push_back('\0');
-    const int fd = ::mkstemp(name.data());
+    const std::optional<InjectedFault> fault = injectedFault();
+    const int fd = failsAt(fault, InjectedFault::Open) ? -1 : ::mkstemp(name.data());
     if (fd < 0) {
         r.error = failure("write", path, errno);
         return r;
@@ -61,23 +107,30 @@ WriteResult writeFileAtomic(const std::string& path, std::string_view bytes) {
 
     const char* p = bytes.data();
     std::size_t left = bytes.size();
+    std::size_t writable = fault && fault->stage == InjectedFault::Write ? fault->afterBytes : bytes.size();
     while (left > 0) {
-        const ssize_t n = ::write(fd, p, left);
+        if (writable == 0) {
+            errno = fault->err;
+            return abandon("write", errno);
+        }
+        const ssize_t n = ::write(fd, p, std::min(left, writable));
         if (n < 0) {
             if (errno == EINTR) continue;
             return abandon("write", errno);
         }
         p += n;
         left -= static_cast<std::size_t>(n);
+        writable -= static_cast<std::size_t>(n);
     }
-    if (::fsync(fd) != 0) return abandon("write", errno);
+    if (failsAt(fault, InjectedFault::Fsync) || ::fsync(fd) != 0) return abandon("write", errno);
+    if (failsAt(fault, InjectedFault::Close)) return abandon("write", errno);
     if (::close(fd) != 0) {
         const int err = errno;
         ::unlink(tmpPath.c_str());
         r.error = failure("write", path, err);
         return r;
     }
-    if (::rename(tmpPath.c_str(), path.c_str()) != 0) {
+    if (failsAt(fault, InjectedFault::Rename) || ::rename(tmpPath.c_str(), path.c_str()) != 0) {
         const int err = errno;
         ::unlink(tmpPath.c_str());
         r.error = failure("replace", path, err);

@@ -16,4 +16,13 @@ struct WriteResult {
 // A new file gets mode 0666 minus the umask; an existing file keeps its mode.
 WriteResult writeFileAtomic(const std::string& path, std::string_view bytes);
 
+// Test-only fault injection (issue 6: a failed save keeps the old file). When the environment variable
+// SPLINELAB_TEST_FAIL_WRITE is set, writeFileAtomic fails at one stage as the system would:
+//   open:ERR        creating the temporary file fails        (e.g. open:EACCES: no permission)
+//   write@N:ERR     the bytes after the first N fail to write (e.g. write@4096:ENOSPC: the disk fills up)
+//   fsync:ERR, close:ERR, rename:ERR                          (e.g. rename:EXDEV)
+// ERR is one of ENOSPC, EDQUOT, EACCES, EPERM, EROFS, EIO, EXDEV, ENOTDIR. A value that does not parse
+// injects nothing. Read on every call, so a test may set and unset it between saves.
+inline constexpr const char* kFailWriteEnv = "SPLINELAB_TEST_FAIL_WRITE";
+
 }  // namespace splinelab
