@@ -38,6 +38,7 @@ int runRender(const RenderArgs& args);
 struct EditorArgs {
     std::string doc;     // empty: the bundled default document
     std::string window = "1280x720";
+    bool recover = false;  // --recover: accept a recovery copy of unsaved changes without asking
 };
 void addEditorOptions(CLI::App& app, EditorArgs& args);
 int runEditor(const EditorArgs& args);

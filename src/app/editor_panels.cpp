@@ -499,7 +499,7 @@ bool pathDialog(const char* title, EditorUi& ui, const char* action, bool withFo
 }
 
 void dialogs(EditorState& s, EditorUi& ui) {
-    const char* names[] = {"", "Save as", "Open", "Export", "Unsaved changes"};
+    const char* names[] = {"", "Save as", "Open", "Export", "Unsaved changes", "Recover unsaved changes"};
     const char* name = names[static_cast<int>(ui.dialog)];
     if (ui.dialog != EditorDialog::None && !ImGui::IsPopupOpen(name)) ImGui::OpenPopup(name);
     const ImGuiIO& io = ImGui::GetIO();
@@ -538,6 +538,29 @@ void dialogs(EditorState& s, EditorUi& ui) {
                     ImGui::CloseCurrentPopup();
                     ui.dialog = EditorDialog::None;
                     ui.pending = PendingAction::None;
+                }
+                ImGui::EndPopup();
+            }
+            break;
+        case EditorDialog::Recover:
+            // No Cancel: editing on would overwrite the copy, so the user decides now. Enter recovers.
+            if (ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+                if (ui.recovery) ImGui::TextUnformatted(recoveryQuestion(*ui.recovery).c_str());
+                ImGui::TextUnformatted("The file itself is unchanged until you save.");
+                const bool enter = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
+                                   ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter));
+                const bool recover = ImGui::Button("Recover") || enter;
+                ImGui::SameLine();
+                const bool discard = !recover && ImGui::Button("Discard");
+                if (recover || discard) {
+                    if (ui.recovery && recover) applyRecovery(s, ui.recovery->copy);
+                    if (ui.recovery && discard) {
+                        removeRecovery(ui.recovery->file);
+                        setStatus(s, "discarded the recovery copy");
+                    }
+                    ui.recovery.reset();
+                    ImGui::CloseCurrentPopup();
+                    ui.dialog = EditorDialog::None;
                 }
                 ImGui::EndPopup();
             }
@@ -593,8 +616,8 @@ void drawEditorPanels(EditorState& s, EditorUi& ui) {
         viewPanel(s);
         ImGui::End();
         if (s.tourIndex >= 0 && s.tourIndex < static_cast<int>(s.tour.size())) tourPanel(s);
-        statusLine(s);
     }
+    if (ui.panelsVisible || s.status.error) statusLine(s);  // an error (a failed save) shows with the panels hidden too
     if (ui.helpVisible) helpWindow(ui);
     if (!ui.headless) dialogs(s, ui);
 }

@@ -2,13 +2,15 @@
 // weights, files, tour, help, and the dialogs. Drawn by the window and, headless, by `render --show ui`.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "app/editor/editor_state.hpp"
+#include "app/editor/recovery.hpp"
 
 namespace splinelab {
 
-enum class EditorDialog { None, SaveAs, Open, Export, Unsaved };
+enum class EditorDialog { None, SaveAs, Open, Export, Unsaved, Recover };
 enum class PendingAction { None, Quit, Open, OpenPath };  // what waits for the unsaved-changes answer
 
 // What the panels show and ask, beside the editor's state.
@@ -27,6 +29,7 @@ struct EditorUi {
     std::string renameField;
     int renameFieldCurve = -1;
     bool dialogJustOpened = false;
+    std::optional<RecoveryOffer> recovery;  // EditorDialog::Recover: the copy a crash left, offered back
 };
 
 // Between ImGui::NewFrame() and ImGui::Render(): the panels (when visible), the help, the open dialog.

@@ -16,7 +16,9 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cmath>
 #include <cstdlib>
@@ -27,6 +29,7 @@
 #include "app/commands.hpp"
 #include "app/editor/bundled.hpp"
 #include "app/editor/editor_state.hpp"
+#include "app/editor/recovery.hpp"
 #include "app/editor_panels.hpp"
 #include "platform/window.hpp"
 #include "render/renderer.hpp"
@@ -36,6 +39,8 @@ namespace splinelab {
 void addEditorOptions(CLI::App& app, EditorArgs& args) {
     app.add_option("DOC", args.doc, "The document to edit (default: the bundled lecture tour)");
     app.add_option("--window", args.window, "Window size WxH in screen coordinates")->capture_default_str();
+    app.add_flag("--recover", args.recover,
+                 "Accept the recovery copy of unsaved changes a crash left for DOC without asking (for scripts)");
 }
 
 namespace {
@@ -122,6 +127,11 @@ void forwardDeferredReleases(GLFWwindow* w, EventQueue& q) {
     q.deferredReleases.clear();
     for (const EventQueue::Release& r : releases) ImGui_ImplGlfw_KeyCallback(w, r.key, r.scancode, GLFW_RELEASE, r.mods);
 }
+
+// Test-only: with SPLINELAB_TEST_DROP=PATH set, SIGUSR1 drops PATH on the window as the window system would
+// (xdotool cannot drag files), so tests/app/window_e2e_test.sh exercises the drop callback's path.
+std::atomic<bool> testDropRequested{false};
+void onTestDropSignal(int) { testDropRequested = true; }
 
 void onFocus(GLFWwindow* w, int focused) { ImGui_ImplGlfw_WindowFocusCallback(w, focused); }
 void onCursorEnter(GLFWwindow* w, int entered) { ImGui_ImplGlfw_CursorEnterCallback(w, entered); }
@@ -325,6 +335,19 @@ int runEditor(const EditorArgs& args) {
         startTour(s, std::move(tour.stops));
     }
 
+    // A copy of unsaved changes that a crash left behind: offered back before anything else.
+    RecoveryKeeper keeper(recoveryFolder());
+    EditorUi ui;
+    const RecoveryLookup recovery = findRecovery(keeper.folder(), args.doc, s.doc);
+    if (!recovery.warning.empty()) setStatus(s, recovery.warning, true);
+    if (recovery.offer && args.recover) {
+        applyRecovery(s, recovery.offer->copy);
+    } else if (recovery.offer) {
+        ui.recovery = recovery.offer;
+        ui.dialog = EditorDialog::Recover;
+        ui.dialogJustOpened = true;
+    }
+
     std::string error;
     WindowOptions options;
     options.width = size->x;
@@ -361,8 +384,9 @@ int runEditor(const EditorArgs& args) {
     glfwSetCursorEnterCallback(w, onCursorEnter);
     queue.cursor = cursorOf(w);
     glm::dvec2 cursor = queue.cursor;  // where the events processed so far left the cursor
+    const char* testDrop = std::getenv("SPLINELAB_TEST_DROP");
+    if (testDrop && *testDrop) std::signal(SIGUSR1, onTestDropSignal);
 
-    EditorUi ui;
     CanvasInput input;
     std::string title = windowTitle(s);
     window->setTitle(title);
@@ -374,6 +398,10 @@ int runEditor(const EditorArgs& args) {
     while (!ui.quitNow) {
         if (busyFrames > 0 || s.playing || s.drag) Window::pollEvents();
         else Window::waitEvents(0.5);
+        if (testDropRequested.exchange(false)) {
+            const char* paths[] = {testDrop};
+            onDrop(w, 1, paths);
+        }
         if (window->shouldClose()) {
             window->setShouldClose(false);
             if (ui.dialog == EditorDialog::None) requestQuit(s, ui);
@@ -383,6 +411,7 @@ int runEditor(const EditorArgs& args) {
         if (fb.x <= 0 || fb.y <= 0) {  // minimised: nothing to draw into
             queue.events.clear();
             busyFrames = 0;
+            keeper.update(s, now());
             continue;
         }
         if (!queue.events.empty()) busyFrames = 3;
@@ -411,14 +440,17 @@ int runEditor(const EditorArgs& args) {
         if (s.style.theme != uiTheme) applyTheme(uiTheme = s.style.theme);
         drawEditorPanels(s, ui);
         ImGui::Render();
+        keeper.update(s, t);  // after the panels: a save from a dialog removes the copy in the same frame
 
-        renderer->draw(s.doc.curves, s.view, s.style, RenderTarget{0, fb.x, fb.y});
+        renderer->draw(s.doc.curves, s.view, s.style, RenderTarget{0, fb.x, fb.y}, &s.edits);  // only what changed
+        s.edits.clear();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         window->swapBuffers();
         if (const std::string now = windowTitle(s); now != title) window->setTitle(title = now);
         if (busyFrames > 0) --busyFrames;
     }
 
+    keeper.discard();  // a clean quit: saved, or the user chose to discard the changes
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();

@@ -7,3 +7,20 @@ splinelab_test(editor_tests
 add_test(NAME editor_e2e
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.sh $<TARGET_FILE:splinelab> ${CMAKE_CURRENT_BINARY_DIR}/e2e)
 set_tests_properties(editor_e2e PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 180)
+
+# Issue 6, no lost work and hostile input: hostile documents through every command (the real executable and
+# the editor's open path), failed saves in the editor, the recovery store.
+splinelab_test(editor_robustness_tests
+  SOURCES hostile_documents_test.cpp editor_save_failure_test.cpp recovery_test.cpp
+  LIBS splinelab_editor)
+add_dependencies(editor_robustness_tests splinelab)
+target_include_directories(editor_robustness_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
+target_compile_definitions(editor_robustness_tests PRIVATE SPLINELAB_EXE="$<TARGET_FILE:splinelab>")
+
+# The recovery copy after a SIGKILL, and the window under abuse (1 x 1, minimise, fast drags, bad drops),
+# in real windows under Xvfb (skipped, exit 77, when DISPLAY is unset).
+foreach(e2e recovery window)
+  add_test(NAME ${e2e}_e2e
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${e2e}_e2e_test.sh $<TARGET_FILE:splinelab> ${CMAKE_CURRENT_BINARY_DIR}/${e2e}-e2e)
+  set_tests_properties(${e2e}_e2e PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 240)
+endforeach()

@@ -40,6 +40,7 @@ add_library(splinelab_editor STATIC
   editor_state.cpp
   tour.cpp
   bundled.cpp
+  recovery.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/bundled_index.cpp
 )

@@ -1,0 +1,241 @@
+// Recovery copies: where they live, their one-line header, the throttled keeper, and giving a copy back.
+#include "app/editor/recovery.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "io/bounded_json.hpp"
+
+namespace splinelab {
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] The store
+// ---------------------------------------------------------------------------------------------------------
+
+std::filesystem::path recoveryFolder() {
+    const char* state = std::getenv("XDG_STATE_HOME");
+    if (state && *state && std::filesystem::path(state).is_absolute())
+        return std::filesystem::path(state) / "splinelab" / "recovery";
+    const char* home = std::getenv("HOME");
+    if (home && *home && std::filesystem::path(home).is_absolute())
+        return std::filesystem::path(home) / ".local" / "state" / "splinelab" / "recovery";
+    return {};
+}
+
+std::string absoluteDocumentPath(const std::string& path) {
+    if (path.empty()) return {};
+    std::error_code ec;
+    std::filesystem::path p = std::filesystem::absolute(path, ec);
+    if (ec) p = path;
+    return p.lexically_normal().string();
+}
+
+std::string recoveryFileName(const std::string& documentPath) {
+    if (documentPath.empty()) return "untitled.json";
+    std::uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
+    for (const unsigned char ch : absoluteDocumentPath(documentPath)) {
+        h ^= ch;
+        h *= 1099511628211ull;
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    return std::string(hex) + ".json";
+}
+
+std::string serializeRecovery(const RecoveryCopy& copy) {
+    nlohmann::ordered_json header;  // in this order: the format's name first
+    header["splinelab-recovery"] = kRecoveryVersion;
+    header["document"] = copy.documentPath;
+    header["saved"] = copy.savedAt;
+    header["pid"] = copy.pid;
+    // dump() escapes control characters, so the header stays on its one line; invalid UTF-8 in a path is
+    // replaced rather than thrown on.
+    return header.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n" + serializeDocument(copy.document);
+}
+
+RecoveryReadResult parseRecovery(std::string_view text, const std::string& sourceName) {
+    RecoveryReadResult r;
+    auto fail = [&](const std::string& message) {
+        r.error = sourceName + ": " + message;
+        return r;
+    };
+    const std::size_t newline = text.find('\n');
+    if (newline == std::string_view::npos) return fail("line 1: not a splinelab recovery copy (no header line)");
+    const BoundedJsonResult header = parseBoundedJson(text.substr(0, newline), 4);
+    if (!header.value) return fail("header: " + header.error);
+    const nlohmann::json& h = *header.value;
+    if (!h.is_object() || !h.contains("splinelab-recovery")) return fail("line 1: not a splinelab recovery copy");
+    const nlohmann::json& version = h["splinelab-recovery"];
+    if (!version.is_number_integer() || version.get<std::int64_t>() != kRecoveryVersion)
+        return fail("line 1: splinelab-recovery: expected version " + std::to_string(kRecoveryVersion));
+    if (!h.contains("document") || !h["document"].is_string()) return fail("line 1: document: expected the document's path (a string)");
+    if (!h.contains("saved") || !h["saved"].is_number_integer()) return fail("line 1: saved: expected seconds since the epoch");
+    if (!h.contains("pid") || !h["pid"].is_number_integer()) return fail("line 1: pid: expected a process id");
+    RecoveryCopy copy;
+    copy.documentPath = h["document"].get<std::string>();
+    copy.savedAt = h["saved"].get<std::int64_t>();
+    copy.pid = h["pid"].get<std::int64_t>();
+    // The document part has its own lines; the loader's "line N" counts from the line after the header.
+    LoadResult doc = parseDocument(text.substr(newline + 1), sourceName + " (after the header)");
+    if (!doc.document) {
+        r.error = doc.error;
+        return r;
+    }
+    copy.document = std::move(*doc.document);
+    r.copy = std::move(copy);
+    return r;
+}
+
+RecoveryReadResult readRecovery(const std::filesystem::path& file) {
+    // The document loader's checks (size, folder, read errors) apply to the whole file.
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec)) return {std::nullopt, file.string() + ": it is a folder, not a recovery copy"};
+    const auto size = std::filesystem::file_size(file, ec);
+    if (ec) return {std::nullopt, file.string() + ": cannot read: " + ec.message()};
+    if (size > (256u << 20)) return {std::nullopt, file.string() + ": larger than the 256 MiB a document may be"};
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return {std::nullopt, file.string() + ": cannot read"};
+    std::stringstream buf;
+    buf << in.rdbuf();
+    return parseRecovery(buf.str(), file.string());
+}
+
+WriteResult writeRecovery(const std::filesystem::path& folder, const RecoveryCopy& copy) {
+    if (folder.empty()) return {false, "cannot keep a recovery copy: neither XDG_STATE_HOME nor HOME is set"};
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (ec) return {false, "cannot create the recovery folder " + folder.string() + ": " + ec.message()};
+    ::chmod(folder.c_str(), 0700);
+    return writeFileAtomic((folder / recoveryFileName(copy.documentPath)).string(), serializeRecovery(copy));
+}
+
+void removeRecovery(const std::filesystem::path& file) {
+    std::error_code ec;
+    std::filesystem::remove(file, ec);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Keeping a copy while the user edits
+// ---------------------------------------------------------------------------------------------------------
+
+void RecoveryKeeper::update(EditorState& s, double nowSeconds) {
+    if (folder_.empty()) return;
+    const std::filesystem::path file = folder_ / recoveryFileName(s.path);
+    if (written_ && *written_ != file) {  // the document's file changed: its old copy has no owner any more
+        removeRecovery(*written_);
+        written_.reset();
+    }
+    if (!s.dirty()) {
+        if (written_) removeRecovery(*written_);
+        written_.reset();
+        return;
+    }
+    const std::uint64_t id = s.history.currentId();
+    if (written_ && writtenId_ == id && writtenTourIndex_ == s.tourIndex) return;  // the copy holds this state
+    if (nowSeconds - lastWrite_ < throttle_) return;
+    lastWrite_ = nowSeconds;
+    RecoveryCopy copy;
+    copy.documentPath = absoluteDocumentPath(s.path);
+    copy.savedAt = static_cast<std::int64_t>(std::time(nullptr));
+    copy.pid = static_cast<std::int64_t>(::getpid());
+    copy.document = s.doc;
+    const WriteResult w = writeRecovery(folder_, copy);
+    if (!w.ok) {
+        if (!reportedFailure_) setStatus(s, "cannot keep a recovery copy of the unsaved changes: " + w.error, true);
+        reportedFailure_ = true;
+        return;
+    }
+    reportedFailure_ = false;
+    written_ = file;
+    writtenId_ = id;
+    writtenTourIndex_ = s.tourIndex;
+}
+
+void RecoveryKeeper::discard() {
+    if (written_) removeRecovery(*written_);
+    written_.reset();
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Offering it back
+// ---------------------------------------------------------------------------------------------------------
+
+namespace {
+
+// Another editor that is running now holds this document: its copy is not a crash's leftover.
+bool writtenByARunningEditor(std::int64_t pid) {
+    if (pid <= 0 || pid == static_cast<std::int64_t>(::getpid())) return false;
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return false;
+    std::ifstream comm("/proc/" + std::to_string(pid) + "/comm");
+    std::string name;
+    std::getline(comm, name);
+    return name.rfind("splinelab", 0) == 0;
+}
+
+}  // namespace
+
+RecoveryLookup findRecovery(const std::filesystem::path& folder, const std::string& documentPath, const Document& open) {
+    RecoveryLookup r;
+    if (folder.empty()) return r;
+    const std::filesystem::path file = folder / recoveryFileName(documentPath);
+    std::error_code ec;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(file, ec)) || ec) return r;
+    RecoveryReadResult read = readRecovery(file);
+    if (!read.copy) {
+        r.warning = "ignored the damaged recovery copy " + read.error;
+        return r;
+    }
+    if (read.copy->documentPath != absoluteDocumentPath(documentPath)) return r;
+    if (writtenByARunningEditor(read.copy->pid)) return r;
+    if (read.copy->document == open) {
+        removeRecovery(file);
+        return r;
+    }
+    r.offer = RecoveryOffer{file, std::move(*read.copy)};
+    return r;
+}
+
+std::string recoveryQuestion(const RecoveryOffer& offer) {
+    const std::string name =
+        offer.copy.documentPath.empty() ? "an untitled document" : std::filesystem::path(offer.copy.documentPath).filename().string();
+    char when[64] = "an unknown time";
+    const std::time_t t = static_cast<std::time_t>(offer.copy.savedAt);
+    std::tm local{};
+    if (localtime_r(&t, &local)) std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", &local);
+    return "Recover unsaved changes to " + name + " from " + when + "?";
+}
+
+void applyRecovery(EditorState& s, const RecoveryCopy& copy) {
+    if (copy.documentPath.empty() && !s.tour.empty()) {  // an untitled copy: not a stop of the tour
+        s.tour.clear();
+        s.tourIndex = -1;
+        adoptDocument(s, Document{}, "");
+    }
+    if (s.drag) cancelDrag(s);
+    const std::vector<Curve>& from = s.doc.curves;
+    const std::vector<Curve>& to = copy.document.curves;
+    std::vector<DocumentChange> changes;
+    const std::size_t common = std::min(from.size(), to.size());
+    for (std::size_t i = 0; i < common; ++i)
+        if (!(from[i] == to[i])) changes.push_back(CurveEdit{static_cast<int>(i), from[i], to[i]});
+    for (std::size_t i = common; i < to.size(); ++i) changes.push_back(CurveEdit{static_cast<int>(i), std::nullopt, to[i]});
+    for (std::size_t i = from.size(); i > common; --i)
+        changes.push_back(CurveEdit{static_cast<int>(i - 1), from[i - 1], std::nullopt});
+    for (const DocumentChange& c : changes) applyChange(s.doc, c, true);
+    s.history.record("recover unsaved changes", std::move(changes));
+    s.doc.view = copy.document.view;
+    validateSelection(s);
+    if (s.viewFollowsDocument) fitView(s);
+    setStatus(s, "recovered the unsaved changes: save to keep them (Ctrl+S)");
+}
+
+}  // namespace splinelab
