@@ -148,6 +148,8 @@ std::pair<int, double> patchAt(double t, int count) {
 
 }  // namespace
 
+Point curveTangentAt(const Curve& c, size_t knot) { return tangentAt(c, knot); }
+
 Point curveEval(const Curve& c, double t) {
     const size_t n = c.points.size();
     if (n == 0) return Point(0.0);

@@ -45,6 +45,7 @@ Point curveDeriv(const Curve& c, double t);
 std::vector<double> curveJoints(const Curve& c);  // parameters of the ends and every knot / patch joint, ascending
 
 std::vector<Point> curveTangents(const Curve& c); // hermite: resolved gradients per knot; empty otherwise
+Point curveTangentAt(const Curve& c, size_t knot);  // hermite: one knot's resolved gradient in O(1) (knot < points.size())
 
 // The exact Bezier form, piece by piece: piece j maps mu in [0,1] to t in [t0,t1].
 struct BezierPiece {

@@ -204,8 +204,7 @@ CurveEditResult deletePoints(const Curve& c, std::span<const int> points, std::s
 Point pointPosition(const Curve& c, const PointRef& ref) {
     const Point& knot = c.points[static_cast<size_t>(ref.index)];
     if (!ref.handle) return knot;
-    const std::vector<Point> T = curveTangents(c);
-    return knot + T[static_cast<size_t>(ref.index)] / 3.0;
+    return knot + curveTangentAt(c, static_cast<size_t>(ref.index)) / 3.0;  // O(1): a drag in 10^6 knots starts at once
 }
 
 std::vector<Point> handlePositions(const Curve& c) {

@@ -40,6 +40,33 @@ bool refExists(const Document& doc, const PointRef& r) {
 }
 
 Curve& curveAt(EditorState& s, int i) { return s.doc.curves[static_cast<size_t>(i)]; }
+
+// True when a and b draw and pick the same (a rename or a hide changes neither index nor strokes).
+bool sameGeometry(const Curve& a, const Curve& b) {
+    return a.kind == b.kind && a.dim == b.dim && a.closed == b.closed && a.points == b.points && a.tangents == b.tangents;
+}
+
+void notePointsOf(EditorState& s, const PointRef& r) { noteEdit(s, {SceneEdit::Kind::Points, r.curve, r.index, r.index}); }
+
+void noteCurve(EditorState& s, int ci) { noteEdit(s, {SceneEdit::Kind::Curve, ci, 0, -1}); }
+
+// After a history step was applied either way: what its changes touched.
+void noteStep(EditorState& s, const HistoryStep& step) {
+    bool structural = false;
+    for (const DocumentChange& c : step.changes)
+        if (const auto* e = std::get_if<CurveEdit>(&c)) structural = structural || !e->before || !e->after;
+    if (structural && step.changes.size() > 1) return noteEdit(s, {});  // indices shifted between changes
+    for (const DocumentChange& c : step.changes) {
+        if (const auto* p = std::get_if<PointEdit>(&c)) {
+            notePointsOf(s, p->ref);
+            continue;
+        }
+        const auto& e = std::get<CurveEdit>(c);
+        if (!e.before) noteEdit(s, {SceneEdit::Kind::Inserted, e.index, 0, -1});
+        else if (!e.after) noteEdit(s, {SceneEdit::Kind::Removed, e.index, 0, -1});
+        else if (!sameGeometry(*e.before, *e.after)) noteCurve(s, e.index);
+    }
+}
 bool validCurveIndex(const EditorState& s, int i) { return i >= 0 && i < static_cast<int>(s.doc.curves.size()); }
 
 }  // namespace
@@ -50,6 +77,11 @@ EditorState makeEditorState(Document doc, std::string path, glm::ivec2 size) {
     adoptDocument(s, std::move(doc), std::move(path));
     s.status = {};
     return s;
+}
+
+void noteEdit(EditorState& s, const SceneEdit& e) {
+    s.pickIndex.apply(s.doc.curves, e);
+    s.edits.append(e);
 }
 
 void setStatus(EditorState& s, std::string text, bool error) { s.status = {std::move(text), error}; }
@@ -152,8 +184,10 @@ bool applyDragDelta(EditorState& s, PointDrag& d, const Point& delta) {
                 c.points[i] = it->point;
             }
         }
+        for (const PointDrag::Moved& m : d.moved) notePointsOf(s, m.ref);
         return false;
     }
+    for (const PointDrag::Moved& m : d.moved) notePointsOf(s, m.ref);
     d.changed = true;
     return true;
 }
@@ -214,7 +248,7 @@ void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
     opt.points = s.style.layers.points;
     opt.handles = s.style.layers.tangents;
     auto& sel = s.style.selectedPoints;
-    if (const auto ref = pickPoint(s.doc.curves, s.view, pixel, opt)) {
+    if (const auto ref = s.pickIndex.pick(s.doc.curves, s.view, pixel, opt)) {
         const bool selected = isSelected(s, *ref);
         if (mods.shift) {
             if (selected) sel.erase(std::find(sel.begin(), sel.end(), *ref));
@@ -256,7 +290,7 @@ void pointerMove(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
     opt.preferredCurve = s.style.selectedCurve;
     opt.points = s.style.layers.points;
     opt.handles = s.style.layers.tangents;
-    s.style.hovered = pickPoint(s.doc.curves, s.view, pixel, opt);
+    s.style.hovered = s.pickIndex.pick(s.doc.curves, s.view, pixel, opt);
 }
 
 void pointerUp(EditorState& s) {
@@ -282,7 +316,9 @@ void cancelDrag(EditorState& s) {
         Curve& c = curveAt(s, m.ref.curve);
         if (m.ref.handle) c.tangents[static_cast<size_t>(m.ref.index)] = m.startTangent;
         else c.points[static_cast<size_t>(m.ref.index)] = m.start;
+        notePointsOf(s, m.ref);
     }
+    for (int ci : whole) noteCurve(s, ci);
 }
 
 void doubleClick(EditorState& s, glm::dvec2 pixel) {
@@ -291,7 +327,7 @@ void doubleClick(EditorState& s, glm::dvec2 pixel) {
     opt.preferredCurve = s.style.selectedCurve;
     opt.points = s.style.layers.points;
     opt.handles = s.style.layers.tangents;
-    if (pickPoint(s.doc.curves, s.view, pixel, opt)) return;
+    if (s.pickIndex.pick(s.doc.curves, s.view, pixel, opt)) return;
     if (const auto hit = pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selectedCurve)) {
         insertAt(s, hit->curve, hit->t);
         return;
@@ -314,6 +350,7 @@ bool recordCurveChange(EditorState& s, int ci, Curve after, std::string label) {
     Curve before = curveAt(s, ci);
     if (before == after) return false;
     curveAt(s, ci) = after;
+    if (!sameGeometry(before, after)) noteCurve(s, ci);
     s.history.record(std::move(label), {CurveEdit{ci, std::move(before), std::move(after)}});
     return true;
 }
@@ -360,7 +397,10 @@ bool deleteSelection(EditorState& s) {
         message = r.message;
         changes.push_back(CurveEdit{ci, curveAt(s, ci), *r.curve});
     }
-    for (const DocumentChange& c : changes) applyChange(s.doc, c, true);
+    for (const DocumentChange& c : changes) {
+        applyChange(s.doc, c, true);
+        noteCurve(s, std::get<CurveEdit>(c).index);
+    }
     s.history.record(perCurve.size() == 1 ? message : "delete points", std::move(changes));
     s.style.selectedPoints.clear();
     s.style.hovered.reset();
@@ -440,6 +480,7 @@ bool addCurve(EditorState& s, CurveKind kind) {
     }
     const int index = static_cast<int>(s.doc.curves.size());
     s.doc.curves.push_back(curve);
+    noteEdit(s, {SceneEdit::Kind::Inserted, index, 0, -1});
     s.history.record("add a " + std::string(kindName(kind)), {CurveEdit{index, std::nullopt, curve}});
     selectCurve(s, index);
     setStatus(s, "added " + curve.name);
@@ -450,6 +491,7 @@ bool removeCurve(EditorState& s, int curve) {
     if (!validCurveIndex(s, curve)) return false;
     Curve before = curveAt(s, curve);
     s.doc.curves.erase(s.doc.curves.begin() + curve);
+    noteEdit(s, {SceneEdit::Kind::Removed, curve, 0, -1});
     s.history.record("delete a curve", {CurveEdit{curve, std::move(before), std::nullopt}});
     clearSelection(s);
     s.style.hovered.reset();
@@ -525,6 +567,7 @@ bool undo(EditorState& s) {
         setStatus(s, "nothing to undo");
         return false;
     }
+    noteStep(s, *step);
     validateSelection(s);
     setStatus(s, "undone: " + step->label);
     return true;
@@ -537,6 +580,7 @@ bool redo(EditorState& s) {
         setStatus(s, "nothing to redo");
         return false;
     }
+    noteStep(s, *step);
     validateSelection(s);
     setStatus(s, "redone: " + step->label);
     return true;
@@ -590,6 +634,7 @@ void adoptDocument(EditorState& s, Document doc, std::string path) {
     s.drag.reset();
     s.pan.reset();
     s.doc = std::move(doc);
+    noteEdit(s, {});
     s.path = std::move(path);
     s.displayName = fileNameOf(s.path);
     s.history.clear();
@@ -691,6 +736,7 @@ bool goToTourStop(EditorState& s, int index) {
     s.pan.reset();
     s.doc = std::move(t.document);
     t.document = {};
+    noteEdit(s, {});
     s.history = std::move(t.history);
     t.history = History(s.history.limits());
     s.savedId = t.savedId;

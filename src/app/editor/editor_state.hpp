@@ -19,8 +19,10 @@
 
 #include "app/editor/history.hpp"
 #include "app/editor/picking.hpp"
+#include "app/editor/point_index.hpp"
 #include "io/document.hpp"
 #include "io/export.hpp"
+#include "render/scene_edits.hpp"
 #include "render/scene_style.hpp"
 #include "render/view_transform.hpp"
 
@@ -90,12 +92,19 @@ struct EditorState {
     std::optional<PanDrag> pan;
     std::vector<TourStop> tour;     // empty unless the bundled tour is open
     int tourIndex = -1;
+    // Every change to doc goes through noteEdit (the tools below do it): the pick index follows at once, and
+    // edits collects them for the renderer, which the window hands to Renderer::draw and then clears.
+    PointIndex pickIndex;
+    SceneEdits edits;
 
     bool dirty() const { return history.currentId() != savedId; }
 };
 
 // A fresh editor on a document (as opened from path, or untitled when path is empty), its view fitted to size.
 EditorState makeEditorState(Document doc, std::string path, glm::ivec2 size);
+
+// Tells the pick index and the pending render edits that doc changed as e says (after the change was made).
+void noteEdit(EditorState& s, const SceneEdit& e);
 
 void setStatus(EditorState& s, std::string text, bool error = false);
 std::string windowTitle(const EditorState& s);  // "name.json* - splinelab": the unsaved mark is '*'

@@ -1,0 +1,351 @@
+// The pick index: per curve a uniform grid (about four entries per cell) whose cells live in an
+// open-addressing hash table, each cell a doubly linked list through per-entry arrays, so that moving a point
+// is O(1) and a pick visits the few cells under the pick radius.
+#include "app/editor/point_index.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+namespace splinelab {
+
+namespace {
+
+constexpr std::int64_t kCellLimit = std::int64_t(1) << 30;  // cell coordinates are clamped to +-2^30
+
+std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser
+    x ^= x >> 30;
+    x *= 0xbf58476d1ce4e5b9ull;
+    x ^= x >> 27;
+    x *= 0x94d049bb133111ebull;
+    return x ^ (x >> 31);
+}
+
+bool finite2(glm::dvec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+bool validPoint(const Curve& c, const Point& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && (c.dim != 2 || p.z == 0.0);
+}
+
+}  // namespace
+
+// What the scan of pickPoint keeps: the smallest distance, ties to the later curve and within a curve to the
+// later entry of its scan order (handles first, then points: a knot beats its own handle).
+struct PointIndex::Best {
+    double d2 = std::numeric_limits<double>::infinity();
+    int curve = -1;
+    std::int64_t rank = -1;
+    std::optional<PointRef> ref;
+    void offer(double dist2, int ci, std::int64_t r, const PointRef& p) {
+        if (dist2 < d2 || (dist2 == d2 && (ci > curve || (ci == curve && r > rank)))) {
+            d2 = dist2;
+            curve = ci;
+            rank = r;
+            ref = p;
+        }
+    }
+};
+
+// ---------------------------------------------------------------------------------------------------------
+// Cells and their table
+
+std::int64_t PointIndex::cellCoord(double v, double inverseCell) {
+    const double c = std::floor(v * inverseCell);
+    if (!(c > -static_cast<double>(kCellLimit))) return -kCellLimit;  // also NaN
+    if (c > static_cast<double>(kCellLimit)) return kCellLimit;
+    return static_cast<std::int64_t>(c);
+}
+
+std::uint64_t PointIndex::cellKey(const Grid& g, glm::dvec2 p) {
+    const auto x = static_cast<std::uint64_t>(cellCoord(p.x, g.inverseCell) + (std::int64_t(1) << 31));
+    const auto y = static_cast<std::uint64_t>(cellCoord(p.y, g.inverseCell) + (std::int64_t(1) << 31));
+    return (x << 32) | y;  // never ~0: both halves are below 2^32 - 1
+}
+
+const PointIndex::Slot* PointIndex::findSlot(const Grid& g, std::uint64_t key) {
+    if (g.slots.empty()) return nullptr;
+    const std::size_t mask = g.slots.size() - 1;
+    for (std::size_t i = mix(key) & mask;; i = (i + 1) & mask) {
+        const Slot& s = g.slots[i];
+        if (s.key == key) return &s;
+        if (s.key == ~std::uint64_t(0)) return nullptr;
+    }
+}
+
+PointIndex::Slot* PointIndex::findSlot(Grid& g, std::uint64_t key, bool create) {
+    if (create && (g.usedSlots + 1) * 2 > g.slots.size()) {
+        std::size_t live = 0;
+        for (const Slot& s : g.slots) live += s.key != ~std::uint64_t(0) && s.head != kNone;
+        rehash(g, std::bit_ceil(std::max<std::size_t>(16, (live + 1) * 4)));
+    }
+    if (g.slots.empty()) return nullptr;
+    const std::size_t mask = g.slots.size() - 1;
+    for (std::size_t i = mix(key) & mask;; i = (i + 1) & mask) {
+        Slot& s = g.slots[i];
+        if (s.key == key) return &s;
+        if (s.key == ~std::uint64_t(0)) {
+            if (!create) return nullptr;
+            s.key = key;
+            ++g.usedSlots;
+            return &s;
+        }
+    }
+}
+
+// Keeps the cells that hold entries; the emptied ones a drag left behind are dropped.
+void PointIndex::rehash(Grid& g, std::size_t capacity) {
+    std::vector<Slot> old = std::move(g.slots);
+    g.slots.assign(capacity, Slot{});
+    g.usedSlots = 0;
+    const std::size_t mask = capacity - 1;
+    for (const Slot& s : old) {
+        if (s.key == ~std::uint64_t(0) || s.head == kNone) continue;
+        std::size_t i = mix(s.key) & mask;
+        while (g.slots[i].key != ~std::uint64_t(0)) i = (i + 1) & mask;
+        g.slots[i] = s;
+        ++g.usedSlots;
+    }
+}
+
+void PointIndex::link(Grid& g, std::uint32_t id) {
+    Slot* s = findSlot(g, cellKey(g, g.pos[id]), true);
+    g.next[id] = s->head;
+    g.prev[id] = kNone;
+    if (s->head != kNone) g.prev[s->head] = id;
+    s->head = id;
+    g.indexed[id] = 1;
+    g.lo = glm::min(g.lo, g.pos[id]);
+    g.hi = glm::max(g.hi, g.pos[id]);
+}
+
+void PointIndex::unlink(Grid& g, std::uint32_t id) {
+    if (g.prev[id] != kNone) {
+        g.next[g.prev[id]] = g.next[id];
+    } else {
+        Slot* s = findSlot(g, cellKey(g, g.pos[id]), false);
+        s->head = g.next[id];
+    }
+    if (g.next[id] != kNone) g.prev[g.next[id]] = g.prev[id];
+    g.indexed[id] = 0;
+}
+
+void PointIndex::move(Grid& g, std::uint32_t id, glm::dvec2 p) {
+    const bool finite = finite2(p);
+    if (g.indexed[id] && finite && cellKey(g, g.pos[id]) == cellKey(g, p)) {
+        g.pos[id] = p;
+        g.lo = glm::min(g.lo, p);
+        g.hi = glm::max(g.hi, p);
+        return;
+    }
+    if (g.indexed[id]) unlink(g, id);
+    g.pos[id] = p;
+    if (finite) link(g, id);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Building and following edits
+
+void PointIndex::build(Grid& g, const Curve& c) {
+    g = Grid{};
+    g.kind = c.kind;
+    g.closed = c.closed;
+    g.points = static_cast<std::uint32_t>(c.points.size());
+    g.handles = c.kind == CurveKind::Hermite && !curveProblem(c);
+    const std::size_t n = c.points.size(), count = g.handles ? 2 * n : n;
+    g.pos.resize(count);
+    for (std::size_t i = 0; i < n; ++i) g.pos[i] = {c.points[i].x, c.points[i].y};
+    if (g.handles) {
+        const std::vector<Point> tangents = curveTangents(c);
+        for (std::size_t i = 0; i < n; ++i) {
+            const Point h = c.points[i] + tangents[i] / 3.0;  // handlePositions' expression, bit for bit
+            g.pos[n + i] = {h.x, h.y};
+        }
+    }
+    // About four entries per cell over the bounding box; along a line, four per cell along it.
+    glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    std::size_t finite = 0;
+    for (const glm::dvec2& p : g.pos)
+        if (finite2(p)) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+            ++finite;
+        }
+    double cell = 1;
+    if (finite > 0) {
+        const double w = hi.x - lo.x, h = hi.y - lo.y, N = static_cast<double>(finite);
+        cell = std::max(2 * std::sqrt(w * h / N), 4 * std::max(w, h) / N);
+        // Cells no finer than the coordinates' own resolution, so that floor(x / cell) stays meaningful.
+        cell = std::max(cell, 1e-12 * std::max({std::abs(lo.x), std::abs(lo.y), std::abs(hi.x), std::abs(hi.y)}));
+        if (!(cell > 0) || !std::isfinite(cell)) cell = 1;
+    }
+    g.inverseCell = 1 / cell;
+    g.next.assign(count, kNone);
+    g.prev.assign(count, kNone);
+    g.indexed.assign(count, 0);
+    g.lo = glm::dvec2(std::numeric_limits<double>::infinity());
+    g.hi = glm::dvec2(-std::numeric_limits<double>::infinity());
+    rehash(g, std::bit_ceil(std::max<std::size_t>(16, finite / 2 + 16)));
+    for (std::uint32_t id = 0; id < count; ++id)
+        if (finite2(g.pos[id])) link(g, id);
+}
+
+void PointIndex::updatePoints(Grid& g, const Curve& c, int first, int last) {
+    const int n = static_cast<int>(c.points.size());
+    first = std::max(first, 0);
+    last = std::min(last, n - 1);
+    if (first > last) return;
+    if (last - first + 1 > n / 4 + 64) return build(g, c);  // most of the curve: cheaper to start again
+    if (c.kind == CurveKind::Hermite) {
+        // Handles are pickable only on a valid curve: a point that makes it invalid (or an invalid curve that
+        // might now be valid) decides it afresh.
+        if (!g.handles) return build(g, c);
+        for (int i = first; i <= last; ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            if (!validPoint(c, c.points[k])) return build(g, c);
+            if (k < c.tangents.size() && c.tangents[k] && !validPoint(c, *c.tangents[k])) return build(g, c);
+        }
+        if (!c.tangents.empty() && c.tangents.size() != c.points.size()) return build(g, c);
+    }
+    for (int i = first; i <= last; ++i) {
+        const Point& p = c.points[static_cast<std::size_t>(i)];
+        move(g, static_cast<std::uint32_t>(i), {p.x, p.y});
+    }
+    if (!g.handles) return;
+    // A knot's default gradient is the central difference of its neighbours: their handles move too.
+    for (int j = first - 1; j <= last + 1; ++j) {
+        int k = j;
+        if (c.closed) k = (j % n + n) % n;
+        else if (k < 0 || k >= n) continue;
+        const Point h = c.points[static_cast<std::size_t>(k)] + curveTangentAt(c, static_cast<std::size_t>(k)) / 3.0;
+        move(g, static_cast<std::uint32_t>(n + k), {h.x, h.y});
+    }
+}
+
+void PointIndex::rebuild(std::span<const Curve> curves) {
+    grids_.assign(curves.size(), Grid{});
+    for (std::size_t i = 0; i < curves.size(); ++i) build(grids_[i], curves[i]);
+}
+
+void PointIndex::apply(std::span<const Curve> curves, const SceneEdit& e) {
+    const int count = static_cast<int>(grids_.size());
+    const int now = static_cast<int>(curves.size());
+    switch (e.kind) {
+        case SceneEdit::Kind::All: return rebuild(curves);
+        case SceneEdit::Kind::Inserted:
+            if (now != count + 1 || e.curve < 0 || e.curve > count) return rebuild(curves);
+            grids_.insert(grids_.begin() + e.curve, Grid{});
+            return build(grids_[static_cast<std::size_t>(e.curve)], curves[static_cast<std::size_t>(e.curve)]);
+        case SceneEdit::Kind::Removed:
+            if (now != count - 1 || e.curve < 0 || e.curve >= count) return rebuild(curves);
+            grids_.erase(grids_.begin() + e.curve);
+            return;
+        case SceneEdit::Kind::Curve:
+            if (now != count || e.curve < 0 || e.curve >= count) return rebuild(curves);
+            return build(grids_[static_cast<std::size_t>(e.curve)], curves[static_cast<std::size_t>(e.curve)]);
+        case SceneEdit::Kind::Points: {
+            if (now != count || e.curve < 0 || e.curve >= count) return rebuild(curves);
+            Grid& g = grids_[static_cast<std::size_t>(e.curve)];
+            const Curve& c = curves[static_cast<std::size_t>(e.curve)];
+            if (g.points != c.points.size() || g.kind != c.kind || g.closed != c.closed) return build(g, c);
+            return updatePoints(g, c, e.first, e.last);
+        }
+    }
+}
+
+std::size_t PointIndex::memoryBytes() const {
+    std::size_t bytes = grids_.capacity() * sizeof(Grid);
+    for (const Grid& g : grids_)
+        bytes += g.pos.capacity() * sizeof(glm::dvec2) + (g.next.capacity() + g.prev.capacity()) * 4 +
+                 g.indexed.capacity() + g.slots.capacity() * sizeof(Slot);
+    return bytes;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Picking
+
+void PointIndex::pickIn(std::span<const Curve> curves, int ci, const ViewTransform& view, glm::dvec2 pixel,
+                        const PickOptions& o, Best& best) const {
+    const Curve& c = curves[static_cast<std::size_t>(ci)];
+    const Grid& g = grids_[static_cast<std::size_t>(ci)];
+    const double r2 = o.radiusPx * o.radiusPx;
+    const std::int64_t n = static_cast<std::int64_t>(c.points.size());
+    auto consider = [&](glm::dvec2 p, std::int64_t rank, const PointRef& ref) {
+        const glm::dvec2 d = view.worldToPixel(p) - pixel;
+        const double d2 = glm::dot(d, d);
+        if (d2 <= r2) best.offer(d2, ci, rank, ref);
+    };
+    if (g.points != c.points.size() || g.kind != c.kind || g.closed != c.closed) {
+        // Not what the index saw: pickPoint's scan of this curve.
+        if (o.handles && c.kind == CurveKind::Hermite && !curveProblem(c)) {
+            const std::vector<Point> t = curveTangents(c);
+            for (std::int64_t i = 0; i < n; ++i) {
+                const Point h = c.points[static_cast<std::size_t>(i)] + t[static_cast<std::size_t>(i)] / 3.0;
+                consider({h.x, h.y}, i, PointRef{ci, static_cast<int>(i), true});
+            }
+        }
+        if (o.points)
+            for (std::int64_t i = 0; i < n; ++i)
+                consider({c.points[static_cast<std::size_t>(i)].x, c.points[static_cast<std::size_t>(i)].y}, n + i,
+                         PointRef{ci, static_cast<int>(i), false});
+        return;
+    }
+    if (g.lo.x > g.hi.x || std::isnan(o.radiusPx)) return;
+    // The world box under the radius, widened far beyond rounding so that the exact pixel test decides.
+    const glm::dvec2 w = view.pixelToWorld(pixel);
+    const double rw = std::abs(o.radiusPx) / view.scale;
+    const double pixelScale = 1 + std::abs(pixel.x) + std::abs(pixel.y) + view.size.x + view.size.y;
+    const double margin = rw * 1e-6 + 1e-9 * pixelScale / view.scale + 1e-12 * (std::abs(w.x) + std::abs(w.y));
+    const glm::dvec2 lo = glm::max(w - (rw + margin), g.lo), hi = glm::min(w + (rw + margin), g.hi);
+    if (!(lo.x <= hi.x && lo.y <= hi.y)) return;
+    const std::int64_t x0 = cellCoord(lo.x, g.inverseCell), x1 = cellCoord(hi.x, g.inverseCell);
+    const std::int64_t y0 = cellCoord(lo.y, g.inverseCell), y1 = cellCoord(hi.y, g.inverseCell);
+    auto visit = [&](std::uint32_t head) {
+        for (std::uint32_t id = head; id != kNone; id = g.next[id]) {
+            if (id < g.points) {
+                if (o.points) consider(g.pos[id], n + id, PointRef{ci, static_cast<int>(id), false});
+            } else if (o.handles) {
+                const std::uint32_t k = id - g.points;
+                consider(g.pos[id], k, PointRef{ci, static_cast<int>(k), true});
+            }
+        }
+    };
+    const double cells = (static_cast<double>(x1 - x0) + 1) * (static_cast<double>(y1 - y0) + 1);
+    if (cells > static_cast<double>(g.usedSlots)) {
+        // Zoomed far out: fewer occupied cells than cells under the radius.
+        const std::int64_t bias = std::int64_t(1) << 31;
+        for (const Slot& s : g.slots) {
+            if (s.key == ~std::uint64_t(0) || s.head == kNone) continue;
+            const std::int64_t cx = static_cast<std::int64_t>(s.key >> 32) - bias;
+            const std::int64_t cy = static_cast<std::int64_t>(s.key & 0xFFFFFFFFu) - bias;
+            if (cx >= x0 && cx <= x1 && cy >= y0 && cy <= y1) visit(s.head);
+        }
+        return;
+    }
+    for (std::int64_t cx = x0; cx <= x1; ++cx)
+        for (std::int64_t cy = y0; cy <= y1; ++cy) {
+            const std::uint64_t key = (static_cast<std::uint64_t>(cx + (std::int64_t(1) << 31)) << 32) |
+                                      static_cast<std::uint64_t>(cy + (std::int64_t(1) << 31));
+            if (const Slot* s = findSlot(g, key)) visit(s->head);
+        }
+}
+
+std::optional<PointRef> PointIndex::pick(std::span<const Curve> curves, const ViewTransform& view, glm::dvec2 pixel,
+                                         const PickOptions& options) const {
+    if (grids_.size() != curves.size()) return pickPoint(curves, view, pixel, options);
+    const int n = static_cast<int>(curves.size());
+    const int preferred = options.preferredCurve;
+    if (preferred >= 0 && preferred < n && !curves[static_cast<std::size_t>(preferred)].hidden) {
+        Best b;
+        pickIn(curves, preferred, view, pixel, options, b);
+        if (b.ref) return b.ref;
+    }
+    Best best;
+    for (int i = 0; i < n; ++i)
+        if (!curves[static_cast<std::size_t>(i)].hidden) pickIn(curves, i, view, pixel, options, best);
+    return best.ref;
+}
+
+}  // namespace splinelab

@@ -1,0 +1,73 @@
+// A spatial index of every pickable point (knots, control points, Hermite gradient handles), so that picking
+// among 1,000,000 points takes microseconds: per curve, a uniform grid whose cells are hashed, updated point by
+// point as a drag moves them and rebuilt per curve when a curve is replaced. pickPoint's scan stays the reference.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "app/editor/picking.hpp"
+#include "render/scene_edits.hpp"
+
+namespace splinelab {
+
+class PointIndex {
+public:
+    void rebuild(std::span<const Curve> curves);                        // indexes every curve afresh
+    // Follows one edit already made to curves (SceneEdits' contract); a Points edit costs O(points moved).
+    void apply(std::span<const Curve> curves, const SceneEdit& edit);
+
+    // The answer of pickPoint(curves, view, pixel, options) for the curves this index follows: the nearest
+    // pickable point of a visible curve within the radius, the preferred curve's first, ties to the later
+    // curve and a knot over its own handle. A curve whose point count or kind no longer matches the index
+    // (an edit that was not applied) is scanned instead of looked up, so a stale index is slow, not wrong
+    // about which points exist.
+    std::optional<PointRef> pick(std::span<const Curve> curves, const ViewTransform& view, glm::dvec2 pixel,
+                                 const PickOptions& options) const;
+
+    std::size_t curveCount() const { return grids_.size(); }
+    std::size_t memoryBytes() const;  // what the index holds, for the benchmarks
+
+private:
+    static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+    struct Slot {
+        std::uint64_t key = ~std::uint64_t(0);  // the empty slot
+        std::uint32_t head = kNone;            // first entry of the cell's list
+    };
+    // One curve: entries 0..n-1 are its points, n..2n-1 its handles (Hermite curves that are valid).
+    struct Grid {
+        CurveKind kind = CurveKind::Bezier;
+        bool closed = false;
+        std::uint32_t points = 0;
+        bool handles = false;
+        double inverseCell = 1;           // cells per world unit
+        glm::dvec2 lo{0, 0}, hi{-1, -1};  // contains every indexed entry (grows with moves; empty when lo > hi)
+        std::vector<glm::dvec2> pos;      // world positions (x, y)
+        std::vector<std::uint32_t> next, prev;  // doubly linked lists per cell; prev kNone: the head
+        std::vector<std::uint8_t> indexed;      // 0: not in any cell (a coordinate not finite)
+        std::vector<Slot> slots;          // open addressing, power-of-two size
+        std::size_t usedSlots = 0;
+    };
+    static void build(Grid& g, const Curve& c);
+    static void updatePoints(Grid& g, const Curve& c, int first, int last);
+    static std::uint64_t cellKey(const Grid& g, glm::dvec2 p);
+    static std::int64_t cellCoord(double v, double inverseCell);
+    static void link(Grid& g, std::uint32_t id);
+    static void unlink(Grid& g, std::uint32_t id);
+    static void move(Grid& g, std::uint32_t id, glm::dvec2 p);
+    static Slot* findSlot(Grid& g, std::uint64_t key, bool create);
+    static const Slot* findSlot(const Grid& g, std::uint64_t key);
+    static void rehash(Grid& g, std::size_t capacity);
+
+    struct Best;
+    void pickIn(std::span<const Curve> curves, int ci, const ViewTransform& view, glm::dvec2 pixel,
+                const PickOptions& options, Best& best) const;
+
+    std::vector<Grid> grids_;
+};
+
+}  // namespace splinelab
