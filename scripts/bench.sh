@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build-bench}
 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DSPLINELAB_BENCH=ON >/dev/null
 cmake --build "$BUILD" -j2 --target flatten_bench make_cubic_document cairo_export_csv splinelab >/dev/null
-"$BUILD/bench/flatten_bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+"$BUILD/bench/flatten_bench" --benchmark_repetitions=8 --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true \
     --benchmark_out="$BUILD/flatten_bench.json" --benchmark_out_format=json
 "$BUILD/bench/make_cubic_document" "$BUILD/cubics.json"
 if command -v hyperfine >/dev/null 2>&1; then
