@@ -5,7 +5,7 @@ PACKAGES="build-essential cmake ninja-build pkg-config git
   libglfw3-dev libglm-dev libimgui-dev libosmesa6-dev python3-glad
   nlohmann-json3-dev libpng-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcairo2-dev libagg-dev librsvg2-bin
+  libcairo2-dev libagg-dev librsvg2-bin hyperfine
   clang libclang-rt-14-dev
   xvfb xdotool x11-apps imagemagick"
 SUDO=""
