@@ -15,6 +15,7 @@ splinelab_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp NAMESPACE
 add_library(splinelab_render STATIC
   scene_style.cpp
   scene_geometry.cpp
+  stroke_cache.cpp
   stroke_font.cpp
   renderer.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp

@@ -12,6 +12,9 @@
 #include <cassert>
 #include <optional>
 #include <string_view>
+#include <utility>
+
+#include "render/stroke_cache.hpp"
 
 namespace splinelab {
 
@@ -78,13 +81,10 @@ struct GpuMarker {
 };
 static_assert(sizeof(GpuMarker) == 13 * sizeof(float));
 
-struct CurveCacheEntry {
-    std::optional<Curve> curve;  // what the stroke was built from
-    ViewTransform view;
-    double tolerancePx = 0;
-    GLuint vbo = 0;
-    GLsizei count = 0;
-};
+// Fills the unused part of a chunk's slot: a zero-length capsule far outside any image draws nothing.
+constexpr StrokeSegment kNullSegment{glm::vec2(-1e5f), glm::vec2(-1e5f), 0};
+
+using InstanceRange = std::pair<std::size_t, std::size_t>;  // first instance, count
 
 }  // namespace
 
@@ -94,11 +94,20 @@ struct Renderer::Impl {
     GLuint strokeVao = 0, markerVao = 0, streamVbo = 0;
     GLuint fbo = 0, colourRb = 0, depthRb = 0;
     int fboWidth = 0, fboHeight = 0;
-    std::vector<CurveCacheEntry> curves;
+    StrokeCache cache;
+    std::vector<StrokeSegment> staging;
+    std::vector<InstanceRange> runs;
+
+    void freeReleased() {
+        for (std::uint32_t b : cache.takeReleased()) {
+            const GLuint name = b;
+            glDeleteBuffers(1, &name);
+        }
+    }
 
     ~Impl() {
-        for (CurveCacheEntry& e : curves)
-            if (e.vbo) glDeleteBuffers(1, &e.vbo);
+        cache.clear();
+        freeReleased();
         if (fbo) glDeleteFramebuffers(1, &fbo);
         if (colourRb) glDeleteRenderbuffers(1, &colourRb);
         if (depthRb) glDeleteRenderbuffers(1, &depthRb);
@@ -141,8 +150,8 @@ struct Renderer::Impl {
     // Each segment is a capsule whose fragment writes its coverage as depth. Pass 1 keeps the best coverage
     // per pixel in the depth buffer; pass 2 draws only fragments with that coverage, the first one per pixel
     // (stencil). So a batch blends once per pixel: joins of any angle show no seams, gaps or dark spots.
-    void drawStrokes(GLuint vbo, GLsizei count, const StrokeStyle& style, glm::vec2 viewport) {
-        if (count == 0) return;
+    void drawStrokes(GLuint vbo, std::span<const InstanceRange> ranges, const StrokeStyle& style, glm::vec2 viewport) {
+        if (ranges.empty()) return;
         glDepthMask(GL_TRUE);
         glStencilMask(0xFF);
         glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -155,10 +164,17 @@ struct Renderer::Impl {
         glUniform2f(sDash, style.dashPx, style.gapPx);
         glBindVertexArray(strokeVao);
         glBindBuffer(GL_ARRAY_BUFFER, vbo);
-        const GLsizei stride = sizeof(StrokeSegment);
-        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(0));
-        glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(2 * sizeof(float)));
-        glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(4 * sizeof(float)));
+        // GL 3.3 has no base instance: each range points the instanced attributes at its first segment.
+        auto drawRanges = [&]() {
+            const GLsizei stride = sizeof(StrokeSegment);
+            for (const auto& [first, count] : ranges) {
+                const std::size_t base = first * sizeof(StrokeSegment);
+                glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base));
+                glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base + 2 * sizeof(float)));
+                glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base + 4 * sizeof(float)));
+                glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(count));
+            }
+        };
 
         glEnable(GL_DEPTH_TEST);
         glEnable(GL_STENCIL_TEST);
@@ -166,14 +182,14 @@ struct Renderer::Impl {
         glDepthFunc(GL_LESS);
         glStencilFunc(GL_ALWAYS, 0, 0xFF);
         glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count);
+        drawRanges();
 
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glDepthMask(GL_FALSE);
         glDepthFunc(GL_EQUAL);
         glStencilFunc(GL_NOTEQUAL, 1, 0xFF);
         glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count);
+        drawRanges();
 
         glDisable(GL_DEPTH_TEST);
         glDisable(GL_STENCIL_TEST);
@@ -199,23 +215,81 @@ struct Renderer::Impl {
         glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(data.size()));
     }
 
-    // The cached stroke of curve i, rebuilt when the curve, the view or the tolerance changed.
-    const CurveCacheEntry& curveStroke(std::span<const Curve> all, int i, const ViewTransform& view, double tol,
-                                       RenderStats& stats) {
-        if (curves.size() < all.size()) curves.resize(all.size());
-        CurveCacheEntry& e = curves[i];
-        if (e.curve && *e.curve == all[i] && e.view == view && e.tolerancePx == tol) return e;
-        const PixelPolyline poly = flattenToPixels(all[i], view, tol);
-        const std::vector<StrokeSegment> segs = strokeSegments(poly.points);
-        if (!e.vbo) glGenBuffers(1, &e.vbo);
-        glBindBuffer(GL_ARRAY_BUFFER, e.vbo);
-        glBufferData(GL_ARRAY_BUFFER, segs.size() * sizeof(StrokeSegment), segs.data(), GL_DYNAMIC_DRAW);
-        e.curve = all[i];
-        e.view = view;
-        e.tolerancePx = tol;
-        e.count = static_cast<GLsizei>(segs.size());
-        ++stats.curveUploads;
-        return e;
+    // Sends curve i's changed chunks to its buffer: the dirty ranges of chunks in view, or, when a chunk outgrew
+    // its slot, the whole buffer laid out again with room to grow. Returns the runs of consecutive chunks in
+    // view (their slots are adjacent, and unused slot space draws nothing) and counts what it did.
+    GLuint uploadCurve(int i, RenderStats& stats, std::size_t& segments) {
+        CurveStrokes& cs = cache.curve(i);
+        runs.clear();
+        segments = 0;
+        if (!cs.backendHandle) {
+            GLuint name = 0;
+            glGenBuffers(1, &name);
+            cs.backendHandle = name;
+            cs.relayout = true;
+        }
+        const GLuint vbo = cs.backendHandle;
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        bool relayout = cs.relayout;
+        for (const StrokeChunk& k : cs.chunks) relayout = relayout || (k.built && k.segments.size() > k.slotCapacity);
+        bool uploaded = false;
+        if (relayout) {
+            std::size_t total = 0;
+            for (StrokeChunk& k : cs.chunks) {
+                const std::size_t n = k.built ? k.segments.size() : 0;
+                k.slotOffset = total;
+                k.slotCapacity = n + n / 4 + 16;
+                total += k.slotCapacity;
+            }
+            staging.assign(total, kNullSegment);
+            for (StrokeChunk& k : cs.chunks) {
+                if (k.built) std::copy(k.segments.begin(), k.segments.end(), staging.begin() + static_cast<std::ptrdiff_t>(k.slotOffset));
+                k.slotCount = k.built ? k.segments.size() : 0;
+                k.dirtyFrom = k.dirtyTo = 0;
+            }
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(total * sizeof(StrokeSegment)), staging.data(), GL_DYNAMIC_DRAW);
+            stats.bytesUploaded += total * sizeof(StrokeSegment);
+            cs.relayout = false;
+            uploaded = true;
+        } else {
+            for (StrokeChunk& k : cs.chunks) {
+                if (!k.built) continue;
+                if (k.dirtyFrom < k.dirtyTo) {
+                    const std::size_t to = std::min(k.dirtyTo, k.segments.size());
+                    if (k.dirtyFrom < to) {
+                        glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>((k.slotOffset + k.dirtyFrom) * sizeof(StrokeSegment)),
+                                        static_cast<GLsizeiptr>((to - k.dirtyFrom) * sizeof(StrokeSegment)), k.segments.data() + k.dirtyFrom);
+                        stats.bytesUploaded += (to - k.dirtyFrom) * sizeof(StrokeSegment);
+                    }
+                    uploaded = true;
+                }
+                if (k.segments.size() < k.slotCount) {  // it shrank: what it no longer uses draws nothing
+                    staging.assign(k.slotCount - k.segments.size(), kNullSegment);
+                    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>((k.slotOffset + k.segments.size()) * sizeof(StrokeSegment)),
+                                    static_cast<GLsizeiptr>(staging.size() * sizeof(StrokeSegment)), staging.data());
+                    stats.bytesUploaded += staging.size() * sizeof(StrokeSegment);
+                    uploaded = true;
+                }
+                k.slotCount = k.segments.size();
+                k.dirtyFrom = k.dirtyTo = 0;
+            }
+        }
+        if (uploaded) ++stats.curveUploads;
+        // A chunk out of view (or not built) breaks a run: its slot may hold another view's segments.
+        std::size_t runSlotEnd = 0;
+        bool runOpen = false;
+        for (const StrokeChunk& k : cs.chunks) {
+            if (!k.inView || !k.built || k.slotCount == 0) {
+                runOpen = false;
+                continue;
+            }
+            segments += k.slotCount;
+            if (runOpen && runSlotEnd == k.slotOffset) runs.back().second = k.slotOffset + k.slotCount - runs.back().first;
+            else runs.push_back({k.slotOffset, k.slotCount});
+            runOpen = true;
+            runSlotEnd = k.slotOffset + k.slotCapacity;
+        }
+        return vbo;
     }
 };
 
@@ -258,13 +332,17 @@ std::unique_ptr<Renderer> Renderer::create(std::string& error) {
 Renderer::~Renderer() = default;
 
 void Renderer::clearCurveCache() {
-    for (CurveCacheEntry& e : impl_->curves) e.curve.reset();
+    impl_->cache.clear();
+    impl_->freeReleased();
 }
 
 void Renderer::draw(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style,
-                    RenderTarget target) {
+                    RenderTarget target, const SceneEdits* edits) {
     Impl& m = *impl_;
     stats_ = {};
+    m.cache.update(curves, view, style.tolerancePx, edits);
+    m.freeReleased();
+    stats_.patchesFlattened = m.cache.lastStats().patchesFlattened;
     const int w = std::max(target.width, 1), h = std::max(target.height, 1);
     const glm::vec2 viewport(w, h);
     m.ensureFramebuffer(w, h);
@@ -278,7 +356,7 @@ void Renderer::draw(std::span<const Curve> curves, const ViewTransform& view, co
     glDepthMask(GL_TRUE);
     glStencilMask(0xFF);
 
-    const SceneGeometry scene = buildSceneGeometry(curves, view, style);
+    const SceneGeometry scene = buildSceneGeometry(curves, view, style, &m.cache);
     glClearColor(scene.background.r, scene.background.g, scene.background.b, 1);
     glClearDepth(1);
     glClearStencil(0);
@@ -293,12 +371,16 @@ void Renderer::draw(std::span<const Curve> curves, const ViewTransform& view, co
             glBindBuffer(GL_ARRAY_BUFFER, m.streamVbo);
             glBufferData(GL_ARRAY_BUFFER, strokes->segments.size() * sizeof(StrokeSegment), strokes->segments.data(),
                          GL_STREAM_DRAW);
-            m.drawStrokes(m.streamVbo, static_cast<GLsizei>(strokes->segments.size()), strokes->style, viewport);
+            if (!strokes->segments.empty()) {
+                const InstanceRange all{0, strokes->segments.size()};
+                m.drawStrokes(m.streamVbo, std::span(&all, 1), strokes->style, viewport);
+            }
             stats_.strokeSegments += static_cast<int>(strokes->segments.size());
         } else if (const auto* ref = std::get_if<CurveStrokeRef>(&item)) {
-            const CurveCacheEntry& e = m.curveStroke(curves, ref->curve, view, style.tolerancePx, stats_);
-            m.drawStrokes(e.vbo, e.count, ref->style, viewport);
-            stats_.strokeSegments += e.count;
+            std::size_t segments = 0;
+            const GLuint vbo = m.uploadCurve(ref->curve, stats_, segments);
+            m.drawStrokes(vbo, m.runs, ref->style, viewport);
+            stats_.strokeSegments += static_cast<int>(segments);
         } else if (const auto* markers = std::get_if<MarkerBatch>(&item)) {
             m.drawMarkers(*markers, viewport);
             stats_.markers += static_cast<int>(markers->markers.size());

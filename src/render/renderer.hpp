@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "curves/curve.hpp"
+#include "render/scene_edits.hpp"
 #include "render/scene_geometry.hpp"
 #include "render/scene_style.hpp"
 #include "render/view_transform.hpp"
@@ -31,8 +32,10 @@ struct RenderTarget {
 
 struct RenderStats {
     int curveUploads = 0;     // curves re-flattened and re-uploaded in the last draw (the others were cached)
+    int patchesFlattened = 0; // patches of those curves flattened (a drag of one knot: at most 4)
     int strokeSegments = 0;   // segments drawn, curves included
     int markers = 0;
+    std::size_t bytesUploaded = 0;  // curve stroke data sent to the GPU
 };
 
 class Renderer {
@@ -45,10 +48,13 @@ public:
     Renderer& operator=(const Renderer&) = delete;
 
     // Draws the whole scene (clears to the theme's background) into target. view.size should equal the
-    // target's size. Each curve's flattened stroke is cached by index and rebuilt only when that curve,
-    // the view or the tolerance changed, so an edit to one curve re-uploads one curve.
-    // Leaves GL_FRAMEBUFFER bound to target.framebuffer, blending off, and the viewport set to the target.
-    void draw(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style, RenderTarget target);
+    // target's size. Curves' strokes are cached per patch (see StrokeCache): only the chunks of patches in view
+    // are flattened, and when a curve changes only the patches its edit reaches are flattened and uploaded
+    // again. edits: what changed since the last draw (the editor keeps them); nullptr: each curve is compared
+    // with a copy kept from the last draw. Leaves GL_FRAMEBUFFER bound to target.framebuffer, blending off,
+    // and the viewport set to the target.
+    void draw(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style, RenderTarget target,
+              const SceneEdits* edits = nullptr);
 
     void clearCurveCache();                       // forget every cached curve stroke
     const RenderStats& lastStats() const { return stats_; }

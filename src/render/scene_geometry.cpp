@@ -16,6 +16,7 @@
 #include <glm/geometric.hpp>
 
 #include "curves/bezier.hpp"
+#include "render/stroke_cache.hpp"
 #include "render/stroke_font.hpp"
 
 namespace splinelab {
@@ -240,14 +241,35 @@ glm::dvec2 px(const ViewTransform& view, const Point& p) { return view.worldToPi
 
 }  // namespace
 
-SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style) {
+SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style,
+                                 const StrokeCache* cache) {
     const Palette& pal = paletteFor(style.theme);
     const Layers& L = style.layers;
     SceneGeometry g;
     g.background = pal.background;
     std::vector<DrawItem>& items = g.items;
     const int count = static_cast<int>(curves.size());
-    auto visible = [&](int i) { return !curves[i].hidden && !curveProblem(curves[i]); };
+    if (cache && (cache->size() != curves.size() || !(cache->view() == view))) cache = nullptr;  // not for these
+    std::vector<char> shown(static_cast<size_t>(count));
+    for (int i = 0; i < count; ++i)
+        shown[static_cast<size_t>(i)] = !curves[i].hidden && (cache ? cache->curve(i).valid : !curveProblem(curves[i]));
+    auto visible = [&](int i) { return shown[static_cast<size_t>(i)] != 0; };
+    // The points of curve i worth drawing: those of its chunks in view, or all of them.
+    std::vector<std::pair<int, int>> ranges;
+    auto pointRanges = [&](int i) -> const std::vector<std::pair<int, int>>& {
+        ranges.clear();
+        if (cache && cache->curve(i).piecewise) {
+            for (const StrokeChunk& k : cache->curve(i).chunks)
+                if (k.inView) ranges.push_back({k.firstPoint, k.firstPoint + k.pointCount});
+        } else {
+            ranges.push_back({0, static_cast<int>(curves[i].points.size())});
+        }
+        return ranges;
+    };
+    // A Hermite handle in O(1) (hermiteHandlePositions' expression, for a curve known to be valid).
+    auto handleOf = [&](const Curve& c, int k) {
+        return c.points[static_cast<size_t>(k)] + curveTangentAt(c, static_cast<size_t>(k)) / 3.0;
+    };
     const float thin = 1.25f;
     const float r = style.pointRadiusPx;
 
@@ -256,9 +278,14 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
     if (L.polygon)
         for (int i = 0; i < count; ++i) {
             if (!visible(i) || !isBezierKind(curves[i].kind)) continue;
-            std::vector<glm::dvec2> poly;
-            for (const Point& p : curves[i].points) poly.push_back(px(view, p));
-            items.push_back(StrokeBatch{{pal.polygon, thin, 5, 4}, strokeSegments(poly)});
+            StrokeBatch batch{{pal.polygon, thin, 5, 4}, {}};
+            const int n = static_cast<int>(curves[i].points.size());
+            for (const auto& [a, b] : pointRanges(i)) {  // each range with the point that joins it to the next
+                std::vector<glm::dvec2> poly;
+                for (int k = a; k <= std::min(b, n - 1); ++k) poly.push_back(px(view, curves[i].points[static_cast<size_t>(k)]));
+                addPolyline(batch, poly);
+            }
+            items.push_back(std::move(batch));
         }
 
     MarkerBatch constructionPoints, pointOfMu;
@@ -292,13 +319,14 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         MarkerBatch ends;
         for (int i = 0; i < count; ++i) {
             if (!visible(i) || curves[i].kind != CurveKind::Hermite) continue;
-            const std::vector<Point> handles = hermiteHandlePositions(curves[i]);
-            for (size_t k = 0; k < handles.size(); ++k) {
-                // The whole gradient line through the knot; the forward end (the draggable handle) is marked.
-                const Point back = 2.0 * curves[i].points[k] - handles[k];
-                addLine(lines, px(view, back), px(view, handles[k]));
-                ends.markers.push_back({glm::vec2(px(view, handles[k])), r - 0.5f, MarkerShape::Diamond, pal.handle, pal.background, 1});
-            }
+            for (const auto& [a, b] : pointRanges(i))
+                for (int k = a; k < b; ++k) {
+                    // The whole gradient line through the knot; the forward end (the draggable handle) is marked.
+                    const Point handle = handleOf(curves[i], k);
+                    const Point back = 2.0 * curves[i].points[static_cast<size_t>(k)] - handle;
+                    addLine(lines, px(view, back), px(view, handle));
+                    ends.markers.push_back({glm::vec2(px(view, handle)), r - 0.5f, MarkerShape::Diamond, pal.handle, pal.background, 1});
+                }
         }
         if (!lines.segments.empty()) items.push_back(std::move(lines));
         if (!ends.markers.empty()) items.push_back(std::move(ends));
@@ -311,13 +339,14 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         for (int i = 0; i < count; ++i) {
             if (!visible(i)) continue;
             const Rgba colour = pal.curveColour(i);
-            for (int k = 0; k < static_cast<int>(curves[i].points.size()); ++k) {
-                const glm::vec2 q(px(view, curves[i].points[k]));
-                if (isOnCurvePoint(curves[i], k))
-                    points.markers.push_back({q, r, MarkerShape::Disc, colour, pal.background, 1.5f});
-                else
-                    points.markers.push_back({q, r * 0.85f, MarkerShape::Square, pal.background, colour, 2});
-            }
+            for (const auto& [a, b] : pointRanges(i))
+                for (int k = a; k < b; ++k) {
+                    const glm::vec2 q(px(view, curves[i].points[k]));
+                    if (isOnCurvePoint(curves[i], k))
+                        points.markers.push_back({q, r, MarkerShape::Disc, colour, pal.background, 1.5f});
+                    else
+                        points.markers.push_back({q, r * 0.85f, MarkerShape::Square, pal.background, colour, 2});
+                }
         }
         if (!points.markers.empty()) items.push_back(std::move(points));
     }
@@ -331,7 +360,7 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         const Curve& c = curves[ref.curve];
         if (ref.index < 0 || ref.index >= static_cast<int>(c.points.size())) return;
         if (ref.handle ? !(L.tangents && c.kind == CurveKind::Hermite) : !L.points) return;
-        const Point p = ref.handle ? hermiteHandlePosition(c, ref.index) : c.points[ref.index];
+        const Point p = ref.handle ? handleOf(c, ref.index) : c.points[ref.index];
         Rgba ink = pal.ink;
         ink.a = alpha;
         rings.markers.push_back({glm::vec2(px(view, p)), r + 4, MarkerShape::Disc, Rgba(0), ink, 2});

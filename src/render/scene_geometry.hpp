@@ -82,8 +82,12 @@ struct SceneGeometry {
 // [SECTION] Building
 // ---------------------------------------------------------------------------------------------------------
 
-// Everything but the curves' own segments (those come from curveStroke, cached by the renderer).
-SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style);
+class StrokeCache;
+// Everything but the curves' own segments (those come from curveStroke, cached by the renderer). With a cache
+// updated for these curves and this view, the points, handles and polygons of long curves are emitted only for
+// the chunks in view, and validity comes from the cache (no O(points) check per frame).
+SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style,
+                                 const StrokeCache* cache = nullptr);
 
 // A curve flattened in pixel space: its exact Bezier pieces mapped to pixels (affine maps commute with
 // Bezier) and flattened to tolPx, so the polyline is within tolPx of the true curve at this zoom.

@@ -6,6 +6,8 @@ splinelab_test(render_tests
     render_test_support.cpp
     view_transform_test.cpp
     scene_geometry_test.cpp
+    stroke_cache_test.cpp
+    render_edits_test.cpp
     render_pixels_test.cpp
     golden_test.cpp
     render_command_test.cpp

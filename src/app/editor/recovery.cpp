@@ -231,6 +231,7 @@ void applyRecovery(EditorState& s, const RecoveryCopy& copy) {
     for (std::size_t i = from.size(); i > common; --i)
         changes.push_back(CurveEdit{static_cast<int>(i - 1), from[i - 1], std::nullopt});
     for (const DocumentChange& c : changes) applyChange(s.doc, c, true);
+    noteEdit(s, {});  // the pick index and the renderer start again from the recovered curves
     s.history.record("recover unsaved changes", std::move(changes));
     s.doc.view = copy.document.view;
     validateSelection(s);

@@ -1,0 +1,394 @@
+// The per-patch stroke cache: edits mark the patches they change (with central differences a knot reaches the
+// patches i-2..i+1), a frame flattens in pixel space only the stale patches of chunks in view, and the chunks'
+// segments are spliced so the backend re-uploads only what moved.
+#include "render/stroke_cache.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "curves/hermite.hpp"
+
+namespace splinelab {
+
+namespace {
+
+bool finitePoint(const Curve& c, const Point& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && (c.dim != 2 || p.z == 0.0);
+}
+
+// flattenCurveMapped's rule: every control point beyond one side of the clip box puts the patch out of sight.
+bool allBeyondOneSide(const std::array<Point, 4>& pts, const Box2& box) {
+    bool left = true, right = true, below = true, above = true;
+    for (const Point& p : pts) {
+        left = left && p.x < box.min.x;
+        right = right && p.x > box.max.x;
+        below = below && p.y < box.min.y;
+        above = above && p.y > box.max.y;
+    }
+    return left || right || below || above;
+}
+
+int patchCountOf(const Curve& c) {
+    const int n = static_cast<int>(c.points.size());
+    if (c.kind == CurveKind::BezierSpline) return (n - 1) / 3;
+    if (c.kind == CurveKind::Hermite) return hermitePatchCount(n, c.closed);
+    return 1;
+}
+
+int floorDiv3(int v) { return v >= 0 ? v / 3 : -((-v + 2) / 3); }
+
+}  // namespace
+
+bool boundsInView(glm::dvec2 lo, glm::dvec2 hi, const ViewTransform& view, double marginPx) {
+    if (!(lo.x <= hi.x && lo.y <= hi.y)) return false;
+    const glm::dvec2 a = view.worldToPixel(lo), b = view.worldToPixel(hi);
+    const glm::dvec2 pmin = glm::min(a, b), pmax = glm::max(a, b);
+    return pmax.x >= -marginPx && pmin.x <= view.size.x + marginPx && pmax.y >= -marginPx &&
+           pmin.y <= view.size.y + marginPx;
+}
+
+std::array<Point, 4> StrokeCache::patchControls(const Curve& c, int j) {
+    const auto s = static_cast<std::size_t>(j);
+    if (c.kind == CurveKind::BezierSpline) return {c.points[3 * s], c.points[3 * s + 1], c.points[3 * s + 2], c.points[3 * s + 3]};
+    const std::size_t a = s, b = (s + 1) % c.points.size();
+    // hermiteToBezierChain's expressions, so the strokes match curveBezierPieces bit for bit.
+    return {c.points[a], c.points[a] + curveTangentAt(c, a) / 3.0, c.points[b] - curveTangentAt(c, b) / 3.0, c.points[b]};
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Following edits
+
+void StrokeCache::computeBounds(StrokeChunk& k, const Curve& c) {
+    glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    auto add = [&](const Point& p) {
+        lo = glm::min(lo, glm::dvec2(p.x, p.y));
+        hi = glm::max(hi, glm::dvec2(p.x, p.y));
+    };
+    for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p)
+        for (const Point& q : patchControls(c, p)) add(q);
+    if (c.kind == CurveKind::Hermite)  // the whole gradient line of every knot the chunk draws
+        for (int i = k.firstPoint; i < k.firstPoint + k.pointCount; ++i) {
+            const Point third = curveTangentAt(c, static_cast<std::size_t>(i)) / 3.0;
+            add(c.points[static_cast<std::size_t>(i)] + third);
+            add(c.points[static_cast<std::size_t>(i)] - third);
+        }
+    k.lo = lo;
+    k.hi = hi;
+}
+
+void StrokeCache::reset(CurveStrokes& cs, const Curve& c) {
+    const std::uint32_t handle = cs.backendHandle;
+    cs = CurveStrokes{};
+    cs.backendHandle = handle;
+    cs.valid = !curveProblem(c);
+    cs.kind = c.kind;
+    cs.closed = c.closed;
+    cs.points = c.points.size();
+    cs.piecewise = cs.valid && (c.kind == CurveKind::Hermite || c.kind == CurveKind::BezierSpline);
+    cs.patches = cs.valid ? patchCountOf(c) : 0;
+    cs.relayout = true;
+    if (!cs.valid) return;
+    if (!cs.piecewise) {
+        StrokeChunk k;
+        k.patchCount = cs.patches;
+        k.pointCount = static_cast<int>(c.points.size());
+        cs.chunks.push_back(std::move(k));
+        return;
+    }
+    const bool spline = c.kind == CurveKind::BezierSpline;
+    for (int p0 = 0; p0 < cs.patches; p0 += kPatchesPerChunk) {
+        StrokeChunk k;
+        k.firstPatch = p0;
+        k.patchCount = std::min(kPatchesPerChunk, cs.patches - p0);
+        const int p1 = p0 + k.patchCount;
+        k.firstPoint = spline ? 3 * p0 : p0;
+        const int end = (spline ? 3 * p1 : p1) + (p1 == cs.patches && !(c.kind == CurveKind::Hermite && c.closed) ? 1 : 0);
+        k.pointCount = end - k.firstPoint;
+        computeBounds(k, c);
+        cs.chunks.push_back(std::move(k));
+    }
+}
+
+void StrokeCache::markPoints(CurveStrokes& cs, const Curve& c, int first, int last) {
+    const int n = static_cast<int>(c.points.size());
+    if (!cs.valid || cs.kind != c.kind || cs.closed != c.closed || cs.points != c.points.size()) return reset(cs, c);
+    first = std::max(first, 0);
+    last = std::min(last, n - 1);
+    if (first > last) return;
+    for (int i = first; i <= last; ++i) {  // a point that makes the curve invalid: it draws nothing now
+        const auto s = static_cast<std::size_t>(i);
+        if (!finitePoint(c, c.points[s])) return reset(cs, c);
+        if (s < c.tangents.size() && c.tangents[s] && !finitePoint(c, *c.tangents[s])) return reset(cs, c);
+    }
+    if (!c.tangents.empty() && c.tangents.size() != c.points.size()) return reset(cs, c);
+    if (!cs.piecewise) {
+        cs.chunks[0].built = false;
+        return;
+    }
+    int lo, hi;
+    if (c.kind == CurveKind::Hermite) {
+        lo = first - 2;  // the knot's own patches, and those of its neighbours' central differences
+        hi = last + 1;
+    } else {
+        lo = floorDiv3(first - 1);  // a joint belongs to the patches on both sides
+        hi = last / 3;
+    }
+    std::vector<int> patches;
+    if (c.kind == CurveKind::Hermite && c.closed && hi - lo + 1 < cs.patches) {
+        for (int p = lo; p <= hi; ++p) patches.push_back((p % cs.patches + cs.patches) % cs.patches);
+    } else {
+        for (int p = std::max(lo, 0); p <= std::min(hi, cs.patches - 1); ++p) patches.push_back(p);
+    }
+    for (int p : patches) {
+        StrokeChunk& k = cs.chunks[static_cast<std::size_t>(p / kPatchesPerChunk)];
+        k.boundsStale = true;
+        if (k.built) k.stale.push_back(p);
+    }
+}
+
+void StrokeCache::release(CurveStrokes& cs) {
+    if (cs.backendHandle) released_.push_back(cs.backendHandle);
+    cs.backendHandle = 0;
+}
+
+void StrokeCache::applyEdits(std::span<const Curve> curves, const SceneEdits& edits) {
+    // First the indices (edits name curves as they were numbered then); the data is read afterwards, from the
+    // curves as they are now.
+    for (const SceneEdit& e : edits.entries()) {
+        const int count = static_cast<int>(curves_.size());
+        switch (e.kind) {
+            case SceneEdit::Kind::All:
+                for (CurveStrokes& cs : curves_) release(cs);
+                curves_.assign(curves.size(), CurveStrokes{});
+                break;
+            case SceneEdit::Kind::Inserted:
+                if (e.curve >= 0 && e.curve <= count) curves_.insert(curves_.begin() + e.curve, CurveStrokes{});
+                else {
+                    for (CurveStrokes& cs : curves_) release(cs);
+                    curves_.assign(curves.size(), CurveStrokes{});
+                }
+                break;
+            case SceneEdit::Kind::Removed:
+                if (e.curve >= 0 && e.curve < count) {
+                    release(curves_[static_cast<std::size_t>(e.curve)]);
+                    curves_.erase(curves_.begin() + e.curve);
+                }
+                break;
+            case SceneEdit::Kind::Curve:
+                if (e.curve >= 0 && e.curve < count) curves_[static_cast<std::size_t>(e.curve)].needsReset = true;
+                break;
+            case SceneEdit::Kind::Points:
+                if (e.curve >= 0 && e.curve < count) {
+                    CurveStrokes& cs = curves_[static_cast<std::size_t>(e.curve)];
+                    if (cs.pending.size() >= 64) cs.needsReset = true;
+                    else cs.pending.push_back({e.first, e.last});
+                }
+                break;
+        }
+    }
+    if (curves_.size() != curves.size()) {  // edits that do not add up: start again
+        for (CurveStrokes& cs : curves_) release(cs);
+        curves_.assign(curves.size(), CurveStrokes{});
+    }
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        CurveStrokes& cs = curves_[i];
+        if (cs.needsReset || !cs.seen) reset(cs, curves[i]);
+        else
+            for (const auto& [first, last] : cs.pending) markPoints(cs, curves[i], first, last);
+        cs.pending.clear();
+        cs.copy.reset();
+    }
+}
+
+void StrokeCache::compareWithCopies(std::span<const Curve> curves) {
+    while (curves_.size() > curves.size()) {
+        release(curves_.back());
+        curves_.pop_back();
+    }
+    curves_.resize(curves.size());
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        CurveStrokes& cs = curves_[i];
+        const Curve& c = curves[i];
+        if (cs.seen && cs.copy && *cs.copy == c) continue;
+        const bool sameShape = cs.seen && cs.copy && cs.copy->kind == c.kind && cs.copy->closed == c.closed &&
+                               cs.copy->dim == c.dim && cs.copy->points.size() == c.points.size() &&
+                               cs.copy->tangents.size() == c.tangents.size();
+        if (!sameShape) {
+            reset(cs, c);
+        } else {
+            // Runs of points (or gradients) that differ, as the edits would have named them.
+            const int n = static_cast<int>(c.points.size());
+            int runStart = -1;
+            for (int p = 0; p <= n; ++p) {
+                const auto s = static_cast<std::size_t>(p);
+                const bool differs = p < n && (cs.copy->points[s] != c.points[s] ||
+                                               (s < c.tangents.size() && cs.copy->tangents[s] != c.tangents[s]));
+                if (differs && runStart < 0) runStart = p;
+                if (!differs && runStart >= 0) {
+                    markPoints(cs, c, runStart, p - 1);
+                    runStart = -1;
+                }
+            }
+        }
+        cs.copy = c;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Flattening what is in view
+
+void StrokeCache::flattenPatch(const Curve& c, int patch, std::vector<StrokeSegment>& out) {
+    std::array<Point, 4> ctrl = patchControls(c, patch);
+    for (Point& p : ctrl) p = map_.apply(p);
+    flat_.clear();
+    if (allBeyondOneSide(ctrl, clip_)) {  // off screen: the chord keeps the joints
+        flat_.push_back({ctrl[0], static_cast<double>(patch)});
+        flat_.push_back({ctrl[3], static_cast<double>(patch + 1)});
+    } else {
+        flattenBezier(ctrl, tolPx_, patch, patch + 1, flat_, true);
+    }
+    double s = 0;  // lengths from the patch's start: curves are solid, so no later patch depends on them
+    for (std::size_t i = 1; i < flat_.size(); ++i) {
+        const glm::dvec2 a(flat_[i - 1].p.x, flat_[i - 1].p.y), b(flat_[i].p.x, flat_[i].p.y);
+        out.push_back({glm::vec2(a), glm::vec2(b), static_cast<float>(s)});
+        s += glm::length(b - a);
+    }
+    ++stats_.patchesFlattened;
+}
+
+namespace {
+void markDirty(StrokeChunk& k, std::size_t from, std::size_t to) {
+    if (k.dirtyFrom >= k.dirtyTo) {
+        k.dirtyFrom = from;
+        k.dirtyTo = to;
+    } else {
+        k.dirtyFrom = std::min(k.dirtyFrom, from);
+        k.dirtyTo = std::max(k.dirtyTo, to);
+    }
+}
+}  // namespace
+
+void StrokeCache::rebuildChunk(StrokeChunk& k, const Curve& c, const CurveStrokes& cs) {
+    k.segments.clear();
+    k.patchEnd.clear();
+    k.stale.clear();
+    if (!cs.piecewise) {
+        const PixelPolyline poly = flattenToPixels(c, view_, tolPx_);
+        k.segments = strokeSegments(poly.points);
+        k.patchEnd.push_back(static_cast<std::uint32_t>(k.segments.size()));
+        stats_.patchesFlattened += std::max(1, cs.patches);
+    } else {
+        for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p) {
+            flattenPatch(c, p, k.segments);
+            k.patchEnd.push_back(static_cast<std::uint32_t>(k.segments.size()));
+        }
+    }
+    k.built = true;
+    ++stats_.chunksBuilt;
+    markDirty(k, 0, k.segments.size());
+}
+
+void StrokeCache::refreshStale(StrokeChunk& k, const Curve& c) {
+    std::sort(k.stale.begin(), k.stale.end());
+    k.stale.erase(std::unique(k.stale.begin(), k.stale.end()), k.stale.end());
+    for (int p : k.stale) {
+        const std::size_t local = static_cast<std::size_t>(p - k.firstPatch);
+        const std::size_t begin = local ? k.patchEnd[local - 1] : 0, end = k.patchEnd[local];
+        scratch_.clear();
+        flattenPatch(c, p, scratch_);
+        const std::ptrdiff_t delta = static_cast<std::ptrdiff_t>(scratch_.size()) - static_cast<std::ptrdiff_t>(end - begin);
+        if (delta == 0) {
+            std::copy(scratch_.begin(), scratch_.end(), k.segments.begin() + static_cast<std::ptrdiff_t>(begin));
+            markDirty(k, begin, end);
+            continue;
+        }
+        k.segments.erase(k.segments.begin() + static_cast<std::ptrdiff_t>(begin), k.segments.begin() + static_cast<std::ptrdiff_t>(end));
+        k.segments.insert(k.segments.begin() + static_cast<std::ptrdiff_t>(begin), scratch_.begin(), scratch_.end());
+        for (std::size_t q = local; q < k.patchEnd.size(); ++q)
+            k.patchEnd[q] = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(k.patchEnd[q]) + delta);
+        markDirty(k, begin, k.segments.size());  // what follows moved
+    }
+    k.stale.clear();
+}
+
+void StrokeCache::build(CurveStrokes& cs, const Curve& c, bool hidden) {
+    bool any = false;
+    for (StrokeChunk& k : cs.chunks) {
+        if (k.boundsStale) {
+            computeBounds(k, c);
+            k.boundsStale = false;
+        }
+        k.inView = !hidden && cs.valid && (!cs.piecewise || boundsInView(k.lo, k.hi, view_, kCullMarginPx));
+        if (hidden) continue;  // stale patches wait until the curve is shown
+        if (!k.inView) {
+            if (!k.stale.empty()) {  // out of sight: flattened afresh when it comes back
+                k.built = false;
+                k.stale.clear();
+            }
+            continue;
+        }
+        if (!k.built || 2 * k.stale.size() > static_cast<std::size_t>(k.patchCount)) {
+            rebuildChunk(k, c, cs);
+            any = true;
+        } else if (!k.stale.empty()) {
+            refreshStale(k, c);
+            any = true;
+        }
+    }
+    if (any) ++stats_.curvesRebuilt;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// The frame
+
+void StrokeCache::update(std::span<const Curve> curves, const ViewTransform& view, double tolPx, const SceneEdits* edits) {
+    stats_ = {};
+    if (!(view == view_) || tolPx != tolPx_) {
+        view_ = view;
+        tolPx_ = tolPx;
+        // world -> pixel is per-axis affine (flattenToPixels' map): x * s + (W/2 - cx s), y * (-s) + (H/2 + cy s).
+        map_.scale = Point(view.scale, -view.scale, 1.0);
+        map_.offset = Point(view.size.x * 0.5 - view.center.x * view.scale, view.size.y * 0.5 + view.center.y * view.scale, 0.0);
+        clip_ = Box2{{-kCullMarginPx, -kCullMarginPx}, {view.size.x + kCullMarginPx, view.size.y + kCullMarginPx}};
+        for (CurveStrokes& cs : curves_)
+            for (StrokeChunk& k : cs.chunks) {
+                k.built = false;
+                k.stale.clear();
+            }
+    }
+    if (edits) applyEdits(curves, *edits);
+    else compareWithCopies(curves);
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        curves_[i].seen = true;
+        build(curves_[i], curves[i], curves[i].hidden);
+    }
+}
+
+void StrokeCache::clear() {
+    for (CurveStrokes& cs : curves_) release(cs);
+    curves_.clear();
+    tolPx_ = -1;
+}
+
+std::vector<std::uint32_t> StrokeCache::takeReleased() {
+    std::vector<std::uint32_t> out;
+    out.swap(released_);
+    return out;
+}
+
+std::size_t StrokeCache::memoryBytes() const {
+    std::size_t bytes = curves_.capacity() * sizeof(CurveStrokes);
+    for (const CurveStrokes& cs : curves_) {
+        bytes += cs.chunks.capacity() * sizeof(StrokeChunk);
+        for (const StrokeChunk& k : cs.chunks)
+            bytes += k.segments.capacity() * sizeof(StrokeSegment) + k.patchEnd.capacity() * 4 + k.stale.capacity() * 4;
+        if (cs.copy) bytes += cs.copy->points.capacity() * sizeof(Point) + cs.copy->tangents.capacity() * sizeof(std::optional<Point>);
+    }
+    return bytes;
+}
+
+}  // namespace splinelab

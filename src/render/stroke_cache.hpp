@@ -1,0 +1,110 @@
+// The curves' strokes in pixel space, cut into chunks of patches and kept between frames: a drag re-flattens
+// only the patches a moved point changes, a frame flattens only the chunks in view, and the chunks' bounds
+// let the scene cull markers. No GL (NanoVG's split): the renderer uploads what changed, chunk by chunk.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "curves/curve.hpp"
+#include "render/scene_edits.hpp"
+#include "render/scene_geometry.hpp"
+#include "render/view_transform.hpp"
+
+namespace splinelab {
+
+inline constexpr int kPatchesPerChunk = 256;
+inline constexpr double kCullMarginPx = 64;  // wider than any stroke or marker: beyond it nothing shows
+
+// A run of patches of one curve (a hermite or bezier-spline), or the whole of a curve of another kind.
+struct StrokeChunk {
+    int firstPatch = 0, patchCount = 0;
+    int firstPoint = 0, pointCount = 0;  // the points it draws markers for (each point belongs to one chunk)
+    glm::dvec2 lo{0, 0}, hi{-1, -1};     // world bounds of its control points and gradient lines (empty: lo > hi)
+    bool inView = false;                 // its bounds reach the image (with kCullMarginPx): set by update
+    bool built = false;                  // segments are its flattening at the cache's view and tolerance
+    std::vector<StrokeSegment> segments; // pixels, patch after patch
+    std::vector<std::uint32_t> patchEnd; // patch firstPatch + k's segments end at patchEnd[k]
+    std::vector<int> stale;              // patches to flatten again (built chunks only)
+    bool boundsStale = false;
+    // Segments [dirtyFrom, dirtyTo) changed since the backend last took them.
+    std::size_t dirtyFrom = 0, dirtyTo = 0;
+    // Where the backend keeps the segments: a range [slotOffset, slotOffset + slotCapacity) of the curve's
+    // buffer, of which slotCount are the chunk's and the rest draws nothing.
+    std::size_t slotOffset = 0, slotCapacity = 0, slotCount = 0;
+};
+
+struct CurveStrokes {
+    bool valid = false;      // curveProblem was empty at the last check (invalid curves draw nothing)
+    bool piecewise = false;  // chunks of patches; otherwise one chunk, flattened whole (kinds with few points)
+    CurveKind kind = CurveKind::Bezier;
+    bool closed = false;
+    std::size_t points = 0;
+    int patches = 0;
+    std::vector<StrokeChunk> chunks;
+    bool relayout = true;        // the backend must lay its slots out again (chunks cut afresh)
+    std::uint32_t backendHandle = 0;  // the backend's buffer for this curve (0: none yet); see takeReleased
+    std::optional<Curve> copy;   // without edits: the curve as last seen, to compare with
+    bool seen = false;           // built from a curve at least once
+    bool needsReset = false;     // while edits are applied
+    std::vector<std::pair<int, int>> pending;
+};
+
+struct StrokeCacheStats {
+    int curvesRebuilt = 0;     // curves with any chunk or patch flattened in the last update
+    int chunksBuilt = 0;       // chunks flattened whole
+    int patchesFlattened = 0;  // patches flattened, whole chunks included
+};
+
+class StrokeCache {
+public:
+    // Brings the cache to curves at this view and tolerance and flattens what is in view. edits: exactly what
+    // changed since the last update (SceneEdits' contract), and no copies are kept; nullptr: every curve is
+    // compared with a copy of it kept from the last update (for callers that do not follow edits).
+    void update(std::span<const Curve> curves, const ViewTransform& view, double tolPx, const SceneEdits* edits);
+    void clear();  // forgets everything
+    // Backend handles of curves the cache dropped (removed curves, a new document): the backend frees them.
+    std::vector<std::uint32_t> takeReleased();
+
+    std::size_t size() const { return curves_.size(); }
+    const ViewTransform& view() const { return view_; }
+    const CurveStrokes& curve(int i) const { return curves_[static_cast<std::size_t>(i)]; }
+    CurveStrokes& curve(int i) { return curves_[static_cast<std::size_t>(i)]; }  // for the backend's slots
+    const StrokeCacheStats& lastStats() const { return stats_; }
+    std::size_t memoryBytes() const;
+
+    // The Bezier control points of patch j of a hermite or bezier-spline, in O(1) (the same values as
+    // curveBezierPieces(c)[j].ctrl).
+    static std::array<Point, 4> patchControls(const Curve& c, int j);
+
+private:
+    void reset(CurveStrokes& cs, const Curve& c);
+    void release(CurveStrokes& cs);
+    void markPoints(CurveStrokes& cs, const Curve& c, int first, int last);
+    void applyEdits(std::span<const Curve> curves, const SceneEdits& edits);
+    void compareWithCopies(std::span<const Curve> curves);
+    void build(CurveStrokes& cs, const Curve& c, bool hidden);
+    void flattenPatch(const Curve& c, int patch, std::vector<StrokeSegment>& out);
+    void rebuildChunk(StrokeChunk& k, const Curve& c, const CurveStrokes& cs);
+    void refreshStale(StrokeChunk& k, const Curve& c);
+    static void computeBounds(StrokeChunk& k, const Curve& c);
+
+    std::vector<CurveStrokes> curves_;
+    ViewTransform view_;
+    double tolPx_ = -1;
+    AxisMap map_;
+    Box2 clip_;
+    StrokeCacheStats stats_;
+    std::vector<FlatVertex> flat_;  // scratch
+    std::vector<StrokeSegment> scratch_;
+    std::vector<std::uint32_t> released_;
+};
+
+// True when the world box [lo, hi] reaches the image (widened by marginPx) under view.
+bool boundsInView(glm::dvec2 lo, glm::dvec2 hi, const ViewTransform& view, double marginPx);
+
+}  // namespace splinelab

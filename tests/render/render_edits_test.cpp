@@ -1,0 +1,97 @@
+// The renderer following edits (headless GL): after drags, zooms and pans told through SceneEdits, a long
+// curve's picture is the picture a fresh renderer draws of the same document, pixel for pixel, while each drag
+// flattens only the patches it changes and uploads a few hundred bytes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "render/renderer.hpp"
+#include "render_test_support.hpp"
+
+namespace splinelab {
+namespace {
+
+class RenderEdits : public ::testing::Test {
+protected:
+    void SetUp() override {
+        std::string error;
+        ASSERT_TRUE(test::ensureHeadlessContext(error)) << error;
+        renderer_ = Renderer::create(error);
+        ASSERT_TRUE(renderer_) << error;
+    }
+    std::vector<std::uint8_t> freshPicture(const std::vector<Curve>& curves, const ViewTransform& view,
+                                           const SceneStyle& style) {
+        std::string error;
+        auto fresh = Renderer::create(error);
+        ImageTarget image(view.size.x, view.size.y);
+        fresh->draw(curves, view, style, image.target());
+        return readPixelsRgba(image.target());
+    }
+    std::unique_ptr<Renderer> renderer_;
+};
+
+TEST_F(RenderEdits, FollowedEditsDrawWhatAFreshRendererDraws) {
+    std::mt19937_64 gen(8);
+    std::uniform_real_distribution<double> u(-1, 1);
+    Curve h;
+    h.kind = CurveKind::Hermite;
+    for (int i = 0; i < 3000; ++i) h.points.push_back(Point(i / 3.0, 200 + 120 * std::sin(i * 0.05), 0.0));
+    Curve s;
+    s.kind = CurveKind::BezierSpline;
+    for (int i = 0; i <= 3 * 800; ++i) s.points.push_back(Point(i / 2.4, 250 + 100 * u(gen), 0.0));
+    std::vector<Curve> curves{h, s};
+    SceneStyle style;
+    style.layers.grid = false;
+    ViewTransform view = ViewTransform::fit(Box2{{0, 0}, {1000, 400}}, {320, 160}).zoomedAbout({160, 80}, 3);
+    ImageTarget image(320, 160);
+    SceneEdits edits;
+    edits.all();
+    for (int step = 0; step < 24; ++step) {
+        if (step % 6 == 5) {
+            view = view.panned({u(gen) * 120, u(gen) * 40});
+        } else {
+            const int ci = step % 2;
+            Curve& c = curves[static_cast<size_t>(ci)];
+            // A point near the middle of the view, so the change shows.
+            const glm::dvec2 centre = view.pixelToWorld({160, 80});
+            int i = 0;
+            for (int k = 0; k < static_cast<int>(c.points.size()); ++k)
+                if (std::abs(c.points[static_cast<size_t>(k)].x - centre.x) < std::abs(c.points[static_cast<size_t>(i)].x - centre.x)) i = k;
+            c.points[static_cast<size_t>(i)] += Point(u(gen) * 40, u(gen) * 40, 0.0);
+            edits.points(ci, i, i);
+        }
+        renderer_->draw(curves, view, style, image.target(), &edits);
+        const bool dragged = step % 6 != 5 && step > 0;
+        edits.clear();
+        if (dragged) {
+            EXPECT_LE(renderer_->lastStats().patchesFlattened, 4) << "step " << step;
+            EXPECT_LE(renderer_->lastStats().curveUploads, 1) << "step " << step;
+        }
+        const std::vector<std::uint8_t> got = readPixelsRgba(image.target());
+        ASSERT_EQ(got, freshPicture(curves, view, style)) << "step " << step;
+    }
+}
+
+TEST_F(RenderEdits, CurvesAddedAndRemovedFreeTheirBuffers) {
+    Curve a;
+    a.kind = CurveKind::Bezier;
+    a.points = {Point(0, 0, 0), Point(5, 9, 0), Point(10, 0, 0)};
+    std::vector<Curve> curves{a, a};
+    curves[1].points[1].y = 3;
+    const ViewTransform view = ViewTransform::fit(Box2{{0, 0}, {10, 10}}, {100, 100});
+    ImageTarget image(100, 100);
+    SceneEdits edits;
+    edits.all();
+    SceneStyle style;
+    renderer_->draw(curves, view, style, image.target(), &edits);
+    edits.clear();
+    curves.erase(curves.begin());
+    edits.removed(0);
+    renderer_->draw(curves, view, style, image.target(), &edits);
+    EXPECT_EQ(renderer_->lastStats().curveUploads, 0);  // the remaining curve kept its strokes
+    EXPECT_EQ(readPixelsRgba(image.target()), freshPicture(curves, view, style));
+}
+
+}  // namespace
+}  // namespace splinelab

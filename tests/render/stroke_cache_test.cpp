@@ -1,0 +1,205 @@
+// The per-patch stroke cache (no GL): after random edits, followed or found by comparison, every chunk in view
+// holds exactly the segments of a fresh flattening of the whole curve; a moved knot re-flattens only the patches
+// the mathematics says it changes; chunks out of view are not flattened.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "render/stroke_cache.hpp"
+
+namespace splinelab {
+namespace {
+
+struct Rng {
+    std::mt19937_64 gen;
+    explicit Rng(std::uint64_t seed) : gen(seed) {}
+    double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(gen); }
+    int integer(int a, int b) { return std::uniform_int_distribution<int>(a, b)(gen); }
+};
+
+Curve wavyHermite(int knots, bool closed, Rng& r) {
+    Curve c;
+    c.kind = CurveKind::Hermite;
+    c.closed = closed;
+    for (int i = 0; i < knots; ++i)
+        c.points.push_back(Point(i * 1000.0 / knots, 300 + 150 * std::sin(i * 0.37) + r.uniform(-20, 20), 0.0));
+    return c;
+}
+
+Curve wavySpline(int patches, Rng& r) {
+    Curve c;
+    c.kind = CurveKind::BezierSpline;
+    for (int i = 0; i <= 3 * patches; ++i)
+        c.points.push_back(Point(i * 1000.0 / (3 * patches), 300 + r.uniform(-150, 150), 0.0));
+    return c;
+}
+
+// Every chunk in view against the fresh flattening of its patches (the whole curve flattened at once).
+void expectMatchesFreshFlattening(const StrokeCache& cache, std::span<const Curve> curves, const ViewTransform& view,
+                                  double tol, const std::string& context) {
+    ASSERT_EQ(cache.size(), curves.size()) << context;
+    for (size_t i = 0; i < curves.size(); ++i) {
+        const CurveStrokes& cs = cache.curve(static_cast<int>(i));
+        if (curves[i].hidden || !cs.valid) continue;
+        const PixelPolyline fresh = flattenToPixels(curves[i], view, tol);
+        const std::vector<StrokeSegment> all = strokeSegments(fresh.points);
+        for (const StrokeChunk& k : cs.chunks) {
+            const bool shouldShow = !cs.piecewise || boundsInView(k.lo, k.hi, view, kCullMarginPx);
+            ASSERT_EQ(k.inView, shouldShow) << context;
+            if (!k.inView) continue;
+            ASSERT_TRUE(k.built) << context;
+            size_t from = 0, to = all.size();
+            if (cs.piecewise) {
+                from = static_cast<size_t>(fresh.pieceStart[static_cast<size_t>(k.firstPatch)]);
+                const int end = k.firstPatch + k.patchCount;
+                to = end < cs.patches ? static_cast<size_t>(fresh.pieceStart[static_cast<size_t>(end)]) : all.size();
+            }
+            ASSERT_EQ(k.segments.size(), to - from) << context << ", curve " << i << ", chunk at patch " << k.firstPatch;
+            for (size_t s = 0; s < k.segments.size(); ++s) {
+                ASSERT_EQ(k.segments[s].a, all[from + s].a) << context << ", segment " << s;
+                ASSERT_EQ(k.segments[s].b, all[from + s].b) << context << ", segment " << s;
+            }
+        }
+        // Bounds hold every control point of their patches, so culling never drops a visible piece.
+        if (cs.piecewise)
+            for (const StrokeChunk& k : cs.chunks)
+                for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p)
+                    for (const Point& q : StrokeCache::patchControls(curves[i], p))
+                        ASSERT_TRUE(q.x >= k.lo.x && q.x <= k.hi.x && q.y >= k.lo.y && q.y <= k.hi.y) << context;
+    }
+}
+
+TEST(StrokeCache, PatchControlsAreTheBezierPieces) {
+    Rng r(3);
+    for (bool closed : {false, true}) {
+        Curve c = wavyHermite(40, closed, r);
+        c.tangents.assign(c.points.size(), std::nullopt);
+        for (size_t i = 0; i < c.tangents.size(); i += 3) c.tangents[i] = Point(r.uniform(-50, 50), r.uniform(-50, 50), 0.0);
+        const std::vector<BezierPiece> pieces = curveBezierPieces(c);
+        for (size_t j = 0; j < pieces.size(); ++j) {
+            const auto ctrl = StrokeCache::patchControls(c, static_cast<int>(j));
+            for (int k = 0; k < 4; ++k) EXPECT_EQ(ctrl[static_cast<size_t>(k)], pieces[j].ctrl[static_cast<size_t>(k)]);
+        }
+    }
+    Curve s = wavySpline(10, r);
+    const std::vector<BezierPiece> pieces = curveBezierPieces(s);
+    for (size_t j = 0; j < pieces.size(); ++j)
+        for (int k = 0; k < 4; ++k)
+            EXPECT_EQ(StrokeCache::patchControls(s, static_cast<int>(j))[static_cast<size_t>(k)], pieces[j].ctrl[static_cast<size_t>(k)]);
+}
+
+// A knot of a central-difference Hermite spline reaches patches i-2..i+1; a spline's inner control point its
+// patch, a joint the two patches it joins.
+TEST(StrokeCache, AMoveFlattensOnlyThePatchesItChanges) {
+    Rng r(11);
+    std::vector<Curve> curves{wavyHermite(5000, false, r), wavySpline(3000, r)};
+    const ViewTransform view = ViewTransform::fit(Box2{{0, 0}, {1000, 600}}, {1000, 600});
+    StrokeCache cache;
+    SceneEdits edits;
+    edits.all();
+    cache.update(curves, view, 0.25, &edits);
+    EXPECT_EQ(cache.lastStats().patchesFlattened, 4999 + 3000);
+    edits.clear();
+    cache.update(curves, view, 0.25, &edits);
+    EXPECT_EQ(cache.lastStats().patchesFlattened, 0);
+
+    curves[0].points[2500].y += 7;
+    edits.points(0, 2500, 2500);
+    cache.update(curves, view, 0.25, &edits);
+    EXPECT_EQ(cache.lastStats().patchesFlattened, 4);  // 2498, 2499, 2500, 2501
+    edits.clear();
+
+    curves[0].points[0].y += 7;  // an end: its one-sided gradient and knot 1's central difference
+    edits.points(0, 0, 0);
+    cache.update(curves, view, 0.25, &edits);
+    EXPECT_EQ(cache.lastStats().patchesFlattened, 2);
+    edits.clear();
+
+    curves[1].points[301].y += 7;  // inside patch 100
+    edits.points(1, 301, 301);
+    cache.update(curves, view, 0.25, &edits);
+    EXPECT_EQ(cache.lastStats().patchesFlattened, 1);
+    edits.clear();
+
+    curves[1].points[300].y += 7;  // the joint of patches 99 and 100
+    edits.points(1, 300, 300);
+    cache.update(curves, view, 0.25, &edits);
+    EXPECT_EQ(cache.lastStats().patchesFlattened, 2);
+    expectMatchesFreshFlattening(cache, curves, view, 0.25, "after the moves");
+}
+
+TEST(StrokeCache, ZoomedInOnlyChunksInViewAreFlattened) {
+    Rng r(12);
+    std::vector<Curve> curves{wavyHermite(100000, false, r)};
+    const ViewTransform fit = ViewTransform::fit(Box2{{0, 0}, {1000, 600}}, {1000, 600});
+    const ViewTransform view = fit.zoomedAbout({500, 300}, 200);
+    StrokeCache cache;
+    SceneEdits edits;
+    edits.all();
+    cache.update(curves, view, 0.25, &edits);
+    int inView = 0;
+    for (const StrokeChunk& k : cache.curve(0).chunks) inView += k.inView;
+    EXPECT_GE(inView, 1);
+    EXPECT_LE(inView, 3);
+    EXPECT_LE(cache.lastStats().patchesFlattened, 3 * kPatchesPerChunk);
+    expectMatchesFreshFlattening(cache, curves, view, 0.25, "zoomed in");
+}
+
+// Random edits, each either followed (SceneEdits) or found by comparison; views and tolerances change too.
+TEST(StrokeCache, MatchesAFreshFlatteningAfterRandomEdits) {
+    for (bool followed : {true, false}) {
+        Rng r(followed ? 21 : 22);
+        std::vector<Curve> curves{wavyHermite(1500, false, r), wavyHermite(700, true, r), wavySpline(900, r)};
+        Curve small;
+        small.kind = CurveKind::Bezier;
+        small.points = {Point(10, 10, 0), Point(500, 590, 0), Point(990, 10, 0)};
+        curves.push_back(small);
+        ViewTransform view = ViewTransform::fit(Box2{{0, 0}, {1000, 600}}, {1000, 600});
+        double tol = 0.25;
+        StrokeCache cache;
+        SceneEdits edits;
+        edits.all();
+        cache.update(curves, view, tol, followed ? &edits : nullptr);
+        edits.clear();
+        for (int step = 0; step < 300; ++step) {
+            const int what = r.integer(0, 9);
+            const int ci = r.integer(0, static_cast<int>(curves.size()) - 1);
+            Curve& c = curves[static_cast<size_t>(ci)];
+            const int n = static_cast<int>(c.points.size());
+            if (what <= 4) {  // move a few neighbouring points
+                const int first = r.integer(0, n - 1), last = std::min(n - 1, first + r.integer(0, 3));
+                for (int i = first; i <= last; ++i) c.points[static_cast<size_t>(i)] += Point(r.uniform(-30, 30), r.uniform(-30, 30), 0.0);
+                edits.points(ci, first, last);
+            } else if (what == 5 && c.kind == CurveKind::Hermite) {  // an explicit gradient
+                const int i = r.integer(0, n - 1);
+                if (c.tangents.empty()) c.tangents.assign(c.points.size(), std::nullopt);
+                c.tangents[static_cast<size_t>(i)] = Point(r.uniform(-80, 80), r.uniform(-80, 80), 0.0);
+                edits.points(ci, i, i);
+            } else if (what == 6) {  // the view moves
+                view = r.integer(0, 1) ? view.zoomedAbout({r.uniform(0, 1000), r.uniform(0, 600)}, r.uniform(0.5, 4))
+                                       : view.panned({r.uniform(-300, 300), r.uniform(-200, 200)});
+            } else if (what == 7 && c.kind == CurveKind::Hermite) {  // a knot inserted: the curve replaced
+                const int i = r.integer(1, n - 1);
+                c.points.insert(c.points.begin() + i, (c.points[static_cast<size_t>(i - 1)] + c.points[static_cast<size_t>(i)]) / 2.0);
+                if (!c.tangents.empty()) c.tangents.insert(c.tangents.begin() + i, std::nullopt);
+                edits.curve(ci);
+            } else if (what == 8) {  // a curve removed and one added
+                const Curve moved = curves.back();
+                curves.pop_back();
+                edits.removed(static_cast<int>(curves.size()));
+                curves.insert(curves.begin(), moved);
+                edits.inserted(0);
+            } else {
+                tol = r.integer(0, 1) ? 0.25 : 0.5;
+                c.hidden = r.integer(0, 5) == 0;
+            }
+            cache.update(curves, view, tol, followed ? &edits : nullptr);
+            edits.clear();
+            expectMatchesFreshFlattening(cache, curves, view, tol,
+                                         std::string(followed ? "followed" : "compared") + ", step " + std::to_string(step));
+        }
+    }
+}
+
+}  // namespace
+}  // namespace splinelab
