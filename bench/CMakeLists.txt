@@ -14,3 +14,7 @@ target_link_libraries(make_cubic_document PRIVATE splinelab_curves)
 # `splinelab export DOC --tolerance T --format csv`, done with Cairo's flattening instead of ours.
 add_executable(cairo_export_csv cairo_export_csv.cpp)
 target_link_libraries(cairo_export_csv PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+
+# Editing at scale: a drag step (CPU, and the whole headless frame) and a pick at 10^3 to 10^6 points.
+add_executable(editing_bench editing_bench.cpp)
+target_link_libraries(editing_bench PRIVATE splinelab_editor splinelab_render splinelab_platform splinelab_gl benchmark::benchmark)

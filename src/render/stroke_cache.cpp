@@ -127,6 +127,7 @@ void StrokeCache::markPoints(CurveStrokes& cs, const Curve& c, int first, int la
     if (!c.tangents.empty() && c.tangents.size() != c.points.size()) return reset(cs, c);
     if (!cs.piecewise) {
         cs.chunks[0].built = false;
+        cs.touched.push_back(0);
         return;
     }
     int lo, hi;
@@ -147,6 +148,7 @@ void StrokeCache::markPoints(CurveStrokes& cs, const Curve& c, int first, int la
         StrokeChunk& k = cs.chunks[static_cast<std::size_t>(p / kPatchesPerChunk)];
         k.boundsStale = true;
         if (k.built) k.stale.push_back(p);
+        if (cs.touched.empty() || cs.touched.back() != p / kPatchesPerChunk) cs.touched.push_back(p / kPatchesPerChunk);
     }
 }
 
@@ -317,7 +319,17 @@ void StrokeCache::refreshStale(StrokeChunk& k, const Curve& c) {
 
 void StrokeCache::build(CurveStrokes& cs, const Curve& c, bool hidden) {
     bool any = false;
-    for (StrokeChunk& k : cs.chunks) {
+    // After a drag step only the chunks it reached can have changed: a step costs the same in 10^3 or 10^6 points.
+    if (hidden != cs.wasHidden) cs.scanAll = true;
+    cs.wasHidden = hidden;
+    std::vector<int>& touched = cs.touched;
+    if (!cs.scanAll) {
+        std::sort(touched.begin(), touched.end());
+        touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    }
+    const std::size_t count = cs.scanAll ? cs.chunks.size() : touched.size();
+    for (std::size_t t = 0; t < count; ++t) {
+        StrokeChunk& k = cs.chunks[cs.scanAll ? t : static_cast<std::size_t>(touched[t])];
         if (k.boundsStale) {
             computeBounds(k, c);
             k.boundsStale = false;
@@ -340,6 +352,10 @@ void StrokeCache::build(CurveStrokes& cs, const Curve& c, bool hidden) {
         }
     }
     if (any) ++stats_.curvesRebuilt;
+    if (!hidden) {  // a hidden curve keeps its list until it is shown (then everything is looked at anyway)
+        cs.scanAll = false;
+        touched.clear();
+    }
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -354,11 +370,13 @@ void StrokeCache::update(std::span<const Curve> curves, const ViewTransform& vie
         map_.scale = Point(view.scale, -view.scale, 1.0);
         map_.offset = Point(view.size.x * 0.5 - view.center.x * view.scale, view.size.y * 0.5 + view.center.y * view.scale, 0.0);
         clip_ = Box2{{-kCullMarginPx, -kCullMarginPx}, {view.size.x + kCullMarginPx, view.size.y + kCullMarginPx}};
-        for (CurveStrokes& cs : curves_)
+        for (CurveStrokes& cs : curves_) {
+            cs.scanAll = true;
             for (StrokeChunk& k : cs.chunks) {
                 k.built = false;
                 k.stale.clear();
             }
+        }
     }
     if (edits) applyEdits(curves, *edits);
     else compareWithCopies(curves);

@@ -50,6 +50,9 @@ struct CurveStrokes {
     std::uint32_t backendHandle = 0;  // the backend's buffer for this curve (0: none yet); see takeReleased
     std::optional<Curve> copy;   // without edits: the curve as last seen, to compare with
     bool seen = false;           // built from a curve at least once
+    bool scanAll = true;         // the next build looks at every chunk (new view, new curve, shown or hidden)
+    bool wasHidden = false;
+    std::vector<int> touched;    // otherwise only these chunks (an edit reached them)
     bool needsReset = false;     // while edits are applied
     std::vector<std::pair<int, int>> pending;
 };

@@ -1,0 +1,255 @@
+// Editing at scale (issue 5): one drag step and one pick in documents of 1,000 / 100,000 / 1,000,000 points
+// (a Hermite spline of that many knots, a bezier-spline of that many control points; and the issue's
+// 300,001-point chain), in a 1600 x 1000 view fitted to the document and zoomed in to about 200 knots.
+//
+//   DragStep      CPU: the editor's pointerMove (the point moves, the pick index follows) plus the stroke cache
+//                 re-flattening the patches the move changed, at 0.25 px. No GL.
+//   DragFrame     the whole frame headless (OSMesa, llvmpipe: the GPU is the CPU here): pointerMove, then
+//                 Renderer::draw with the editor's edits (per-patch upload, markers and grid culled to the view)
+//                 and glFinish. Zoomed view only: a fitted view of 10^6 points rasterises 10^6 markers.
+//   Pick          PointIndex::pick at pixels on and near points, and PickScan, pickPoint's linear scan, for scale.
+// Run: scripts/editing-bench.sh (Release build, then docs/editing-at-scale.md's table).
+#include <benchmark/benchmark.h>
+
+#include <glad/gl.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "app/editor/editor_state.hpp"
+#include "platform/offscreen_context.hpp"
+#include "render/renderer.hpp"
+#include "render/stroke_cache.hpp"
+
+namespace splinelab {
+namespace {
+
+constexpr glm::ivec2 kWindow{1600, 1000};
+enum Kind : int { kHermite = 0, kSpline = 1 };
+enum ViewKind : int { kFit = 0, kZoomed = 1 };
+
+// A long wave across [0, 1000] x [0, 600]: every point of the document in one fitted view.
+Document makeDocument(Kind kind, int points) {
+    std::mt19937_64 gen(42);
+    std::uniform_real_distribution<double> jitter(-1, 1);
+    Curve c;
+    c.kind = kind == kHermite ? CurveKind::Hermite : CurveKind::BezierSpline;
+    c.name = "long";
+    c.points.reserve(static_cast<size_t>(points));
+    for (int i = 0; i < points; ++i) {
+        const double x = 1000.0 * i / (points - 1);
+        c.points.push_back(Point(x, 300 + 250 * std::sin(x * 0.05) + 5 * jitter(gen), 0.0));
+    }
+    Document doc;
+    doc.view = Box2{{0, 0}, {1000, 600}};
+    doc.curves.push_back(std::move(c));
+    return doc;
+}
+
+// One document at a time (a million points with its index and strokes is a few hundred MB).
+struct Fixture {
+    Kind kind = kHermite;
+    int points = 0;
+    EditorState state;
+    StrokeCache cache;
+    ViewTransform fit, zoomed;
+};
+
+Fixture& fixture(Kind kind, int points) {
+    static std::unique_ptr<Fixture> f;
+    if (!f || f->kind != kind || f->points != points) {
+        f.reset();
+        f = std::make_unique<Fixture>();
+        f->kind = kind;
+        f->points = points;
+        f->state = makeEditorState(makeDocument(kind, points), "", kWindow);
+        f->fit = f->state.view;
+        // About 200 knots across the window, around the middle of the curve.
+        const Point mid = f->state.doc.curves[0].points[static_cast<size_t>(points / 2)];
+        f->zoomed = f->fit;
+        f->zoomed.center = {mid.x, mid.y};
+        f->zoomed.scale = kWindow.x / (200 * 1000.0 / points);
+    }
+    return *f;
+}
+
+void setView(Fixture& f, ViewKind v) {
+    f.state.view = v == kFit ? f.fit : f.zoomed;
+    f.state.viewFollowsDocument = false;
+}
+
+// Presses on a knot in the middle (knots only: in a fitted view of 10^6 points handles are everywhere).
+void beginKnotDrag(Fixture& f) {
+    EditorState& s = f.state;
+    if (s.drag) pointerUp(s);
+    const int i = f.kind == kHermite ? f.points / 2 : 3 * (f.points / 6);  // a joint of the spline
+    const glm::dvec2 at = s.view.worldToPixel(s.doc.curves[0].points[static_cast<size_t>(i)]);
+    const bool tangents = s.style.layers.tangents;
+    s.style.layers.tangents = false;
+    s.style.selectedPoints.clear();
+    pointerDown(s, at, Modifiers{});
+    s.style.layers.tangents = tangents;
+}
+
+void BM_DragStep(benchmark::State& st) {
+    Fixture& f = fixture(static_cast<Kind>(st.range(0)), static_cast<int>(st.range(1)));
+    setView(f, static_cast<ViewKind>(st.range(2)));
+    EditorState& s = f.state;
+    f.cache.update(s.doc.curves, s.view, s.style.tolerancePx, &s.edits);  // what is in view, once
+    s.edits.clear();
+    beginKnotDrag(f);
+    if (!s.drag) {
+        st.SkipWithError("no knot under the pointer");
+        return;
+    }
+    const glm::dvec2 start = s.drag->startPixel;
+    long step = 0, patches = 0;
+    for (auto _ : st) {
+        ++step;
+        pointerMove(s, start + glm::dvec2(std::fmod(step * 3.0, 40.0) - 20, std::fmod(step * 7.0, 30.0) - 15), Modifiers{});
+        f.cache.update(s.doc.curves, s.view, s.style.tolerancePx, &s.edits);
+        s.edits.clear();
+        patches += f.cache.lastStats().patchesFlattened;
+    }
+    cancelDrag(s);
+    f.cache.update(s.doc.curves, s.view, s.style.tolerancePx, &s.edits);
+    s.edits.clear();
+    st.counters["patches/step"] = static_cast<double>(patches) / std::max<long>(step, 1);
+    st.counters["points"] = f.points;
+}
+
+OffscreenContext* glContext() {
+    static std::unique_ptr<OffscreenContext> ctx;
+    static bool tried = false;
+    if (!tried) {
+        tried = true;
+        std::string error;
+        ctx = OffscreenContext::create(error);
+    }
+    return ctx.get();
+}
+
+void BM_DragFrame(benchmark::State& st) {
+    if (!glContext()) {
+        st.SkipWithError("no OSMesa context");
+        return;
+    }
+    Fixture& f = fixture(static_cast<Kind>(st.range(0)), static_cast<int>(st.range(1)));
+    setView(f, kZoomed);
+    EditorState& s = f.state;
+    std::string error;
+    std::unique_ptr<Renderer> renderer = Renderer::create(error);
+    ImageTarget image(kWindow.x, kWindow.y);
+    s.edits.all();
+    renderer->draw(s.doc.curves, s.view, s.style, image.target(), &s.edits);
+    s.edits.clear();
+    beginKnotDrag(f);
+    if (!s.drag) {
+        st.SkipWithError("no knot under the pointer");
+        return;
+    }
+    const glm::dvec2 start = s.drag->startPixel;
+    long step = 0;
+    double bytes = 0, patches = 0, markers = 0;
+    for (auto _ : st) {
+        ++step;
+        pointerMove(s, start + glm::dvec2(std::fmod(step * 3.0, 40.0) - 20, std::fmod(step * 7.0, 30.0) - 15), Modifiers{});
+        renderer->draw(s.doc.curves, s.view, s.style, image.target(), &s.edits);
+        s.edits.clear();
+        glFinish();
+        bytes += static_cast<double>(renderer->lastStats().bytesUploaded);
+        patches += renderer->lastStats().patchesFlattened;
+        markers += renderer->lastStats().markers;
+    }
+    cancelDrag(s);  // every point back where it was: the fixture's stroke cache stays true without these edits
+    s.edits.clear();
+    st.counters["upload B/step"] = bytes / std::max<long>(step, 1);
+    st.counters["patches/step"] = patches / std::max<long>(step, 1);
+    st.counters["markers"] = markers / std::max<long>(step, 1);
+    st.counters["points"] = f.points;
+}
+
+// Pixels on points, on handles and near both: what a hover or a click asks.
+std::vector<glm::dvec2> pickPixels(const EditorState& s) {
+    std::mt19937_64 gen(7);
+    const Curve& c = s.doc.curves[0];
+    std::vector<glm::dvec2> out;
+    const Box2 vis = s.view.visibleWorld();
+    std::vector<int> inView;
+    for (int i = 0; i < static_cast<int>(c.points.size()); i += std::max<int>(1, static_cast<int>(c.points.size()) / 100000)) {
+        const Point& p = c.points[static_cast<size_t>(i)];
+        if (p.x >= vis.min.x && p.x <= vis.max.x && p.y >= vis.min.y && p.y <= vis.max.y) inView.push_back(i);
+    }
+    std::uniform_int_distribution<size_t> pick(0, inView.size() - 1);
+    std::uniform_real_distribution<double> off(-6, 6);
+    for (int k = 0; k < 1024; ++k)
+        out.push_back(s.view.worldToPixel(c.points[static_cast<size_t>(inView[pick(gen)])]) + glm::dvec2(off(gen), off(gen)));
+    return out;
+}
+
+void BM_Pick(benchmark::State& st) {
+    Fixture& f = fixture(static_cast<Kind>(st.range(0)), static_cast<int>(st.range(1)));
+    setView(f, static_cast<ViewKind>(st.range(2)));
+    const EditorState& s = f.state;
+    const std::vector<glm::dvec2> pixels = pickPixels(s);
+    PickOptions o = s.pick;
+    o.preferredCurve = 0;
+    size_t k = 0, hits = 0;
+    for (auto _ : st) {
+        const auto r = s.pickIndex.pick(s.doc.curves, s.view, pixels[k++ & 1023], o);
+        hits += r.has_value();
+        benchmark::DoNotOptimize(r);
+    }
+    st.counters["hit rate"] = static_cast<double>(hits) / std::max<size_t>(k, 1);
+    st.counters["points"] = f.points;
+    st.counters["index MB"] = static_cast<double>(s.pickIndex.memoryBytes()) / (1 << 20);
+}
+
+void BM_PickScan(benchmark::State& st) {
+    Fixture& f = fixture(static_cast<Kind>(st.range(0)), static_cast<int>(st.range(1)));
+    setView(f, kZoomed);
+    const EditorState& s = f.state;
+    const std::vector<glm::dvec2> pixels = pickPixels(s);
+    PickOptions o = s.pick;
+    o.preferredCurve = 0;
+    size_t k = 0;
+    for (auto _ : st) benchmark::DoNotOptimize(pickPoint(s.doc.curves, s.view, pixels[k++ & 1023], o));
+    st.counters["points"] = f.points;
+}
+
+// Registered document by document, so each document is built once.
+void registerAll() {
+    struct Doc {
+        Kind kind;
+        int points;
+    };
+    const Doc docs[] = {{kHermite, 1000},  {kHermite, 100000}, {kHermite, 1000000}, {kSpline, 1000},
+                        {kSpline, 100000}, {kSpline, 300001},  {kSpline, 1000000}};
+    for (const Doc& d : docs) {
+        const char* name = d.kind == kHermite ? "hermite" : "spline";
+        for (int v : {kFit, kZoomed}) {
+            const std::string view = v == kFit ? "fit" : "zoomed";
+            benchmark::RegisterBenchmark(("DragStep/" + std::string(name) + "/" + view).c_str(), BM_DragStep)
+                ->Args({d.kind, d.points, v})->Unit(benchmark::kMicrosecond);
+            benchmark::RegisterBenchmark(("Pick/" + std::string(name) + "/" + view).c_str(), BM_Pick)
+                ->Args({d.kind, d.points, v})->Unit(benchmark::kMicrosecond);
+        }
+        benchmark::RegisterBenchmark(("DragFrame/" + std::string(name) + "/zoomed").c_str(), BM_DragFrame)
+            ->Args({d.kind, d.points})->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+        benchmark::RegisterBenchmark(("PickScan/" + std::string(name) + "/zoomed").c_str(), BM_PickScan)
+            ->Args({d.kind, d.points})->Unit(benchmark::kMicrosecond)->MinTime(0.2);
+    }
+}
+
+}  // namespace
+}  // namespace splinelab
+
+int main(int argc, char** argv) {
+    splinelab::registerAll();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
