@@ -20,6 +20,7 @@ struct SaveFailure {
     const char* fault;   // SPLINELAB_TEST_FAIL_WRITE, or "" for the real obstacle below
     std::string reason;  // the end of the status line
 };
+void PrintTo(const SaveFailure& f, std::ostream* os) { *os << f.name; }
 
 class EditorSaveFailure : public ::testing::TestWithParam<SaveFailure> {};
 

@@ -23,6 +23,7 @@ struct Hostile {
     std::function<void(const std::filesystem::path&)> make;
     std::string expected;
 };
+void PrintTo(const Hostile& h, std::ostream* os) { *os << h.name; }  // ctest's names: no byte dumps
 
 std::function<void(const std::filesystem::path&)> text(std::string t) {
     return [t = std::move(t)](const std::filesystem::path& p) { writeText(p, t); };
@@ -81,8 +82,8 @@ std::vector<Hostile> hostileDocuments() {
         {"QuadraticTwo", text(curve("quadratic", "[[0, 0], [1, 1]]")), "curves[0].points: a quadratic needs exactly 3 points, got 2"},
         {"ParabolaFour", text(curve("parabola", manyPoints(4))), "curves[0].points: a parabola needs exactly 3 points, got 4"},
         {"HermiteOne", text(curve("hermite", "[[0, 0]]")), "curves[0].points: a hermite curve needs at least 2 knots, got 1"},
-        {"PolynomialOverKnotLimit", text(curve("polynomial", manyPoints(65))), "curves[0]"},
-        {"BezierOverPointLimit", text(curve("bezier", manyPoints(1026))), "curves[0]"},
+        {"PolynomialOverKnotLimit", text(curve("polynomial", manyPoints(65))), "curves[0]: polynomial through more than 64 knots (got 65)"},
+        {"BezierOverPointLimit", text(curve("bezier", manyPoints(1026))), "curves[0]: bezier of more than 1025 points (got 1026)"},
         {"CurvesNotArray", text("{\"splinelab\": 1, \"curves\": \"all of them\"}"), "curves: expected an array of curves, got a string"},
         {"PointsNotArray", text(curve("bezier", "{\"x\": [0, 1]}")), "curves[0].points: expected an array of points, got an object"},
         {"CoordinateString", text(curve("bezier", "[[0, 0], [\"1\", 1]]")), "curves[0].points[1][0]: expected a number, got a string"},

@@ -134,6 +134,7 @@ struct DamagedCopy {
     std::string text;
     std::string reason;  // follows "<file>"
 };
+void PrintTo(const DamagedCopy& d, std::ostream* os) { *os << d.name; }
 
 class DamagedRecovery : public ::testing::TestWithParam<DamagedCopy> {};
 

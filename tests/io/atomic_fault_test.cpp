@@ -36,6 +36,7 @@ struct FaultCase {
     const char* reason;  // strerror of the injected errno, as the message must say
     const char* verb;    // "write" or "replace"
 };
+void PrintTo(const FaultCase& f, std::ostream* os) { *os << f.spec; }
 
 class AtomicFault : public ::testing::TestWithParam<FaultCase> {};
 
