@@ -1,6 +1,7 @@
 // A SAX handler that builds nlohmann::json while it tracks depth and the JSON path. nlohmann's SAX parser
 // is iterative, so refusing deep nesting here keeps the stack bounded on hostile input ("[[[[...").
 #include "io/bounded_json.hpp"
+#include "io/message_text.hpp"
 
 #include <algorithm>
 #include <cstddef>
@@ -71,7 +72,7 @@ public:
         if (f.node->contains(k)) {
             f.hasKey = false;
             path_ = currentPath();
-            message_ = "duplicate key \"" + k + "\"";
+            message_ = "duplicate key \"" + printableInMessage(k) + "\"";
             failure_ = Failure::Duplicate;
             return false;
         }
@@ -161,7 +162,7 @@ private:
                 p += '[' + std::to_string(f.count) + ']';
             } else if (f.hasKey) {
                 if (!p.empty()) p += '.';
-                p += f.key;
+                p += printableInMessage(f.key);
             }
         }
         return p;

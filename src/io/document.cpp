@@ -20,6 +20,7 @@
 // - Coordinates must be finite and at most 1e100 in magnitude, so that squared distances stay finite.
 // - Files larger than 256 MiB and nesting deeper than 64 levels are refused before they are parsed.
 #include "io/document.hpp"
+#include "io/message_text.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -161,7 +162,7 @@ std::optional<Problem> readCurve(const json& j, const std::string& base, Curve& 
         return Problem{member(base, "kind"), "expected a string (one of " + kindList() + "), got " + typeName(*kindIt)};
     const std::string kindText = kindIt->get<std::string>();
     const auto kind = kindFromName(kindText);
-    if (!kind) return Problem{member(base, "kind"), "unknown kind \"" + kindText + "\" (expected one of " + kindList() + ")"};
+    if (!kind) return Problem{member(base, "kind"), "unknown kind \"" + printableInMessage(kindText) + "\" (expected one of " + kindList() + ")"};
     c.kind = *kind;
 
     const std::string pointsPlace = member(base, "points");

@@ -100,6 +100,13 @@ std::vector<Hostile> hostileDocuments() {
         {"InfinityLiteral", text(curve("bezier", "[[0, 0], [Infinity, 1]]")), "line 1, column 68: not valid JSON"},
         {"InvertedView", text("{\"splinelab\": 1, \"view\": {\"min\": [5, 5], \"max\": [0, 0]}, \"curves\": []}"),
          "view: min must be below and left of max (y up), got min [5, 5] and max [0, 0]"},
+        // Text from the document inside a message stays on one line and short (found by document_fuzz).
+        {"DuplicateKeyWithNewline", text(doc("{\"kind\": \"bezier\", \"points\": [[0, 0], [1, 1]], \"a\\nb\": 1, \"a\\nb\": 2}")),
+         "curves[0]: duplicate key \"a\\nb\""},
+        {"UnknownKeyWithEscapeOverflows", text("{\"splinelab\": 1, \"curves\": [], \"x\\u001by\": 1e999}"),
+         "x\\u001by: 1e999 is out of range for a number"},
+        {"KindWithNewlineAndLength", text(curve("line\\n" + std::string(200, 'k'), "[[0, 0], [1, 1]]")),
+         "curves[0].kind: unknown kind \"line\\n" + std::string(58, 'k') + "...\" (expected one of"},
         {"DeepArrays", text(std::string(100000, '[')), "line 1, column 65: nested deeper than 64 levels"},
         {"DeepObjects", text(deepObjects), "line 1, column 321: nested deeper than 64 levels"},
         {"OverTheSizeLimit", sparse("{\"splinelab\": 1, \"curves\": [", off_t(300) << 20),
