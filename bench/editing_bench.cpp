@@ -8,7 +8,7 @@
 //                 Renderer::draw with the editor's edits (per-patch upload, markers and grid culled to the view)
 //                 and glFinish. Zoomed view only: a fitted view of 10^6 points rasterises 10^6 markers.
 //   Pick          PointIndex::pick at pixels on and near points, and PickScan, pickPoint's linear scan, for scale.
-// Run: scripts/editing-bench.sh (Release build, then docs/editing-at-scale.md's table).
+// Run: see docs/editing-at-scale.md (the table there comes from one run of this program).
 #include <benchmark/benchmark.h>
 
 #include <glad/gl.h>

@@ -82,17 +82,19 @@ int runExport(const ExportArgs& args) {
         sampling.tolerance = defaultExportTolerance(effectiveView(*loaded.document));
     }
 
-    const std::string text = exportDocument(*loaded.document, *format, sampling);
-
+    // Streamed: a million-point export never holds all of its text (see docs/editing-at-scale.md).
     if (args.output.empty()) {
-        const std::size_t written = std::fwrite(text.data(), 1, text.size(), stdout);
-        if (written != text.size() || std::fflush(stdout) != 0) {
+        const bool ok = streamExport(*loaded.document, *format, sampling, [](std::string_view piece) {
+            return std::fwrite(piece.data(), 1, piece.size(), stdout) == piece.size();
+        });
+        if (!ok || std::fflush(stdout) != 0) {
             reportError("cannot write the export to standard output");
             return kExitBadInput;
         }
         return kExitOk;
     }
-    const WriteResult w = writeFileAtomic(args.output, text);
+    const WriteResult w = writeFileAtomicStreamed(
+        args.output, [&](const ByteSink& write) { return streamExport(*loaded.document, *format, sampling, write); });
     if (!w.ok) {
         reportError(w.error);
         return kExitBadInput;

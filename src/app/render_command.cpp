@@ -148,7 +148,9 @@ int runRender(const RenderArgs& args) {
     }
     const ImageTarget image(size->x, size->y);
     const ViewTransform view = ViewTransform::fit(effectiveView(doc), *size);
-    renderer->draw(doc.curves, view, style, image.target());
+    SceneEdits firstDraw;  // one draw: "everything is new", so the renderer keeps no copy of the curves
+    firstDraw.all();
+    renderer->draw(doc.curves, view, style, image.target(), &firstDraw);
     if (ui) drawUiOverlay(doc, style, image.target());
     glFinish();
     const std::vector<std::uint8_t> rgba = readPixelsRgba(image.target());

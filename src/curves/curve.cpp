@@ -380,18 +380,36 @@ std::vector<FlatVertex> flattenCurveMapped(const Curve& c, double tol, const Axi
         flattenPolynomialSampled(c, tol, map, clip, out);
         return out;
     }
-    const std::vector<BezierPiece> pieces = curveBezierPieces(c);
+    // Chains of cubics patch by patch with O(1) control points (curveBezierPieces' values): a million knots
+    // need no million piece vectors.
+    const bool chain = c.kind == CurveKind::BezierSpline || c.kind == CurveKind::Hermite;
+    const std::vector<BezierPiece> pieces = chain ? std::vector<BezierPiece>{} : curveBezierPieces(c);
+    const size_t n = c.points.size();
+    const size_t count = !chain ? pieces.size()
+                         : c.kind == CurveKind::BezierSpline ? (n - 1) / 3
+                                                             : static_cast<size_t>(hermitePatchCount(static_cast<int>(n), c.closed));
     std::vector<Point> ctrl;
-    for (size_t i = 0; i < pieces.size(); ++i) {
+    for (size_t i = 0; i < count; ++i) {
         ctrl.clear();
-        for (const Point& p : pieces[i].ctrl) ctrl.push_back(map.apply(p));
+        double t0 = static_cast<double>(i), t1 = static_cast<double>(i + 1);
+        if (c.kind == CurveKind::BezierSpline) {
+            for (size_t k = 0; k < 4; ++k) ctrl.push_back(map.apply(c.points[3 * i + k]));
+        } else if (c.kind == CurveKind::Hermite) {
+            const size_t a = i, b = (i + 1) % n;
+            ctrl = {map.apply(c.points[a]), map.apply(c.points[a] + tangentAt(c, a) / 3.0),
+                    map.apply(c.points[b] - tangentAt(c, b) / 3.0), map.apply(c.points[b])};
+        } else {
+            for (const Point& p : pieces[i].ctrl) ctrl.push_back(map.apply(p));
+            t0 = pieces[i].t0;
+            t1 = pieces[i].t1;
+        }
         if (clip && allBeyondOneSide(ctrl, *clip)) {
             // Off screen: a chord (its ends are on the curve) is all that is needed to keep joints and parameters.
-            if (i == 0) out.push_back({ctrl.front(), pieces[i].t0});
-            out.push_back({ctrl.back(), pieces[i].t1});
+            if (i == 0) out.push_back({ctrl.front(), t0});
+            out.push_back({ctrl.back(), t1});
             continue;
         }
-        flattenBezier(ctrl, tol, pieces[i].t0, pieces[i].t1, out, i == 0);
+        flattenBezier(ctrl, tol, t0, t1, out, i == 0);
     }
     if (c.kind == CurveKind::Polynomial)  // vertices on the barycentric form, not on its rounded Bezier form
         for (FlatVertex& v : out) v.p = map.apply(polynomialEval(c.points, v.t));

@@ -71,6 +71,10 @@ mode_t currentUmask() {
 }  // namespace
 
 WriteResult writeFileAtomic(const std::string& path, std::string_view bytes) {
+    return writeFileAtomicStreamed(path, [bytes](const ByteSink& write) { return write(bytes); });
+}
+
+WriteResult writeFileAtomicStreamed(const std::string& path, const std::function<bool(const ByteSink&)>& produce) {
     WriteResult r;
     if (path.empty()) {
         r.error = "cannot write: empty file name";
@@ -105,23 +109,33 @@ WriteResult writeFileAtomic(const std::string& path, std::string_view bytes) {
     const mode_t mode = exists ? (existing.st_mode & 07777) : (0666 & ~currentUmask());
     if (::fchmod(fd, mode) != 0) return abandon("write", errno);
 
-    const char* p = bytes.data();
-    std::size_t left = bytes.size();
-    std::size_t writable = fault && fault->stage == InjectedFault::Write ? fault->afterBytes : bytes.size();
-    while (left > 0) {
-        if (writable == 0) {
-            errno = fault->err;
-            return abandon("write", errno);
+    // An injected write fault counts bytes over all pieces, as a disk that fills up would.
+    const bool limited = fault && fault->stage == InjectedFault::Write;
+    std::size_t writable = limited ? fault->afterBytes : 0;
+    int writeError = 0;
+    const ByteSink write = [&](std::string_view bytes) {
+        const char* p = bytes.data();
+        std::size_t left = bytes.size();
+        while (left > 0 && writeError == 0) {
+            if (limited && writable == 0) {
+                writeError = fault->err;
+                break;
+            }
+            const ssize_t n = ::write(fd, p, limited ? std::min(left, writable) : left);
+            if (n < 0) {
+                if (errno == EINTR) continue;
+                writeError = errno;
+                break;
+            }
+            p += n;
+            left -= static_cast<std::size_t>(n);
+            if (limited) writable -= static_cast<std::size_t>(n);
         }
-        const ssize_t n = ::write(fd, p, std::min(left, writable));
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            return abandon("write", errno);
-        }
-        p += n;
-        left -= static_cast<std::size_t>(n);
-        writable -= static_cast<std::size_t>(n);
-    }
+        return writeError == 0;
+    };
+    const bool produced = produce(write);
+    if (writeError != 0) return abandon("write", writeError);
+    if (!produced) return abandon("write", EIO);
     if (failsAt(fault, InjectedFault::Fsync) || ::fsync(fd) != 0) return abandon("write", errno);
     if (failsAt(fault, InjectedFault::Close)) return abandon("write", errno);
     if (::close(fd) != 0) {

@@ -1,6 +1,7 @@
 // Writing a file so that readers see the old contents or the new, never half of either.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -15,6 +16,11 @@ struct WriteResult {
 // (and fsyncs the folder). On any failure the temporary file is removed and path is left as it was.
 // A new file gets mode 0666 minus the umask; an existing file keeps its mode.
 WriteResult writeFileAtomic(const std::string& path, std::string_view bytes);
+// The same for bytes produced piece by piece (an export larger than memory should hold): produce hands each
+// piece to its argument, which returns false once a write failed; path is replaced only when produce returns
+// true and every piece was written.
+using ByteSink = std::function<bool(std::string_view)>;
+WriteResult writeFileAtomicStreamed(const std::string& path, const std::function<bool(const ByteSink&)>& produce);
 
 // Test-only fault injection (issue 6: a failed save keeps the old file). When the environment variable
 // SPLINELAB_TEST_FAIL_WRITE is set, writeFileAtomic fails at one stage as the system would:

@@ -4,7 +4,10 @@
 #include "io/message_text.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <cstring>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -52,22 +55,68 @@ class BoundedDomBuilder final : public nlohmann::json_sax<json> {
 public:
     enum class Failure { None, Parser, Overflow, Depth, Duplicate };
 
-    explicit BoundedDomBuilder(int maxDepth) : maxDepth_(maxDepth) {}
+    BoundedDomBuilder(int maxDepth, bool packPoints) : maxDepth_(maxDepth), packPoints_(packPoints) {}
 
-    bool null() override { return value(json(nullptr)); }
-    bool boolean(bool v) override { return value(json(v)); }
-    bool number_integer(number_integer_t v) override { return value(json(v)); }
-    bool number_unsigned(number_unsigned_t v) override { return value(json(v)); }
-    bool number_float(number_float_t v, const string_t&) override { return value(json(v)); }
-    bool string(string_t& v) override { return value(json(std::move(v))); }
-    bool binary(binary_t&) override { return value(json(nullptr)); }  // not produced by the JSON parser
+    bool null() override {
+        if (packing()) {
+            Frame& f = frames_.back();
+            if (!pendingOpen_ && f.tangents) return appendPacked(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+            if (!unpack()) return false;
+        }
+        return value(json(nullptr));
+    }
+    bool boolean(bool v) override { return unpack() && value(json(v)); }
+    bool number_integer(number_integer_t v) override { return packNumber(static_cast<double>(v)) || (unpack() && value(json(v))); }
+    bool number_unsigned(number_unsigned_t v) override { return packNumber(static_cast<double>(v)) || (unpack() && value(json(v))); }
+    bool number_float(number_float_t v, const string_t&) override { return packNumber(v) || (unpack() && value(json(v))); }
+    bool string(string_t& v) override { return unpack() && value(json(std::move(v))); }
+    bool binary(binary_t&) override { return unpack() && value(json(nullptr)); }  // not produced by the JSON parser
 
-    bool start_object(std::size_t) override { return open(json::object()); }
-    bool start_array(std::size_t) override { return open(json::array()); }
-    bool end_object() override { return close(); }
-    bool end_array() override { return close(); }
+    bool start_object(std::size_t) override { return unpack() && open(json::object()); }
+    bool start_array(std::size_t) override {
+        if (packing() && !pendingOpen_ && static_cast<int>(frames_.size()) < maxDepth_) {
+            pendingOpen_ = true;  // an entry [x, y(, z)]: its numbers go to the packed bytes, not the DOM
+            pendingCount_ = 0;
+            return true;
+        }
+        if (!unpack()) return false;
+        if (!open(json::array())) return false;
+        // curves[i].points / .tangents of a document: packed while every entry fits.
+        if (packPoints_ && frames_.size() == 4 && frames_[0].node->is_object() && frames_[0].hasKey &&
+            frames_[0].key == "curves" && frames_[1].node->is_array() && frames_[2].node->is_object() &&
+            frames_[2].hasKey && (frames_[2].key == "points" || frames_[2].key == "tangents")) {
+            frames_.back().pack = true;
+            frames_.back().tangents = frames_[2].key == "tangents";
+        }
+        return true;
+    }
+    bool end_object() override { return unpack() && close(); }
+    bool end_array() override {
+        if (packing()) {
+            Frame& f = frames_.back();
+            if (pendingOpen_) {
+                const int n = pendingCount_;
+                if ((n == 2 || n == 3) && (f.packDim == 0 || f.packDim == n)) {
+                    pendingOpen_ = false;
+                    f.packDim = n;
+                    return appendPacked(pending_[0], pending_[1], n == 3 ? pending_[2] : 0.0);
+                }
+                if (!unpack()) return false;  // the entry's frame exists now: close it as the DOM would
+                return close();
+            }
+            // The packed array itself ends: all of its entries fitted.
+            if (f.packDim == 0) {
+                if (!unpack()) return false;
+            } else {
+                const auto subtype = static_cast<std::uint64_t>(f.packDim);
+                *f.node = json::binary(std::move(f.packed), subtype);
+            }
+        }
+        return close();
+    }
 
     bool key(string_t& k) override {
+        if (!unpack()) return false;
         Frame& f = frames_.back();
         if (f.node->contains(k)) {
             f.hasKey = false;
@@ -82,6 +131,7 @@ public:
     }
 
     bool parse_error(std::size_t position, const std::string& lastToken, const nlohmann::detail::exception& ex) override {
+        unpack();  // the path names the entry being read, as it would without packing
         position_ = position;
         tokenLength_ = lastToken.size();
         path_ = currentPath();
@@ -111,7 +161,53 @@ private:
         std::size_t count = 0;  // arrays: elements finished so far, i.e. the index of the element being read
         std::string key;        // objects: the key of the value being read
         bool hasKey = false;
+        bool pack = false;      // entries go to packed while they fit (see parseBoundedJson)
+        bool tangents = false;  // null entries fit too
+        int packDim = 0;        // 2 or 3 once an entry is packed
+        json::binary_t::container_type packed;
     };
+
+    bool packing() const { return !frames_.empty() && frames_.back().pack; }
+
+    // A number of an entry being packed (false: it does not fit, and the caller puts it in the DOM).
+    bool packNumber(double v) {
+        if (!packing() || !pendingOpen_ || pendingCount_ >= 3) return false;
+        pending_[pendingCount_++] = v;
+        return true;
+    }
+    bool appendPacked(double x, double y, double z) {
+        Frame& f = frames_.back();
+        const double xyz[3] = {x, y, z};
+        const std::size_t at = f.packed.size();
+        f.packed.resize(at + PackedPoints::kEntryBytes);
+        std::memcpy(f.packed.data() + at, xyz, sizeof xyz);
+        ++f.count;
+        return true;
+    }
+    // Something that does not fit: the entries packed so far (and the one being read) become DOM nodes, and
+    // the array is read on as the DOM always reads it. Returns false only when that hits the depth limit.
+    bool unpack() {
+        if (!packing()) return true;
+        Frame& f = frames_.back();
+        f.pack = false;
+        const json::binary_t::container_type packed = std::move(f.packed);
+        const int dim = f.packDim;
+        f.count = 0;
+        for (std::size_t at = 0; at < packed.size(); at += PackedPoints::kEntryBytes) {
+            double xyz[3];
+            std::memcpy(xyz, packed.data() + at, sizeof xyz);
+            if (std::isnan(xyz[0])) f.node->push_back(json(nullptr));
+            else if (dim == 3) f.node->push_back(json::array({xyz[0], xyz[1], xyz[2]}));
+            else f.node->push_back(json::array({xyz[0], xyz[1]}));
+            ++f.count;
+        }
+        if (pendingOpen_) {
+            pendingOpen_ = false;
+            if (!open(json::array())) return false;
+            for (int k = 0; k < pendingCount_; ++k) value(json(pending_[k]));
+        }
+        return true;
+    }
 
     json* place(json&& v) {
         if (frames_.empty()) {
@@ -169,6 +265,10 @@ private:
     }
 
     int maxDepth_;
+    bool packPoints_ = false;
+    bool pendingOpen_ = false;  // inside an entry [x, y(, z)] of a packed array
+    int pendingCount_ = 0;
+    double pending_[3] = {0, 0, 0};
     json root_;
     std::vector<Frame> frames_;
     Failure failure_ = Failure::None;
@@ -180,9 +280,9 @@ private:
 
 }  // namespace
 
-BoundedJsonResult parseBoundedJson(std::string_view text, int maxDepth) {
+BoundedJsonResult parseBoundedJson(std::string_view text, int maxDepth, bool packPoints) {
     BoundedJsonResult result;
-    BoundedDomBuilder builder(maxDepth);
+    BoundedDomBuilder builder(maxDepth, packPoints);
     bool ok = false;
     try {
         ok = json::sax_parse(text.data(), text.data() + text.size(), &builder, nlohmann::detail::input_format_t::json,

@@ -21,6 +21,16 @@ struct BoundedJsonResult {
 };
 
 // Parses strict JSON (RFC 8259: no comments, no trailing commas; a UTF-8 byte order mark is skipped).
-BoundedJsonResult parseBoundedJson(std::string_view text, int maxDepth = kMaxJsonDepth);
+// With packPoints, the arrays at curves[i].points and curves[i].tangents of a document whose every entry is
+// [x, y] or [x, y, z] of one length (tangents: or null) become binary values of PackedPoints instead of a DOM
+// node per number: a million points then take 24 MB, not the ~100 bytes each of nlohmann's arrays. Any other
+// content keeps the ordinary DOM, so the loader's messages stay what they are.
+BoundedJsonResult parseBoundedJson(std::string_view text, int maxDepth = kMaxJsonDepth, bool packPoints = false);
+
+// The layout of a packed array: per entry x, y, z as doubles (z = 0 for 2D; a null tangent has x = NaN,
+// which JSON cannot write); the binary subtype is the entries' dimension, 2 or 3.
+struct PackedPoints {
+    static constexpr std::size_t kEntryBytes = 3 * sizeof(double);
+};
 
 }  // namespace splinelab

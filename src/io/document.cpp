@@ -110,6 +110,38 @@ std::optional<Problem> readPoint(const json& j, const std::string& place, Point&
     return std::nullopt;
 }
 
+// An entry of a packed array (see parseBoundedJson): its numbers are JSON numbers already (finite), so only
+// the range is left to check, in readNumber's words and places.
+struct PackedView {
+    const json::binary_t* bytes = nullptr;
+    int dim = 0;
+    std::size_t size() const { return bytes->size() / PackedPoints::kEntryBytes; }
+    bool isNull(std::size_t i) const { return std::isnan(coord(i, 0)); }
+    double coord(std::size_t i, std::size_t k) const {
+        double v = 0;
+        std::memcpy(&v, bytes->data() + i * PackedPoints::kEntryBytes + k * sizeof(double), sizeof v);
+        return v;
+    }
+    std::optional<Problem> read(std::size_t i, const std::string& place, Point& out) const {
+        double v[3] = {0, 0, 0};
+        for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+            v[k] = coord(i, k);
+            if (std::abs(v[k]) > kMaxCoordinate)
+                return Problem{at(place, k), formatShortest(v[k]) + " is out of range (coordinates are limited to 1e100 in magnitude)"};
+        }
+        out = Point(v[0], v[1], v[2]);
+        return std::nullopt;
+    }
+};
+
+std::optional<PackedView> packedView(const json& j) {
+    if (!j.is_binary()) return std::nullopt;
+    const json::binary_t& b = j.get_binary();
+    if (!b.has_subtype() || (b.subtype() != 2 && b.subtype() != 3) || b.size() % PackedPoints::kEntryBytes != 0)
+        return std::nullopt;
+    return PackedView{&b, static_cast<int>(b.subtype())};
+}
+
 std::optional<Problem> readBool(const json& obj, const char* key, const std::string& base, bool& out) {
     const auto it = obj.find(key);
     if (it == obj.end()) return std::nullopt;
@@ -168,9 +200,17 @@ std::optional<Problem> readCurve(const json& j, const std::string& base, Curve& 
     const std::string pointsPlace = member(base, "points");
     const auto pointsIt = j.find("points");
     if (pointsIt == j.end()) return Problem{pointsPlace, "missing (an array of [x, y] or [x, y, z])"};
-    if (!pointsIt->is_array()) return Problem{pointsPlace, "expected an array of points, got " + typeName(*pointsIt)};
-    const json& pts = *pointsIt;
-    c.points.reserve(pts.size());
+    if (const auto packed = packedView(*pointsIt)) {  // every entry 2 or every entry 3 numbers
+        c.points.resize(packed->size());
+        c.dim = packed->dim;
+        for (std::size_t i = 0; i < packed->size(); ++i)
+            if (auto prob = packed->read(i, at(pointsPlace, i), c.points[i])) return prob;
+    } else if (!pointsIt->is_array()) {
+        return Problem{pointsPlace, "expected an array of points, got " + typeName(*pointsIt)};
+    }
+    static const json kNoEntries = json::array();
+    const json& pts = pointsIt->is_array() ? *pointsIt : kNoEntries;
+    if (pointsIt->is_array()) c.points.reserve(pts.size());
     for (std::size_t i = 0; i < pts.size(); ++i) {
         Point p;
         int dim = 0;
@@ -204,6 +244,26 @@ std::optional<Problem> readCurve(const json& j, const std::string& base, Curve& 
         const std::string tPlace = member(base, "tangents");
         if (c.kind != CurveKind::Hermite)
             return Problem{tPlace, "only hermite curves have tangents (this one is " + kindText + ")"};
+        if (const auto packed = packedView(*it)) {
+            if (packed->size() != c.points.size())
+                return Problem{tPlace, "expected " + std::to_string(c.points.size()) + " entries (one per knot, null for the default), got " +
+                                           std::to_string(packed->size())};
+            bool anyGiven = false;
+            c.tangents.assign(c.points.size(), std::nullopt);
+            for (std::size_t i = 0; i < packed->size(); ++i) {
+                if (packed->isNull(i)) continue;
+                if (packed->dim != c.dim)
+                    return Problem{at(tPlace, i), "expected " + std::to_string(c.dim) + " numbers (the curve is " +
+                                                      std::to_string(c.dim) + "D), got " + std::to_string(packed->dim)};
+                Point v;
+                if (auto prob = packed->read(i, at(tPlace, i), v)) return prob;
+                c.tangents[i] = v;
+                anyGiven = true;
+            }
+            if (!anyGiven) c.tangents.clear();
+            if (auto prob = curveProblem(c)) return Problem{base, *prob};
+            return std::nullopt;
+        }
         if (!it->is_array())
             return Problem{tPlace, "expected an array with one tangent (or null) per knot, got " + typeName(*it)};
         if (it->size() != c.points.size())
@@ -346,7 +406,7 @@ LoadResult parseDocument(std::string_view text, std::string_view sourceName) {
             return failed(sourceName, "the document is larger than 256 MiB");
         if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
             return failed(sourceName, "the file is empty (expected a splinelab JSON document)");
-        BoundedJsonResult parsed = parseBoundedJson(text);
+        BoundedJsonResult parsed = parseBoundedJson(text, kMaxJsonDepth, /*packPoints=*/true);
         if (!parsed.value) return failed(sourceName, parsed.error);
         Document doc;
         if (auto prob = readDocument(*parsed.value, doc))
@@ -373,6 +433,10 @@ LoadResult loadDocument(const std::string& path) {
         std::FILE* f = std::fopen(path.c_str(), "rb");
         if (!f) return failed(path, std::string("cannot open: ") + std::strerror(errno));
         std::string text;
+        if (std::error_code sizeError; std::filesystem::is_regular_file(status)) {
+            const auto size = std::filesystem::file_size(path, sizeError);
+            if (!sizeError) text.reserve(static_cast<std::size_t>(size) + 1);  // one allocation, not a doubling chain
+        }
         char buf[1 << 16];
         std::size_t n = 0;
         while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {

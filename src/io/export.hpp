@@ -2,6 +2,7 @@
 // drawing whose paths are the curves' exact Bezier forms where they have one.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -47,5 +48,9 @@ std::string exportSvg(const Document& doc, const ExportSampling& sampling);
 
 // The whole export as text in the given format.
 std::string exportDocument(const Document& doc, ExportFormat format, const ExportSampling& sampling);
+// The same bytes handed to write piece by piece (CSV: about 1 MiB at a time, one curve's points at most in
+// memory; the other formats: in one piece). False as soon as write returns false.
+bool streamExport(const Document& doc, ExportFormat format, const ExportSampling& sampling,
+                  const std::function<bool(std::string_view)>& write);
 
 }  // namespace splinelab

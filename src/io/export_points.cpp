@@ -1,8 +1,12 @@
 // The point exporters: sampling or flattening each curve, then CSV, JSON or OBJ text with exact numbers.
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <span>
 
 #include <nlohmann/json.hpp>
 
+#include "curves/hermite.hpp"
 #include "io/export.hpp"
 #include "io/number_format.hpp"
 
@@ -43,18 +47,95 @@ double defaultExportTolerance(const Box2& view) {
     return tol > 0 && std::isfinite(tol) ? tol : 1e-3;
 }
 
+namespace {
+
+// The exported points of one curve, handed to f in runs (samples are computed a run at a time, so a curve of
+// 2,000,000 samples needs no 2,000,000-entry vector).
+template <class F>
+void forEachExportRun(const Curve& c, const ExportSampling& sampling, double tol, F&& f) {
+    auto finish = [&](FlatVertex& fv) {
+        // Every row states the curve at its t: flattening computes vertices from the Bezier pieces, which
+        // agree with curveEval only to rounding, so the point is taken from curveEval itself.
+        fv.p = curveEval(c, fv.t);
+        if (c.dim != 3) fv.p.z = 0;
+    };
+    if (sampling.samples >= 2) {
+        if (c.points.empty()) return;
+        const int n = sampling.samples;
+        const Domain d = curveDomain(c);
+        std::vector<FlatVertex> run;
+        for (int first = 0; first < n; first += 4096) {
+            run.clear();
+            for (int i = first; i < std::min(n, first + 4096); ++i) {
+                // sampleCurve's parameters, exactly.
+                const double t = i == n - 1 ? d.t1 : d.t0 + (d.t1 - d.t0) * static_cast<double>(i) / (n - 1);
+                run.push_back({Point(0.0), t});
+                finish(run.back());
+            }
+            f(std::span<const FlatVertex>(run));
+        }
+        return;
+    }
+    if ((c.kind == CurveKind::BezierSpline || c.kind == CurveKind::Hermite) && !curveProblem(c)) {
+        // flattenCurve's loop over the patches, a few thousand at a time: the same vertices, never all at once.
+        const std::size_t n = c.points.size();
+        const std::size_t count = c.kind == CurveKind::BezierSpline
+                                      ? (n - 1) / 3
+                                      : static_cast<std::size_t>(hermitePatchCount(static_cast<int>(n), c.closed));
+        std::vector<FlatVertex> run;
+        for (std::size_t j = 0; j < count; ++j) {
+            std::array<Point, 4> ctrl;
+            if (c.kind == CurveKind::BezierSpline) {
+                for (std::size_t k = 0; k < 4; ++k) ctrl[k] = c.points[3 * j + k];
+            } else {
+                const std::size_t a = j, b = (j + 1) % n;
+                ctrl = {c.points[a], c.points[a] + curveTangentAt(c, a) / 3.0, c.points[b] - curveTangentAt(c, b) / 3.0,
+                        c.points[b]};
+            }
+            flattenBezier(ctrl, tol, static_cast<double>(j), static_cast<double>(j + 1), run, j == 0);
+            if (run.size() >= 4096 || j + 1 == count) {
+                for (FlatVertex& fv : run) finish(fv);
+                f(std::span<const FlatVertex>(run));
+                run.clear();
+            }
+        }
+        return;
+    }
+    std::vector<FlatVertex> v = flattenCurve(c, tol);
+    for (FlatVertex& fv : v) finish(fv);
+    f(std::span<const FlatVertex>(v));
+}
+
+double exportTolerance(const Document& doc, const ExportSampling& sampling) {
+    return sampling.tolerance > 0 ? sampling.tolerance : defaultExportTolerance(effectiveView(doc));
+}
+
+void appendCsvRows(std::string& out, const std::string& index, std::span<const FlatVertex> rows, bool with3D) {
+    for (const FlatVertex& v : rows) {
+        out += index;
+        out += ',';
+        appendShortest(out, v.t);
+        out += ',';
+        appendShortest(out, v.p.x);
+        out += ',';
+        appendShortest(out, v.p.y);
+        if (with3D) {
+            out += ',';
+            appendShortest(out, v.p.z);
+        }
+        out += '\n';
+    }
+}
+
+}  // namespace
+
 std::vector<std::vector<FlatVertex>> exportPoints(const Document& doc, const ExportSampling& sampling) {
     std::vector<std::vector<FlatVertex>> all;
     all.reserve(doc.curves.size());
-    const double tol = sampling.tolerance > 0 ? sampling.tolerance : defaultExportTolerance(effectiveView(doc));
+    const double tol = exportTolerance(doc, sampling);
     for (const Curve& c : doc.curves) {
-        std::vector<FlatVertex> v = sampling.samples >= 2 ? sampleCurve(c, sampling.samples) : flattenCurve(c, tol);
-        // Every row states the curve at its t: flattening computes vertices from the Bezier pieces, which
-        // agree with curveEval only to rounding, so the point is taken from curveEval itself.
-        for (FlatVertex& fv : v) {
-            fv.p = curveEval(c, fv.t);
-            if (c.dim != 3) fv.p.z = 0;
-        }
+        std::vector<FlatVertex> v;
+        forEachExportRun(c, sampling, tol, [&](std::span<const FlatVertex> run) { v.insert(v.end(), run.begin(), run.end()); });
         all.push_back(std::move(v));
     }
     return all;
@@ -63,23 +144,7 @@ std::vector<std::vector<FlatVertex>> exportPoints(const Document& doc, const Exp
 std::string exportCsv(const Document& doc, const std::vector<std::vector<FlatVertex>>& points) {
     const bool with3D = anyCurve3D(doc);
     std::string out = with3D ? "curve,t,x,y,z\n" : "curve,t,x,y\n";
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        const std::string index = std::to_string(i);
-        for (const FlatVertex& v : points[i]) {
-            out += index;
-            out += ',';
-            appendShortest(out, v.t);
-            out += ',';
-            appendShortest(out, v.p.x);
-            out += ',';
-            appendShortest(out, v.p.y);
-            if (with3D) {
-                out += ',';
-                appendShortest(out, v.p.z);
-            }
-            out += '\n';
-        }
-    }
+    for (std::size_t i = 0; i < points.size(); ++i) appendCsvRows(out, std::to_string(i), points[i], with3D);
     return out;
 }
 
@@ -142,6 +207,29 @@ std::string exportObj(const Document& doc, const std::vector<std::vector<FlatVer
         next += points[i].size();
     }
     return out;
+}
+
+bool streamExport(const Document& doc, ExportFormat format, const ExportSampling& sampling,
+                  const std::function<bool(std::string_view)>& write) {
+    if (format != ExportFormat::Csv) return write(exportDocument(doc, format, sampling));
+    constexpr std::size_t kPiece = 1u << 20;
+    const bool with3D = anyCurve3D(doc);
+    const double tol = exportTolerance(doc, sampling);
+    std::string out = with3D ? "curve,t,x,y,z\n" : "curve,t,x,y\n";
+    bool ok = true;
+    for (std::size_t i = 0; i < doc.curves.size() && ok; ++i) {
+        const std::string index = std::to_string(i);
+        forEachExportRun(doc.curves[i], sampling, tol, [&](std::span<const FlatVertex> run) {
+            for (std::size_t at = 0; at < run.size() && ok; at += 4096) {
+                appendCsvRows(out, index, run.subspan(at, std::min<std::size_t>(4096, run.size() - at)), with3D);
+                if (out.size() >= kPiece) {
+                    ok = write(out);
+                    out.clear();
+                }
+            }
+        });
+    }
+    return ok && write(out);
 }
 
 std::string exportDocument(const Document& doc, ExportFormat format, const ExportSampling& sampling) {

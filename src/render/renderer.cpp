@@ -85,6 +85,7 @@ static_assert(sizeof(GpuMarker) == 13 * sizeof(float));
 constexpr StrokeSegment kNullSegment{glm::vec2(-1e5f), glm::vec2(-1e5f), 0};
 
 using InstanceRange = std::pair<std::size_t, std::size_t>;  // first instance, count
+constexpr std::size_t kMaxInstancesPerDraw = 1u << 16;
 
 }  // namespace
 
@@ -167,13 +168,16 @@ struct Renderer::Impl {
         // GL 3.3 has no base instance: each range points the instanced attributes at its first segment.
         auto drawRanges = [&]() {
             const GLsizei stride = sizeof(StrokeSegment);
-            for (const auto& [first, count] : ranges) {
-                const std::size_t base = first * sizeof(StrokeSegment);
-                glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base));
-                glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base + 2 * sizeof(float)));
-                glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base + 4 * sizeof(float)));
-                glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(count));
-            }
+            for (const auto& [first, count] : ranges)
+                for (std::size_t done = 0; done < count; done += kMaxInstancesPerDraw) {
+                    // Bounded draws: a software rasteriser's per-draw memory grows with the instances.
+                    const std::size_t base = (first + done) * sizeof(StrokeSegment);
+                    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base));
+                    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base + 2 * sizeof(float)));
+                    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base + 4 * sizeof(float)));
+                    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(std::min(kMaxInstancesPerDraw, count - done)));
+                    if (count > kMaxInstancesPerDraw) glFlush();  // let a software rasteriser drain its binned scene
+                }
         };
 
         glEnable(GL_DEPTH_TEST);
@@ -198,21 +202,28 @@ struct Renderer::Impl {
 
     void drawMarkers(const MarkerBatch& batch, glm::vec2 viewport) {
         if (batch.markers.empty()) return;
-        std::vector<GpuMarker> data;
-        data.reserve(batch.markers.size());
-        for (const Marker& m : batch.markers)
-            data.push_back({m.centre, {m.radiusPx, static_cast<float>(m.shape), m.outlineWidthPx}, m.fill, m.outline});
-        glBindBuffer(GL_ARRAY_BUFFER, streamVbo);
-        glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(GpuMarker), data.data(), GL_STREAM_DRAW);
         glUseProgram(markerProgram);
         glUniform2f(mViewport, viewport.x, viewport.y);
         glBindVertexArray(markerVao);
         const GLsizei stride = sizeof(GpuMarker);
-        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, centre)));
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, shape)));
-        glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, fill)));
-        glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, outline)));
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(data.size()));
+        glBindBuffer(GL_ARRAY_BUFFER, streamVbo);
+        // In pieces, in order (markers blend in drawing order): a million markers need no million-entry copy.
+        std::vector<GpuMarker> data;
+        for (std::size_t first = 0; first < batch.markers.size(); first += kMaxInstancesPerDraw) {
+            const std::size_t end = std::min(batch.markers.size(), first + kMaxInstancesPerDraw);
+            data.clear();
+            for (std::size_t k = first; k < end; ++k) {
+                const Marker& m = batch.markers[k];
+                data.push_back({m.centre, {m.radiusPx, static_cast<float>(m.shape), m.outlineWidthPx}, m.fill, m.outline});
+            }
+            glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(GpuMarker), data.data(), GL_STREAM_DRAW);
+            glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, centre)));
+            glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, shape)));
+            glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, fill)));
+            glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, outline)));
+            glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(data.size()));
+            if (batch.markers.size() > kMaxInstancesPerDraw) glFlush();
+        }
     }
 
     // Sends curve i's changed chunks to its buffer: the dirty ranges of chunks in view, or, when a chunk outgrew
@@ -249,6 +260,7 @@ struct Renderer::Impl {
             }
             glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(total * sizeof(StrokeSegment)), staging.data(), GL_DYNAMIC_DRAW);
             stats.bytesUploaded += total * sizeof(StrokeSegment);
+            std::vector<StrokeSegment>().swap(staging);  // a whole layout is rare: do not keep its size
             cs.relayout = false;
             uploaded = true;
         } else {

@@ -289,6 +289,7 @@ void StrokeCache::rebuildChunk(StrokeChunk& k, const Curve& c, const CurveStroke
             k.patchEnd.push_back(static_cast<std::uint32_t>(k.segments.size()));
         }
     }
+    k.segments.shrink_to_fit();  // a chunk is flattened whole rarely and kept long: no growth slack
     k.built = true;
     ++stats_.chunksBuilt;
     markDirty(k, 0, k.segments.size());
