@@ -17,6 +17,8 @@ done
 
 rm -rf "$WORK"
 mkdir -p "$WORK"
+# The editor keeps recovery copies of unsaved edits in the XDG state folder: here, not in the user's.
+export XDG_STATE_HOME="$WORK/state"
 DOC="$WORK/e2e-doc.json"
 # The view [0, 16] x [0, 10] in an 800 x 500 window: 50 px per unit, so world (x, y) is at window pixel
 # (column, row) = ((x - 0) / 16 * 800, (10 - y) / 10 * 500) = (50 x, 50 (10 - y)), and a drag by

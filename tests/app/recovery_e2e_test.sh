@@ -16,6 +16,15 @@ for tool in xdotool python3 cmp; do
   command -v $tool >/dev/null || { echo "SKIPPED: $tool is missing (run scripts/setup-debian.sh)"; exit 77; }
 done
 
+# Under AddressSanitizer: Mesa's swrast_dri.so is unloaded when GLFW terminates, and memory its globals held
+# then looks leaked, in frames that can no longer be named (so tests/sanitizer/lsan.supp cannot match them).
+# Keeping the driver loaded in the editor's process lets LeakSanitizer judge the editor's own memory at a
+# clean quit. Empty for a normal build.
+GL_PRELOAD=""
+asan_runtime=$(ldd "$EXE" 2>/dev/null | awk '/libasan/ {print $3}')
+gl_driver=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -1)
+if [ -n "$asan_runtime" ] && [ -n "$gl_driver" ]; then GL_PRELOAD="LD_PRELOAD=$asan_runtime $gl_driver"; fi
+
 rm -rf "$WORK"
 mkdir -p "$WORK/state" "$WORK/home"
 export XDG_STATE_HOME="$WORK/state" HOME="$WORK/home"
@@ -37,7 +46,7 @@ at() { xdotool mousemove --window "$WID" "$1" "$2"; pause 0.25; }
 title() { xdotool getwindowname "$WID"; }
 
 start() {  # start [--recover]: the editor on DOC; sets PID and WID
-  "$EXE" "$DOC" --window 800x500 "$@" >>"$WORK/editor.log" 2>&1 &
+  env ${GL_PRELOAD:+"$GL_PRELOAD"} "$EXE" "$DOC" --window 800x500 "$@" >>"$WORK/editor.log" 2>&1 &
   PID=$!
   WID=$(xdotool search --sync --name 'recovery-doc.json' | head -1)
   pause 1
@@ -131,7 +140,14 @@ start
 kill -0 "$PID" || fail "the editor died on a damaged recovery copy"
 case "$(title)" in *'*'*) fail "a damaged copy was applied: $(title)";; esac
 [ -f "$RECOVERY/$name" ] || fail "the damaged copy was deleted (it may be the user's only copy)"
-kill "$PID"; wait "$PID" 2>/dev/null || true; PID=""
+# A clean quit (the window manager's close): status 0, and the damaged copy is still left alone.
+python3 "$(dirname "$0")/x11_close_window.py" "$WID" || fail "cannot send the close request"
+i=0
+while kill -0 "$PID" 2>/dev/null; do i=$((i + 1)); [ $i -lt 100 ] || fail "the editor did not quit on close"; pause 0.1; done
+status=0; wait "$PID" || status=$?
+PID=""
+[ $status = 0 ] || fail "the editor exited with status $status on a clean quit"
+[ -f "$RECOVERY/$name" ] || fail "a clean quit deleted the damaged copy"
 grep -E "AddressSanitizer|runtime error|LeakSanitizer" "$WORK/editor.log" && fail "sanitizer report"
 
 trap - EXIT INT TERM

@@ -2,7 +2,8 @@
 # End-to-end test of the window under abuse (issue 6: the window), under Xvfb driven by xdotool: resizing to
 # 1 x 1 and back, minimising, unmapping, a very fast drag (thousands of motion events with no pause, far
 # outside the window too), very fast hovering, and bad files dropped on the window. After each the editor must
-# be alive; at the end it must still work: the dragged knot is where the last motion left it, and Ctrl+S saves.
+# be alive; at the end it must still work: the dragged knot is where the last motion left it, Ctrl+S saves,
+# and closing the window quits with status 0.
 # Drops: xdotool cannot drag files, so the editor's test-only hook SPLINELAB_TEST_DROP=PATH makes SIGUSR1
 # drop PATH through the same callback a window system's drop uses.
 # Usage: window_e2e_test.sh SPLINELAB_EXECUTABLE WORK_DIR. Exit 77 (skipped) when there is no display.
@@ -17,6 +18,15 @@ for tool in xdotool python3 cmp; do
   command -v $tool >/dev/null || { echo "SKIPPED: $tool is missing (run scripts/setup-debian.sh)"; exit 77; }
 done
 
+# Under AddressSanitizer: Mesa's swrast_dri.so is unloaded when GLFW terminates, and memory its globals held
+# then looks leaked, in frames that can no longer be named (so tests/sanitizer/lsan.supp cannot match them).
+# Keeping the driver loaded in the editor's process lets LeakSanitizer judge the editor's own memory at a
+# clean quit. Empty for a normal build.
+GL_PRELOAD=""
+asan_runtime=$(ldd "$EXE" 2>/dev/null | awk '/libasan/ {print $3}')
+gl_driver=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -1)
+if [ -n "$asan_runtime" ] && [ -n "$gl_driver" ]; then GL_PRELOAD="LD_PRELOAD=$asan_runtime $gl_driver"; fi
+
 rm -rf "$WORK"
 mkdir -p "$WORK/state"
 export XDG_STATE_HOME="$WORK/state" HOME="$WORK"
@@ -28,7 +38,7 @@ cat > "$DOC" <<'JSON'
  "curves": [{"name": "knots", "kind": "hermite", "points": [[3, 2], [8, 8], [13, 2]]}]}
 JSON
 
-SPLINELAB_TEST_DROP="$DROP" "$EXE" "$DOC" --window 800x500 >"$WORK/editor.log" 2>&1 &
+env ${GL_PRELOAD:+"$GL_PRELOAD"} SPLINELAB_TEST_DROP="$DROP" "$EXE" "$DOC" --window 800x500 >"$WORK/editor.log" 2>&1 &
 PID=$!
 cleanup() { kill -9 $PID 2>/dev/null || true; }
 trap cleanup EXIT INT TERM
@@ -117,8 +127,13 @@ print("ok: saved", p)
 PY
 [ "$(title)" = "dropped.json - splinelab" ] || fail "still dirty after Ctrl+S: $(title)"
 
-kill $PID
-wait $PID 2>/dev/null || true
+# 6. A clean quit (the window manager's close; the document is saved, so no question): exit status 0, and
+#    under the sanitizers LeakSanitizer has checked the editor's whole life.
+python3 "$(dirname "$0")/x11_close_window.py" "$WID" || fail "cannot send the close request"
+i=0
+while kill -0 $PID 2>/dev/null; do i=$((i + 1)); [ $i -lt 100 ] || fail "the editor did not quit on close"; pause 0.1; done
+status=0; wait $PID || status=$?
+[ $status = 0 ] || fail "the editor exited with status $status on a clean quit"
 grep -E "AddressSanitizer|runtime error|LeakSanitizer" "$WORK/editor.log" && fail "sanitizer report"
 trap - EXIT INT TERM
 echo "PASS"
