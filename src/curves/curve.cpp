@@ -317,8 +317,8 @@ double segDistance(const Point& p, const Point& a, const Point& b) {
     return std::sqrt(glm::dot(d, d));
 }
 
-// High-degree polynomials: halve each knot interval until 15 interior samples lie within tol of the chord.
-// True when every point lies beyond one and the same side of the box: the curve between them is out of sight.
+}  // namespace
+
 bool allBeyondOneSide(std::span<const Point> pts, const Box2& box) {
     bool left = true, right = true, below = true, above = true;
     for (const Point& p : pts) {
@@ -329,6 +329,8 @@ bool allBeyondOneSide(std::span<const Point> pts, const Box2& box) {
     }
     return left || right || below || above;
 }
+
+namespace {
 
 void flattenPolynomialSampled(const Curve& c, double tol, const AxisMap& map, const std::optional<Box2>& clip,
                               std::vector<FlatVertex>& out) {

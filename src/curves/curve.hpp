@@ -80,6 +80,9 @@ std::vector<FlatVertex> flattenCurve(const Curve& c, double tol);
 // what is off screen costs nothing, however far a curve swings out.
 std::vector<FlatVertex> flattenCurveMapped(const Curve& c, double tol, const AxisMap& map,
                                            const std::optional<Box2>& clip = std::nullopt);
+// True when every point lies beyond one and the same side of the box (x, y): a Bezier with these control points
+// is out of sight there. The clip rule of flattenCurveMapped.
+bool allBeyondOneSide(std::span<const Point> pts, const Box2& box);
 inline constexpr size_t kMaxSampledFlattenVertices = size_t(1) << 18;  // per curve, the sampled polynomial path
 
 // The same shape as another kind, where an exact conversion exists (nullopt otherwise, with no change).

@@ -20,17 +20,6 @@ bool finitePoint(const Curve& c, const Point& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && (c.dim != 2 || p.z == 0.0);
 }
 
-// flattenCurveMapped's rule: every control point beyond one side of the clip box puts the patch out of sight.
-bool allBeyondOneSide(const std::array<Point, 4>& pts, const Box2& box) {
-    bool left = true, right = true, below = true, above = true;
-    for (const Point& p : pts) {
-        left = left && p.x < box.min.x;
-        right = right && p.x > box.max.x;
-        below = below && p.y < box.min.y;
-        above = above && p.y > box.max.y;
-    }
-    return left || right || below || above;
-}
 
 int patchCountOf(const Curve& c) {
     const int n = static_cast<int>(c.points.size());
