@@ -32,6 +32,10 @@
 #include <limits>
 #include <type_traits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -167,7 +171,7 @@ constexpr int kMaxSegments = 1 << 20;  // per Bezier piece: beyond it the tolera
 constexpr int kMaxRefineDepth = 60;    // parameter intervals shrink by >= 2 per level; 2^-60 is below any double gap
 
 // Placement targets a deviation slightly below tol so that few segments fail their proof and get split.
-constexpr double kDensityMargin = 1.03;
+constexpr double kDensityMargin = 1.08;
 constexpr int kCubicNodes = 32;  // density nodes on a cubic: 32 keeps the split segments near 2% on random cubics
 
 // =========================================================================================================
@@ -357,95 +361,245 @@ void emitProvenSequential(const Cubic<V>& B, const V& p3, const V& d3, const dou
     }
 }
 
+// Where the vertices of a planar cubic go, in single precision with SIMD square roots (the density only proposes
+// vertices: every segment is proven in double afterwards). The curve is scaled by 1/S first, S its largest power
+// basis coefficient, so that neither huge nor tiny curves leave the range of a float; the density scales by sqrt(S).
+// In 2D, B' x B'' = 2 c1 x c2 + 6 (c1 x c3) t + 6 (c2 x c3) t^2 and |B'|^2 come from two small polynomials, and
+// f = sqrt(|B' x B''| / |B'|) = sqrt(|q| / sqrt(s)).
+struct PlanarDensity {
+    static constexpr int kLanes = 4;
+    static constexpr int kPadded = (kCubicNodes + 1 + kLanes - 1) / kLanes * kLanes;
+    std::array<double, kCubicNodes + 1> cum;  // segments before node k (real-valued)
+    std::array<double, kCubicNodes> base, slope;
+    double perCount = 0.0;                    // vertices per unit of the count
+    int n = 1;
+
+    explicit PlanarDensity(const Cubic<V2>& B, double tol) {
+        const double S = std::max({std::abs(B.c1.x), std::abs(B.c1.y), std::abs(B.c2.x), std::abs(B.c2.y),
+                                   std::abs(B.c3.x), std::abs(B.c3.y)});
+        if (!(S > 0.0) || !(S < std::numeric_limits<double>::infinity())) {  // a point, or beyond doubles
+            cum.fill(0.0);
+            base.fill(0.0);
+            slope.fill(0.0);
+            return;
+        }
+        const double r = 1.0 / S;
+        const V2 a1 = B.c1 * r, a2 = B.c2 * r, a3 = B.c3 * r;
+        auto cross = [](const V2& u, const V2& v) { return u.x * v.y - u.y * v.x; };
+        const float q0 = static_cast<float>(2.0 * cross(a1, a2)), q1 = static_cast<float>(6.0 * cross(a1, a3)),
+                    q2 = static_cast<float>(6.0 * cross(a2, a3));
+        const float bx0 = static_cast<float>(a1.x), bx1 = static_cast<float>(2.0 * a2.x),
+                    bx2 = static_cast<float>(3.0 * a3.x);
+        const float by0 = static_cast<float>(a1.y), by1 = static_cast<float>(2.0 * a2.y),
+                    by2 = static_cast<float>(3.0 * a3.y);
+        alignas(16) std::array<float, kPadded> f;
+        // Below 1e-30 (in units of S) the density is nil: it keeps 0/0 at a cusp at 0, its limit there.
+        constexpr float kTiny = 1e-30f;
+#if defined(__SSE2__)
+        const __m128 dt = _mm_set1_ps(1.0f / kCubicNodes), tiny = _mm_set1_ps(kTiny);
+        const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
+        for (int k = 0; k < kPadded; k += kLanes) {
+            const __m128 t = _mm_mul_ps(_mm_set_ps(float(k + 3), float(k + 2), float(k + 1), float(k)), dt);
+            const __m128 bx = _mm_add_ps(_mm_mul_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(bx2), t), _mm_set1_ps(bx1)), t),
+                                         _mm_set1_ps(bx0));
+            const __m128 by = _mm_add_ps(_mm_mul_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(by2), t), _mm_set1_ps(by1)), t),
+                                         _mm_set1_ps(by0));
+            const __m128 q = _mm_and_ps(
+                _mm_add_ps(_mm_mul_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(q2), t), _mm_set1_ps(q1)), t), _mm_set1_ps(q0)),
+                absMask);
+            const __m128 s = _mm_max_ps(_mm_add_ps(_mm_mul_ps(bx, bx), _mm_mul_ps(by, by)), tiny);
+            _mm_store_ps(f.data() + k, _mm_sqrt_ps(_mm_div_ps(q, _mm_sqrt_ps(s))));
+        }
+#else
+        for (int k = 0; k < kPadded; ++k) {
+            const float t = float(k) * (1.0f / kCubicNodes);
+            const float bx = (bx2 * t + bx1) * t + bx0, by = (by2 * t + by1) * t + by0;
+            const float q = std::abs((q2 * t + q1) * t + q0);
+            f[k] = std::sqrt(q / std::sqrt(std::max(bx * bx + by * by, kTiny)));
+        }
+#endif
+        const double scale = kDensityMargin * std::sqrt(S / (8.0 * tol));
+        const double w = 0.5 * scale / kCubicNodes;
+        // The panels' counts, then their running sum in four independent chains (a single chain of 32 dependent
+        // additions would be the longest wait here).
+        std::array<double, kCubicNodes> c;
+        for (int k = 0; k < kCubicNodes; ++k) c[k] = w * (double(f[k]) + double(f[k + 1]));
+        constexpr int kChain = kCubicNodes / 4;
+        double acc[4] = {0.0, 0.0, 0.0, 0.0};
+        for (int m = 0; m < kChain; ++m)
+            for (int j = 0; j < 4; ++j) cum[j * kChain + m + 1] = acc[j] += c[j * kChain + m];
+        const double off1 = acc[0], off2 = off1 + acc[1], off3 = off2 + acc[2];
+        for (int m = 1; m <= kChain; ++m) {
+            cum[kChain + m] += off1;
+            cum[2 * kChain + m] += off2;
+            cum[3 * kChain + m] += off3;
+        }
+        const double nReal = std::ceil(cum[kCubicNodes]);
+        // Beyond 1e300 (a tolerance near the smallest double) one segment is proposed, and the proof splits it.
+        if (!(nReal >= 2.0 && nReal < 1e300)) {
+            n = 1;
+            return;
+        }
+        n = static_cast<int>(std::min(nReal, double(kMaxSegments)));
+        // Within panel k the count grows linearly, so vertex i sits at base[k] + i slope[k]. An empty panel gets no
+        // vertex; its rate is only kept finite.
+        constexpr double h = 1.0 / kCubicNodes;
+        const double step = cum[kCubicNodes] / n;
+        perCount = n / cum[kCubicNodes];
+        for (int k = 0; k < kCubicNodes; ++k) {
+            const double rate = h / (c[k] + 1e-300);  // finite for an empty panel, and no branch
+            slope[k] = step * rate;
+            base[k] = k * h - cum[k] * rate;
+        }
+    }
+
+    // params[i] for 0 <= i <= n, params sized n + 2 at least: panel by panel, each writes two candidates at once
+    // and the next panel overwrites the ones it did not own (a panel with more than two takes a loop).
+    void place(double* params) const {
+        constexpr double h = 1.0 / kCubicNodes;
+        params[0] = 0.0;
+        params[1] = 1.0;
+        if (n == 1) return;
+        int next = 1;
+        for (int k = 0; k < kCubicNodes; ++k) {
+            const double lo = k * h, hi = lo + h;
+            const double p = base[k] + next * slope[k];
+            params[next] = std::clamp(p, lo, hi);
+            params[next + 1] = std::clamp(p + slope[k], lo, hi);
+            // The vertices of panel k end before this (the conversion floors: the value is >= 1).
+            const int end = k + 1 == kCubicNodes ? n : static_cast<int>(std::min(double(n), cum[k + 1] * perCount + 1.0));
+            if (end - next > 2) [[unlikely]]
+                for (int i = next + 2; i < end; ++i) params[i] = std::clamp(base[k] + i * slope[k], lo, hi);
+            next = end;
+        }
+        params[0] = 0.0;
+        params[n] = 1.0;
+    }
+};
+
+// Points and derivatives at T[1..n-1], in columns. Restrict parameters (and the coefficients as locals) let the
+// compiler see that the columns do not overlap, so that the loop vectorises.
+void evaluateColumns(const Cubic<V2>& B, const double* __restrict T, int n, double t0, double span,
+                     double* __restrict X, double* __restrict Y, double* __restrict DX, double* __restrict DY,
+                     double* __restrict Tm) {
+    const double ax = B.c0.x, bx = B.c1.x, cx = B.c2.x, dx = B.c3.x;
+    const double ay = B.c0.y, by = B.c1.y, cy = B.c2.y, dy = B.c3.y;
+    for (int i = 1; i < n; ++i) {
+        const double t = T[i];
+        X[i] = ((dx * t + cx) * t + bx) * t + ax;
+        Y[i] = ((dy * t + cy) * t + by) * t + ay;
+        DX[i] = ((3.0 * t) * dx + 2.0 * cx) * t + bx;
+        DY[i] = ((3.0 * t) * dy + 2.0 * cy) * t + by;
+        Tm[i] = t0 + span * t;
+    }
+}
+
+// The quick proof of quickCubicProof for every segment [T[i], T[i+1]], with Q1 - pa = h3 da and Q2 - pa = c - h3 db
+// folded in, and max over t of 3t(1-t)((1-t)a + tb) <= 3/8 (a + b) + |a - b| / (4 sqrt 3) in place of its exact
+// maximum. The caller's parameters Tm must increase strictly (so then do T: the mapping is monotone). ok[i] = 1
+// where it passes; returns how many fail. (The count is a second loop: with it inside, the first would not
+// vectorise.)
+int quickProofColumns(const double* __restrict T, const double* __restrict X, const double* __restrict Y,
+                      const double* __restrict DX, const double* __restrict DY, const double* __restrict Tm, int n,
+                      double tol2, double* __restrict ok) {
+    for (int i = 0; i < n; ++i) {
+        const double h3 = (T[i + 1] - T[i]) * (1.0 / 3.0);
+        const double cx = X[i + 1] - X[i], cy = Y[i + 1] - Y[i];
+        const double L2 = cx * cx + cy * cy;
+        const double e1 = h3 * (DX[i] * cx + DY[i] * cy), e2 = h3 * (DX[i + 1] * cx + DY[i + 1] * cy);
+        const double x1 = h3 * (DX[i] * cy - DY[i] * cx), x2 = h3 * (DX[i + 1] * cy - DY[i + 1] * cx);
+        const double a = std::abs(x1), b = std::abs(x2);
+        const double bound = 0.375 * (a + b) + kSkewBound * std::abs(a - b);
+        const bool pass = (Tm[i + 1] > Tm[i]) & (L2 > 0.0) & (e1 >= 0.0) & (e1 <= L2) & (e2 >= 0.0) & (e2 <= L2) &
+                          (bound * bound <= tol2 * L2);
+        ok[i] = pass ? 1.0 : 0.0;
+    }
+    // Four partial sums: the additions of one do not wait for the others.
+    double s[4] = {0.0, 0.0, 0.0, 0.0};
+    int i = 0;
+    for (; i + 4 <= n; i += 4)
+        for (int j = 0; j < 4; ++j) s[j] += ok[i + j];
+    for (; i < n; ++i) s[0] += ok[i];
+    return n - static_cast<int>((s[0] + s[1]) + (s[2] + s[3]));
+}
+
+// The planar cubic: parameters, then points and derivatives, then the quick proof of every segment, in columns so
+// that the loops vectorise; only when all pass are the vertices written out in one go.
+void flattenPlanarCubic(std::span<const Point> P, const Cubic<V2>& B, double tol, double t0, double t1,
+                        std::vector<FlatVertex>& out) {
+    const V2 p0 = B.c0, p3(P[3].x, P[3].y), d3 = 3.0 * V2(P[3].x - P[2].x, P[3].y - P[2].y);
+    const PlanarDensity density(B, tol);
+    const int n = density.n;
+    const double tol2 = tol * tol;
+    out.reserve(out.size() + static_cast<size_t>(n) + 4);
+    CubicFlattener<V2> slow{B, tol2, t0, t1, out, n};
+    const size_t start = out.size();
+
+    ScratchColumns<7> sc(n + 4);
+    double *T = sc.col[0], *X = sc.col[1], *Y = sc.col[2], *DX = sc.col[3], *DY = sc.col[4], *Tm = sc.col[5];
+    double* ok = sc.col[6];  // 1 where a proof passed
+    density.place(T);
+    const double span = t1 - t0;
+    evaluateColumns(B, T, n, t0, span, X, Y, DX, DY, Tm);
+    X[0] = p0.x, Y[0] = p0.y, DX[0] = B.c1.x, DY[0] = B.c1.y, Tm[0] = t0;
+    X[n] = p3.x, Y[n] = p3.y, DX[n] = d3.x, DY[n] = d3.y, Tm[n] = t1;
+    int failed = quickProofColumns(T, X, Y, DX, DY, Tm, n, tol2, ok);
+    // The exact maximum, for the segments the quick bound could not pass.
+    for (int i = 0; i < n && failed > 0; ++i) {
+        if (ok[i] != 0.0 || !(Tm[i + 1] > Tm[i])) continue;
+        if (quickCubicProof(V2(X[i], Y[i]), V2(DX[i], DY[i]), V2(X[i + 1], Y[i + 1]), V2(DX[i + 1], DY[i + 1]),
+                            (T[i + 1] - T[i]) * (1.0 / 3.0), tol2)) {
+            ok[i] = 1.0;
+            --failed;
+        }
+    }
+    if (failed == 0) [[likely]] {
+        const size_t base = out.size();
+        out.resize(base + static_cast<size_t>(n));
+        FlatVertex* o = out.data() + base;
+        for (int i = 1; i < n; ++i) o[i - 1] = {Point(X[i], Y[i], 0.0), Tm[i]};
+        o[n - 1] = {P[3], t1};
+        return;
+    }
+    // Only the segments that failed both proofs are split.
+    for (int i = 0; i < n; ++i) {
+        const V2 pb(X[i + 1], Y[i + 1]);
+        if (ok[i] != 0.0) {
+            out.push_back({toPoint(pb), Tm[i + 1]});
+            continue;
+        }
+        if (!(Tm[i + 1] > Tm[i])) {
+            // Vertices that the parameter cannot tell apart (rare): the sequential path merges them.
+            out.resize(start);
+            break;
+        }
+        slow.segment(T[i], V2(X[i], Y[i]), V2(DX[i], DY[i]), T[i + 1], pb, V2(DX[i + 1], DY[i + 1]), 0);
+    }
+    if (out.size() > start) {
+        out.back().p = P[3];
+        return;
+    }
+    emitProvenSequential(B, p3, d3, T, n, 0, slow);
+    out.back().p = P[3];
+}
+
 template <class V>
 void flattenCubic(std::span<const Point> P, double tol, double t0, double t1, std::vector<FlatVertex>& out) {
     const V p0 = fromPoint<V>(P[0]), p1 = fromPoint<V>(P[1]), p2 = fromPoint<V>(P[2]), p3 = fromPoint<V>(P[3]);
     const Cubic<V> B{p0, 3.0 * (p1 - p0), 3.0 * (p2 - 2.0 * p1 + p0), p3 - 3.0 * p2 + 3.0 * p1 - p0};
-    const V d3 = 3.0 * (p3 - p2);
-    const CubicDensity density(B, tol);
-    const int n = density.n;
-    const double tol2 = tol * tol;
-    out.reserve(out.size() + static_cast<size_t>(n) + 4);
-    CubicFlattener<V> slow{B, tol2, t0, t1, out, n};
-    const size_t start = out.size();
-
     if constexpr (std::is_same_v<V, V2>) {
-        // The fast path, in columns so that the loops vectorise: parameters, then points and derivatives, then the
-        // quick proof of every segment; only when all pass are the vertices written out in one go.
-        ScratchColumns<6> sc(n);
-        double *T = sc.col[0], *X = sc.col[1], *Y = sc.col[2], *DX = sc.col[3], *DY = sc.col[4];
-        density.place(T);
-        for (int i = 1; i < n; ++i) {
-            const double t = T[i];
-            X[i] = ((B.c3.x * t + B.c2.x) * t + B.c1.x) * t + B.c0.x;
-            Y[i] = ((B.c3.y * t + B.c2.y) * t + B.c1.y) * t + B.c0.y;
-            DX[i] = ((3.0 * t) * B.c3.x + 2.0 * B.c2.x) * t + B.c1.x;
-            DY[i] = ((3.0 * t) * B.c3.y + 2.0 * B.c2.y) * t + B.c1.y;
-        }
-        X[0] = p0.x, Y[0] = p0.y, DX[0] = B.c1.x, DY[0] = B.c1.y;
-        X[n] = p3.x, Y[n] = p3.y, DX[n] = d3.x, DY[n] = d3.y;
-        // The quick proof of quickCubicProof, with Q1 - pa = h3 da and Q2 - pa = c - h3 db folded in.
-        int failed = 0;
-        const double span = t1 - t0;
-        std::uint8_t* ok = reinterpret_cast<std::uint8_t*>(sc.col[5]);
-        for (int i = 0; i < n; ++i) {
-            const double h3 = (T[i + 1] - T[i]) * (1.0 / 3.0);
-            const double cx = X[i + 1] - X[i], cy = Y[i + 1] - Y[i];
-            const double L2 = cx * cx + cy * cy;
-            const double e1 = h3 * (DX[i] * cx + DY[i] * cy), e2 = h3 * (DX[i + 1] * cx + DY[i + 1] * cy);
-            const double x1 = h3 * (DX[i] * cy - DY[i] * cx), x2 = h3 * (DX[i + 1] * cy - DY[i + 1] * cx);
-            const bool increasing = (T[i + 1] > T[i]) & (t0 + span * T[i + 1] > t0 + span * T[i]);
-            // max over t of 3t(1-t)((1-t)a + tb) <= 3/8 (a + b) + |a - b| / (4 sqrt 3), with a, b = |x1|, |x2| / |c|
-            const double a = std::abs(x1), b = std::abs(x2);
-            const double bound = 0.375 * (a + b) + kSkewBound * std::abs(a - b);
-            const bool pass = increasing & (L2 > 0.0) & (e1 >= 0.0) & (e1 <= L2) & (e2 >= 0.0) & (e2 <= L2) &
-                              (bound * bound <= tol2 * L2);
-            ok[i] = pass;
-            failed += !pass;
-        }
-        const bool lastInside = n == 1 || t0 + span * T[n - 1] < t1;
-        if (failed == 0 && lastInside) [[likely]] {
-            const size_t base = out.size();
-            out.resize(base + static_cast<size_t>(n));
-            FlatVertex* o = out.data() + base;
-            for (int i = 1; i < n; ++i) o[i - 1] = {Point(X[i], Y[i], 0.0), t0 + span * T[i]};
-            o[n - 1] = {P[3], t1};
-            return;
-        }
-        if (lastInside) {
-            // Only the segments that failed the quick proof take the careful path.
-            for (int i = 0; i < n; ++i) {
-                const V pb(X[i + 1], Y[i + 1]);
-                const double Tb = i + 1 == n ? t1 : t0 + span * T[i + 1];
-                if (ok[i]) {
-                    out.push_back({toPoint(pb), Tb});
-                    continue;
-                }
-                const V pa(X[i], Y[i]), da(DX[i], DY[i]), db(DX[i + 1], DY[i + 1]);
-                if (T[i + 1] > T[i] && Tb > t0 + span * T[i] &&
-                    quickCubicProof(pa, da, pb, db, (T[i + 1] - T[i]) * (1.0 / 3.0), tol2)) {
-                    out.push_back({toPoint(pb), Tb});  // the exact bound of the second stage
-                    continue;
-                }
-                if (!(T[i + 1] > T[i]) || !(Tb > t0 + span * T[i])) {
-                    // Vertices that the parameter cannot tell apart (rare): the sequential path merges them.
-                    out.resize(start);
-                    break;
-                }
-                slow.segment(T[i], pa, da, T[i + 1], pb, db, 0);
-            }
-            if (out.size() > start) {
-                out.back().p = P[3];
-                return;
-            }
-        }
-        emitProvenSequential(B, p3, d3, T, n, 0, slow);
+        flattenPlanarCubic(P, B, tol, t0, t1, out);
     } else {
+        const V d3 = 3.0 * (p3 - p2);
+        const CubicDensity density(B, tol);
+        const int n = density.n;
+        out.reserve(out.size() + static_cast<size_t>(n) + 4);
+        CubicFlattener<V> slow{B, tol * tol, t0, t1, out, n};
         ScratchColumns<1> sc(n);
         density.place(sc.col[0]);
         emitProvenSequential(B, p3, d3, sc.col[0], n, 0, slow);
+        out.back().p = P[3];  // the end exactly, not its power-basis rounding
     }
-    out.back().p = P[3];  // the end exactly, not its power-basis rounding
 }
 
 // =========================================================================================================
