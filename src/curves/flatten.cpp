@@ -173,6 +173,7 @@ constexpr int kMaxRefineDepth = 60;    // parameter intervals shrink by >= 2 per
 // Placement targets a deviation slightly below tol so that few segments fail their proof and get split.
 constexpr double kDensityMargin = 1.08;
 constexpr int kCubicNodes = 32;  // density nodes on a cubic: 32 keeps the split segments near 2% on random cubics
+constexpr int kPlanarNodes = 32;  // the same for the planar fast path
 
 // =========================================================================================================
 // [SECTION] Cubic flattener (degree 2 is elevated to it)
@@ -368,9 +369,9 @@ void emitProvenSequential(const Cubic<V>& B, const V& p3, const V& d3, const dou
 // f = sqrt(|B' x B''| / |B'|) = sqrt(|q| / sqrt(s)).
 struct PlanarDensity {
     static constexpr int kLanes = 4;
-    static constexpr int kPadded = (kCubicNodes + 1 + kLanes - 1) / kLanes * kLanes;
-    std::array<double, kCubicNodes + 1> cum;  // segments before node k (real-valued)
-    std::array<double, kCubicNodes> base, slope;
+    static constexpr int kPadded = (kPlanarNodes + 1 + kLanes - 1) / kLanes * kLanes;
+    std::array<double, kPlanarNodes + 1> cum;  // segments before node k (real-valued)
+    std::array<double, kPlanarNodes> base, slope;
     double perCount = 0.0;                    // vertices per unit of the count
     int n = 1;
 
@@ -393,10 +394,12 @@ struct PlanarDensity {
         const float by0 = static_cast<float>(a1.y), by1 = static_cast<float>(2.0 * a2.y),
                     by2 = static_cast<float>(3.0 * a3.y);
         alignas(16) std::array<float, kPadded> f;
+        alignas(16) std::array<float, kPlanarNodes> g;
+        static_assert(kPlanarNodes % kLanes == 0 && kPadded > kPlanarNodes, "g reads f[k + 1] four at a time");
         // Below 1e-30 (in units of S) the density is nil: it keeps 0/0 at a cusp at 0, its limit there.
         constexpr float kTiny = 1e-30f;
 #if defined(__SSE2__)
-        const __m128 dt = _mm_set1_ps(1.0f / kCubicNodes), tiny = _mm_set1_ps(kTiny);
+        const __m128 dt = _mm_set1_ps(1.0f / kPlanarNodes), tiny = _mm_set1_ps(kTiny);
         const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
         for (int k = 0; k < kPadded; k += kLanes) {
             const __m128 t = _mm_mul_ps(_mm_set_ps(float(k + 3), float(k + 2), float(k + 1), float(k)), dt);
@@ -410,21 +413,28 @@ struct PlanarDensity {
             const __m128 s = _mm_max_ps(_mm_add_ps(_mm_mul_ps(bx, bx), _mm_mul_ps(by, by)), tiny);
             _mm_store_ps(f.data() + k, _mm_sqrt_ps(_mm_div_ps(q, _mm_sqrt_ps(s))));
         }
+        // 1 / (f[k] + f[k+1]), four at a time: it sets the parameter per vertex in panel k.
+        const __m128 one = _mm_set1_ps(1.0f);
+        for (int k = 0; k < kPlanarNodes; k += kLanes)
+            _mm_store_ps(g.data() + k,
+                         _mm_div_ps(one, _mm_add_ps(_mm_add_ps(_mm_load_ps(f.data() + k), _mm_loadu_ps(f.data() + k + 1)),
+                                                    tiny)));
 #else
         for (int k = 0; k < kPadded; ++k) {
-            const float t = float(k) * (1.0f / kCubicNodes);
+            const float t = float(k) * (1.0f / kPlanarNodes);
             const float bx = (bx2 * t + bx1) * t + bx0, by = (by2 * t + by1) * t + by0;
             const float q = std::abs((q2 * t + q1) * t + q0);
             f[k] = std::sqrt(q / std::sqrt(std::max(bx * bx + by * by, kTiny)));
         }
+        for (int k = 0; k < kPlanarNodes; ++k) g[k] = 1.0f / (f[k] + f[k + 1] + kTiny);
 #endif
         const double scale = kDensityMargin * std::sqrt(S / (8.0 * tol));
-        const double w = 0.5 * scale / kCubicNodes;
+        const double w = 0.5 * scale / kPlanarNodes;
         // The panels' counts, then their running sum in four independent chains (a single chain of 32 dependent
         // additions would be the longest wait here).
-        std::array<double, kCubicNodes> c;
-        for (int k = 0; k < kCubicNodes; ++k) c[k] = w * (double(f[k]) + double(f[k + 1]));
-        constexpr int kChain = kCubicNodes / 4;
+        std::array<double, kPlanarNodes> c;
+        for (int k = 0; k < kPlanarNodes; ++k) c[k] = w * (double(f[k]) + double(f[k + 1]));
+        constexpr int kChain = kPlanarNodes / 4;
         double acc[4] = {0.0, 0.0, 0.0, 0.0};
         for (int m = 0; m < kChain; ++m)
             for (int j = 0; j < 4; ++j) cum[j * kChain + m + 1] = acc[j] += c[j * kChain + m];
@@ -434,7 +444,7 @@ struct PlanarDensity {
             cum[2 * kChain + m] += off2;
             cum[3 * kChain + m] += off3;
         }
-        const double nReal = std::ceil(cum[kCubicNodes]);
+        const double nReal = std::ceil(cum[kPlanarNodes]);
         // Beyond 1e300 (a tolerance near the smallest double) one segment is proposed, and the proof splits it.
         if (!(nReal >= 2.0 && nReal < 1e300)) {
             n = 1;
@@ -443,11 +453,12 @@ struct PlanarDensity {
         n = static_cast<int>(std::min(nReal, double(kMaxSegments)));
         // Within panel k the count grows linearly, so vertex i sits at base[k] + i slope[k]. An empty panel gets no
         // vertex; its rate is only kept finite.
-        constexpr double h = 1.0 / kCubicNodes;
-        const double step = cum[kCubicNodes] / n;
-        perCount = n / cum[kCubicNodes];
-        for (int k = 0; k < kCubicNodes; ++k) {
-            const double rate = h / (c[k] + 1e-300);  // finite for an empty panel, and no branch
+        constexpr double h = 1.0 / kPlanarNodes;
+        const double step = cum[kPlanarNodes] / n;
+        perCount = n / cum[kPlanarNodes];
+        const double hw = h / w;
+        for (int k = 0; k < kPlanarNodes; ++k) {
+            const double rate = hw * double(g[k]);  // h / c[k], finite for an empty panel
             slope[k] = step * rate;
             base[k] = k * h - cum[k] * rate;
         }
@@ -456,18 +467,18 @@ struct PlanarDensity {
     // params[i] for 0 <= i <= n, params sized n + 2 at least: panel by panel, each writes two candidates at once
     // and the next panel overwrites the ones it did not own (a panel with more than two takes a loop).
     void place(double* params) const {
-        constexpr double h = 1.0 / kCubicNodes;
+        constexpr double h = 1.0 / kPlanarNodes;
         params[0] = 0.0;
         params[1] = 1.0;
         if (n == 1) return;
         int next = 1;
-        for (int k = 0; k < kCubicNodes; ++k) {
+        for (int k = 0; k < kPlanarNodes; ++k) {
             const double lo = k * h, hi = lo + h;
             const double p = base[k] + next * slope[k];
             params[next] = std::clamp(p, lo, hi);
             params[next + 1] = std::clamp(p + slope[k], lo, hi);
             // The vertices of panel k end before this (the conversion floors: the value is >= 1).
-            const int end = k + 1 == kCubicNodes ? n : static_cast<int>(std::min(double(n), cum[k + 1] * perCount + 1.0));
+            const int end = k + 1 == kPlanarNodes ? n : static_cast<int>(std::min(double(n), cum[k + 1] * perCount + 1.0));
             if (end - next > 2) [[unlikely]]
                 for (int i = next + 2; i < end; ++i) params[i] = std::clamp(base[k] + i * slope[k], lo, hi);
             next = end;
