@@ -28,6 +28,7 @@
 #include <cstddef>
 #include <bit>
 #include <cstdint>
+#include <iterator>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -171,9 +172,9 @@ constexpr int kMaxSegments = 1 << 20;  // per Bezier piece: beyond it the tolera
 constexpr int kMaxRefineDepth = 60;    // parameter intervals shrink by >= 2 per level; 2^-60 is below any double gap
 
 // Placement targets a deviation slightly below tol so that few segments fail their proof and get split.
-constexpr double kDensityMargin = 1.08;
+constexpr double kDensityMargin = 1.12;
 constexpr int kCubicNodes = 32;  // density nodes on a cubic: 32 keeps the split segments near 2% on random cubics
-constexpr int kPlanarNodes = 32;  // the same for the planar fast path
+constexpr int kPlanarNodes = 24;  // the same for the planar fast path, where a cheaper placement admits fewer
 
 // =========================================================================================================
 // [SECTION] Cubic flattener (degree 2 is elevated to it)
@@ -362,6 +363,16 @@ void emitProvenSequential(const Cubic<V>& B, const V& p3, const V& d3, const dou
     }
 }
 
+#if defined(__SSE2__)
+// 1/sqrt(x) for x >= 0, four at a time, to 0.18% relative: the exponent trick (0x5F3759DF - bits / 2) refined by one
+// Newton step y <- y (3/2 - x y^2 / 2). Multiplications only, so the same bits on every x86-64. Finite for x = 0.
+inline __m128 rsqrtApprox(__m128 x) {
+    const __m128 y = _mm_castsi128_ps(
+        _mm_sub_epi32(_mm_set1_epi32(0x5F3759DF), _mm_srli_epi32(_mm_castps_si128(x), 1)));
+    return _mm_mul_ps(y, _mm_sub_ps(_mm_set1_ps(1.5f), _mm_mul_ps(_mm_mul_ps(_mm_set1_ps(0.5f), x), _mm_mul_ps(y, y))));
+}
+#endif
+
 // Where the vertices of a planar cubic go, in single precision with SIMD square roots (the density only proposes
 // vertices: every segment is proven in double afterwards). The curve is scaled by 1/S first, S its largest power
 // basis coefficient, so that neither huge nor tiny curves leave the range of a float; the density scales by sqrt(S).
@@ -399,10 +410,11 @@ struct PlanarDensity {
         // Below 1e-30 (in units of S) the density is nil: it keeps 0/0 at a cusp at 0, its limit there.
         constexpr float kTiny = 1e-30f;
 #if defined(__SSE2__)
-        const __m128 dt = _mm_set1_ps(1.0f / kPlanarNodes), tiny = _mm_set1_ps(kTiny);
+        const __m128 tiny = _mm_set1_ps(kTiny);
         const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
-        for (int k = 0; k < kPadded; k += kLanes) {
-            const __m128 t = _mm_mul_ps(_mm_set_ps(float(k + 3), float(k + 2), float(k + 1), float(k)), dt);
+        const __m128 dt4 = _mm_set1_ps(float(kLanes) / kPlanarNodes);
+        __m128 t = _mm_mul_ps(_mm_set_ps(3.0f, 2.0f, 1.0f, 0.0f), _mm_set1_ps(1.0f / kPlanarNodes));
+        for (int k = 0; k < kPadded; k += kLanes, t = _mm_add_ps(t, dt4)) {
             const __m128 bx = _mm_add_ps(_mm_mul_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(bx2), t), _mm_set1_ps(bx1)), t),
                                          _mm_set1_ps(bx0));
             const __m128 by = _mm_add_ps(_mm_mul_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(by2), t), _mm_set1_ps(by1)), t),
@@ -411,7 +423,10 @@ struct PlanarDensity {
                 _mm_add_ps(_mm_mul_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(q2), t), _mm_set1_ps(q1)), t), _mm_set1_ps(q0)),
                 absMask);
             const __m128 s = _mm_max_ps(_mm_add_ps(_mm_mul_ps(bx, bx), _mm_mul_ps(by, by)), tiny);
-            _mm_store_ps(f.data() + k, _mm_sqrt_ps(_mm_div_ps(q, _mm_sqrt_ps(s))));
+            // f = sqrt(x), x = |q| / sqrt(s), with 1/sqrt to 0.2% by the exponent trick and one Newton step (a
+            // third of the time of two square roots and a division, and what placement needs).
+            const __m128 x = _mm_mul_ps(q, rsqrtApprox(s));
+            _mm_store_ps(f.data() + k, _mm_mul_ps(x, rsqrtApprox(x)));
         }
         // 1 / (f[k] + f[k+1]), four at a time: it sets the parameter per vertex in panel k.
         const __m128 one = _mm_set1_ps(1.0f);
@@ -514,11 +529,12 @@ int quickProofColumns(const double* __restrict T, const double* __restrict X, co
                       const double* __restrict DX, const double* __restrict DY, const double* __restrict Tm, int n,
                       double tol2, double* __restrict ok) {
     for (int i = 0; i < n; ++i) {
+        const double dxa = DX[i], dya = DY[i], dxb = DX[i + 1], dyb = DY[i + 1];
         const double h3 = (T[i + 1] - T[i]) * (1.0 / 3.0);
         const double cx = X[i + 1] - X[i], cy = Y[i + 1] - Y[i];
         const double L2 = cx * cx + cy * cy;
-        const double e1 = h3 * (DX[i] * cx + DY[i] * cy), e2 = h3 * (DX[i + 1] * cx + DY[i + 1] * cy);
-        const double x1 = h3 * (DX[i] * cy - DY[i] * cx), x2 = h3 * (DX[i + 1] * cy - DY[i + 1] * cx);
+        const double e1 = h3 * (dxa * cx + dya * cy), e2 = h3 * (dxb * cx + dyb * cy);
+        const double x1 = h3 * (dxa * cy - dya * cx), x2 = h3 * (dxb * cy - dyb * cx);
         const double a = std::abs(x1), b = std::abs(x2);
         const double bound = 0.375 * (a + b) + kSkewBound * std::abs(a - b);
         const bool pass = (Tm[i + 1] > Tm[i]) & (L2 > 0.0) & (e1 >= 0.0) & (e1 <= L2) & (e2 >= 0.0) & (e2 <= L2) &
@@ -533,6 +549,31 @@ int quickProofColumns(const double* __restrict T, const double* __restrict X, co
     for (; i < n; ++i) s[0] += ok[i];
     return n - static_cast<int>((s[0] + s[1]) + (s[2] + s[3]));
 }
+
+// Vertex i of the columns X, Y, Tm as a FlatVertex: an iterator, so that a vector builds its vertices in place.
+struct ColumnVertices {
+    using iterator_category = std::random_access_iterator_tag;
+    using value_type = FlatVertex;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const FlatVertex*;
+    using reference = FlatVertex;
+    const double *X, *Y, *Tm;
+    difference_type i;
+    FlatVertex operator*() const { return {Point(X[i], Y[i], 0.0), Tm[i]}; }
+    FlatVertex operator[](difference_type k) const { return *(*this + k); }
+    ColumnVertices& operator++() { return ++i, *this; }
+    ColumnVertices operator++(int) { ColumnVertices c = *this; ++i; return c; }
+    ColumnVertices& operator--() { return --i, *this; }
+    ColumnVertices operator--(int) { ColumnVertices c = *this; --i; return c; }
+    ColumnVertices& operator+=(difference_type k) { return i += k, *this; }
+    ColumnVertices& operator-=(difference_type k) { return i -= k, *this; }
+    friend ColumnVertices operator+(ColumnVertices c, difference_type k) { return c += k; }
+    friend ColumnVertices operator+(difference_type k, ColumnVertices c) { return c += k; }
+    friend ColumnVertices operator-(ColumnVertices c, difference_type k) { return c -= k; }
+    friend difference_type operator-(const ColumnVertices& a, const ColumnVertices& b) { return a.i - b.i; }
+    friend bool operator==(const ColumnVertices& a, const ColumnVertices& b) { return a.i == b.i; }
+    friend auto operator<=>(const ColumnVertices& a, const ColumnVertices& b) { return a.i <=> b.i; }
+};
 
 // The planar cubic: parameters, then points and derivatives, then the quick proof of every segment, in columns so
 // that the loops vectorise; only when all pass are the vertices written out in one go.
@@ -564,32 +605,36 @@ void flattenPlanarCubic(std::span<const Point> P, const Cubic<V2>& B, double tol
             --failed;
         }
     }
+    // Vertices first..last (inclusive) in one go, ends of proven segments: built in place from the columns (a
+    // resize would first fill them with zeros).
+    auto writeRun = [&](int first, int last) {
+        if (last >= first) out.insert(out.end(), ColumnVertices{X, Y, Tm, first}, ColumnVertices{X, Y, Tm, last + 1});
+    };
     if (failed == 0) [[likely]] {
-        const size_t base = out.size();
-        out.resize(base + static_cast<size_t>(n));
-        FlatVertex* o = out.data() + base;
-        for (int i = 1; i < n; ++i) o[i - 1] = {Point(X[i], Y[i], 0.0), Tm[i]};
-        o[n - 1] = {P[3], t1};
-        return;
-    }
-    // Only the segments that failed both proofs are split.
-    for (int i = 0; i < n; ++i) {
-        const V2 pb(X[i + 1], Y[i + 1]);
-        if (ok[i] != 0.0) {
-            out.push_back({toPoint(pb), Tm[i + 1]});
-            continue;
-        }
-        if (!(Tm[i + 1] > Tm[i])) {
-            // Vertices that the parameter cannot tell apart (rare): the sequential path merges them.
-            out.resize(start);
-            break;
-        }
-        slow.segment(T[i], V2(X[i], Y[i]), V2(DX[i], DY[i]), T[i + 1], pb, V2(DX[i + 1], DY[i + 1]), 0);
-    }
-    if (out.size() > start) {
+        writeRun(1, n);
         out.back().p = P[3];
         return;
     }
+    // Runs of proven segments are written whole; the segments that failed both proofs are split in between.
+    int next = 1;  // the first vertex not yet written
+    bool merged = false;
+    for (int i = 0; i < n; ++i) {
+        if (ok[i] != 0.0) continue;
+        if (!(Tm[i + 1] > Tm[i])) {
+            merged = true;  // vertices that the parameter cannot tell apart (rare): the sequential path merges them
+            break;
+        }
+        writeRun(next, i);
+        slow.segment(T[i], V2(X[i], Y[i]), V2(DX[i], DY[i]), T[i + 1], V2(X[i + 1], Y[i + 1]), V2(DX[i + 1], DY[i + 1]),
+                     0);
+        next = i + 2;
+    }
+    if (!merged) {
+        writeRun(next, n);
+        out.back().p = P[3];
+        return;
+    }
+    out.resize(start);
     emitProvenSequential(B, p3, d3, T, n, 0, slow);
     out.back().p = P[3];
 }
