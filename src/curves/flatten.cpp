@@ -188,6 +188,24 @@ struct Cubic {
     V second(double t) const { return (6.0 * t) * c3 + 2.0 * c2; }
 };
 
+// The quick proof of one cubic segment from pa to pb (derivatives da, db, h3 = (tb - ta) / 3): the inner control
+// points Q1 = pa + h3 da and Q2 = pb - h3 db project inside the chord and are at most tol / (3/4) from its line.
+// No square root, no division: this is the test almost every segment passes.
+template <class V>
+inline bool quickCubicProof(const V& pa, const V& da, const V& pb, const V& db, double h3, double tol2) {
+    const V c = pb - pa;
+    const double L2 = glm::dot(c, c);
+    const V w1 = h3 * da;
+    const V w2 = c - h3 * db;
+    const double u1 = glm::dot(w1, c), u2 = glm::dot(w2, c);
+    if (!(L2 > 0.0 && u1 >= 0.0 && u2 >= 0.0 && u1 <= L2 && u2 <= L2)) return false;
+    const double A2 = crossSq(w1, c), B2 = crossSq(w2, c);  // (offset * |c|)^2
+    const double limit = tol2 * L2;
+    if (0.5625 * std::max(A2, B2) <= limit) return true;
+    const double g = cubicChordBound(crossNorm(w1, c), crossNorm(w2, c));  // scaled by |c| like the offsets
+    return g * g <= limit;
+}
+
 template <class V>
 struct CubicFlattener {
     const Cubic<V>& B;
@@ -201,15 +219,25 @@ struct CubicFlattener {
     // Emits the vertices after a, up to and including b, proving or splitting [ta, tb].
     [[gnu::noinline]] void segment(double ta, const V& pa, const V& da, double tb, const V& pb, const V& db, int depth) {
         const double h = (tb - ta) * (1.0 / 3.0);
-        const V inner[2] = {pa + h * da, pb - h * db};
-        const double bound2 = segmentBoundSq(pa, pb, inner, 2, 3, tol2);
-        if (bound2 <= tol2 || depth >= kMaxRefineDepth || segments >= kMaxSegments) {
+        // The quick proof first (most pieces of a split pass it); the bound that also covers control points
+        // beyond the chord's ends, and sizes the split, only when it fails.
+        if (quickCubicProof(pa, da, pb, db, h, tol2) || depth >= kMaxRefineDepth || segments >= kMaxSegments) {
             emit(tb, pb);
             return;
         }
-        // The deviation shrinks with the square of the length: k pieces of ~bound / k^2 each.
-        double k = std::ceil(std::sqrt(std::sqrt(bound2 / tol2)) * 1.02);
-        k = std::clamp(std::isfinite(k) ? k : 8.0, 2.0, 8.0);
+        const V inner[2] = {pa + h * da, pb - h * db};
+        const double bound2 = segmentBoundSq(pa, pb, inner, 2, 3, tol2);
+        if (bound2 <= tol2) {
+            emit(tb, pb);
+            return;
+        }
+        // The deviation shrinks with the square of the length: k pieces of ~bound / k^2 each (two up to 14.8 tol^2,
+        // which is (2 / 1.02)^4).
+        double k = 2.0;
+        if (!(bound2 <= 14.8 * tol2)) {
+            k = std::ceil(std::sqrt(std::sqrt(bound2 / tol2)) * 1.02);
+            k = std::clamp(std::isfinite(k) ? k : 8.0, 2.0, 8.0);
+        }
         const int ki = static_cast<int>(k);
         double sa = ta;
         V qa = pa, ea = da;
@@ -232,23 +260,6 @@ struct CubicFlattener {
     }
 };
 
-// The quick proof of one cubic segment from pa to pb (derivatives da, db, h3 = (tb - ta) / 3): the inner control
-// points Q1 = pa + h3 da and Q2 = pb - h3 db project inside the chord and are at most tol / (3/4) from its line.
-// No square root, no division: this is the test almost every segment passes.
-template <class V>
-inline bool quickCubicProof(const V& pa, const V& da, const V& pb, const V& db, double h3, double tol2) {
-    const V c = pb - pa;
-    const double L2 = glm::dot(c, c);
-    const V w1 = h3 * da;
-    const V w2 = c - h3 * db;
-    const double u1 = glm::dot(w1, c), u2 = glm::dot(w2, c);
-    if (!(L2 > 0.0 && u1 >= 0.0 && u2 >= 0.0 && u1 <= L2 && u2 <= L2)) return false;
-    const double A2 = crossSq(w1, c), B2 = crossSq(w2, c);  // (offset * |c|)^2
-    const double limit = tol2 * L2;
-    if (0.5625 * std::max(A2, B2) <= limit) return true;
-    const double g = cubicChordBound(crossNorm(w1, c), crossNorm(w2, c));  // scaled by |c| like the offsets
-    return g * g <= limit;
-}
 
 // x^(1/4) to about 1e-3 relative, with multiplications only (so that the density loop vectorises): the exponent
 // trick for x^(-1/4) refined by two Newton steps z <- z (5 - x z^4) / 4, then x z^3. 0 for 0, NaN or infinity.
@@ -459,13 +470,19 @@ struct PlanarDensity {
             cum[2 * kChain + m] += off2;
             cum[3 * kChain + m] += off3;
         }
-        const double nReal = std::ceil(cum[kPlanarNodes]);
-        // Beyond 1e300 (a tolerance near the smallest double) one segment is proposed, and the proof splits it.
-        if (!(nReal >= 2.0 && nReal < 1e300)) {
+        // n = ceil(total), by a conversion (std::ceil is a library call on the baseline x86-64). Up to one segment,
+        // or beyond 1e300 (a tolerance near the smallest double), one segment is proposed and the proof splits it.
+        const double total = cum[kPlanarNodes];
+        if (!(total > 1.0 && total < 1e300)) {
             n = 1;
             return;
         }
-        n = static_cast<int>(std::min(nReal, double(kMaxSegments)));
+        if (total >= double(kMaxSegments)) {
+            n = kMaxSegments;
+        } else {
+            n = static_cast<int>(total);
+            n += double(n) < total;
+        }
         // Within panel k the count grows linearly, so vertex i sits at base[k] + i slope[k]. An empty panel gets no
         // vertex; its rate is only kept finite.
         constexpr double h = 1.0 / kPlanarNodes;
@@ -480,23 +497,30 @@ struct PlanarDensity {
     }
 
     // params[i] for 0 <= i <= n, params sized n + 2 at least: panel by panel, each writes two candidates at once
-    // and the next panel overwrites the ones it did not own (a panel with more than two takes a loop).
-    void place(double* params) const {
+    // and the next panel overwrites the ones it did not own (a panel with more than two takes a loop). The panel's
+    // bounds are carried from one to the next, so that they meet exactly.
+    void place(double* __restrict params) const {
         constexpr double h = 1.0 / kPlanarNodes;
         params[0] = 0.0;
         params[1] = 1.0;
         if (n == 1) return;
+        // Where each panel's vertices end (exclusive), as doubles: the conversion floors, the value being >= 1. It
+        // is at most n + 1 (then the panel's extra candidate lands on params[n], set last), which params has room for.
+        alignas(16) std::array<double, kPlanarNodes> ends;
+        for (int k = 0; k < kPlanarNodes; ++k) ends[k] = double(static_cast<int>(cum[k + 1] * perCount + 1.0));
+        ends[kPlanarNodes - 1] = n;
         int next = 1;
+        double dnext = 1.0, lo = 0.0;
         for (int k = 0; k < kPlanarNodes; ++k) {
-            const double lo = k * h, hi = lo + h;
-            const double p = base[k] + next * slope[k];
+            const double hi = lo + h, s = slope[k], p = base[k] + dnext * s;
             params[next] = std::clamp(p, lo, hi);
-            params[next + 1] = std::clamp(p + slope[k], lo, hi);
-            // The vertices of panel k end before this (the conversion floors: the value is >= 1).
-            const int end = k + 1 == kPlanarNodes ? n : static_cast<int>(std::min(double(n), cum[k + 1] * perCount + 1.0));
+            params[next + 1] = std::clamp(p + s, lo, hi);
+            const int end = static_cast<int>(ends[k]);
             if (end - next > 2) [[unlikely]]
-                for (int i = next + 2; i < end; ++i) params[i] = std::clamp(base[k] + i * slope[k], lo, hi);
+                for (int i = next + 2; i < end; ++i) params[i] = std::clamp(base[k] + i * s, lo, hi);
             next = end;
+            dnext = ends[k];
+            lo = hi;
         }
         params[0] = 0.0;
         params[n] = 1.0;
