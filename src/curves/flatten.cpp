@@ -374,16 +374,6 @@ void emitProvenSequential(const Cubic<V>& B, const V& p3, const V& d3, const dou
     }
 }
 
-#if defined(__SSE2__)
-// 1/sqrt(x) for x >= 0, four at a time, to 0.18% relative: the exponent trick (0x5F3759DF - bits / 2) refined by one
-// Newton step y <- y (3/2 - x y^2 / 2). Multiplications only, so the same bits on every x86-64. Finite for x = 0.
-inline __m128 rsqrtApprox(__m128 x) {
-    const __m128 y = _mm_castsi128_ps(
-        _mm_sub_epi32(_mm_set1_epi32(0x5F3759DF), _mm_srli_epi32(_mm_castps_si128(x), 1)));
-    return _mm_mul_ps(y, _mm_sub_ps(_mm_set1_ps(1.5f), _mm_mul_ps(_mm_mul_ps(_mm_set1_ps(0.5f), x), _mm_mul_ps(y, y))));
-}
-#endif
-
 // Where the vertices of a planar cubic go, in single precision with SIMD square roots (the density only proposes
 // vertices: every segment is proven in double afterwards). The curve is scaled by 1/S first, S its largest power
 // basis coefficient, so that neither huge nor tiny curves leave the range of a float; the density scales by sqrt(S).
@@ -434,10 +424,7 @@ struct PlanarDensity {
                 _mm_add_ps(_mm_mul_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(q2), t), _mm_set1_ps(q1)), t), _mm_set1_ps(q0)),
                 absMask);
             const __m128 s = _mm_max_ps(_mm_add_ps(_mm_mul_ps(bx, bx), _mm_mul_ps(by, by)), tiny);
-            // f = sqrt(x), x = |q| / sqrt(s), with 1/sqrt to 0.2% by the exponent trick and one Newton step (a
-            // third of the time of two square roots and a division, and what placement needs).
-            const __m128 x = _mm_mul_ps(q, rsqrtApprox(s));
-            _mm_store_ps(f.data() + k, _mm_mul_ps(x, rsqrtApprox(x)));
+            _mm_store_ps(f.data() + k, _mm_sqrt_ps(_mm_div_ps(q, _mm_sqrt_ps(s))));
         }
         // 1 / (f[k] + f[k+1]), four at a time: it sets the parameter per vertex in panel k.
         const __m128 one = _mm_set1_ps(1.0f);
@@ -561,8 +548,9 @@ int quickProofColumns(const double* __restrict T, const double* __restrict X, co
         const double x1 = h3 * (dxa * cy - dya * cx), x2 = h3 * (dxb * cy - dyb * cx);
         const double a = std::abs(x1), b = std::abs(x2);
         const double bound = 0.375 * (a + b) + kSkewBound * std::abs(a - b);
-        const bool pass = (Tm[i + 1] > Tm[i]) & (L2 > 0.0) & (e1 >= 0.0) & (e1 <= L2) & (e2 >= 0.0) & (e2 <= L2) &
-                          (bound * bound <= tol2 * L2);
+        // The strict < also refuses a chord of length 0 (bound^2 >= 0).
+        const bool pass = (Tm[i + 1] > Tm[i]) & (e1 >= 0.0) & (e1 <= L2) & (e2 >= 0.0) & (e2 <= L2) &
+                          (bound * bound < tol2 * L2);
         ok[i] = pass ? 1.0 : 0.0;
     }
     // Four partial sums: the additions of one do not wait for the others.
