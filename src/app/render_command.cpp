@@ -141,14 +141,17 @@ int runRender(const RenderArgs& args) {
         reportError("render: " + error);
         return kExitFailure;
     }
-    const std::unique_ptr<Renderer> renderer = Renderer::create(error);
+    // One draw: keep no strokes for a next one, so memory does not grow with the document.
+    RendererOptions once;
+    once.keepStrokes = false;
+    const std::unique_ptr<Renderer> renderer = Renderer::create(error, once);
     if (!renderer) {
         reportError("render: " + error);
         return kExitFailure;
     }
     const ImageTarget image(size->x, size->y);
     const ViewTransform view = ViewTransform::fit(effectiveView(doc), *size);
-    SceneEdits firstDraw;  // one draw: "everything is new", so the renderer keeps no copy of the curves
+    SceneEdits firstDraw;  // "everything is new", so the renderer keeps no copy of the curves either
     firstDraw.all();
     renderer->draw(doc.curves, view, style, image.target(), &firstDraw);
     if (ui) drawUiOverlay(doc, style, image.target());

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstddef>
 #include <optional>
 #include <string_view>
 #include <utility>
@@ -85,7 +86,41 @@ static_assert(sizeof(GpuMarker) == 13 * sizeof(float));
 constexpr StrokeSegment kNullSegment{glm::vec2(-1e5f), glm::vec2(-1e5f), 0};
 
 using InstanceRange = std::pair<std::size_t, std::size_t>;  // first instance, count
-constexpr std::size_t kMaxInstancesPerDraw = 1u << 16;
+
+// A software rasteriser (llvmpipe) bins each draw into a scene of its own memory and queues scenes faster than
+// its threads rasterise them: a long run of draws would queue them all (hundreds of MB for 10^6 instances).
+// After each piece's worth of instances the throttle waits for the fence it set kPiecesInFlight pieces
+// before, so a few pieces are in flight at most; a GPU is long done with them, and a frame of fewer
+// instances never waits.
+constexpr int kPiecesInFlight = 2;
+class PieceThrottle {
+public:
+    explicit PieceThrottle(std::size_t piece) : piece_(piece) {}
+    PieceThrottle(const PieceThrottle&) = delete;
+    PieceThrottle& operator=(const PieceThrottle&) = delete;
+    ~PieceThrottle() {
+        for (GLsync f : fences_)
+            if (f) glDeleteSync(f);
+    }
+    void sent(std::size_t instances) {
+        since_ += instances;
+        if (since_ < piece_) return;
+        since_ = 0;
+        GLsync& slot = fences_[next_];
+        if (slot) {
+            glClientWaitSync(slot, GL_SYNC_FLUSH_COMMANDS_BIT, GL_TIMEOUT_IGNORED);
+            glDeleteSync(slot);
+        }
+        slot = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+        glFlush();
+        next_ = (next_ + 1) % kPiecesInFlight;
+    }
+
+private:
+    std::size_t piece_, since_ = 0;
+    GLsync fences_[kPiecesInFlight] = {};
+    int next_ = 0;
+};
 
 }  // namespace
 
@@ -95,9 +130,14 @@ struct Renderer::Impl {
     GLuint strokeVao = 0, markerVao = 0, streamVbo = 0;
     GLuint fbo = 0, colourRb = 0, depthRb = 0;
     int fboWidth = 0, fboHeight = 0;
+    RendererOptions options;
     StrokeCache cache;
     std::vector<StrokeSegment> staging;
     std::vector<InstanceRange> runs;
+    // One piece of what is made as it is drawn (a few chunks' strokes, a piece of a PointBatch).
+    std::vector<StrokeSegment> pieceSegments;
+    std::vector<Marker> pieceMarkers;
+    std::vector<GpuMarker> pieceGpu;
 
     void freeReleased() {
         for (std::uint32_t b : cache.takeReleased()) {
@@ -151,8 +191,11 @@ struct Renderer::Impl {
     // Each segment is a capsule whose fragment writes its coverage as depth. Pass 1 keeps the best coverage
     // per pixel in the depth buffer; pass 2 draws only fragments with that coverage, the first one per pixel
     // (stencil). So a batch blends once per pixel: joins of any angle show no seams, gaps or dark spots.
-    void drawStrokes(GLuint vbo, std::span<const InstanceRange> ranges, const StrokeStyle& style, glm::vec2 viewport) {
-        if (ranges.empty()) return;
+    // feed(send) gives the batch's segments, once per pass, as calls send(vbo, first, count) (count segments
+    // from the first-th in vbo); the order does not matter, as long as both passes see all of them.
+    // Returns the segments of the first pass.
+    template <class Feed>
+    std::size_t drawStrokes(const StrokeStyle& style, glm::vec2 viewport, Feed&& feed) {
         glDepthMask(GL_TRUE);
         glStencilMask(0xFF);
         glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -164,20 +207,22 @@ struct Renderer::Impl {
         glUniform4f(sColour, style.colour.r, style.colour.g, style.colour.b, style.colour.a);
         glUniform2f(sDash, style.dashPx, style.gapPx);
         glBindVertexArray(strokeVao);
-        glBindBuffer(GL_ARRAY_BUFFER, vbo);
-        // GL 3.3 has no base instance: each range points the instanced attributes at its first segment.
-        auto drawRanges = [&]() {
+        PieceThrottle throttle(options.pieceInstances);
+        std::size_t drawn = 0;
+        // GL 3.3 has no base instance: each piece points the instanced attributes at its first segment.
+        auto send = [&](GLuint vbo, std::size_t first, std::size_t count) {
+            glBindBuffer(GL_ARRAY_BUFFER, vbo);
             const GLsizei stride = sizeof(StrokeSegment);
-            for (const auto& [first, count] : ranges)
-                for (std::size_t done = 0; done < count; done += kMaxInstancesPerDraw) {
-                    // Bounded draws: a software rasteriser's per-draw memory grows with the instances.
-                    const std::size_t base = (first + done) * sizeof(StrokeSegment);
-                    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base));
-                    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base + 2 * sizeof(float)));
-                    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base + 4 * sizeof(float)));
-                    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(std::min(kMaxInstancesPerDraw, count - done)));
-                    if (count > kMaxInstancesPerDraw) glFlush();  // let a software rasteriser drain its binned scene
-                }
+            for (std::size_t done = 0; done < count; done += options.pieceInstances) {
+                const std::size_t n = std::min(options.pieceInstances, count - done);
+                const std::size_t base = (first + done) * sizeof(StrokeSegment);
+                glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base));
+                glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base + 2 * sizeof(float)));
+                glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base + 4 * sizeof(float)));
+                glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n));
+                throttle.sent(n);
+                drawn += n;
+            }
         };
 
         glEnable(GL_DEPTH_TEST);
@@ -186,44 +231,61 @@ struct Renderer::Impl {
         glDepthFunc(GL_LESS);
         glStencilFunc(GL_ALWAYS, 0, 0xFF);
         glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-        drawRanges();
+        feed(send);
+        const std::size_t firstPass = drawn;
 
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glDepthMask(GL_FALSE);
         glDepthFunc(GL_EQUAL);
         glStencilFunc(GL_NOTEQUAL, 1, 0xFF);
         glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-        drawRanges();
+        feed(send);
 
         glDisable(GL_DEPTH_TEST);
         glDisable(GL_STENCIL_TEST);
         glDepthMask(GL_TRUE);
+        return firstPass;
     }
 
-    void drawMarkers(const MarkerBatch& batch, glm::vec2 viewport) {
-        if (batch.markers.empty()) return;
+    // Sends segments through the stream buffer (respecified each time: the driver keeps the old storage for
+    // the draws still using it) and draws them.
+    template <class Send>
+    void streamSegments(std::span<const StrokeSegment> segments, Send& send) {
+        if (segments.empty()) return;
+        glBindBuffer(GL_ARRAY_BUFFER, streamVbo);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(segments.size() * sizeof(StrokeSegment)), segments.data(),
+                     GL_STREAM_DRAW);
+        send(streamVbo, 0, segments.size());
+    }
+
+    // Draws markers in order (they blend in drawing order), a piece at a time: next(out, max) appends up to
+    // max of the next markers to out and returns how many. Returns the markers drawn.
+    template <class Next>
+    std::size_t drawMarkers(glm::vec2 viewport, Next&& next) {
         glUseProgram(markerProgram);
         glUniform2f(mViewport, viewport.x, viewport.y);
         glBindVertexArray(markerVao);
         const GLsizei stride = sizeof(GpuMarker);
         glBindBuffer(GL_ARRAY_BUFFER, streamVbo);
-        // In pieces, in order (markers blend in drawing order): a million markers need no million-entry copy.
-        std::vector<GpuMarker> data;
-        for (std::size_t first = 0; first < batch.markers.size(); first += kMaxInstancesPerDraw) {
-            const std::size_t end = std::min(batch.markers.size(), first + kMaxInstancesPerDraw);
-            data.clear();
-            for (std::size_t k = first; k < end; ++k) {
-                const Marker& m = batch.markers[k];
-                data.push_back({m.centre, {m.radiusPx, static_cast<float>(m.shape), m.outlineWidthPx}, m.fill, m.outline});
-            }
-            glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(GpuMarker), data.data(), GL_STREAM_DRAW);
+        PieceThrottle throttle(options.pieceInstances);
+        std::size_t drawn = 0;
+        for (;;) {
+            pieceMarkers.clear();
+            if (next(pieceMarkers, options.pieceInstances) == 0) break;
+            pieceGpu.clear();
+            for (const Marker& m : pieceMarkers)
+                pieceGpu.push_back({m.centre, {m.radiusPx, static_cast<float>(m.shape), m.outlineWidthPx}, m.fill, m.outline});
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(pieceGpu.size() * sizeof(GpuMarker)), pieceGpu.data(),
+                         GL_STREAM_DRAW);
             glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, centre)));
             glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, shape)));
             glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, fill)));
             glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuMarker, outline)));
-            glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(data.size()));
-            if (batch.markers.size() > kMaxInstancesPerDraw) glFlush();
+            glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(pieceGpu.size()));
+            throttle.sent(pieceGpu.size());
+            drawn += pieceGpu.size();
         }
+        return drawn;
     }
 
     // Sends curve i's changed chunks to its buffer: the dirty ranges of chunks in view, or, when a chunk outgrew
@@ -305,10 +367,13 @@ struct Renderer::Impl {
     }
 };
 
-std::unique_ptr<Renderer> Renderer::create(std::string& error) {
+std::unique_ptr<Renderer> Renderer::create(std::string& error, const RendererOptions& options) {
     std::unique_ptr<Renderer> r(new Renderer);
     r->impl_ = std::make_unique<Impl>();
     Impl& m = *r->impl_;
+    m.options = options;
+    m.options.pieceInstances = std::max<std::size_t>(options.pieceInstances, 1);
+    m.cache.setKeepSegments(options.keepStrokes);
     m.strokeProgram = linkProgram(shaders::stroke_vert_glsl, shaders::stroke_frag_glsl, "stroke", error);
     if (!m.strokeProgram) return nullptr;
     m.markerProgram = linkProgram(shaders::marker_vert_glsl, shaders::marker_frag_glsl, "marker", error);
@@ -380,22 +445,69 @@ void Renderer::draw(std::span<const Curve> curves, const ViewTransform& view, co
 
     for (const DrawItem& item : scene.items) {
         if (const auto* strokes = std::get_if<StrokeBatch>(&item)) {
+            if (strokes->segments.empty()) continue;
             glBindBuffer(GL_ARRAY_BUFFER, m.streamVbo);
-            glBufferData(GL_ARRAY_BUFFER, strokes->segments.size() * sizeof(StrokeSegment), strokes->segments.data(),
-                         GL_STREAM_DRAW);
-            if (!strokes->segments.empty()) {
-                const InstanceRange all{0, strokes->segments.size()};
-                m.drawStrokes(m.streamVbo, std::span(&all, 1), strokes->style, viewport);
-            }
-            stats_.strokeSegments += static_cast<int>(strokes->segments.size());
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(strokes->segments.size() * sizeof(StrokeSegment)),
+                         strokes->segments.data(), GL_STREAM_DRAW);
+            stats_.strokeSegments += static_cast<int>(m.drawStrokes(strokes->style, viewport, [&](auto& send) {
+                send(m.streamVbo, 0, strokes->segments.size());
+            }));
         } else if (const auto* ref = std::get_if<CurveStrokeRef>(&item)) {
-            std::size_t segments = 0;
-            const GLuint vbo = m.uploadCurve(ref->curve, stats_, segments);
-            m.drawStrokes(vbo, m.runs, ref->style, viewport);
-            stats_.strokeSegments += static_cast<int>(segments);
+            if (m.options.keepStrokes) {
+                std::size_t segments = 0;
+                const GLuint vbo = m.uploadCurve(ref->curve, stats_, segments);
+                if (!m.runs.empty())
+                    m.drawStrokes(ref->style, viewport, [&](auto& send) {
+                        for (const auto& [first, count] : m.runs) send(vbo, first, count);
+                    });
+                stats_.strokeSegments += static_cast<int>(segments);
+                continue;
+            }
+            // Flattened as it is drawn, a few chunks at a time, once per pass.
+            const CurveStrokes& cs = m.cache.curve(ref->curve);
+            const Curve& curve = curves[static_cast<std::size_t>(ref->curve)];
+            int patches = 0;
+            const std::size_t drawn = m.drawStrokes(ref->style, viewport, [&](auto& send) {
+                m.pieceSegments.clear();
+                patches = 0;
+                for (std::size_t j = 0; j < cs.chunks.size(); ++j) {
+                    if (!cs.chunks[j].inView) continue;
+                    patches += m.cache.flattenChunk(ref->curve, static_cast<int>(j), curve, m.pieceSegments);
+                    if (m.pieceSegments.size() >= m.options.pieceInstances) {
+                        m.streamSegments(m.pieceSegments, send);
+                        m.pieceSegments.clear();
+                    }
+                }
+                m.streamSegments(m.pieceSegments, send);
+            });
+            stats_.strokeSegments += static_cast<int>(drawn);
+            stats_.patchesFlattened += patches;
+        } else if (const auto* points = std::get_if<PointBatch>(&item)) {
+            PointPieces pieces(*points, curves, view);
+            if (pieces.size() == 0) continue;
+            if (points->strokes()) {
+                stats_.strokeSegments += static_cast<int>(m.drawStrokes(points->style, viewport, [&](auto& send) {
+                    pieces.restart();
+                    for (;;) {
+                        m.pieceSegments.clear();
+                        if (pieces.next(m.pieceSegments, m.options.pieceInstances) == 0) break;
+                        m.streamSegments(m.pieceSegments, send);
+                    }
+                }));
+            } else {
+                stats_.markers += static_cast<int>(m.drawMarkers(viewport, [&](std::vector<Marker>& out, std::size_t max) {
+                    return pieces.next(out, max);
+                }));
+            }
         } else if (const auto* markers = std::get_if<MarkerBatch>(&item)) {
-            m.drawMarkers(*markers, viewport);
-            stats_.markers += static_cast<int>(markers->markers.size());
+            std::size_t next = 0;
+            stats_.markers += static_cast<int>(m.drawMarkers(viewport, [&](std::vector<Marker>& out, std::size_t max) {
+                const std::size_t n = std::min(max, markers->markers.size() - next);
+                out.insert(out.end(), markers->markers.begin() + static_cast<std::ptrdiff_t>(next),
+                           markers->markers.begin() + static_cast<std::ptrdiff_t>(next + n));
+                next += n;
+                return n;
+            }));
         }
     }
     glDisable(GL_BLEND);

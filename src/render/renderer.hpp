@@ -9,6 +9,7 @@
 //   std::vector<std::uint8_t> rgba = readPixelsRgba(image.target());
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -38,11 +39,24 @@ struct RenderStats {
     std::size_t bytesUploaded = 0;  // curve stroke data sent to the GPU
 };
 
+// How a Renderer feeds the scene's geometry to GL. Either way it draws the same picture: only where the
+// geometry waits between being made and being drawn differs.
+struct RendererOptions {
+    // true (the editor): curve strokes stay in per-curve GPU buffers between draws, and an edit re-flattens and
+    // re-sends only what it changed. false (a one-off render): nothing is kept; each draw flattens the chunks in
+    // view as it goes and sends them through one reused buffer, so memory does not grow with the document.
+    bool keepStrokes = true;
+    // Instances per draw call, and how many are sent between waits for the rasteriser: a software rasteriser
+    // bins each draw into memory of its own (a few KB an instance) and would otherwise queue them all.
+    // Tests make it tiny to check that pieces draw what one draw does.
+    std::size_t pieceInstances = 4096;
+};
+
 class Renderer {
 public:
     // Compiles the embedded shaders; needs a current GL 3.3 core context with GL loaded.
     // nullptr + one-line error on failure.
-    static std::unique_ptr<Renderer> create(std::string& error);
+    static std::unique_ptr<Renderer> create(std::string& error, const RendererOptions& options = {});
     ~Renderer();  // frees GL objects: call with the same context current
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -50,7 +64,8 @@ public:
     // Draws the whole scene (clears to the theme's background) into target. view.size should equal the
     // target's size. Curves' strokes are cached per patch (see StrokeCache): only the chunks of patches in view
     // are flattened, and when a curve changes only the patches its edit reaches are flattened and uploaded
-    // again. edits: what changed since the last draw (the editor keeps them); nullptr: each curve is compared
+    // again (with keepStrokes; without, every draw flattens what is in view and keeps none of it). Whatever
+    // grows with the points (markers, handles, polygons) is made and sent a piece at a time. edits: what changed since the last draw (the editor keeps them); nullptr: each curve is compared
     // with a copy kept from the last draw. Leaves GL_FRAMEBUFFER bound to target.framebuffer, blending off,
     // and the viewport set to the target.
     void draw(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style, RenderTarget target,

@@ -3,12 +3,14 @@
 //
 // [SECTION] Palette
 // [SECTION] Curves in pixel space
+// [SECTION] What grows with the points, a piece at a time
 // [SECTION] Picking helpers
 // [SECTION] Grid
 // [SECTION] Scene
 #include "render/scene_geometry.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -119,6 +121,103 @@ std::vector<StrokeSegment> strokeSegments(std::span<const glm::dvec2> polyline) 
         s += glm::length(polyline[i] - polyline[i - 1]);
     }
     return out;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] What grows with the points, a piece at a time
+// ---------------------------------------------------------------------------------------------------------
+
+namespace {
+
+// A Hermite handle in O(1) (hermiteHandlePositions' expression, for a curve known to be valid).
+Point handleOf(const Curve& c, int k) {
+    return c.points[static_cast<size_t>(k)] + curveTangentAt(c, static_cast<size_t>(k)) / 3.0;
+}
+
+// How many primitives span sp of a batch of this part makes.
+std::size_t spanSize(PointPart part, const PointSpan& sp, std::span<const Curve> curves) {
+    if (sp.last <= sp.first) return 0;
+    if (part != PointPart::Polygon) return static_cast<std::size_t>(sp.last - sp.first);
+    // The polyline through points first..min(last, n - 1): one segment per step, a lone point one dot.
+    const int end = std::min(sp.last, static_cast<int>(curves[static_cast<size_t>(sp.curve)].points.size()) - 1);
+    return end > sp.first ? static_cast<std::size_t>(end - sp.first) : end == sp.first ? 1 : 0;
+}
+
+}  // namespace
+
+PointPieces::PointPieces(const PointBatch& batch, std::span<const Curve> curves, const ViewTransform& view)
+    : batch_(batch), curves_(curves), view_(view) {
+    for (const PointSpan& sp : batch.spans) size_ += spanSize(batch.part, sp, curves);
+}
+
+void PointPieces::restart() {
+    span_ = 0;
+    next_ = 0;
+    s_ = 0;
+}
+
+bool PointPieces::advance() {
+    while (span_ < batch_.spans.size() &&
+           static_cast<std::size_t>(next_) >= spanSize(batch_.part, batch_.spans[span_], curves_)) {
+        ++span_;
+        next_ = 0;
+        s_ = 0;
+    }
+    return span_ < batch_.spans.size();
+}
+
+std::size_t PointPieces::next(std::vector<StrokeSegment>& out, std::size_t max) {
+    assert(batch_.strokes());
+    std::size_t made = 0;
+    while (made < max && advance()) {
+        const PointSpan& sp = batch_.spans[span_];
+        const Curve& c = curves_[static_cast<size_t>(sp.curve)];
+        const int count = static_cast<int>(spanSize(batch_.part, sp, curves_));
+        for (; next_ < count && made < max; ++next_, ++made) {
+            const int k = sp.first + next_;
+            if (batch_.part == PointPart::GradientLines) {
+                const Point handle = handleOf(c, k);
+                const Point back = 2.0 * c.points[static_cast<size_t>(k)] - handle;
+                out.push_back({glm::vec2(view_.worldToPixel(back)), glm::vec2(view_.worldToPixel(handle)), 0});
+            } else if (sp.first == static_cast<int>(c.points.size()) - 1) {  // a lone point (strokeSegments' dot)
+                const glm::vec2 p(view_.worldToPixel(c.points[static_cast<size_t>(k)]));
+                out.push_back({p, p, 0});
+            } else {  // strokeSegments' running length, carried from piece to piece
+                const glm::dvec2 a = view_.worldToPixel(c.points[static_cast<size_t>(k)]);
+                const glm::dvec2 b = view_.worldToPixel(c.points[static_cast<size_t>(k) + 1]);
+                out.push_back({glm::vec2(a), glm::vec2(b), static_cast<float>(s_)});
+                s_ += glm::length(b - a);
+            }
+        }
+    }
+    return made;
+}
+
+std::size_t PointPieces::next(std::vector<Marker>& out, std::size_t max) {
+    assert(!batch_.strokes());
+    const Palette& pal = paletteFor(batch_.theme);
+    const float r = batch_.pointRadiusPx;
+    std::size_t made = 0;
+    while (made < max && advance()) {
+        const PointSpan& sp = batch_.spans[span_];
+        const Curve& c = curves_[static_cast<size_t>(sp.curve)];
+        const Rgba colour = pal.curveColour(sp.curve);
+        const int count = sp.last - sp.first;
+        for (; next_ < count && made < max; ++next_, ++made) {
+            const int k = sp.first + next_;
+            if (batch_.part == PointPart::GradientEnds) {
+                out.push_back({glm::vec2(view_.worldToPixel(handleOf(c, k))), r - 0.5f, MarkerShape::Diamond, pal.handle,
+                               pal.background, 1});
+                continue;
+            }
+            const glm::vec2 q(view_.worldToPixel(c.points[static_cast<size_t>(k)]));
+            if (isOnCurvePoint(c, k))
+                out.push_back({q, r, MarkerShape::Disc, colour, pal.background, 1.5f});
+            else
+                out.push_back({q, r * 0.85f, MarkerShape::Square, pal.background, colour, 2});
+        }
+    }
+    return made;
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -266,25 +365,29 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         }
         return ranges;
     };
-    // A Hermite handle in O(1) (hermiteHandlePositions' expression, for a curve known to be valid).
-    auto handleOf = [&](const Curve& c, int k) {
-        return c.points[static_cast<size_t>(k)] + curveTangentAt(c, static_cast<size_t>(k)) / 3.0;
-    };
     const float thin = 1.25f;
     const float r = style.pointRadiusPx;
 
     if (L.grid) buildGrid(view, pal, items);
 
+    // The spans of curve i's points worth drawing.
+    auto spansOf = [&](int i, std::vector<PointSpan>& out) {
+        for (const auto& [a, b] : pointRanges(i)) out.push_back({i, a, b});
+    };
+    auto pointBatch = [&](PointPart part, StrokeStyle stroke) {
+        PointBatch b;
+        b.part = part;
+        b.style = stroke;
+        b.theme = style.theme;
+        b.pointRadiusPx = r;
+        return b;
+    };
+
     if (L.polygon)
         for (int i = 0; i < count; ++i) {
             if (!visible(i) || !isBezierKind(curves[i].kind)) continue;
-            StrokeBatch batch{{pal.polygon, thin, 5, 4}, {}};
-            const int n = static_cast<int>(curves[i].points.size());
-            for (const auto& [a, b] : pointRanges(i)) {  // each range with the point that joins it to the next
-                std::vector<glm::dvec2> poly;
-                for (int k = a; k <= std::min(b, n - 1); ++k) poly.push_back(px(view, curves[i].points[static_cast<size_t>(k)]));
-                addPolyline(batch, poly);
-            }
+            PointBatch batch = pointBatch(PointPart::Polygon, {pal.polygon, thin, 5, 4});
+            spansOf(i, batch.spans);  // each range with the point that joins it to the next
             items.push_back(std::move(batch));
         }
 
@@ -315,40 +418,25 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
                 items.push_back(CurveStrokeRef{i, {pal.curveColour(i), style.lineWidthPx + (i == style.selectedCurve ? 1.5f : 0.0f)}});
 
     if (L.tangents) {
-        StrokeBatch lines{{pal.handle, thin}, {}};
-        MarkerBatch ends;
-        for (int i = 0; i < count; ++i) {
-            if (!visible(i) || curves[i].kind != CurveKind::Hermite) continue;
-            for (const auto& [a, b] : pointRanges(i))
-                for (int k = a; k < b; ++k) {
-                    // The whole gradient line through the knot; the forward end (the draggable handle) is marked.
-                    const Point handle = handleOf(curves[i], k);
-                    const Point back = 2.0 * curves[i].points[static_cast<size_t>(k)] - handle;
-                    addLine(lines, px(view, back), px(view, handle));
-                    ends.markers.push_back({glm::vec2(px(view, handle)), r - 0.5f, MarkerShape::Diamond, pal.handle, pal.background, 1});
-                }
+        // The whole gradient line through each knot; the forward end (the draggable handle) is marked.
+        PointBatch lines = pointBatch(PointPart::GradientLines, {pal.handle, thin});
+        for (int i = 0; i < count; ++i)
+            if (visible(i) && curves[i].kind == CurveKind::Hermite) spansOf(i, lines.spans);
+        if (PointPieces(lines, curves, view).size() > 0) {
+            PointBatch ends = pointBatch(PointPart::GradientEnds, {});
+            ends.spans = lines.spans;
+            items.push_back(std::move(lines));
+            items.push_back(std::move(ends));
         }
-        if (!lines.segments.empty()) items.push_back(std::move(lines));
-        if (!ends.markers.empty()) items.push_back(std::move(ends));
     }
 
     if (!constructionPoints.markers.empty()) items.push_back(std::move(constructionPoints));
 
     if (L.points) {
-        MarkerBatch points;
-        for (int i = 0; i < count; ++i) {
-            if (!visible(i)) continue;
-            const Rgba colour = pal.curveColour(i);
-            for (const auto& [a, b] : pointRanges(i))
-                for (int k = a; k < b; ++k) {
-                    const glm::vec2 q(px(view, curves[i].points[k]));
-                    if (isOnCurvePoint(curves[i], k))
-                        points.markers.push_back({q, r, MarkerShape::Disc, colour, pal.background, 1.5f});
-                    else
-                        points.markers.push_back({q, r * 0.85f, MarkerShape::Square, pal.background, colour, 2});
-                }
-        }
-        if (!points.markers.empty()) items.push_back(std::move(points));
+        PointBatch points = pointBatch(PointPart::Points, {});
+        for (int i = 0; i < count; ++i)
+            if (visible(i)) spansOf(i, points.spans);
+        if (PointPieces(points, curves, view).size() > 0) items.push_back(std::move(points));
     }
 
     if (!pointOfMu.markers.empty()) items.push_back(std::move(pointOfMu));

@@ -71,7 +71,29 @@ struct MarkerBatch {
     std::vector<Marker> markers;
 };
 
-using DrawItem = std::variant<StrokeBatch, CurveStrokeRef, MarkerBatch>;
+// What grows with the curves' points (control polygons, Hermite gradient lines and handles, the points' markers)
+// is described, not built: PointPieces makes it a bounded piece at a time, so a frame of 10^6 points holds no
+// 10^6-entry array. The pieces, end to end, are the batch the description stands for.
+enum class PointPart : int {
+    Polygon,        // strokes: each span's points as one polyline, with the point that joins it to the next
+    GradientLines,  // strokes: the whole gradient line through each Hermite knot
+    GradientEnds,   // markers: a diamond on each Hermite handle
+    Points,         // markers: discs on the curve, hollow squares off it
+};
+struct PointSpan {
+    int curve = -1;
+    int first = 0, last = 0;  // points [first, last) of curves[curve]
+};
+struct PointBatch {
+    PointPart part = PointPart::Points;
+    StrokeStyle style;            // for the stroke parts: one batch of this style (one union of capsules)
+    Theme theme = Theme::Light;   // for the marker parts: their colours (paletteFor(theme)) and size
+    float pointRadiusPx = 5.5f;
+    std::vector<PointSpan> spans; // in drawing order
+    bool strokes() const { return part == PointPart::Polygon || part == PointPart::GradientLines; }
+};
+
+using DrawItem = std::variant<StrokeBatch, CurveStrokeRef, MarkerBatch, PointBatch>;
 
 struct SceneGeometry {
     Rgba background;
@@ -97,6 +119,29 @@ struct PixelPolyline {
 };
 PixelPolyline flattenToPixels(const Curve& c, const ViewTransform& view, double tolPx);  // empty if invalid
 std::vector<StrokeSegment> strokeSegments(std::span<const glm::dvec2> polyline);       // with running lengths
+
+// A PointBatch's primitives a piece at a time, in the batch's order; the curves and view must be those it was
+// built for (valid curves). Restart to go through it again (strokes are drawn in two passes).
+class PointPieces {
+public:
+    PointPieces(const PointBatch& batch, std::span<const Curve> curves, const ViewTransform& view);
+    std::size_t size() const { return size_; }  // primitives in all pieces together
+    // Appends up to max of the next primitives to out (segments for the stroke parts, markers for the others);
+    // returns how many it appended: 0 once everything was given.
+    std::size_t next(std::vector<StrokeSegment>& out, std::size_t max);
+    std::size_t next(std::vector<Marker>& out, std::size_t max);
+    void restart();
+
+private:
+    bool advance();  // to the next span with something left; false at the end
+    const PointBatch& batch_;
+    std::span<const Curve> curves_;
+    ViewTransform view_;
+    std::size_t size_ = 0;
+    std::size_t span_ = 0;
+    int next_ = 0;     // the next point of spans[span_] to emit
+    double s_ = 0;     // a polygon's running length so far in this span
+};
 
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] What the editor picks and drags (world units)

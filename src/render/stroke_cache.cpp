@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -263,21 +264,49 @@ void markDirty(StrokeChunk& k, std::size_t from, std::size_t to) {
 }
 }  // namespace
 
+// Appends chunk k's segments to out (and, given patchEnd, where each patch's end up, counted from out's start).
+int StrokeCache::flattenChunkInto(const StrokeChunk& k, const Curve& c, const CurveStrokes& cs,
+                                  std::vector<StrokeSegment>& out, std::vector<std::uint32_t>* patchEnd) {
+    if (!cs.piecewise) {
+        const PixelPolyline poly = flattenToPixels(c, view_, tolPx_);
+        std::vector<StrokeSegment> segments = strokeSegments(poly.points);
+        if (out.empty()) out = std::move(segments);
+        else out.insert(out.end(), segments.begin(), segments.end());
+        if (patchEnd) patchEnd->push_back(static_cast<std::uint32_t>(out.size()));
+        stats_.patchesFlattened += std::max(1, cs.patches);
+        return std::max(1, cs.patches);
+    }
+    for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p) {
+        flattenPatch(c, p, out);
+        if (patchEnd) patchEnd->push_back(static_cast<std::uint32_t>(out.size()));
+    }
+    return k.patchCount;
+}
+
+int StrokeCache::flattenChunk(int i, int chunk, const Curve& c, std::vector<StrokeSegment>& out) {
+    const CurveStrokes& cs = curves_[static_cast<std::size_t>(i)];
+    return flattenChunkInto(cs.chunks[static_cast<std::size_t>(chunk)], c, cs, out, nullptr);
+}
+
+void StrokeCache::setKeepSegments(bool keep) {
+    if (keep == keep_) return;
+    keep_ = keep;
+    for (CurveStrokes& cs : curves_) {  // what is kept, or not, from now on: look at every chunk again
+        cs.scanAll = true;
+        for (StrokeChunk& k : cs.chunks) {
+            k.built = false;
+            k.stale.clear();
+            std::vector<StrokeSegment>().swap(k.segments);
+            std::vector<std::uint32_t>().swap(k.patchEnd);
+        }
+    }
+}
+
 void StrokeCache::rebuildChunk(StrokeChunk& k, const Curve& c, const CurveStrokes& cs) {
     k.segments.clear();
     k.patchEnd.clear();
     k.stale.clear();
-    if (!cs.piecewise) {
-        const PixelPolyline poly = flattenToPixels(c, view_, tolPx_);
-        k.segments = strokeSegments(poly.points);
-        k.patchEnd.push_back(static_cast<std::uint32_t>(k.segments.size()));
-        stats_.patchesFlattened += std::max(1, cs.patches);
-    } else {
-        for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p) {
-            flattenPatch(c, p, k.segments);
-            k.patchEnd.push_back(static_cast<std::uint32_t>(k.segments.size()));
-        }
-    }
+    flattenChunkInto(k, c, cs, k.segments, &k.patchEnd);
     k.segments.shrink_to_fit();  // a chunk is flattened whole rarely and kept long: no growth slack
     k.built = true;
     ++stats_.chunksBuilt;
@@ -326,6 +355,10 @@ void StrokeCache::build(CurveStrokes& cs, const Curve& c, bool hidden) {
         }
         k.inView = !hidden && cs.valid && (!cs.piecewise || boundsInView(k.lo, k.hi, view_, kCullMarginPx));
         if (hidden) continue;  // stale patches wait until the curve is shown
+        if (!keep_) {  // the drawing flattens it (flattenChunk)
+            k.stale.clear();
+            continue;
+        }
         if (!k.inView) {
             if (!k.stale.empty()) {  // out of sight: flattened afresh when it comes back
                 k.built = false;

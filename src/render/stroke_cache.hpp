@@ -70,6 +70,14 @@ public:
     // compared with a copy of it kept from the last update (for callers that do not follow edits).
     void update(std::span<const Curve> curves, const ViewTransform& view, double tolPx, const SceneEdits* edits);
     void clear();  // forgets everything
+    // false: update flattens nothing and keeps no segments (chunks' bounds and inView only); whoever draws
+    // flattens the chunks in view with flattenChunk as it goes (a one-off render). true (the default): they
+    // are kept and only what changes is flattened again.
+    void setKeepSegments(bool keep);
+    bool keepsSegments() const { return keep_; }
+    // Appends the flattening of chunk `chunk` of curve i (c, as of the last update) at the cache's view and
+    // tolerance: the segments a kept chunk would hold. Returns the patches flattened.
+    int flattenChunk(int i, int chunk, const Curve& c, std::vector<StrokeSegment>& out);
     // Backend handles of curves the cache dropped (removed curves, a new document): the backend frees them.
     std::vector<std::uint32_t> takeReleased();
 
@@ -92,6 +100,8 @@ private:
     void compareWithCopies(std::span<const Curve> curves);
     void build(CurveStrokes& cs, const Curve& c, bool hidden);
     void flattenPatch(const Curve& c, int patch, std::vector<StrokeSegment>& out);
+    int flattenChunkInto(const StrokeChunk& k, const Curve& c, const CurveStrokes& cs, std::vector<StrokeSegment>& out,
+                         std::vector<std::uint32_t>* patchEnd);
     void rebuildChunk(StrokeChunk& k, const Curve& c, const CurveStrokes& cs);
     void refreshStale(StrokeChunk& k, const Curve& c);
     static void computeBounds(StrokeChunk& k, const Curve& c);
@@ -99,6 +109,7 @@ private:
     std::vector<CurveStrokes> curves_;
     ViewTransform view_;
     double tolPx_ = -1;
+    bool keep_ = true;
     AxisMap map_;
     Box2 clip_;
     StrokeCacheStats stats_;

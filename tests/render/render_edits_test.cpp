@@ -93,5 +93,55 @@ TEST_F(RenderEdits, CurvesAddedAndRemovedFreeTheirBuffers) {
     EXPECT_EQ(readPixelsRgba(image.target()), freshPicture(curves, view, style));
 }
 
+// A one-off render (no kept strokes, everything streamed) and draws in pieces of any size give the picture of
+// the editor's renderer drawing each batch in one go, pixel for pixel: every layer, several chunks in view.
+TEST(RenderPieces, StreamedAndPiecewiseDrawWhatOneGoDraws) {
+    std::string error;
+    ASSERT_TRUE(test::ensureHeadlessContext(error)) << error;
+    std::mt19937_64 gen(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    Curve h;
+    h.kind = CurveKind::Hermite;
+    for (int i = 0; i < 2000; ++i) h.points.push_back(Point(i / 2.0, 200 + 120 * std::sin(i * 0.05) + 8 * u(gen), 0.0));
+    Curve s;
+    s.kind = CurveKind::BezierSpline;
+    for (int i = 0; i <= 3 * 700; ++i) s.points.push_back(Point(i / 2.1, 250 + 100 * u(gen), 0.0));
+    Curve b;
+    b.kind = CurveKind::Bezier;
+    b.points = {Point(0, 0, 0), Point(300, 400, 0), Point(700, -50, 0), Point(1000, 380, 0)};
+    const std::vector<Curve> curves{h, s, b};
+    SceneStyle style;
+    style.layers = Layers{true, true, true, true, true, true};
+    style.mu = 0.3;
+    style.selectedCurve = 1;
+    style.selectedPoints = {{0, 500, false}, {0, 700, true}, {1, 30, false}};
+    for (const ViewTransform& view : {ViewTransform::fit(Box2{{0, 0}, {1000, 400}}, {400, 200}),
+                                      ViewTransform::fit(Box2{{0, 0}, {1000, 400}}, {400, 200}).zoomedAbout({150, 90}, 4)}) {
+        auto picture = [&](const RendererOptions& options) {
+            std::string err;
+            auto renderer = Renderer::create(err, options);
+            EXPECT_TRUE(renderer) << err;
+            ImageTarget image(400, 200);
+            SceneEdits all;
+            all.all();
+            renderer->draw(curves, view, style, image.target(), &all);
+            return std::make_pair(readPixelsRgba(image.target()), renderer->lastStats());
+        };
+        RendererOptions oneGo;
+        oneGo.pieceInstances = std::size_t(1) << 30;
+        const auto [expected, expectedStats] = picture(oneGo);
+        ASSERT_GT(expectedStats.markers, 1000);  // several pieces of 7 and of 1000
+        for (const bool keep : {true, false})
+            for (const std::size_t piece : {std::size_t(7), std::size_t(1000), std::size_t(4096)}) {
+                RendererOptions options;
+                options.keepStrokes = keep;
+                options.pieceInstances = piece;
+                const auto [got, stats] = picture(options);
+                EXPECT_EQ(stats.markers, expectedStats.markers);
+                EXPECT_EQ(got == expected, true) << (keep ? "kept" : "streamed") << ", pieces of " << piece;
+            }
+    }
+}
+
 }  // namespace
 }  // namespace splinelab

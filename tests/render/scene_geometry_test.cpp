@@ -148,6 +148,81 @@ TEST(SceneGeometry, HiddenCurvesAreNotDrawn) {
     EXPECT_TRUE(buildSceneGeometry(curves, ViewTransform::fit({{0, 0}, {2, 1}}, {200, 100}), style).items.empty());
 }
 
+// A PointBatch made a piece at a time, of any size, is the same batch: the pieces end to end, and a polygon's
+// running lengths carried across them.
+TEST(PointPieces, AnyPieceSizeGivesTheSameBatch) {
+    Curve h;
+    h.kind = CurveKind::Hermite;
+    for (int i = 0; i < 40; ++i) h.points.push_back(Point(i * 10.0, 50 + 20 * std::sin(i * 0.7), 0.0));
+    Curve s = bezier({}, CurveKind::BezierSpline);
+    for (int i = 0; i <= 3 * 12; ++i) s.points.push_back(Point(i * 11.0, 80 + 30 * std::cos(i * 1.3), 0.0));
+    const std::vector<Curve> curves{h, s};
+    const ViewTransform v = ViewTransform::fit({{0, 0}, {400, 120}}, {400, 200});
+    // Polygon spans as chunks cut them, the last reaching the curve's end point (a lone-point span: a dot).
+    const std::vector<PointSpan> polygonSpans{{1, 0, 9}, {1, 9, 21}, {1, 27, 37}, {1, 36, 37}};
+    const std::vector<PointSpan> knotSpans{{0, 0, 17}, {0, 20, 40}, {1, 3, 30}};
+    for (PointPart part : {PointPart::Polygon, PointPart::GradientLines, PointPart::GradientEnds, PointPart::Points}) {
+        PointBatch batch;
+        batch.part = part;
+        batch.spans = part == PointPart::Polygon ? polygonSpans : part == PointPart::Points ? knotSpans
+                                                                                            : std::vector<PointSpan>(knotSpans.begin(), knotSpans.begin() + 2);
+        PointPieces whole(batch, curves, v);
+        std::vector<StrokeSegment> oneGo;
+        std::vector<Marker> oneGoMarkers;
+        if (batch.strokes()) EXPECT_EQ(whole.next(oneGo, 1u << 20), whole.size());
+        else EXPECT_EQ(whole.next(oneGoMarkers, 1u << 20), whole.size());
+        EXPECT_EQ(oneGo.size() + oneGoMarkers.size(), whole.size());
+        for (std::size_t piece : {1, 3, 7, 64}) {
+            PointPieces pieces(batch, curves, v);
+            for (int round = 0; round < 2; ++round) {  // and again after a restart, as the second stroke pass
+                pieces.restart();
+                std::vector<StrokeSegment> segs;
+                std::vector<Marker> marks;
+                for (;;) {
+                    const std::size_t before = segs.size() + marks.size();
+                    const std::size_t n = batch.strokes() ? pieces.next(segs, piece) : pieces.next(marks, piece);
+                    if (n == 0) break;
+                    EXPECT_LE(n, piece);
+                    EXPECT_EQ(segs.size() + marks.size(), before + n);
+                }
+                ASSERT_EQ(segs.size(), oneGo.size());
+                for (std::size_t k = 0; k < segs.size(); ++k) {
+                    EXPECT_EQ(segs[k].a, oneGo[k].a);
+                    EXPECT_EQ(segs[k].b, oneGo[k].b);
+                    EXPECT_EQ(segs[k].s0, oneGo[k].s0);
+                }
+                ASSERT_EQ(marks.size(), oneGoMarkers.size());
+                for (std::size_t k = 0; k < marks.size(); ++k) EXPECT_EQ(marks[k].centre, oneGoMarkers[k].centre);
+            }
+        }
+        if (part == PointPart::Polygon) {
+            // Each span is the polyline through its points and the next chunk's first: strokeSegments of it.
+            std::vector<StrokeSegment> expected;
+            for (const PointSpan& sp : polygonSpans) {
+                std::vector<glm::dvec2> poly;
+                for (int k = sp.first; k <= std::min(sp.last, 36); ++k) poly.push_back(v.worldToPixel(s.points[static_cast<size_t>(k)]));
+                for (const StrokeSegment& seg : strokeSegments(poly)) expected.push_back(seg);
+            }
+            ASSERT_EQ(oneGo.size(), expected.size());
+            for (std::size_t k = 0; k < expected.size(); ++k) {
+                EXPECT_EQ(oneGo[k].a, expected[k].a);
+                EXPECT_EQ(oneGo[k].b, expected[k].b);
+                EXPECT_EQ(oneGo[k].s0, expected[k].s0) << k;
+            }
+            EXPECT_EQ(oneGo.back().a, oneGo.back().b);  // the lone point {36}
+        }
+        if (part == PointPart::GradientEnds)  // at knot + gradient / 3
+            for (int k = 0; k < 17; ++k) {
+                const glm::dvec2 want = v.worldToPixel(hermiteHandlePosition(h, k));
+                EXPECT_NEAR(oneGoMarkers[static_cast<size_t>(k)].centre.x, want.x, 1e-3);
+                EXPECT_NEAR(oneGoMarkers[static_cast<size_t>(k)].centre.y, want.y, 1e-3);
+            }
+        if (part == PointPart::Points)  // knots of the spline are discs, its control points squares
+            for (std::size_t k = 37; k < oneGoMarkers.size(); ++k)
+                EXPECT_EQ(oneGoMarkers[k].shape, (k - 37 + 3) % 3 == 0 ? MarkerShape::Disc : MarkerShape::Square) << k;
+    }
+}
+
 TEST(Palette, ThemesDifferAndCurvesAreDistinct) {
     const Palette& light = paletteFor(Theme::Light);
     const Palette& dark = paletteFor(Theme::Dark);
