@@ -331,18 +331,25 @@ static_assert((kCubicNodes & (kCubicNodes - 1)) == 0, "the branchless search hal
 
 // Scratch for one call: on the stack for the usual counts, on the heap beyond.
 template <int kColumns>
+// Each column starts on a cache line (the vector loops read two neighbours at a time: misaligned, they would
+// straddle lines and run up to a third slower, as the alignment of the caller's stack happened to fall).
 struct ScratchColumns {
     static constexpr int kSmall = 128;
-    std::array<double, kColumns * (kSmall + 1)> small;
+    static constexpr size_t kLine = 8;  // doubles per cache line
+    static constexpr size_t stride(int n) { return (static_cast<size_t>(n) + 1 + kLine - 1) / kLine * kLine; }
+    alignas(64) std::array<double, kColumns * stride(kSmall)> small;
     std::vector<double> large;
     double* col[kColumns];
     explicit ScratchColumns(int n) {
         double* base = small.data();
+        size_t step = stride(kSmall);
         if (n > kSmall) {
-            large.resize(static_cast<size_t>(kColumns) * (static_cast<size_t>(n) + 1));
+            step = stride(n);
+            large.resize(kColumns * step + kLine);
             base = large.data();
+            while (reinterpret_cast<std::uintptr_t>(base) % 64 != 0) ++base;
         }
-        for (int c = 0; c < kColumns; ++c) col[c] = base + static_cast<size_t>(c) * (static_cast<size_t>(std::max(n, kSmall)) + 1);
+        for (int c = 0; c < kColumns; ++c) col[c] = base + static_cast<size_t>(c) * step;
     }
 };
 
@@ -449,6 +456,7 @@ struct PlanarDensity {
         for (int k = 0; k < kPlanarNodes; ++k) c[k] = w * (double(f[k]) + double(f[k + 1]));
         constexpr int kChain = kPlanarNodes / 4;
         double acc[4] = {0.0, 0.0, 0.0, 0.0};
+        cum[0] = 0.0;
         for (int m = 0; m < kChain; ++m)
             for (int j = 0; j < 4; ++j) cum[j * kChain + m + 1] = acc[j] += c[j * kChain + m];
         const double off1 = acc[0], off2 = off1 + acc[1], off3 = off2 + acc[2];
