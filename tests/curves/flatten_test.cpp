@@ -244,3 +244,37 @@ TEST(WangFormula, UniformFlattenerHasWangsCountEvenSpacingAndTheTolerance) {
         EXPECT_LE(adaptive.size(), out.size());
     }
 }
+
+namespace {
+// Fills the stack below the caller with one byte (0xFF makes every double a NaN), so that a read of memory the
+// flattener never wrote shows up as a different result.
+[[gnu::noinline]] void scribbleStack(unsigned char byte) {
+    volatile unsigned char buf[256 * 1024];
+    for (size_t i = 0; i < sizeof buf; ++i) buf[i] = byte;
+}
+
+[[gnu::noinline]] std::vector<FlatVertex> flattenAfterScribble(const std::vector<Point>& P, unsigned char byte) {
+    scribbleStack(byte);
+    std::vector<FlatVertex> out;
+    flattenBezier(P, 0.25, 0.0, 1.0, out);
+    return out;
+}
+}  // namespace
+
+TEST(Flatten, ResultDoesNotDependOnWhatTheStackHeld) {
+    // A scratch value read before it is written (once, panel 0's running count) made the vertices depend on the
+    // caller's stack: the same curve must give the same bits whatever memory held before.
+    std::mt19937 rng(11);
+    for (int c = 0; c < 200; ++c) {
+        const std::vector<Point> P = randomCubic(rng, 1000);
+        const std::vector<FlatVertex> a = flattenAfterScribble(P, 0x00), b = flattenAfterScribble(P, 0xFF),
+                                      d = flattenAfterScribble(P, 0x3C);
+        ASSERT_EQ(a.size(), b.size()) << "curve " << c;
+        ASSERT_EQ(a.size(), d.size()) << "curve " << c;
+        for (size_t i = 0; i < a.size(); ++i) {
+            ASSERT_EQ(a[i].t, b[i].t) << "curve " << c << " vertex " << i;
+            ASSERT_EQ(a[i].t, d[i].t) << "curve " << c << " vertex " << i;
+            ASSERT_EQ(a[i].p, b[i].p) << "curve " << c << " vertex " << i;
+        }
+    }
+}
