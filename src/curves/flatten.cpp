@@ -499,23 +499,28 @@ struct PlanarDensity {
         params[0] = 0.0;
         params[1] = 1.0;
         if (n == 1) return;
-        // Where each panel's vertices end (exclusive), as doubles: the conversion floors, the value being >= 1. It
-        // is at most n + 1 (then the panel's extra candidate lands on params[n], set last), which params has room for.
-        alignas(16) std::array<double, kPlanarNodes> ends;
-        for (int k = 0; k < kPlanarNodes; ++k) ends[k] = double(static_cast<int>(cum[k + 1] * perCount + 1.0));
-        ends[kPlanarNodes - 1] = n;
-        int next = 1;
-        double dnext = 1.0, lo = 0.0;
+        // Panel k owns the vertices E[k] <= i < E[k+1]: E[0] = 1, then where the count passes each node (the
+        // conversion floors, the value being >= 1). It is at most n + 1 (the extra candidate then lands on
+        // params[n], set last), which params has room for.
+        alignas(16) std::array<double, kPlanarNodes + 1> E;
+        E[0] = 1.0;
+        for (int k = 0; k < kPlanarNodes; ++k) E[k + 1] = double(static_cast<int>(cum[k + 1] * perCount + 1.0));
+        E[kPlanarNodes] = n;
+        // Each panel's first two candidates, all panels at once (they depend on E only), clamped into the panel:
+        // lo and hi are the same products k h on both sides of a node, so the parameters never decrease.
+        alignas(16) std::array<double, kPlanarNodes> first, second;
         for (int k = 0; k < kPlanarNodes; ++k) {
-            const double hi = lo + h, s = slope[k], p = base[k] + dnext * s;
-            params[next] = std::clamp(p, lo, hi);
-            params[next + 1] = std::clamp(p + s, lo, hi);
-            const int end = static_cast<int>(ends[k]);
-            if (end - next > 2) [[unlikely]]
-                for (int i = next + 2; i < end; ++i) params[i] = std::clamp(base[k] + i * s, lo, hi);
-            next = end;
-            dnext = ends[k];
-            lo = hi;
+            const double lo = k * h, hi = (k + 1) * h, p = base[k] + E[k] * slope[k];
+            first[k] = std::clamp(p, lo, hi);
+            second[k] = std::clamp(p + slope[k], lo, hi);
+        }
+        // Then in order, so that a panel overwrites the candidates its predecessor did not own.
+        for (int k = 0; k < kPlanarNodes; ++k) {
+            const int i = static_cast<int>(E[k]), end = static_cast<int>(E[k + 1]);
+            params[i] = first[k];
+            params[i + 1] = second[k];
+            if (end - i > 2) [[unlikely]]
+                for (int j = i + 2; j < end; ++j) params[j] = std::clamp(base[k] + j * slope[k], k * h, (k + 1) * h);
         }
         params[0] = 0.0;
         params[n] = 1.0;
@@ -527,14 +532,14 @@ struct PlanarDensity {
 void evaluateColumns(const Cubic<V2>& B, const double* __restrict T, int n, double t0, double span,
                      double* __restrict X, double* __restrict Y, double* __restrict DX, double* __restrict DY,
                      double* __restrict Tm) {
-    const double ax = B.c0.x, bx = B.c1.x, cx = B.c2.x, dx = B.c3.x;
-    const double ay = B.c0.y, by = B.c1.y, cy = B.c2.y, dy = B.c3.y;
+    const double ax = B.c0.x, bx = B.c1.x, cx = B.c2.x, dx = B.c3.x, cx2 = 2.0 * cx, dx3 = 3.0 * dx;
+    const double ay = B.c0.y, by = B.c1.y, cy = B.c2.y, dy = B.c3.y, cy2 = 2.0 * cy, dy3 = 3.0 * dy;
     for (int i = 1; i < n; ++i) {
         const double t = T[i];
         X[i] = ((dx * t + cx) * t + bx) * t + ax;
         Y[i] = ((dy * t + cy) * t + by) * t + ay;
-        DX[i] = ((3.0 * t) * dx + 2.0 * cx) * t + bx;
-        DY[i] = ((3.0 * t) * dy + 2.0 * cy) * t + by;
+        DX[i] = (dx3 * t + cx2) * t + bx;
+        DY[i] = (dy3 * t + cy2) * t + by;
         Tm[i] = t0 + span * t;
     }
 }
