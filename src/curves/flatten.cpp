@@ -19,8 +19,14 @@
 // the fewest segments within tol number the integral of sqrt(|kappa| / (8 tol)) ds, which in the parameter is the
 // integral of sqrt(|B' x B''| / |B'|) dt / sqrt(8 tol) (Levien, "Flattening quadratic Beziers", 2019, places
 // vertices by the same integral, in closed form on approximating parabolas). For a cubic we sample this exact
-// density at 33 nodes and cut its integral into equal parts; on random cubics that lands within 7% of the optimum
-// with about 2% of the segments split by the proof.
+// density at a few dozen nodes and cut its integral into equal parts, aiming 12% below the tolerance; on random
+// cubics that lands at 1.15x the optimum, with 15% of the curves needing one split.
+//
+// Why it is fast (planar cubics, the common case: about 3x the time of uniform flattening with Wang's count, at
+// half its segments): the density in single precision, four nodes at a time, on the curve scaled to unit size; the
+// vertices placed panel by panel, two candidates each, with no search; then points, derivatives and the quick proof
+// of every segment in columns, in loops that vectorise (restrict parameters, 64-bit lanes throughout); the
+// vertices written in one go. Only a segment that fails takes the careful path.
 #include "curves/flatten.hpp"
 
 #include <algorithm>
@@ -122,8 +128,10 @@ double cubicChordBound(double a, double b) {
     return 3.0 * t * u * (u * a + t * b);
 }
 
-// 3 max |t (1-t) (1/2 - t)| = 1 / (4 sqrt 3), rounded up: the part of the chord bound that the skew a != b adds.
-constexpr double kSkewBound = 0.14434;
+// cubicChordBound(a, b) / max(a, b) is a maximum of functions linear in r = min / max, so convex in r: below its
+// chord from 4/9 (r = 0) to 3/4 (r = 1). Hence cubicChordBound(a, b) <= 4/9 max + 11/36 min (rounded up), exact at
+// both ends and up to 14% tighter than 3/8 (a + b) + |a - b| / (4 sqrt 3) (the triangle inequality) in between.
+constexpr double kChordBoundAtZero = 0.44444445, kChordBoundSlope = 0.30555556;
 
 // For a Bezier of degree d: the sum of its inner Bernstein weights, 1 - t^d - (1-t)^d, peaks at 1 - 2^(1-d).
 double innerWeightPeak(int d) { return d < 60 ? 1.0 - 1.0 / static_cast<double>(std::uint64_t{1} << (d - 1)) : 1.0; }
@@ -252,6 +260,18 @@ struct CubicFlattener {
             qa = qb;
             ea = eb;
         }
+    }
+
+    // [ta, tb] is known to fail: its two halves, each proven or split again.
+    void halve(double ta, const V& pa, const V& da, double tb, const V& pb, const V& db) {
+        const double tm = 0.5 * (ta + tb);
+        if (!(mapT(tm) > mapT(ta)) || !(mapT(tm) < mapT(tb))) {
+            emit(tb, pb);  // a split the caller's parameter cannot resolve: as the depth limit would
+            return;
+        }
+        const V pm = B.eval(tm), dm = B.deriv(tm);
+        segment(ta, pa, da, tm, pm, dm, 1);
+        segment(tm, pm, dm, tb, pb, db, 1);
     }
 
     void emit(double tb, const V& pb) {
@@ -545,7 +565,7 @@ void evaluateColumns(const Cubic<V2>& B, const double* __restrict T, int n, doub
 }
 
 // The quick proof of quickCubicProof for every segment [T[i], T[i+1]], with Q1 - pa = h3 da and Q2 - pa = c - h3 db
-// folded in, and max over t of 3t(1-t)((1-t)a + tb) <= 3/8 (a + b) + |a - b| / (4 sqrt 3) in place of its exact
+// folded in, and max over t of 3t(1-t)((1-t)a + tb) <= 4/9 max(a, b) + 11/36 min(a, b) in place of its exact
 // maximum. The caller's parameters Tm must increase strictly (so then do T: the mapping is monotone). ok[i] = 1
 // where it passes; returns how many fail. (The count is a second loop: with it inside, the first would not
 // vectorise.)
@@ -560,7 +580,7 @@ int quickProofColumns(const double* __restrict T, const double* __restrict X, co
         const double e1 = h3 * (dxa * cx + dya * cy), e2 = h3 * (dxb * cx + dyb * cy);
         const double x1 = h3 * (dxa * cy - dya * cx), x2 = h3 * (dxb * cy - dyb * cx);
         const double a = std::abs(x1), b = std::abs(x2);
-        const double bound = 0.375 * (a + b) + kSkewBound * std::abs(a - b);
+        const double bound = kChordBoundAtZero * std::max(a, b) + kChordBoundSlope * std::min(a, b);
         // The strict < also refuses a chord of length 0 (bound^2 >= 0).
         const bool pass = (Tm[i + 1] > Tm[i]) & (e1 >= 0.0) & (e1 <= L2) & (e2 >= 0.0) & (e2 <= L2) &
                           (bound * bound < tol2 * L2);
@@ -621,15 +641,6 @@ void flattenPlanarCubic(std::span<const Point> P, const Cubic<V2>& B, double tol
     X[0] = p0.x, Y[0] = p0.y, DX[0] = B.c1.x, DY[0] = B.c1.y, Tm[0] = t0;
     X[n] = p3.x, Y[n] = p3.y, DX[n] = d3.x, DY[n] = d3.y, Tm[n] = t1;
     int failed = quickProofColumns(T, X, Y, DX, DY, Tm, n, tol2, ok);
-    // The exact maximum, for the segments the quick bound could not pass.
-    for (int i = 0; i < n && failed > 0; ++i) {
-        if (ok[i] != 0.0 || !(Tm[i + 1] > Tm[i])) continue;
-        if (quickCubicProof(V2(X[i], Y[i]), V2(DX[i], DY[i]), V2(X[i + 1], Y[i + 1]), V2(DX[i + 1], DY[i + 1]),
-                            (T[i + 1] - T[i]) * (1.0 / 3.0), tol2)) {
-            ok[i] = 1.0;
-            --failed;
-        }
-    }
     // Vertices first..last (inclusive) in one go, ends of proven segments: built in place from the columns (a
     // resize would first fill them with zeros).
     auto writeRun = [&](int first, int last) {
@@ -640,7 +651,8 @@ void flattenPlanarCubic(std::span<const Point> P, const Cubic<V2>& B, double tol
         out.back().p = P[3];
         return;
     }
-    // Runs of proven segments are written whole; the segments that failed both proofs are split in between.
+    // Runs of proven segments are written whole. A segment the quick bound could not pass gets the exact one;
+    // failing that too, it is halved in between (and its halves proven, and split again if need be).
     int next = 1;  // the first vertex not yet written
     bool merged = false;
     for (int i = 0; i < n; ++i) {
@@ -649,9 +661,10 @@ void flattenPlanarCubic(std::span<const Point> P, const Cubic<V2>& B, double tol
             merged = true;  // vertices that the parameter cannot tell apart (rare): the sequential path merges them
             break;
         }
+        const V2 pa(X[i], Y[i]), da(DX[i], DY[i]), pb(X[i + 1], Y[i + 1]), db(DX[i + 1], DY[i + 1]);
+        if (quickCubicProof(pa, da, pb, db, (T[i + 1] - T[i]) * (1.0 / 3.0), tol2)) continue;
         writeRun(next, i);
-        slow.segment(T[i], V2(X[i], Y[i]), V2(DX[i], DY[i]), T[i + 1], V2(X[i + 1], Y[i + 1]), V2(DX[i + 1], DY[i + 1]),
-                     0);
+        slow.halve(T[i], pa, da, T[i + 1], pb, db);
         next = i + 2;
     }
     if (!merged) {
@@ -786,14 +799,19 @@ void flattenBezier(std::span<const Point> ctrl, double tol, double t0, double t1
         out.push_back({ctrl.back(), t1});
         return;
     }
-    if (ctrl.size() == 3 || ctrl.size() == 4) {
-        // A quadratic is the cubic with the elevated control points, exactly.
-        std::array<Point, 4> cubic;
-        if (ctrl.size() == 3)
-            cubic = {ctrl[0], ctrl[0] + (2.0 / 3.0) * (ctrl[1] - ctrl[0]), ctrl[2] + (2.0 / 3.0) * (ctrl[1] - ctrl[2]),
-                     ctrl[2]};
+    if (ctrl.size() == 4) {
+        // The common case, with no copy of the points.
+        if (allPlanar(ctrl))
+            flattenCubic<V2>(ctrl, tol, t0, t1, out);
         else
-            cubic = {ctrl[0], ctrl[1], ctrl[2], ctrl[3]};
+            flattenCubic<V3>(ctrl, tol, t0, t1, out);
+        out.back().p = ctrl.back();
+        return;
+    }
+    if (ctrl.size() == 3) {
+        // A quadratic is the cubic with the elevated control points, exactly.
+        const std::array<Point, 4> cubic{ctrl[0], ctrl[0] + (2.0 / 3.0) * (ctrl[1] - ctrl[0]),
+                                         ctrl[2] + (2.0 / 3.0) * (ctrl[1] - ctrl[2]), ctrl[2]};
         if (allPlanar(ctrl))
             flattenCubic<V2>(cubic, tol, t0, t1, out);
         else

@@ -119,7 +119,7 @@ TEST(Flatten, SeededRandomCubicsKeepTheTolerance) {
 }
 
 TEST(Flatten, SeededRandomCubicsAreWithinTwentyPercentOfTheOptimum) {
-    // Near-optimality as a count (not a timing): the bound is 1.2x; the method lands near 1.07x.
+    // Near-optimality as a count (not a timing): the bound is 1.2x; the method lands near 1.15x.
     std::mt19937 rng(5);
     double ours = 0, optimum = 0;
     std::vector<FlatVertex> out;
