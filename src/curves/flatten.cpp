@@ -265,8 +265,8 @@ struct CubicFlattener {
     // [ta, tb] is known to fail: its two halves, each proven or split again.
     void halve(double ta, const V& pa, const V& da, double tb, const V& pb, const V& db) {
         const double tm = 0.5 * (ta + tb);
-        if (!(mapT(tm) > mapT(ta)) || !(mapT(tm) < mapT(tb))) {
-            emit(tb, pb);  // a split the caller's parameter cannot resolve: as the depth limit would
+        if (segments >= kMaxSegments || !(mapT(tm) > mapT(ta)) || !(mapT(tm) < mapT(tb))) {
+            emit(tb, pb);  // over the cap, or a split the caller's parameter cannot resolve: as segment() would
             return;
         }
         const V pm = B.eval(tm), dm = B.deriv(tm);
