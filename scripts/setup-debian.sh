@@ -6,7 +6,7 @@ PACKAGES="build-essential cmake ninja-build pkg-config git
   nlohmann-json3-dev libpng-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcairo2-dev libagg-dev librsvg2-bin hyperfine
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev valgrind
   xvfb xdotool x11-apps imagemagick"
 SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Installs what is needed, builds splinelab, and runs the whole test suite: the tests (GUI ones under a private
-# Xvfb when there is no display), the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer, and
-# the document fuzzers for a bounded time. SPLINELAB_QUICK=1 runs the first part only.
+# Xvfb when there is no display), the curve core's tests under valgrind memcheck, the same tests built with
+# AddressSanitizer + UndefinedBehaviorSanitizer, and the document fuzzers for a bounded time. SPLINELAB_QUICK=1
+# runs the first part only.
 set -eu
 cd "$(dirname "$0")/.."
 sh scripts/setup-debian.sh
@@ -31,6 +32,11 @@ cmake --build "$BUILD" -j "$JOBS"
 ctest --test-dir "$BUILD" --output-on-failure -j 2 --timeout 600
 
 if [ "${SPLINELAB_QUICK:-0}" = 1 ]; then exit 0; fi
+
+echo "== valgrind memcheck of the curve core (a read of memory never written, which ASan does not see, once made"
+echo "   its vertices depend on the caller's stack)"
+# (All but the degree-60 robustness cases, which take minutes under valgrind; about a minute in all.)
+valgrind --error-exitcode=9 --quiet "$BUILD/tests/curves/curves_tests" --gtest_filter='-Robustness.*'
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and test ($BUILD-asan)"
 cmake -S . -B "$BUILD-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSPLINELAB_SANITIZE=ON -DSPLINELAB_BENCH=OFF
