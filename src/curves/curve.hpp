@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "curves/axis_map.hpp"
 #include "curves/flatten.hpp"
 #include "curves/point.hpp"
 
@@ -61,14 +62,6 @@ inline constexpr size_t kMaxPolynomialKnots = 64;     // degree 63: beyond, equi
                                                       // usefully (Lebesgue constant > 10^16)
 inline constexpr size_t kMaxBezierPoints = 1025;      // degree 1024: binomials stay finite
 inline constexpr int kMaxPolynomialBezierDegree = 20; // above it the Bezier form loses digits (see curve.cpp)
-
-// A per-axis affine map p -> p * scale + offset (world to pixels is one: scale (s, -s, 1)). Bezier curves
-// commute with affine maps, so flattening the mapped control points flattens the mapped curve.
-struct AxisMap {
-    Point scale{1.0, 1.0, 1.0};
-    Point offset{0.0, 0.0, 0.0};
-    Point apply(const Point& p) const { return p * scale + offset; }
-};
 
 // Flattening: every point of the curve lies within tol of the polyline segment that stands for it; vertices
 // are on the curve with their parameter; the ends and every joint (curveJoints) are vertices. Polynomials of

@@ -93,10 +93,7 @@ const Palette& paletteFor(Theme theme) {
 PixelPolyline flattenToPixels(const Curve& c, const ViewTransform& view, double tolPx) {
     PixelPolyline out;
     if (curveProblem(c)) return out;
-    // world -> pixel is per-axis affine: x * s + (W/2 - cx s), y * (-s) + (H/2 + cy s).
-    AxisMap map;
-    map.scale = Point(view.scale, -view.scale, 1.0);
-    map.offset = Point(view.size.x * 0.5 - view.center.x * view.scale, view.size.y * 0.5 + view.center.y * view.scale, 0.0);
+    const AxisMap map = view.toPixels();
     // What lies beyond the image (with a margin wider than any stroke) is not refined.
     const double margin = 64.0;
     const Box2 clip{{-margin, -margin}, {view.size.x + margin, view.size.y + margin}};

@@ -390,8 +390,7 @@ void StrokeCache::update(std::span<const Curve> curves, const ViewTransform& vie
         view_ = view;
         tolPx_ = tolPx;
         // world -> pixel is per-axis affine (flattenToPixels' map): x * s + (W/2 - cx s), y * (-s) + (H/2 + cy s).
-        map_.scale = Point(view.scale, -view.scale, 1.0);
-        map_.offset = Point(view.size.x * 0.5 - view.center.x * view.scale, view.size.y * 0.5 + view.center.y * view.scale, 0.0);
+        map_ = view.toPixels();
         clip_ = Box2{{-kCullMarginPx, -kCullMarginPx}, {view.size.x + kCullMarginPx, view.size.y + kCullMarginPx}};
         for (CurveStrokes& cs : curves_) {
             cs.scanAll = true;

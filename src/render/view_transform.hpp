@@ -7,6 +7,7 @@
 #include <glm/common.hpp>
 #include <glm/vec2.hpp>
 
+#include "curves/axis_map.hpp"
 #include "curves/point.hpp"
 
 namespace splinelab {
@@ -36,6 +37,10 @@ struct ViewTransform {
     glm::dvec2 worldToPixel(const Point& p) const { return worldToPixel(glm::dvec2(p.x, p.y)); }  // z ignored
     glm::dvec2 pixelToWorld(glm::dvec2 p) const {
         return {center.x + (p.x - size.x * 0.5) / scale, center.y - (p.y - size.y * 0.5) / scale};
+    }
+    // worldToPixel as a per-axis affine map, for flattening curves in pixels: x s + (W/2 - cx s), -y s + (H/2 + cy s).
+    AxisMap toPixels() const {
+        return AxisMap{Point(scale, -scale, 1.0), Point(size.x * 0.5 - center.x * scale, size.y * 0.5 + center.y * scale, 0.0)};
     }
     double pixelsToWorld(double px) const { return px / scale; }  // a length, e.g. a pick radius
     double worldToPixels(double w) const { return w * scale; }

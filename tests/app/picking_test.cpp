@@ -2,6 +2,12 @@
 // and the nearest place on a curve.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include <glm/geometric.hpp>
+
 #include "app/editor/curve_edits.hpp"
 #include "app/editor/picking.hpp"
 #include "editor_test_support.hpp"
@@ -90,6 +96,57 @@ TEST(PickCurve, NearestPlaceOnTheTrueCurve) {
     ASSERT_TRUE(h);
     EXPECT_NEAR(h->t, t, 1e-6);
     EXPECT_NEAR(h->distancePx, 2, 1e-6);
+}
+
+
+// The nearest distance in pixels from the whole curve, flattened in world units 250 times finer than pickCurve
+// does and with nothing left out (every point of the curve within 0.001 px of this polyline).
+double denseDistancePx(const Curve& c, const ViewTransform& view, glm::dvec2 pixel) {
+    const std::vector<FlatVertex> poly = flattenCurve(c, view.pixelsToWorld(1e-3));
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i + 1 < poly.size(); ++i) {
+        const glm::dvec2 a = view.worldToPixel(poly[i].p), b = view.worldToPixel(poly[i + 1].p), ab = b - a;
+        const double l2 = glm::dot(ab, ab);
+        const double s = l2 > 0 ? std::clamp(glm::dot(pixel - a, ab) / l2, 0.0, 1.0) : 0.0;
+        best = std::min(best, glm::length(a + s * ab - pixel));
+    }
+    return best;
+}
+
+TEST(PickCurve, LongCurvesInAnyViewAgreeWithADenseSearch) {
+    // pickCurve refines only the pieces near the pixel; what it finds must be what a search of the whole curve
+    // finds, zoomed in or out, near the curve or off it, on Hermite and bezier-spline chains.
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0, 1), off(-12, 12);
+    int hits = 0, misses = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+        std::vector<Point> pts;
+        Point p(500, 300, 0);
+        const int count = trial % 2 ? 301 : 200;
+        for (int i = 0; i < count; ++i) {
+            p += Point(60 * (u(rng) - 0.5), 60 * (u(rng) - 0.5), 0);
+            pts.push_back(p);
+        }
+        const Curve c = makeCurve(trial % 2 ? CurveKind::BezierSpline : CurveKind::Hermite, pts);
+        ASSERT_FALSE(curveProblem(c));
+        const ViewTransform fitted = ViewTransform::fit(Box2{{-500, -700}, {1500, 1300}}, {1600, 1000});
+        const double t = u(rng) * (curveDomain(c).t1 - curveDomain(c).t0) + curveDomain(c).t0;
+        const ViewTransform view = fitted.zoomedAbout(fitted.worldToPixel(curveEval(c, t)), 1 + 60 * u(rng));
+        const glm::dvec2 pixel = view.worldToPixel(curveEval(c, t)) + glm::dvec2(off(rng), off(rng));
+        const double ref = denseDistancePx(c, view, pixel);
+        const auto hit = pickCurve(std::vector<Curve>{c}, view, pixel, 8);
+        if (ref < 8 - 0.01) {
+            ASSERT_TRUE(hit) << "trial " << trial << ": " << ref << " px away";
+            EXPECT_NEAR(hit->distancePx, ref, 0.002) << "trial " << trial;  // the reference is within 0.001 px
+            EXPECT_NEAR(glm::length(view.worldToPixel(hit->position) - pixel), hit->distancePx, 1e-9);
+            ++hits;
+        } else if (ref > 8 + 0.01) {
+            EXPECT_FALSE(hit) << "trial " << trial << ": " << ref << " px away";
+            ++misses;
+        }
+    }
+    EXPECT_GT(hits, 10);  // both outcomes were exercised
+    EXPECT_GT(misses, 5);
 }
 
 }  // namespace

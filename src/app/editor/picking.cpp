@@ -1,5 +1,5 @@
-// Picking by distance in pixel space: linear scans today; issue 5's spatial index replaces the scans behind
-// the same two functions.
+// Picking by distance in pixel space: pickPoint is the linear scan that PointIndex (point_index.*) answers
+// with a spatial index and is checked against; pickCurve flattens only what is near the pixel.
 #include "app/editor/picking.hpp"
 
 #include <algorithm>
@@ -70,42 +70,57 @@ double segmentDistance2(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b, double& along)
 std::optional<CurveHit> nearestOnCurve(const Curve& c, int ci, const ViewTransform& view, glm::dvec2 pixel,
                                        double radiusPx) {
     if (c.hidden || curveProblem(c)) return std::nullopt;
-    const std::vector<FlatVertex> poly = flattenCurve(c, view.pixelsToWorld(0.25));
+    // Flattened in pixels, and refined only near the pixel: a piece whose control points all lie beyond one side
+    // of the pick square is a chord (farther than the radius, as the piece is), so a long curve costs a chord per
+    // piece rather than its whole flattening at the screen's tolerance.
+    const double reach = radiusPx + 1.0;
+    const Box2 near{{pixel.x - reach, pixel.y - reach}, {pixel.x + reach, pixel.y + reach}};
+    const std::vector<FlatVertex> poly = flattenCurveMapped(c, 0.25, view.toPixels(), near);
     if (poly.size() < 2) return std::nullopt;
-    double bestD2 = std::numeric_limits<double>::infinity(), bestT = poly.front().t;
-    size_t bestSeg = 0;
+    std::vector<double> segD2(poly.size() - 1);
+    double bestD2 = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i + 1 < poly.size(); ++i) {
         double along = 0;
-        const double d2 = segmentDistance2(pixel, view.worldToPixel(poly[i].p), view.worldToPixel(poly[i + 1].p), along);
-        if (d2 < bestD2) {
-            bestD2 = d2;
-            bestSeg = i;
-            bestT = poly[i].t + along * (poly[i + 1].t - poly[i].t);
-        }
+        segD2[i] = segmentDistance2(pixel, glm::dvec2(poly[i].p.x, poly[i].p.y), glm::dvec2(poly[i + 1].p.x, poly[i + 1].p.y),
+                                    along);
+        bestD2 = std::min(bestD2, segD2[i]);
     }
-    // Refine on the true curve by golden-section search within the segment's parameter interval
-    // (the distance is unimodal there at the flattening's tolerance).
-    double lo = poly[bestSeg].t, hi = poly[bestSeg + 1].t;
+    // The curve is within 0.25 px of its polyline, so the nearest point of the curve lies on a piece whose segment
+    // is within 0.5 px of the nearest segment: each such piece is searched on the true curve, by golden section
+    // within its parameter interval (the distance is unimodal there at that tolerance), and the best wins.
+    const double bestD = std::sqrt(bestD2);
+    if (!(bestD <= radiusPx + 0.5)) return std::nullopt;
+    const double candidateD2 = (bestD + 0.5) * (bestD + 0.5);
     auto dist2At = [&](double t) {
         const glm::dvec2 d = view.worldToPixel(curveEval(c, t)) - pixel;
         return glm::dot(d, d);
     };
     const double phi = (std::sqrt(5.0) - 1) / 2;
-    double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
-    double f1 = dist2At(x1), f2 = dist2At(x2);
     const double span = std::max(1.0, curveDomain(c).t1 - curveDomain(c).t0);
-    for (int it = 0; it < 200 && hi - lo > 1e-13 * span; ++it) {
-        if (f1 < f2) {
-            hi = x2, x2 = x1, f2 = f1;
-            x1 = hi - phi * (hi - lo), f1 = dist2At(x1);
-        } else {
-            lo = x1, x1 = x2, f1 = f2;
-            x2 = lo + phi * (hi - lo), f2 = dist2At(x2);
+    double t = poly.front().t, tD2 = std::numeric_limits<double>::infinity();
+    auto offer = [&](double ct) {
+        const double d2 = dist2At(ct);
+        if (d2 < tD2) tD2 = d2, t = ct;
+    };
+    for (size_t i = 0; i + 1 < poly.size(); ++i) {
+        if (!(segD2[i] <= candidateD2)) continue;
+        double lo = poly[i].t, hi = poly[i + 1].t;
+        offer(lo);
+        offer(hi);
+        double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
+        double f1 = dist2At(x1), f2 = dist2At(x2);
+        for (int it = 0; it < 200 && hi - lo > 1e-13 * span; ++it) {
+            if (f1 < f2) {
+                hi = x2, x2 = x1, f2 = f1;
+                x1 = hi - phi * (hi - lo), f1 = dist2At(x1);
+            } else {
+                lo = x1, x1 = x2, f1 = f2;
+                x2 = lo + phi * (hi - lo), f2 = dist2At(x2);
+            }
         }
+        offer(0.5 * (lo + hi));
     }
-    const double refined = 0.5 * (lo + hi);
-    const double t = dist2At(refined) <= dist2At(bestT) ? refined : bestT;
-    const double d = std::sqrt(dist2At(t));
+    const double d = std::sqrt(tD2);
     if (d > radiusPx) return std::nullopt;
     return CurveHit{ci, t, d, curveEval(c, t)};
 }
