@@ -374,6 +374,19 @@ void flattenPolynomialSampled(const Curve& c, double tol, const AxisMap& map, co
 
 }  // namespace
 
+size_t chainPatchCount(const Curve& c) {
+    const size_t n = c.points.size();
+    if (c.kind == CurveKind::BezierSpline) return n >= 4 ? (n - 1) / 3 : 0;
+    if (c.kind == CurveKind::Hermite) return static_cast<size_t>(hermitePatchCount(static_cast<int>(n), c.closed));
+    return 0;
+}
+
+std::array<Point, 4> chainPatch(const Curve& c, size_t i) {
+    if (c.kind == CurveKind::BezierSpline) return {c.points[3 * i], c.points[3 * i + 1], c.points[3 * i + 2], c.points[3 * i + 3]};
+    const size_t a = i, b = (i + 1) % c.points.size();
+    return {c.points[a], c.points[a] + tangentAt(c, a) / 3.0, c.points[b] - tangentAt(c, b) / 3.0, c.points[b]};
+}
+
 std::vector<FlatVertex> flattenCurveMapped(const Curve& c, double tol, const AxisMap& map,
                                            const std::optional<Box2>& clip) {
     std::vector<FlatVertex> out;
@@ -386,20 +399,13 @@ std::vector<FlatVertex> flattenCurveMapped(const Curve& c, double tol, const Axi
     // need no million piece vectors.
     const bool chain = c.kind == CurveKind::BezierSpline || c.kind == CurveKind::Hermite;
     const std::vector<BezierPiece> pieces = chain ? std::vector<BezierPiece>{} : curveBezierPieces(c);
-    const size_t n = c.points.size();
-    const size_t count = !chain ? pieces.size()
-                         : c.kind == CurveKind::BezierSpline ? (n - 1) / 3
-                                                             : static_cast<size_t>(hermitePatchCount(static_cast<int>(n), c.closed));
+    const size_t count = chain ? chainPatchCount(c) : pieces.size();
     std::vector<Point> ctrl;
     for (size_t i = 0; i < count; ++i) {
         ctrl.clear();
         double t0 = static_cast<double>(i), t1 = static_cast<double>(i + 1);
-        if (c.kind == CurveKind::BezierSpline) {
-            for (size_t k = 0; k < 4; ++k) ctrl.push_back(map.apply(c.points[3 * i + k]));
-        } else if (c.kind == CurveKind::Hermite) {
-            const size_t a = i, b = (i + 1) % n;
-            ctrl = {map.apply(c.points[a]), map.apply(c.points[a] + tangentAt(c, a) / 3.0),
-                    map.apply(c.points[b] - tangentAt(c, b) / 3.0), map.apply(c.points[b])};
+        if (chain) {
+            for (const Point& p : chainPatch(c, i)) ctrl.push_back(map.apply(p));
         } else {
             for (const Point& p : pieces[i].ctrl) ctrl.push_back(map.apply(p));
             t0 = pieces[i].t0;

@@ -2,6 +2,7 @@
 // give its exact Bezier form, and convert to another kind.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
@@ -54,6 +55,10 @@ struct BezierPiece {
     double t0 = 0, t1 = 1;
 };
 std::vector<BezierPiece> curveBezierPieces(const Curve& c);
+// Chains of cubics (bezier-spline, Hermite) patch by patch in O(1) each, with no vector of pieces: the number of
+// patches (0 for other kinds) and patch i's four control points, for t in [i, i + 1].
+size_t chainPatchCount(const Curve& c);
+std::array<Point, 4> chainPatch(const Curve& c, size_t i);
 
 std::vector<FlatVertex> sampleCurve(const Curve& c, int n);  // n >= 2 evenly spaced parameters, ends included
 

@@ -3,6 +3,7 @@
 #include "app/editor/picking.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -70,20 +71,39 @@ double segmentDistance2(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b, double& along)
 std::optional<CurveHit> nearestOnCurve(const Curve& c, int ci, const ViewTransform& view, glm::dvec2 pixel,
                                        double radiusPx) {
     if (c.hidden || curveProblem(c)) return std::nullopt;
-    // Flattened in pixels, and refined only near the pixel: a piece whose control points all lie beyond one side
-    // of the pick square is a chord (farther than the radius, as the piece is), so a long curve costs a chord per
-    // piece rather than its whole flattening at the screen's tolerance.
+    // Flattened in pixels, and only near the pixel: a piece whose control points all lie beyond one side of the pick
+    // square is farther than the radius, as all of it is. A chain is walked patch by patch, so that a long curve
+    // costs a hull test per patch, not its whole flattening at the screen's tolerance.
+    const AxisMap map = view.toPixels();
     const double reach = radiusPx + 1.0;
     const Box2 near{{pixel.x - reach, pixel.y - reach}, {pixel.x + reach, pixel.y + reach}};
-    const std::vector<FlatVertex> poly = flattenCurveMapped(c, 0.25, view.toPixels(), near);
-    if (poly.size() < 2) return std::nullopt;
-    std::vector<double> segD2(poly.size() - 1);
+    struct Segment {
+        double ta, tb, d2;
+    };
+    std::vector<Segment> segs;
     double bestD2 = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i + 1 < poly.size(); ++i) {
-        double along = 0;
-        segD2[i] = segmentDistance2(pixel, glm::dvec2(poly[i].p.x, poly[i].p.y), glm::dvec2(poly[i + 1].p.x, poly[i + 1].p.y),
-                                    along);
-        bestD2 = std::min(bestD2, segD2[i]);
+    auto addPolyline = [&](const std::vector<FlatVertex>& poly) {
+        for (size_t i = 0; i + 1 < poly.size(); ++i) {
+            double along = 0;
+            const double d2 = segmentDistance2(pixel, glm::dvec2(poly[i].p.x, poly[i].p.y),
+                                               glm::dvec2(poly[i + 1].p.x, poly[i + 1].p.y), along);
+            segs.push_back({poly[i].t, poly[i + 1].t, d2});
+            bestD2 = std::min(bestD2, d2);
+        }
+    };
+    if (const size_t count = chainPatchCount(c)) {
+        std::vector<FlatVertex> local;
+        std::array<Point, 4> ctrl;
+        for (size_t i = 0; i < count; ++i) {
+            const std::array<Point, 4> P = chainPatch(c, i);
+            for (size_t k = 0; k < 4; ++k) ctrl[k] = map.apply(P[k]);
+            if (allBeyondOneSide(ctrl, near)) continue;
+            local.clear();
+            flattenBezier(ctrl, 0.25, static_cast<double>(i), static_cast<double>(i + 1), local, true);
+            addPolyline(local);
+        }
+    } else {
+        addPolyline(flattenCurveMapped(c, 0.25, map, near));
     }
     // The curve is within 0.25 px of its polyline, so the nearest point of the curve lies on a piece whose segment
     // is within 0.5 px of the nearest segment: each such piece is searched on the true curve, by golden section
@@ -97,14 +117,14 @@ std::optional<CurveHit> nearestOnCurve(const Curve& c, int ci, const ViewTransfo
     };
     const double phi = (std::sqrt(5.0) - 1) / 2;
     const double span = std::max(1.0, curveDomain(c).t1 - curveDomain(c).t0);
-    double t = poly.front().t, tD2 = std::numeric_limits<double>::infinity();
+    double t = 0.0, tD2 = std::numeric_limits<double>::infinity();
     auto offer = [&](double ct) {
         const double d2 = dist2At(ct);
         if (d2 < tD2) tD2 = d2, t = ct;
     };
-    for (size_t i = 0; i + 1 < poly.size(); ++i) {
-        if (!(segD2[i] <= candidateD2)) continue;
-        double lo = poly[i].t, hi = poly[i + 1].t;
+    for (const Segment& sg : segs) {
+        if (!(sg.d2 <= candidateD2)) continue;
+        double lo = sg.ta, hi = sg.tb;
         offer(lo);
         offer(hi);
         double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
