@@ -8,6 +8,7 @@
 //                 Renderer::draw with the editor's edits (per-patch upload, markers and grid culled to the view)
 //                 and glFinish. Zoomed view only: a fitted view of 10^6 points rasterises 10^6 markers.
 //   Pick          PointIndex::pick at pixels on and near points, and PickScan, pickPoint's linear scan, for scale.
+//   PickCurve     pickCurve at the same pixels: a click off the points.
 // Run: see docs/editing-at-scale.md (the table there comes from one run of this program).
 #include <benchmark/benchmark.h>
 
@@ -18,6 +19,7 @@
 #include <random>
 
 #include "app/editor/editor_state.hpp"
+#include "app/editor/picking.hpp"
 #include "platform/offscreen_context.hpp"
 #include "render/renderer.hpp"
 #include "render/stroke_cache.hpp"
@@ -218,6 +220,22 @@ void BM_PickScan(benchmark::State& st) {
     st.counters["points"] = f.points;
 }
 
+// pickCurve, a click off the points (select a curve, double-click to insert): at the same pixels as Pick.
+void BM_PickCurve(benchmark::State& st) {
+    Fixture& f = fixture(static_cast<Kind>(st.range(0)), static_cast<int>(st.range(1)));
+    setView(f, static_cast<ViewKind>(st.range(2)));
+    const EditorState& s = f.state;
+    const std::vector<glm::dvec2> pixels = pickPixels(s);
+    size_t k = 0, hits = 0;
+    for (auto _ : st) {
+        const auto r = pickCurve(s.doc.curves, s.view, pixels[k++ & 1023], s.pick.radiusPx, 0);
+        hits += r.has_value();
+        benchmark::DoNotOptimize(r);
+    }
+    st.counters["hit rate"] = static_cast<double>(hits) / std::max<size_t>(k, 1);
+    st.counters["points"] = f.points;
+}
+
 // Registered document by document, so each document is built once.
 void registerAll() {
     struct Doc {
@@ -233,6 +251,8 @@ void registerAll() {
             benchmark::RegisterBenchmark(("DragStep/" + std::string(name) + "/" + view).c_str(), BM_DragStep)
                 ->Args({d.kind, d.points, v})->Unit(benchmark::kMicrosecond);
             benchmark::RegisterBenchmark(("Pick/" + std::string(name) + "/" + view).c_str(), BM_Pick)
+                ->Args({d.kind, d.points, v})->Unit(benchmark::kMicrosecond);
+            benchmark::RegisterBenchmark(("PickCurve/" + std::string(name) + "/" + view).c_str(), BM_PickCurve)
                 ->Args({d.kind, d.points, v})->Unit(benchmark::kMicrosecond);
         }
         benchmark::RegisterBenchmark(("DragFrame/" + std::string(name) + "/zoomed").c_str(), BM_DragFrame)

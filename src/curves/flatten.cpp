@@ -179,9 +179,10 @@ double segmentBoundSq(const V& a, const V& b, const V* inner, int nInner, int de
 constexpr int kMaxSegments = 1 << 20;  // per Bezier piece: beyond it the tolerance is given up, never memory
 constexpr int kMaxRefineDepth = 60;    // parameter intervals shrink by >= 2 per level; 2^-60 is below any double gap
 
-// Placement targets a deviation slightly below tol so that few segments fail their proof and get split.
+// Placement targets a deviation 12% below tol: on random planar cubics 1.145x the optimum, with 15% of the curves
+// needing one split (1.03 gave 1.067x, but twice as many splits, which cost more than the segments saved).
 constexpr double kDensityMargin = 1.12;
-constexpr int kCubicNodes = 32;  // density nodes on a cubic: 32 keeps the split segments near 2% on random cubics
+constexpr int kCubicNodes = 32;  // density nodes on a 3D cubic (the planar path has its own count)
 constexpr int kPlanarNodes = 24;  // the same for the planar fast path, where a cheaper placement admits fewer
 
 // =========================================================================================================
