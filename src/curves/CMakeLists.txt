@@ -6,6 +6,10 @@ add_library(splinelab_curves STATIC
   interpolate.cpp
   flatten.cpp
   curve.cpp
+  bernstein_poly.cpp
+  pieced_curve.cpp
+  arc_length.cpp
+  measure.cpp
 )
 target_include_directories(splinelab_curves PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(splinelab_curves PUBLIC glm::glm)

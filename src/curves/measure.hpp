@@ -1,0 +1,76 @@
+// What a curve measures: arc length (and its inverse), the tight bounding box, extrema, inflections, the
+// continuity of its joints and its largest curvature, for every kind through its exact Bezier pieces.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "curves/arc_length.hpp"
+#include "curves/curve.hpp"
+#include "curves/pieced_curve.hpp"
+#include "curves/point.hpp"
+
+namespace splinelab {
+
+struct Bounds3 {
+    Point min{0.0}, max{0.0};
+};
+// The tight axis-aligned box of the curve itself: its ends, every piece's ends and the roots of each coordinate's
+// derivative. 2D curves have z = 0.
+Bounds3 curveBounds(const PiecedCurve& pc);
+
+struct Extremum {
+    double t;
+    int axis;    // 0 x, 1 y, 2 z
+    Point point;
+};
+// Local extrema of one coordinate strictly inside the domain: a root of its derivative where the sign changes, or a
+// piece boundary where the one-sided derivatives have opposite signs. Sorted by t, then axis.
+std::vector<Extremum> curveExtrema(const PiecedCurve& pc);
+
+struct Inflection {
+    double t;
+    Point point;
+};
+// 2D only (empty in 3D): where the signed curvature changes sign, from the sign of C' x C'' (for a rational piece
+// the determinant of the homogeneous point and its two derivatives, of the same sign). A piece whose C' x C'' is
+// zero up to rounding (straight) has none.
+std::vector<Inflection> curveInflections(const PiecedCurve& pc);
+
+// Continuity of a joint: parametric C0..C2 (one-sided derivatives in t agree up to order k to kJointRelTol of the
+// curve's bounding-box diagonal) and geometric G0..G2 (unit tangents agree to kJointRelTol; for G2 the curvature
+// vectors too, to kJointRelTol of the larger). -1 when even the positions differ.
+inline constexpr double kJointRelTol = 1e-9;
+struct JointContinuity {
+    double t;
+    Point point;
+    int parametric;  // 0, 1, 2 (C2 is the top class)
+    int geometric;   // 0, 1, 2
+};
+// Every interior joint of a jointed curve in order, and for a closed curve its closing knot first, at the start of
+// the domain.
+std::vector<JointContinuity> curveJointContinuity(const PiecedCurve& pc);
+
+struct CurvatureMax {
+    double curvature;  // max |curvature| over the domain (one-sided limits at joints)
+    double t;
+};
+// nullopt at a cusp (the speed vanishes somewhere: the curvature is unbounded there). Candidates: the pieces'
+// ends, the speed's stationary points, and the local maxima of 16 (or 4 x degree) + 1 samples per piece, each refined by golden
+// section between its neighbouring samples.
+std::optional<CurvatureMax> curveMaxCurvature(const PiecedCurve& pc);
+
+// Everything at once, as `splinelab measure` reports it.
+struct CurveMeasurements {
+    Domain domain;
+    double length = 0;
+    Bounds3 bounds;
+    std::vector<Extremum> extrema;
+    std::vector<Inflection> inflections;
+    std::vector<JointContinuity> joints;
+    std::optional<CurvatureMax> curvature;
+};
+CurveMeasurements measureCurve(const Curve& c);
+
+}  // namespace splinelab

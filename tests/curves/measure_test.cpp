@@ -1,0 +1,397 @@
+// Measurements against independent computations: closed-form lengths, dense sums, analytic roots, designed joints.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "curves/bernstein_poly.hpp"
+#include "curves/bezier.hpp"
+#include "curves/curve.hpp"
+#include "curves/measure.hpp"
+#include "test_support.hpp"
+
+using namespace splinelab;
+using splinelab::test::dist;
+using splinelab::test::makeCurve;
+
+namespace {
+
+// Power form a_0 + a_1 mu + ... to Bernstein form: b_i = sum_{j <= i} C(i,j) / C(n,j) a_j (written here from the
+// change of basis, not from the library).
+std::vector<double> powerToBernstein(const std::vector<double>& a) {
+    const int n = static_cast<int>(a.size()) - 1;
+    auto C = [](int nn, int k) {
+        double r = 1;
+        for (int j = 1; j <= k; ++j) r = r * (nn - k + j) / j;
+        return r;
+    };
+    std::vector<double> b(a.size(), 0.0);
+    for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= i; ++j) b[static_cast<size_t>(i)] += C(i, j) / C(n, j) * a[static_cast<size_t>(j)];
+    return b;
+}
+
+std::vector<double> polyFromRoots(const std::vector<double>& roots) {
+    std::vector<double> p{1.0};
+    for (double r : roots) {
+        std::vector<double> q(p.size() + 1, 0.0);
+        for (size_t i = 0; i < p.size(); ++i) {
+            q[i + 1] += p[i];
+            q[i] -= r * p[i];
+        }
+        p = q;
+    }
+    return p;
+}
+
+// The polyline through 2^k + 1 evenly spaced parameters, Richardson-extrapolated from k - 1 to k (error O(h^4)).
+double denseLength(const Curve& c, double t0, double t1, int k = 18) {
+    auto poly = [&](int n) {
+        long double s = 0;
+        Point prev = curveEval(c, t0);
+        for (int i = 1; i <= n; ++i) {
+            const Point p = curveEval(c, t0 + (t1 - t0) * i / n);
+            s += dist(prev, p);
+            prev = p;
+        }
+        return s;
+    };
+    const long double coarse = poly(1 << (k - 1)), fine = poly(1 << k);
+    return static_cast<double>((4 * fine - coarse) / 3);
+}
+
+double diag(const Bounds3& b) { return dist(b.min, b.max); }
+
+std::vector<Curve> everyKind() {
+    Curve closed = makeCurve(CurveKind::Hermite, {Point(0, 0, 0), Point(200, 40, 0), Point(260, 220, 0), Point(40, 180, 0)});
+    closed.closed = true;
+    return {
+        makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(100, 200, 0), Point(300, 250, 0), Point(400, 0, 0), Point(500, 90, 0)}),
+        makeCurve(CurveKind::BezierSpline, {Point(0, 0, 0), Point(50, 100, 0), Point(100, 100, 0), Point(150, 0, 0),
+                                            Point(200, -100, 0), Point(250, -30, 0), Point(300, 0, 0)}),
+        makeCurve(CurveKind::Hermite, {Point(0, 0, 0), Point(100, 150, 0), Point(250, 100, 0), Point(300, 0, 0)}),
+        closed,
+        makeCurve(CurveKind::Quadratic, {Point(0, 0, 0), Point(150, 200, 0), Point(300, 50, 0)}),
+        makeCurve(CurveKind::Parabola, {Point(40, 10, 0), Point(-20, 80, 0), Point(100, -30, 0)}),
+        makeCurve(CurveKind::Polynomial, {Point(0, 0, 0), Point(80, 120, 0), Point(160, -40, 0), Point(240, 90, 0), Point(320, 0, 0)}),
+        makeCurve(CurveKind::Quadratic, {Point(0, 0, 5), Point(150, 200, -20), Point(300, 50, 30)}, 3),
+        makeCurve(CurveKind::Hermite, {Point(0, 0, 0), Point(10, 15, 5), Point(25, 10, -5), Point(5, -10, 20)}, 3),
+    };
+}
+
+MeasurePiece quarterCircle(double R, int quadrant) {
+    const double w = std::sqrt(0.5);
+    const Point a(R, 0, 0), b(R, R, 0), c(0, R, 0);
+    auto rot = [&](const Point& p) {
+        Point q = p;
+        for (int k = 0; k < quadrant; ++k) q = Point(-q.y, q.x, 0);
+        return q;
+    };
+    return {{rot(a), rot(b), rot(c)}, {1.0, w, 1.0}, double(quadrant), double(quadrant + 1)};
+}
+
+}  // namespace
+
+TEST(BernsteinRoots, FindsDesignedRootsOfEveryMultiplicityThatChangesSign) {
+    const std::vector<double> simple = powerToBernstein(polyFromRoots({0.2, 0.5, 0.7, 0.9, 1.7}));
+    const std::vector<double> r = bernsteinRoots(simple);
+    ASSERT_EQ(r.size(), 4u);
+    EXPECT_NEAR(r[0], 0.2, 1e-13);
+    EXPECT_NEAR(r[1], 0.5, 1e-13);
+    EXPECT_NEAR(r[2], 0.7, 1e-13);
+    EXPECT_NEAR(r[3], 0.9, 1e-13);
+    // A triple root changes sign: it is found (to the cube root of rounding).
+    const std::vector<double> triple = bernsteinRoots(powerToBernstein(polyFromRoots({0.4, 0.4, 0.4, 0.8})));
+    ASSERT_GE(triple.size(), 2u);
+    EXPECT_NEAR(triple.front(), 0.4, 1e-5);
+    EXPECT_NEAR(triple.back(), 0.8, 1e-12);
+    // Quadratics in closed form, both roots and a root at an end.
+    const std::vector<double> q = bernsteinRoots(powerToBernstein(polyFromRoots({0.25, 0.75})));
+    ASSERT_EQ(q.size(), 2u);
+    EXPECT_NEAR(q[0], 0.25, 1e-15);
+    EXPECT_NEAR(q[1], 0.75, 1e-15);
+    EXPECT_EQ(bernsteinRoots(powerToBernstein(polyFromRoots({0.0, 3.0, 4.0}))).front(), 0.0);
+    EXPECT_TRUE(bernsteinRoots(std::vector<double>{0, 0, 0, 0}).empty());
+    EXPECT_TRUE(bernsteinRoots(std::vector<double>{1, 2, -0.1, 3}).size() % 2 == 0);  // only pairs, if any
+}
+
+TEST(BernsteinPoly, ProductAndDifferenceAgreeWithPointwiseValues) {
+    const std::vector<double> a{1, -2, 3}, b{0.5, 4, -1, 2};
+    const BernsteinPoly p = bernsteinProduct(a, b), d = bernsteinDifference(a, b);
+    for (double mu : {0.0, 0.13, 0.5, 0.77, 1.0}) {
+        EXPECT_NEAR(bernsteinValue(p, mu), bernsteinValue(a, mu) * bernsteinValue(b, mu), 1e-14);
+        EXPECT_NEAR(bernsteinValue(d, mu), bernsteinValue(a, mu) - bernsteinValue(b, mu), 1e-14);
+    }
+}
+
+TEST(ArcLength, StraightCubicsHaveTheirChordSumAsLength) {
+    // Control points on a line at fractions 0, 0.1, 0.7, 1: monotone along it, so the length is the chord, 500.
+    const Point A(0, 0, 0), B(300, 400, 0);
+    auto along = [&](double f) { return A + f * (B - A); };
+    EXPECT_NEAR(curveLength(makeCurve(CurveKind::Bezier, {along(0), along(0.1), along(0.7), along(1)})), 500.0, 500 * 1e-12);
+    // Fractions 0, 1.5, -0.5, 1: it runs past both ends and back. s(mu) = the Bernstein sum; its turning points are
+    // the roots of s'(mu) = 3 [1.5 (1-mu)^2 - 4 mu (1-mu) + 1.5 mu^2] = 3 (7 mu^2 - 7 mu + 1.5), solved here.
+    const double a = 7.0, b = -7.0, c = 1.5, disc = std::sqrt(b * b - 4 * a * c);
+    const double r1 = (-b - disc) / (2 * a), r2 = (-b + disc) / (2 * a);
+    auto s = [](double mu) {
+        const double u = 1 - mu;
+        return 3 * u * u * mu * 1.5 + 3 * u * mu * mu * (-0.5) + mu * mu * mu;
+    };
+    const double expected = 500.0 * (std::abs(s(r1)) + std::abs(s(r2) - s(r1)) + std::abs(1.0 - s(r2)));
+    const double got = curveLength(makeCurve(CurveKind::Bezier, {along(0), along(1.5), along(-0.5), along(1)}));
+    EXPECT_NEAR(got, expected, expected * 1e-9);  // two cusps in t: the kink of |C'| is where the bound is absolute
+}
+
+TEST(ArcLength, QuadraticBezierMatchesItsClosedForm) {
+    for (const auto& P : std::vector<std::array<Point, 3>>{{Point(0, 0, 0), Point(100, 200, 0), Point(300, 50, 0)},
+                                                            {Point(0, 0, 0), Point(1000, 1, 0), Point(0, 2, 0)},
+                                                            {Point(-5, 3, 1), Point(7, -2, 4), Point(1, 9, -6)}}) {
+        // |B'(t)|^2 = A t^2 + B t + C with a = P0 - 2P1 + P2, b = 2 (P1 - P0): A = 4 a.a, B = 4 a.b, C = b.b.
+        const Point av = P[0] - 2.0 * P[1] + P[2], bv = 2.0 * (P[1] - P[0]);
+        const long double A = 4 * glm::dot(av, av), B = 4 * glm::dot(av, bv), C = glm::dot(bv, bv);
+        auto F = [&](long double t) {
+            const long double q = std::sqrt(A * t * t + B * t + C);
+            return (2 * A * t + B) * q / (4 * A) +
+                   (4 * A * C - B * B) / (8 * A * std::sqrt(A)) * std::log(2 * std::sqrt(A) * q + 2 * A * t + B);
+        };
+        const double expected = static_cast<double>(F(1) - F(0));
+        const Curve c = makeCurve(CurveKind::Bezier, {P[0], P[1], P[2]}, 3);
+        EXPECT_NEAR(curveLength(c), expected, expected * 1e-9);
+    }
+}
+
+TEST(ArcLength, ParabolaMatchesItsClosedForm) {
+    // y = x^2 through (-1, 1), (0, 0), (2, 4): length = [u sqrt(1 + u^2) + asinh u] / 4 with u = 2x.
+    const Curve c = makeCurve(CurveKind::Parabola, {Point(-1, 1, 0), Point(0, 0, 0), Point(2, 4, 0)});
+    auto F = [](double x) { const double u = 2 * x; return (u * std::sqrt(1 + u * u) + std::asinh(u)) / 4; };
+    EXPECT_NEAR(curveLength(c), F(2) - F(-1), (F(2) - F(-1)) * 1e-12);
+}
+
+TEST(ArcLength, EveryKindAgreesWithADenseSum) {
+    for (const Curve& c : everyKind()) {
+        const Domain d = curveDomain(c);
+        const double dense = denseLength(c, d.t0, d.t1);
+        EXPECT_NEAR(curveLength(c), dense, dense * 1e-9) << kindName(c.kind);
+    }
+}
+
+TEST(ArcLength, RationalQuarterCirclesMakeTwoPiR) {
+    const double R = 7.5;
+    std::vector<MeasurePiece> pieces;
+    for (int q = 0; q < 4; ++q) pieces.push_back(quarterCircle(R, q));
+    const ArcLength full(piecedCurve(pieces, 2, true, true));
+    EXPECT_NEAR(full.total(), 2 * std::numbers::pi * R, 1e-12 * R);
+    // The quarter circle's rational parametrisation is not by angle: its length to mu is R * angle(mu).
+    const ArcLength one(piecedCurve({quarterCircle(R, 0)}, 2));
+    for (double mu : {0.1, 0.5, 0.8}) {
+        const double u = 1 - mu, w = std::sqrt(0.5);
+        const double den = u * u + 2 * w * u * mu + mu * mu;
+        const double x = (u * u * R + 2 * w * u * mu * R) / den, y = (2 * w * u * mu * R + mu * mu * R) / den;
+        EXPECT_NEAR(one.at(mu), R * std::atan2(y, x), 1e-11 * R);
+    }
+}
+
+TEST(ArcLength, AtAndParamAtAreInversesAndMatchPartialSums) {
+    for (const Curve& c : everyKind()) {
+        const ArcLength L(c);
+        const Domain d = curveDomain(c);
+        for (double f : {0.0, 0.1, 0.37, 0.5, 0.93, 1.0}) {
+            const double t = d.t0 + f * (d.t1 - d.t0);
+            const double s = L.at(t);
+            EXPECT_NEAR(s, f == 0 ? 0.0 : denseLength(c, d.t0, t, 16), 1e-9 * L.total()) << kindName(c.kind) << " " << f;
+            EXPECT_NEAR(L.at(L.paramAt(s)), s, 1e-12 * L.total());
+            EXPECT_NEAR(L.paramAt(s), t, 1e-9 * (d.t1 - d.t0)) << kindName(c.kind);
+        }
+        EXPECT_EQ(L.paramAt(-1), d.t0);
+        EXPECT_EQ(L.paramAt(L.total() * 2), d.t1);
+    }
+}
+
+TEST(Bounds, ContainDenseSamplesAndAreTouchedByThem) {
+    for (const Curve& c : everyKind()) {
+        const Bounds3 b = curveBounds(piecedCurve(c));
+        const double size = diag(b);
+        Point lo(INFINITY), hi(-INFINITY);
+        for (const FlatVertex& v : sampleCurve(c, 200001)) {
+            for (int a = 0; a < 3; ++a) {
+                EXPECT_GE(v.p[a], b.min[a] - 1e-12 * size) << kindName(c.kind);
+                EXPECT_LE(v.p[a], b.max[a] + 1e-12 * size) << kindName(c.kind);
+            }
+            lo = glm::min(lo, v.p);
+            hi = glm::max(hi, v.p);
+        }
+        for (int a = 0; a < 3; ++a) {
+            EXPECT_NEAR(lo[a], b.min[a], 1e-8 * size) << kindName(c.kind) << " axis " << a;
+            EXPECT_NEAR(hi[a], b.max[a], 1e-8 * size) << kindName(c.kind) << " axis " << a;
+        }
+        if (c.dim == 2) {
+            EXPECT_EQ(b.min.z, 0.0);
+        }
+    }
+}
+
+TEST(Extrema, AtTheAnalyticRootsOfADesignedCubic) {
+    // x = 300 mu, y = 48 (mu^3 / 3 - mu^2 / 2 + 3 mu / 16): y' = 48 (mu - 1/4)(mu - 3/4).
+    const std::vector<double> y = powerToBernstein({0, 48 * 3.0 / 16, -24, 16});
+    const Curve c = makeCurve(CurveKind::Bezier, {Point(0, y[0], 0), Point(100, y[1], 0), Point(200, y[2], 0), Point(300, y[3], 0)});
+    const std::vector<Extremum> e = curveExtrema(piecedCurve(c));
+    ASSERT_EQ(e.size(), 2u);
+    EXPECT_NEAR(e[0].t, 0.25, 1e-14);
+    EXPECT_NEAR(e[1].t, 0.75, 1e-14);
+    EXPECT_EQ(e[0].axis, 1);
+    EXPECT_EQ(e[1].axis, 1);
+    EXPECT_NEAR(e[0].point.y, 48 * (1 / 192.0 - 1 / 32.0 + 3 / 64.0), 1e-12);
+    // x = 4 mu (1 - mu) turns at 1/2; y = mu is monotone.
+    const std::vector<Extremum> q = curveExtrema(piecedCurve(makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(2, 0.5, 0), Point(0, 1, 0)})));
+    ASSERT_EQ(q.size(), 1u);
+    EXPECT_EQ(q[0].t, 0.5);
+    EXPECT_EQ(q[0].axis, 0);
+    EXPECT_EQ(q[0].point, Point(1, 0.5, 0));
+}
+
+TEST(Extrema, AJointWhereTheOneSidedSlopesDifferInSignAndNotTheDomainEnds) {
+    const Curve c = makeCurve(CurveKind::BezierSpline, {Point(0, 0, 0), Point(1, 1, 0), Point(2, 2, 0), Point(3, 3, 0),
+                                                        Point(4, 2, 0), Point(5, 1, 0), Point(6, 0, 0)});
+    const std::vector<Extremum> e = curveExtrema(piecedCurve(c));
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].t, 1.0);
+    EXPECT_EQ(e[0].axis, 1);
+    EXPECT_EQ(e[0].point, Point(3, 3, 0));
+    // A rational circle: y max at t = 1, x min at t = 2, y min at t = 3; t = 0 (x max) is the domain's start.
+    std::vector<MeasurePiece> pieces;
+    for (int q = 0; q < 4; ++q) pieces.push_back(quarterCircle(2.0, q));
+    const std::vector<Extremum> circle = curveExtrema(piecedCurve(pieces, 2, true, true));
+    ASSERT_EQ(circle.size(), 3u);
+    EXPECT_EQ(circle[0].t, 1.0);
+    EXPECT_EQ(circle[0].axis, 1);
+    EXPECT_EQ(circle[1].t, 2.0);
+    EXPECT_EQ(circle[1].axis, 0);
+    EXPECT_EQ(circle[2].t, 3.0);
+    EXPECT_EQ(circle[2].axis, 1);
+}
+
+TEST(Inflections, AtTheDesignedSignChangesOnly) {
+    // Point-symmetric about (1.5, 0): the one inflection is at mu = 1/2, there.
+    const auto s = curveInflections(piecedCurve(makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(1, 1, 0), Point(2, -1, 0), Point(3, 0, 0)})));
+    ASSERT_EQ(s.size(), 1u);
+    EXPECT_NEAR(s[0].t, 0.5, 1e-15);
+    EXPECT_NEAR(dist(s[0].point, Point(1.5, 0, 0)), 0.0, 1e-14);
+    // x = mu, y = (mu - 0.3)^3: C' x C'' = y'' = 6 (mu - 0.3).
+    const std::vector<double> y = powerToBernstein(polyFromRoots({0.3, 0.3, 0.3}));
+    const auto c = curveInflections(piecedCurve(makeCurve(CurveKind::Bezier, {Point(0, y[0], 0), Point(1 / 3.0, y[1], 0), Point(2 / 3.0, y[2], 0), Point(1, y[3], 0)})));
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_NEAR(c[0].t, 0.3, 1e-14);
+    // Straight (a rotated line with unevenly spaced control points): none; a convex arc: none; 3D: none.
+    EXPECT_TRUE(curveInflections(piecedCurve(makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(0.3, 0.7, 0), Point(2.1, 4.9, 0), Point(3, 7, 0)}))).empty());
+    std::vector<MeasurePiece> arc;
+    for (int q = 0; q < 4; ++q) arc.push_back(quarterCircle(3.0, q));
+    EXPECT_TRUE(curveInflections(piecedCurve(arc, 2, true, true)).empty());
+    EXPECT_TRUE(curveInflections(piecedCurve(everyKind().back())).empty());
+    // At a joint between a right-turning and a left-turning patch.
+    const auto j = curveInflections(piecedCurve(makeCurve(CurveKind::BezierSpline, {Point(0, 0, 0), Point(1, 1, 0), Point(2, 1, 0), Point(3, 0, 0),
+                                                                                      Point(4, -1, 0), Point(5, -1, 0), Point(6, 0, 0)})));
+    ASSERT_EQ(j.size(), 1u);
+    EXPECT_EQ(j[0].t, 1.0);
+}
+
+TEST(Joints, ContinuityClassesOfDesignedChains) {
+    auto joint = [](std::vector<Point> pts) {
+        const auto j = curveJointContinuity(piecedCurve(makeCurve(CurveKind::BezierSpline, std::move(pts))));
+        EXPECT_EQ(j.size(), 1u);
+        return j.empty() ? JointContinuity{} : j[0];
+    };
+    const Point a(0, 0, 0), b(1, 1, 0), c(2, 1, 0), k(3, 0, 0);
+    // Equal handles: C1 (the second derivatives are (0, -6) and (0, 6)), G1.
+    JointContinuity j = joint({a, b, c, k, Point(4, -1, 0), Point(5, -1, 0), Point(6, 0, 0)});
+    EXPECT_EQ(j.t, 1.0);
+    EXPECT_EQ(j.point, k);
+    EXPECT_EQ(j.parametric, 1);
+    EXPECT_EQ(j.geometric, 1);
+    // Collinear, unequal: G1 only.
+    j = joint({a, b, c, k, Point(5, -2, 0), Point(6, -1, 0), Point(7, 0, 0)});
+    EXPECT_EQ(j.parametric, 0);
+    EXPECT_EQ(j.geometric, 1);
+    // A corner.
+    j = joint({a, b, c, k, Point(4, 1, 0), Point(5, -1, 0), Point(6, 0, 0)});
+    EXPECT_EQ(j.parametric, 0);
+    EXPECT_EQ(j.geometric, 0);
+    // One cubic split at 1/2 into two unit patches: C2 (and G2). Split at 1/3: the speeds differ (G2, C0).
+    const std::vector<Point> cubic{Point(0, 0, 0), Point(40, 90, 0), Point(120, -30, 0), Point(200, 60, 0)};
+    for (double at : {0.5, 1.0 / 3.0}) {
+        const BezierHalves h = bezierSplit(cubic, at);
+        std::vector<Point> chain = h.left;
+        chain.insert(chain.end(), h.right.begin() + 1, h.right.end());
+        j = joint(chain);
+        EXPECT_EQ(j.parametric, at == 0.5 ? 2 : 0) << at;
+        EXPECT_EQ(j.geometric, 2) << at;
+    }
+}
+
+TEST(Joints, HermiteIsC1AndAClosedCurveReportsItsClosingKnotFirst) {
+    const std::vector<Curve> kinds = everyKind();
+    const auto open = curveJointContinuity(piecedCurve(kinds[2]));
+    ASSERT_EQ(open.size(), 2u);
+    for (const auto& j : open) EXPECT_GE(j.parametric, 1);
+    EXPECT_EQ(open[0].t, 1.0);
+    const auto closed = curveJointContinuity(piecedCurve(kinds[3]));
+    ASSERT_EQ(closed.size(), 4u);
+    EXPECT_EQ(closed[0].t, 0.0);
+    EXPECT_EQ(closed[0].point, kinds[3].points[0]);
+    for (const auto& j : closed) EXPECT_GE(j.parametric, 1);
+    // Single polynomials have none; a rational circle is G2 at each of its four joints.
+    for (size_t i : {0u, 4u, 5u, 6u, 7u}) EXPECT_TRUE(curveJointContinuity(piecedCurve(kinds[i])).empty()) << i;
+    std::vector<MeasurePiece> pieces;
+    for (int q = 0; q < 4; ++q) pieces.push_back(quarterCircle(5.0, q));
+    const auto circle = curveJointContinuity(piecedCurve(pieces, 2, true, true));
+    ASSERT_EQ(circle.size(), 4u);
+    for (const auto& j : circle) EXPECT_EQ(j.geometric, 2);
+}
+
+TEST(Curvature, MaximaOfDesignedCurvesAndNullAtACusp) {
+    // y = x^2: 2 at the vertex x = 0.
+    auto m = curveMaxCurvature(piecedCurve(makeCurve(CurveKind::Parabola, {Point(-1, 1, 0), Point(0, 0, 0), Point(2, 4, 0)})));
+    ASSERT_TRUE(m.has_value());
+    EXPECT_NEAR(m->curvature, 2.0, 1e-12);
+    EXPECT_NEAR(m->t, 0.0, 1e-6);
+    // x = 2 mu, y = 4 mu (1 - mu): |x' y''| / |x'|^3 = 16 / 8 at mu = 1/2.
+    m = curveMaxCurvature(piecedCurve(makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(1, 2, 0), Point(2, 0, 0)})));
+    ASSERT_TRUE(m.has_value());
+    EXPECT_NEAR(m->curvature, 2.0, 1e-12);
+    EXPECT_NEAR(m->t, 0.5, 1e-6);
+    // A circle of radius 4: 1/4 everywhere.
+    std::vector<MeasurePiece> pieces;
+    for (int q = 0; q < 4; ++q) pieces.push_back(quarterCircle(4.0, q));
+    m = curveMaxCurvature(piecedCurve(pieces, 2, true, true));
+    ASSERT_TRUE(m.has_value());
+    EXPECT_NEAR(m->curvature, 0.25, 1e-13);
+    // x' = 3 (1 - 2 mu)^2, y' = 3 (1 - 2 mu): zero speed at mu = 1/2.
+    EXPECT_FALSE(curveMaxCurvature(piecedCurve(makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(1, 1, 0), Point(0, 1, 0), Point(1, 0, 0)}))).has_value());
+    // Elsewhere: no dense sample exceeds it, and the densest come within 1e-6 of it.
+    for (const Curve& c : everyKind()) {
+        const auto got = curveMaxCurvature(piecedCurve(c));
+        ASSERT_TRUE(got.has_value()) << kindName(c.kind);
+        double best = 0;
+        const Domain d = curveDomain(c);
+        std::vector<double> ts = curveJoints(c);  // one-sided limits at the joints, where the curvature may jump
+        const int n = 100000;
+        for (int i = 0; i <= n; ++i) ts.push_back(d.t0 + (d.t1 - d.t0) * i / n);
+        // One-sided differences of the curve's own derivative (a different route from the pieces' jets), the
+        // midpoint's offset from t removed by Richardson extrapolation, so that a joint's one-sided limit is seen.
+        auto kappa = [&](double t, double side, double h) {
+            const double far = t + side * h, mid = t + side * h / 2;
+            const Point v = curveDeriv(c, mid), acc = side * (curveDeriv(c, far) - curveDeriv(c, t)) / h;  // C' is continuous
+            const double sp = std::sqrt(glm::dot(v, v));
+            return std::sqrt(glm::dot(glm::cross(v, acc), glm::cross(v, acc))) / (sp * sp * sp);
+        };
+        const double h = 1e-5 * (d.t1 - d.t0);
+        for (double t : ts)
+            for (double side : {-1.0, 1.0})
+                if (t + side * h >= d.t0 && t + side * h <= d.t1)
+                    best = std::max(best, 2 * kappa(t, side, h / 2) - kappa(t, side, h));
+        EXPECT_NEAR(got->curvature, best, 1e-5 * best) << kindName(c.kind);
+        EXPECT_GE(got->curvature, best * (1 - 1e-6)) << kindName(c.kind);
+    }
+}
