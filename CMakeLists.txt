@@ -1,5 +1,6 @@
-# splinelab: an interactive editor for spline curves. Layers link one way: curves <- io, curves <- render,
-# platform <- app; only app sees them all.
+# splinelab: an interactive editor for spline curves. Layers link one way: curves <- io, curves (and scene)
+# <- render, platform <- app; only app sees them all. Each target has its own include root (IncludeRoot.cmake),
+# so a header of a target that is not linked cannot be included.
 cmake_minimum_required(VERSION 3.25)
 project(splinelab VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -34,6 +35,7 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
 
+include(cmake/IncludeRoot.cmake)
 enable_testing()
 
 if(SPLINELAB_FUZZ)
@@ -45,6 +47,7 @@ if(SPLINELAB_FUZZ)
 endif()
 
 add_subdirectory(src/curves)
+add_subdirectory(src/scene)
 add_subdirectory(src/io)
 add_subdirectory(src/render)
 add_subdirectory(src/platform)

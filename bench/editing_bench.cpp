@@ -18,8 +18,8 @@
 #include <memory>
 #include <random>
 
-#include "app/editor/editor_state.hpp"
-#include "app/editor/picking.hpp"
+#include "editor/editor_state.hpp"
+#include "editor/picking.hpp"
 #include "platform/offscreen_context.hpp"
 #include "render/renderer.hpp"
 #include "render/stroke_cache.hpp"
@@ -89,7 +89,7 @@ void beginKnotDrag(Fixture& f) {
     const glm::dvec2 at = s.view.worldToPixel(s.doc.curves[0].points[static_cast<size_t>(i)]);
     const bool tangents = s.style.layers.tangents;
     s.style.layers.tangents = false;
-    s.style.selectedPoints.clear();
+    s.style.selection.points.clear();
     pointerDown(s, at, Modifiers{});
     s.style.layers.tangents = tangents;
 }

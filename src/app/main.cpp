@@ -4,22 +4,12 @@
 #include <cstdio>
 #include <exception>
 
-#include "app/commands.hpp"
+#include "commands/commands.hpp"
 
 #ifndef SPLINELAB_VERSION
 #define SPLINELAB_VERSION "0.0.0"
 #endif
 
-namespace splinelab {
-
-void reportError(const std::string& message) {
-    std::string line = message;
-    for (char& ch : line)
-        if (ch == '\n' || ch == '\r') ch = ' ';
-    std::fprintf(stderr, "splinelab: %s\n", line.c_str());
-}
-
-}  // namespace splinelab
 
 int main(int argc, char** argv) {
     using namespace splinelab;

@@ -11,5 +11,5 @@ add_library(splinelab_curves STATIC
   arc_length.cpp
   measure.cpp
 )
-target_include_directories(splinelab_curves PUBLIC ${PROJECT_SOURCE_DIR}/src)
+splinelab_include_root(splinelab_curves curves)
 target_link_libraries(splinelab_curves PUBLIC glm::glm)

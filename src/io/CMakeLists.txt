@@ -7,10 +7,9 @@ add_library(splinelab_io STATIC
   export_points.cpp
   export_svg.cpp
 )
-target_include_directories(splinelab_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
+splinelab_include_root(splinelab_io io)
 target_link_libraries(splinelab_io PUBLIC splinelab_curves nlohmann_json::nlohmann_json)
 
 # PNG writing and reading (issue 3: render), its own target so that the document layer needs no libpng.
 add_library(splinelab_png STATIC png.cpp)
-target_include_directories(splinelab_png PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(splinelab_png PUBLIC splinelab_io PRIVATE PNG::PNG)

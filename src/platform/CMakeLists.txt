@@ -10,7 +10,7 @@ add_library(splinelab_platform STATIC
   offscreen_context.cpp
   window.cpp
 )
-target_include_directories(splinelab_platform PUBLIC ${PROJECT_SOURCE_DIR}/src)
+splinelab_include_root(splinelab_platform platform)
 target_link_libraries(splinelab_platform PUBLIC splinelab_gl PkgConfig::GLFW3 PRIVATE PkgConfig::OSMESA)
 
 # Debian's libimgui.a carries a prebuilt imgui_impl_opengl3.o that loads GL through libGL/GLX and cannot

@@ -1,5 +1,5 @@
 # OpenGL 3.3 core drawing of a scene into a target it is given; creates no context. Links the curve
-# mathematics and the GL loader only: never io, platform or app.
+# mathematics, the scene vocabulary and the GL loader only: never io, platform or app.
 include(${PROJECT_SOURCE_DIR}/cmake/GlLoader.cmake)
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake)
 
@@ -20,5 +20,5 @@ add_library(splinelab_render STATIC
   renderer.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
 )
-target_include_directories(splinelab_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(splinelab_render PUBLIC splinelab_curves PRIVATE splinelab_gl)
+splinelab_include_root(splinelab_render render)
+target_link_libraries(splinelab_render PUBLIC splinelab_curves splinelab_scene PRIVATE splinelab_gl)

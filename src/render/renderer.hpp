@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "curves/curve.hpp"
-#include "render/scene_edits.hpp"
+#include "scene/scene_edits.hpp"
 #include "render/scene_geometry.hpp"
 #include "render/scene_style.hpp"
 #include "render/view_transform.hpp"

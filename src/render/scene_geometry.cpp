@@ -391,7 +391,7 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
     MarkerBatch constructionPoints, pointOfMu;
     if (L.construction)
         for (int i = 0; i < count; ++i) {
-            if (!visible(i) || (style.selectedCurve >= 0 && style.selectedCurve != i)) continue;
+            if (!visible(i) || (style.selection.curve >= 0 && style.selection.curve != i)) continue;
             const std::optional<ConstructionPatch> patch = constructionPatch(curves[i], style.mu);
             if (!patch) continue;
             const auto levels = deCasteljauLevels(patch->ctrl, patch->localMu);
@@ -412,7 +412,7 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
     if (L.curve)
         for (int i = 0; i < count; ++i)
             if (visible(i))
-                items.push_back(CurveStrokeRef{i, {pal.curveColour(i), style.lineWidthPx + (i == style.selectedCurve ? 1.5f : 0.0f)}});
+                items.push_back(CurveStrokeRef{i, {pal.curveColour(i), style.lineWidthPx + (i == style.selection.curve ? 1.5f : 0.0f)}});
 
     if (L.tangents) {
         // The whole gradient line through each knot; the forward end (the draggable handle) is marked.
@@ -450,8 +450,8 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         ink.a = alpha;
         rings.markers.push_back({glm::vec2(px(view, p)), r + 4, MarkerShape::Disc, Rgba(0), ink, 2});
     };
-    for (const PointRef& ref : style.selectedPoints) ring(ref, 1);
-    if (style.hovered) ring(*style.hovered, 0.45f);
+    for (const PointRef& ref : style.selection.points) ring(ref, 1);
+    if (style.selection.hovered) ring(*style.selection.hovered, 0.45f);
     if (!rings.markers.empty()) items.push_back(std::move(rings));
     return g;
 }

@@ -1,4 +1,4 @@
-// What the renderer should show and how: layers, theme, widths, tolerance, mu, and the editor's selection.
+// What the renderer should show and how: layers, theme, widths, tolerance, mu, and what the editor selected.
 // No GL: the editor's panels edit these values directly.
 #pragma once
 
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "curves/flatten.hpp"
+#include "scene/selection.hpp"
 
 namespace splinelab {
 
@@ -26,15 +27,6 @@ struct Layers {
 // sets the layer and returns true, or returns false for an unknown name.
 bool setLayerByName(Layers& layers, std::string_view name, bool on);
 
-// A point the user can pick: curve `curve`'s points[index], or with handle = true the Hermite gradient
-// handle of knot `index` (see hermiteHandlePosition in render/scene_geometry.hpp).
-struct PointRef {
-    int curve = -1;
-    int index = -1;
-    bool handle = false;
-    bool operator==(const PointRef&) const = default;
-};
-
 struct SceneStyle {
     Theme theme = Theme::Light;
     Layers layers;
@@ -43,9 +35,7 @@ struct SceneStyle {
     double tolerancePx = kDefaultPixelTolerance;   // flattening: the drawn curve is within this of the truth
     double mu = 0.5;                               // construction parameter in [0, 1] over the whole curve:
                                                    // a chain of k patches shows the patch holding mu * k
-    int selectedCurve = -1;                        // drawn wider; its construction alone is drawn when >= 0
-    std::vector<PointRef> selectedPoints;          // ringed
-    std::optional<PointRef> hovered;               // ringed lightly: what a click would pick
+    Selection selection;                           // the editor's: drawn highlighted
     bool operator==(const SceneStyle&) const = default;
 };
 

@@ -4,7 +4,7 @@
 
 #include <cstdlib>
 
-#include "app/editor/recovery.hpp"
+#include "editor/recovery.hpp"
 #include "io/atomic_file.hpp"
 #include "io_test_support.hpp"
 

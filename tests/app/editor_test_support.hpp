@@ -5,7 +5,7 @@
 #include <random>
 #include <string>
 
-#include "app/editor/editor_state.hpp"
+#include "editor/editor_state.hpp"
 
 namespace splinelab::test {
 

@@ -6,8 +6,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "app/editor/curve_edits.hpp"
-#include "app/editor/editor_state.hpp"
+#include "editor/curve_edits.hpp"
+#include "editor/editor_state.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {
@@ -56,9 +56,9 @@ TEST(EditorDrag, AClickWithoutMovingRecordsNothing) {
     pointerDown(s, px(400, 400), {});
     pointerUp(s);
     EXPECT_EQ(s.history.undoCount(), 0u);
-    ASSERT_EQ(s.style.selectedPoints.size(), 1u);
-    EXPECT_EQ(s.style.selectedPoints[0], (PointRef{0, 1, false}));
-    EXPECT_EQ(s.style.selectedCurve, 0);
+    ASSERT_EQ(s.style.selection.points.size(), 1u);
+    EXPECT_EQ(s.style.selection.points[0], (PointRef{0, 1, false}));
+    EXPECT_EQ(s.style.selection.curve, 0);
 }
 
 TEST(EditorDrag, ShiftClickAddsAndTheDragMovesAllSelected) {
@@ -67,7 +67,7 @@ TEST(EditorDrag, ShiftClickAddsAndTheDragMovesAllSelected) {
     pointerUp(s);
     pointerDown(s, px(300, 300), {true, false});  // the spline's middle joint
     pointerUp(s);
-    ASSERT_EQ(s.style.selectedPoints.size(), 2u);
+    ASSERT_EQ(s.style.selection.points.size(), 2u);
     drag(s, px(300, 300), px(330, 280));
     EXPECT_EQ(s.doc.curves[0].points[0], Point(130, 80, 0));
     EXPECT_EQ(s.doc.curves[1].points[3], Point(330, 280, 0));
@@ -77,7 +77,7 @@ TEST(EditorDrag, ShiftClickAddsAndTheDragMovesAllSelected) {
     EXPECT_EQ(s.doc.curves[1], spline7());
     pointerDown(s, px(300, 300), {true, false});  // shift-click on a selected point takes it out
     pointerUp(s);
-    EXPECT_EQ(s.style.selectedPoints.size(), 1u);
+    EXPECT_EQ(s.style.selection.points.size(), 1u);
 }
 
 TEST(EditorDrag, CtrlSnapsTheDraggedPointToTheGrid) {
@@ -134,10 +134,10 @@ TEST(EditorDrag, EscapeCancels) {
 TEST(EditorHover, ShowsWhatAClickWouldPick) {
     EditorState s = stateWith({hermite3()});
     pointerMove(s, px(703, 152), {});
-    ASSERT_TRUE(s.style.hovered);
-    EXPECT_EQ(*s.style.hovered, (PointRef{0, 2, false}));
+    ASSERT_TRUE(s.style.selection.hovered);
+    EXPECT_EQ(*s.style.selection.hovered, (PointRef{0, 2, false}));
     pointerMove(s, px(600, 500), {});
-    EXPECT_FALSE(s.style.hovered);
+    EXPECT_FALSE(s.style.selection.hovered);
 }
 
 TEST(EditorNudge, ArrowKeysMoveByPixels) {
@@ -165,7 +165,7 @@ TEST(EditorDoubleClick, OnACurveInsertsWithoutChangingTheShape) {
         for (int k = 0; k <= 3000; ++k) best = std::min(best, glm::length(curveEval(r, 3.0 * k / 3000) - curveEval(c, u)));
         EXPECT_LT(best, 0.1) << u;
     }
-    EXPECT_EQ(s.style.selectedPoints, (std::vector<PointRef>{PointRef{0, 3, false}}));
+    EXPECT_EQ(s.style.selection.points, (std::vector<PointRef>{PointRef{0, 3, false}}));
     undo(s);
     EXPECT_EQ(s.doc.curves[0], c);
 }
@@ -186,16 +186,16 @@ TEST(EditorDoubleClick, OnEmptyCanvasAppendsToTheSelectedCurve) {
 TEST(EditorDelete, RefusalLeavesEverythingAsItWas) {
     const Curve q = makeCurve(CurveKind::Quadratic, {Point(100, 100, 0), Point(400, 400, 0), Point(700, 100, 0)});
     EditorState s = stateWith({q, hermite3()});
-    s.style.selectedPoints = {PointRef{1, 0, false}, PointRef{0, 1, false}};
+    s.style.selection.points = {PointRef{1, 0, false}, PointRef{0, 1, false}};
     EXPECT_FALSE(deleteSelection(s));
     EXPECT_TRUE(s.status.error);
     EXPECT_EQ(s.doc.curves[0], q);
     EXPECT_EQ(s.doc.curves[1], hermite3());  // not half done
     EXPECT_EQ(s.history.undoCount(), 0u);
-    s.style.selectedPoints = {PointRef{1, 0, false}};
+    s.style.selection.points = {PointRef{1, 0, false}};
     EXPECT_TRUE(deleteSelection(s));
     EXPECT_EQ(s.doc.curves[1].points.size(), 2u);
-    EXPECT_TRUE(s.style.selectedPoints.empty());
+    EXPECT_TRUE(s.style.selection.points.empty());
 }
 
 TEST(EditorKinds, KeepShapeAndKeepPoints) {
@@ -228,7 +228,7 @@ TEST(EditorCurves, AddRenameHideRemoveAndUndoThemAll) {
     for (CurveKind k : kAllKinds) {
         ASSERT_TRUE(addCurve(s, k)) << kindName(k) << ": " << s.status.text;
         EXPECT_FALSE(curveProblem(s.doc.curves.back()));
-        EXPECT_EQ(s.style.selectedCurve, static_cast<int>(s.doc.curves.size()) - 1);
+        EXPECT_EQ(s.style.selection.curve, static_cast<int>(s.doc.curves.size()) - 1);
     }
     EXPECT_TRUE(renameCurve(s, 0, "renamed"));
     EXPECT_TRUE(setCurveHidden(s, 1, true));
@@ -247,7 +247,7 @@ TEST(EditorHistory, DirtyFollowsTheSavedState) {
     EXPECT_FALSE(s.dirty());
     nudgeSelection(s, {1, 0});  // nothing selected: no change
     EXPECT_FALSE(s.dirty());
-    s.style.selectedPoints = {PointRef{0, 0, false}};
+    s.style.selection.points = {PointRef{0, 0, false}};
     nudgeSelection(s, {1, 0});
     EXPECT_TRUE(s.dirty());
     s.savedId = s.history.currentId();  // as saving does
@@ -263,7 +263,7 @@ TEST(EditorHistory, DirtyFollowsTheSavedState) {
 
 TEST(EditorHistory, BoundedAt256Steps) {
     EditorState s = stateWith({hermite3()});
-    s.style.selectedPoints = {PointRef{0, 0, false}};
+    s.style.selection.points = {PointRef{0, 0, false}};
     for (int i = 0; i < 300; ++i) ASSERT_TRUE(nudgeSelection(s, {1, 0}));
     EXPECT_EQ(s.history.undoCount(), 256u);
     EXPECT_LE(s.history.bytes(), s.history.limits().maxBytes);
@@ -297,7 +297,7 @@ TEST(EditorHistory, RandomEditsUndoAndRedoExactly) {
                 }
                 case 1: insertAt(s, ci, uni(d.t0, d.t1)); break;
                 case 2:
-                    s.style.selectedPoints = {PointRef{ci, pick(static_cast<int>(c.points.size())), false}};
+                    s.style.selection.points = {PointRef{ci, pick(static_cast<int>(c.points.size())), false}};
                     deleteSelection(s);
                     break;
                 case 3: changeKind(s, ci, kAllKinds[pick(6)], pick(2) == 0); break;
@@ -347,7 +347,7 @@ TEST(EditorTour, EveryStopKeepsItsEdits) {
     stops[1].document.curves = {spline7()};
     startTour(s, stops);
     EXPECT_EQ(s.tourIndex, 0);
-    s.style.selectedPoints = {PointRef{0, 0, false}};
+    s.style.selection.points = {PointRef{0, 0, false}};
     nudgeSelection(s, {5, 0});
     EXPECT_TRUE(s.dirty());
     goToTourStop(s, 1);

@@ -9,7 +9,7 @@
 
 #include <functional>
 
-#include "app/editor/editor_state.hpp"
+#include "editor/editor_state.hpp"
 #include "io_test_support.hpp"
 
 using namespace splinelab;

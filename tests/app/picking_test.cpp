@@ -8,8 +8,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "app/editor/curve_edits.hpp"
-#include "app/editor/picking.hpp"
+#include "editor/curve_edits.hpp"
+#include "editor/picking.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {

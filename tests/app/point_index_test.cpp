@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "app/editor/curve_edits.hpp"
-#include "app/editor/point_index.hpp"
+#include "editor/curve_edits.hpp"
+#include "editor/point_index.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {

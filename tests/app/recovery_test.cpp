@@ -8,7 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "app/editor/recovery.hpp"
+#include "editor/recovery.hpp"
 #include "io_test_support.hpp"
 
 using namespace splinelab;

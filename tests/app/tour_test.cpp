@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "app/editor/bundled.hpp"
+#include "editor/bundled.hpp"
 
 namespace splinelab {
 namespace {

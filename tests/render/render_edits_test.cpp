@@ -113,8 +113,8 @@ TEST(RenderPieces, StreamedAndPiecewiseDrawWhatOneGoDraws) {
     SceneStyle style;
     style.layers = Layers{true, true, true, true, true, true};
     style.mu = 0.3;
-    style.selectedCurve = 1;
-    style.selectedPoints = {{0, 500, false}, {0, 700, true}, {1, 30, false}};
+    style.selection.curve = 1;
+    style.selection.points = {{0, 500, false}, {0, 700, true}, {1, 30, false}};
     for (const ViewTransform& view : {ViewTransform::fit(Box2{{0, 0}, {1000, 400}}, {400, 200}),
                                       ViewTransform::fit(Box2{{0, 0}, {1000, 400}}, {400, 200}).zoomedAbout({150, 90}, 4)}) {
         auto picture = [&](const RendererOptions& options) {

@@ -1,6 +1,6 @@
-# The editor's logic without a window: state, picking, tools, history, files, the tour. No GL and no
-# windowing here (the render headers it uses, ViewTransform and SceneStyle, are plain data), so the logic
-# is tested without a display. The bundled documents are embedded at build time, like the shaders.
+# The editor's logic without a window: state, picking, tools, history, files, the tour. No GL calls and no
+# windowing here (of render it uses plain data: ViewTransform, SceneStyle), so the logic is tested without a
+# display. The bundled documents are embedded at build time, like the shaders.
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake)
 
 file(GLOB SPLINELAB_LECTURE_DOCS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/lecture/*.json)
@@ -45,5 +45,15 @@ add_library(splinelab_editor STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/bundled_index.cpp
 )
-target_include_directories(splinelab_editor PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(splinelab_editor PUBLIC splinelab_io splinelab_curves glm::glm)
+splinelab_include_root(splinelab_editor editor)
+target_link_libraries(splinelab_editor PUBLIC splinelab_io splinelab_render splinelab_scene splinelab_curves glm::glm)
+
+# The editor in its window: the main loop, the panels, and the panels drawn headless for `render --show ui`.
+add_library(splinelab_editor_window STATIC
+  editor_window.cpp
+  editor_panels.cpp
+  headless_ui.cpp
+)
+target_link_libraries(splinelab_editor_window
+  PUBLIC splinelab_editor
+  PRIVATE splinelab_render splinelab_platform splinelab_imgui_gl splinelab_gl splinelab_io splinelab_curves)

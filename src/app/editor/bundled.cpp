@@ -1,5 +1,5 @@
 // Lookup of the embedded assets through the index generated at configure time (see CMakeLists.txt).
-#include "app/editor/bundled.hpp"
+#include "editor/bundled.hpp"
 
 #include <algorithm>
 #include <span>

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "app/editor/tour.hpp"
+#include "editor/tour.hpp"
 
 namespace splinelab {
 

@@ -1,5 +1,5 @@
 // Point insertion, appending, deletion and moves on one curve, each checked to leave a valid curve.
-#include "app/editor/curve_edits.hpp"
+#include "editor/curve_edits.hpp"
 
 #include <algorithm>
 #include <cmath>

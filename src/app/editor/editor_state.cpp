@@ -8,7 +8,7 @@
 // [SECTION] View
 // [SECTION] Files
 // [SECTION] The lecture tour
-#include "app/editor/editor_state.hpp"
+#include "editor/editor_state.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +16,7 @@
 #include <map>
 #include <set>
 
-#include "app/editor/curve_edits.hpp"
+#include "editor/curve_edits.hpp"
 #include "io/atomic_file.hpp"
 
 namespace splinelab {
@@ -94,25 +94,25 @@ std::string windowTitle(const EditorState& s) {
 }
 
 bool isSelected(const EditorState& s, const PointRef& ref) {
-    return std::find(s.style.selectedPoints.begin(), s.style.selectedPoints.end(), ref) != s.style.selectedPoints.end();
+    return std::find(s.style.selection.points.begin(), s.style.selection.points.end(), ref) != s.style.selection.points.end();
 }
 
 void selectCurve(EditorState& s, int curve) {
-    s.style.selectedCurve = validCurveIndex(s, curve) ? curve : -1;
-    s.style.selectedPoints.clear();
+    s.style.selection.curve = validCurveIndex(s, curve) ? curve : -1;
+    s.style.selection.points.clear();
 }
 
 void clearSelection(EditorState& s) {
-    s.style.selectedPoints.clear();
-    s.style.selectedCurve = -1;
+    s.style.selection.points.clear();
+    s.style.selection.curve = -1;
 }
 
 void validateSelection(EditorState& s) {
-    auto& sel = s.style.selectedPoints;
+    auto& sel = s.style.selection.points;
     sel.erase(std::remove_if(sel.begin(), sel.end(), [&](const PointRef& r) { return !refExists(s.doc, r); }),
               sel.end());
-    if (!validCurveIndex(s, s.style.selectedCurve)) s.style.selectedCurve = -1;
-    if (s.style.hovered && !refExists(s.doc, *s.style.hovered)) s.style.hovered.reset();
+    if (!validCurveIndex(s, s.style.selection.curve)) s.style.selection.curve = -1;
+    if (s.style.selection.hovered && !refExists(s.doc, *s.style.selection.hovered)) s.style.selection.hovered.reset();
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -126,10 +126,10 @@ PointDrag beginPointDrag(const EditorState& s, glm::dvec2 pixel, const PointRef&
     d.startPixel = pixel;
     d.primary = primary;
     std::set<std::pair<int, int>> movingKnots;
-    for (const PointRef& r : s.style.selectedPoints)
+    for (const PointRef& r : s.style.selection.points)
         if (!r.handle) movingKnots.insert({r.curve, r.index});
     std::set<int> wholeCurves;
-    for (const PointRef& r : s.style.selectedPoints) {
+    for (const PointRef& r : s.style.selection.points) {
         if (!refExists(s.doc, r)) continue;
         const Curve& c = s.doc.curves[static_cast<size_t>(r.curve)];
         // A handle whose knot moves too keeps its gradient: it travels with the knot.
@@ -244,10 +244,10 @@ double gridSnapStep(const ViewTransform& view) {
 void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
     if (s.drag) pointerUp(s);
     PickOptions opt = s.pick;
-    opt.preferredCurve = s.style.selectedCurve;
+    opt.preferredCurve = s.style.selection.curve;
     opt.points = s.style.layers.points;
     opt.handles = s.style.layers.tangents;
-    auto& sel = s.style.selectedPoints;
+    auto& sel = s.style.selection.points;
     if (const auto ref = s.pickIndex.pick(s.doc.curves, s.view, pixel, opt)) {
         const bool selected = isSelected(s, *ref);
         if (mods.shift) {
@@ -256,13 +256,13 @@ void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
         } else if (!selected) {
             sel = {*ref};
         }
-        s.style.selectedCurve = ref->curve;
+        s.style.selection.curve = ref->curve;
         if (isSelected(s, *ref)) s.drag = beginPointDrag(s, pixel, *ref);
         return;
     }
-    if (const auto hit = pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selectedCurve)) {
-        if (!mods.shift || hit->curve != s.style.selectedCurve) sel.clear();
-        s.style.selectedCurve = hit->curve;
+    if (const auto hit = pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve)) {
+        if (!mods.shift || hit->curve != s.style.selection.curve) sel.clear();
+        s.style.selection.curve = hit->curve;
         return;
     }
     if (!mods.shift) sel.clear();
@@ -287,10 +287,10 @@ void pointerMove(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
         return;
     }
     PickOptions opt = s.pick;
-    opt.preferredCurve = s.style.selectedCurve;
+    opt.preferredCurve = s.style.selection.curve;
     opt.points = s.style.layers.points;
     opt.handles = s.style.layers.tangents;
-    s.style.hovered = s.pickIndex.pick(s.doc.curves, s.view, pixel, opt);
+    s.style.selection.hovered = s.pickIndex.pick(s.doc.curves, s.view, pixel, opt);
 }
 
 void pointerUp(EditorState& s) {
@@ -324,20 +324,20 @@ void cancelDrag(EditorState& s) {
 void doubleClick(EditorState& s, glm::dvec2 pixel) {
     if (s.drag) cancelDrag(s);
     PickOptions opt = s.pick;
-    opt.preferredCurve = s.style.selectedCurve;
+    opt.preferredCurve = s.style.selection.curve;
     opt.points = s.style.layers.points;
     opt.handles = s.style.layers.tangents;
     if (s.pickIndex.pick(s.doc.curves, s.view, pixel, opt)) return;
-    if (const auto hit = pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selectedCurve)) {
+    if (const auto hit = pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve)) {
         insertAt(s, hit->curve, hit->t);
         return;
     }
-    if (!validCurveIndex(s, s.style.selectedCurve)) {
+    if (!validCurveIndex(s, s.style.selection.curve)) {
         setStatus(s, "select a curve first: a double-click on empty canvas appends a point to it", true);
         return;
     }
     const glm::dvec2 w = s.view.pixelToWorld(pixel);
-    appendTo(s, s.style.selectedCurve, Point(w.x, w.y, 0.0));
+    appendTo(s, s.style.selection.curve, Point(w.x, w.y, 0.0));
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -363,9 +363,9 @@ std::string curveLabel(const EditorState& s, int ci) {
 }  // namespace
 
 bool nudgeSelection(EditorState& s, glm::dvec2 pixelDelta) {
-    if (s.drag || s.style.selectedPoints.empty()) return false;
+    if (s.drag || s.style.selection.points.empty()) return false;
     validateSelection(s);
-    PointDrag d = beginPointDrag(s, {0, 0}, s.style.selectedPoints.front());
+    PointDrag d = beginPointDrag(s, {0, 0}, s.style.selection.points.front());
     const Point delta(s.view.pixelsToWorld(pixelDelta.x), -s.view.pixelsToWorld(pixelDelta.y), 0.0);
     if (!applyDragDelta(s, d, delta)) {
         setStatus(s, "cannot move there: the curve would be invalid", true);
@@ -379,12 +379,12 @@ bool nudgeSelection(EditorState& s, glm::dvec2 pixelDelta) {
 
 bool deleteSelection(EditorState& s) {
     validateSelection(s);
-    if (s.style.selectedPoints.empty()) {
+    if (s.style.selection.points.empty()) {
         setStatus(s, "nothing selected to delete", true);
         return false;
     }
     std::map<int, std::pair<std::vector<int>, std::vector<int>>> perCurve;  // points, handles
-    for (const PointRef& r : s.style.selectedPoints)
+    for (const PointRef& r : s.style.selection.points)
         (r.handle ? perCurve[r.curve].second : perCurve[r.curve].first).push_back(r.index);
     std::vector<DocumentChange> changes;
     std::string message;
@@ -402,8 +402,8 @@ bool deleteSelection(EditorState& s) {
         noteCurve(s, std::get<CurveEdit>(c).index);
     }
     s.history.record(perCurve.size() == 1 ? message : "delete points", std::move(changes));
-    s.style.selectedPoints.clear();
-    s.style.hovered.reset();
+    s.style.selection.points.clear();
+    s.style.selection.hovered.reset();
     setStatus(s, perCurve.size() == 1 ? message : "points deleted");
     return true;
 }
@@ -439,9 +439,9 @@ bool insertAt(EditorState& s, int curve, double t) {
     setStatus(s, r.message, !r.curve);
     if (!r.curve) return false;
     recordCurveChange(s, curve, std::move(*r.curve), "insert a point");
-    s.style.selectedCurve = curve;
-    s.style.selectedPoints.clear();
-    if (r.newIndex >= 0) s.style.selectedPoints.push_back(PointRef{curve, r.newIndex, false});
+    s.style.selection.curve = curve;
+    s.style.selection.points.clear();
+    if (r.newIndex >= 0) s.style.selection.points.push_back(PointRef{curve, r.newIndex, false});
     return true;
 }
 
@@ -451,8 +451,8 @@ bool appendTo(EditorState& s, int curve, const Point& world) {
     setStatus(s, r.message, !r.curve);
     if (!r.curve) return false;
     recordCurveChange(s, curve, std::move(*r.curve), "append a point");
-    s.style.selectedCurve = curve;
-    s.style.selectedPoints = {PointRef{curve, r.newIndex, false}};
+    s.style.selection.curve = curve;
+    s.style.selection.points = {PointRef{curve, r.newIndex, false}};
     return true;
 }
 
@@ -494,7 +494,7 @@ bool removeCurve(EditorState& s, int curve) {
     noteEdit(s, {SceneEdit::Kind::Removed, curve, 0, -1});
     s.history.record("delete a curve", {CurveEdit{curve, std::move(before), std::nullopt}});
     clearSelection(s);
-    s.style.hovered.reset();
+    s.style.selection.hovered.reset();
     return true;
 }
 
@@ -538,7 +538,7 @@ bool changeKind(EditorState& s, int curve, CurveKind kind, bool keepShape) {
         return false;
     }
     recordCurveChange(s, curve, std::move(*r), (keepShape ? "convert to " : "reinterpret as ") + to);
-    s.style.selectedPoints.clear();
+    s.style.selection.points.clear();
     validateSelection(s);
     setStatus(s, keepShape ? from + " converted to " + to + ": the same shape"
                            : "the same points read as " + to + ": see how the curve changes");
@@ -640,7 +640,7 @@ void adoptDocument(EditorState& s, Document doc, std::string path) {
     s.history.clear();
     s.savedId = s.history.currentId();
     clearSelection(s);
-    s.style.hovered.reset();
+    s.style.selection.hovered.reset();
     fitView(s);
 }
 
@@ -745,7 +745,7 @@ bool goToTourStop(EditorState& s, int index) {
     s.style.layers = t.layers;
     s.style.mu = t.mu;
     clearSelection(s);
-    s.style.hovered.reset();
+    s.style.selection.hovered.reset();
     fitView(s);
     setStatus(s, t.title);
     return true;

@@ -17,12 +17,12 @@
 
 #include <glm/vec2.hpp>
 
-#include "app/editor/history.hpp"
-#include "app/editor/picking.hpp"
-#include "app/editor/point_index.hpp"
+#include "editor/history.hpp"
+#include "editor/picking.hpp"
+#include "editor/point_index.hpp"
 #include "io/document.hpp"
 #include "io/export.hpp"
-#include "render/scene_edits.hpp"
+#include "scene/scene_edits.hpp"
 #include "render/scene_style.hpp"
 #include "render/view_transform.hpp"
 

@@ -1,5 +1,5 @@
 // Undo history: recorded changes applied forwards and backwards, trimmed to the step and byte limits.
-#include "app/editor/history.hpp"
+#include "editor/history.hpp"
 
 #include <cassert>
 #include <utility>

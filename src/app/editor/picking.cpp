@@ -1,6 +1,6 @@
 // Picking by distance in pixel space: pickPoint is the linear scan that PointIndex (point_index.*) answers
 // with a spatial index and is checked against; pickCurve flattens only what is near the pixel.
-#include "app/editor/picking.hpp"
+#include "editor/picking.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "app/editor/curve_edits.hpp"
+#include "editor/curve_edits.hpp"
 
 namespace splinelab {
 

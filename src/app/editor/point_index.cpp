@@ -1,7 +1,7 @@
 // The pick index: per curve a uniform grid (about four entries per cell) whose cells live in an
 // open-addressing hash table, each cell a doubly linked list through per-entry arrays, so that moving a point
 // is O(1) and a pick visits the few cells under the pick radius.
-#include "app/editor/point_index.hpp"
+#include "editor/point_index.hpp"
 
 #include <algorithm>
 #include <bit>

@@ -10,8 +10,8 @@
 
 #include <glm/vec2.hpp>
 
-#include "app/editor/picking.hpp"
-#include "render/scene_edits.hpp"
+#include "editor/picking.hpp"
+#include "scene/scene_edits.hpp"
 
 namespace splinelab {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-#include "app/editor/editor_state.hpp"
+#include "editor/editor_state.hpp"
 #include "io/atomic_file.hpp"
 #include "io/document.hpp"
 

@@ -1,5 +1,5 @@
 // Reads the tour description and loads each stop's bundled document through the document loader.
-#include "app/editor/tour.hpp"
+#include "editor/tour.hpp"
 
 #include <nlohmann/json.hpp>
 

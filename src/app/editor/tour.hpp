@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "app/editor/editor_state.hpp"
+#include "editor/editor_state.hpp"
 
 namespace splinelab {
 

@@ -9,7 +9,7 @@
 // [SECTION] View settings
 // [SECTION] Dialogs
 // [SECTION] Entry point
-#include "app/editor_panels.hpp"
+#include "editor/editor_panels.hpp"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -210,7 +210,7 @@ void curvesPanel(EditorState& s, EditorUi& ui) {
         if (ImGui::Checkbox("##visible", &visible)) setCurveHidden(s, i, !visible);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("show or hide");
         ImGui::SameLine();
-        if (ImGui::Selectable(curveTitle(s.doc.curves[static_cast<size_t>(i)], i).c_str(), s.style.selectedCurve == i))
+        if (ImGui::Selectable(curveTitle(s.doc.curves[static_cast<size_t>(i)], i).c_str(), s.style.selection.curve == i))
             selectCurve(s, i);
         ImGui::PopID();
     }
@@ -224,7 +224,7 @@ void curvesPanel(EditorState& s, EditorUi& ui) {
     }
     ImGui::SameLine();
     if (ImGui::Button("Add curve")) addCurve(s, kAllKinds[ui.newCurveKind]);
-    const int sel = s.style.selectedCurve;
+    const int sel = s.style.selection.curve;
     if (sel < 0 || sel >= n) return;
     ImGui::SameLine();
     if (ImGui::Button("Delete curve")) {
@@ -295,7 +295,7 @@ void pointsPanel(EditorState& s, int ci) {
             v[0] = p.x, v[1] = p.y, v[2] = p.z;
             char label[32];
             std::snprintf(label, sizeof label, handle ? "P'%d" : "P%d", i);
-            if (ImGui::Selectable(label, selected, 0, ImVec2(44, 0))) s.style.selectedPoints = {ref};
+            if (ImGui::Selectable(label, selected, 0, ImVec2(44, 0))) s.style.selection.points = {ref};
             ImGui::SameLine();
             ImGui::SetNextItemWidth(hermite && handle ? -80 : -1);
             if (ImGui::InputScalarN("##v", ImGuiDataType_Double, v, c.dim, nullptr, nullptr, "%.6g",
@@ -423,7 +423,7 @@ void muPanel(EditorState& s) {
         s.playing = !s.playing;
         if (s.playing) s.style.layers.construction = true;
     }
-    const int ci = s.style.selectedCurve;
+    const int ci = s.style.selection.curve;
     if (ci < 0 || ci >= static_cast<int>(s.doc.curves.size())) {
         ImGui::TextDisabled("select a curve to see its patch at mu");
         return;
@@ -607,10 +607,10 @@ void drawEditorPanels(EditorState& s, EditorUi& ui) {
         ImGui::Begin("splinelab", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize);
         filePanel(s, ui);
         curvesPanel(s, ui);
-        const int ci = s.style.selectedCurve;
+        const int ci = s.style.selection.curve;
         if (ci >= 0 && ci < static_cast<int>(s.doc.curves.size())) {
             if (ImGui::CollapsingHeader("Kind", ImGuiTreeNodeFlags_DefaultOpen)) kindPanel(s, ui, ci);
-            if (s.style.selectedCurve == ci && ci < static_cast<int>(s.doc.curves.size())) pointsPanel(s, ci);
+            if (s.style.selection.curve == ci && ci < static_cast<int>(s.doc.curves.size())) pointsPanel(s, ci);
         }
         muPanel(s);
         viewPanel(s);

@@ -1,4 +1,4 @@
-// `splinelab [DOC] [--window WxH]`: the editor in a GLFW window. Each frame polls events, applies them to the
+// The editor in a GLFW window (`splinelab [DOC]`; the command line is commands/editor_command.cpp). Each frame polls events, applies them to the
 // EditorState, and draws the canvas (the same Renderer and ViewTransform as `render`) with the panels over it,
 // so a drag is redrawn in the frame of its event. Idle, it sleeps in glfwWaitEventsTimeout.
 //
@@ -6,7 +6,6 @@
 // [SECTION] Canvas input
 // [SECTION] Shortcuts
 // [SECTION] The main loop
-#include <CLI/CLI.hpp>
 
 #include <glad/gl.h>
 #define GLFW_INCLUDE_NONE
@@ -26,22 +25,16 @@
 
 #include <glm/geometric.hpp>
 
-#include "app/commands.hpp"
-#include "app/editor/bundled.hpp"
-#include "app/editor/editor_state.hpp"
-#include "app/editor/recovery.hpp"
-#include "app/editor_panels.hpp"
+#include "editor/editor_window.hpp"
+#include "editor/bundled.hpp"
+#include "editor/editor_state.hpp"
+#include "editor/recovery.hpp"
+#include "editor/editor_panels.hpp"
 #include "platform/window.hpp"
 #include "render/renderer.hpp"
 
 namespace splinelab {
 
-void addEditorOptions(CLI::App& app, EditorArgs& args) {
-    app.add_option("DOC", args.doc, "The document to edit (default: the bundled lecture tour)");
-    app.add_option("--window", args.window, "Window size WxH in screen coordinates")->capture_default_str();
-    app.add_flag("--recover", args.recover,
-                 "Accept the recovery copy of unsaved changes a crash left for DOC without asking (for scripts)");
-}
 
 namespace {
 
@@ -207,7 +200,7 @@ void handleCanvasEvent(EditorState& s, EditorUi& ui, CanvasInput& in, const Inpu
                 return;
             }
             if (s.drag || !overUi) pointerMove(s, pixel, Modifiers{shift, ctrl});
-            else s.style.hovered.reset();
+            else s.style.selection.hovered.reset();
             return;
         case InputEvent::Scroll:
             if (overUi || e.pos.y == 0) return;
@@ -293,17 +286,6 @@ void applyTheme(Theme theme) {
     else ImGui::StyleColorsLight();
 }
 
-std::optional<glm::ivec2> parseWindowSize(const std::string& text) {
-    const size_t x = text.find('x');
-    if (x == std::string::npos || x == 0 || x + 1 == text.size()) return std::nullopt;
-    const std::string a = text.substr(0, x), b = text.substr(x + 1);
-    if (a.size() > 5 || b.size() > 5 || a.find_first_not_of("0123456789") != std::string::npos ||
-        b.find_first_not_of("0123456789") != std::string::npos)
-        return std::nullopt;
-    const int w = std::atoi(a.c_str()), h = std::atoi(b.c_str());
-    if (w < 1 || h < 1 || w > 16384 || h > 16384) return std::nullopt;
-    return glm::ivec2(w, h);
-}
 
 }  // namespace
 
@@ -311,36 +293,13 @@ std::optional<glm::ivec2> parseWindowSize(const std::string& text) {
 // [SECTION] The main loop
 // ---------------------------------------------------------------------------------------------------------
 
-int runEditor(const EditorArgs& args) {
-    const std::optional<glm::ivec2> size = parseWindowSize(args.window);
-    if (!size) {
-        reportError("--window: expected WxH with W and H in 1..16384, got '" + args.window + "'");
-        return kExitBadInput;
-    }
-    EditorState s;
-    if (!args.doc.empty()) {
-        LoadResult loaded = loadDocument(args.doc);
-        if (!loaded.document) {
-            reportError(loaded.error);
-            return kExitBadInput;
-        }
-        s = makeEditorState(std::move(*loaded.document), args.doc, *size);
-    } else {
-        TourResult tour = bundledTour();
-        if (!tour.error.empty()) {
-            reportError(tour.error);
-            return kExitFailure;
-        }
-        s = makeEditorState(Document{}, "", *size);
-        startTour(s, std::move(tour.stops));
-    }
-
+std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::string& docPath, bool acceptRecovery) {
     // A copy of unsaved changes that a crash left behind: offered back before anything else.
     RecoveryKeeper keeper(recoveryFolder());
     EditorUi ui;
-    const RecoveryLookup recovery = findRecovery(keeper.folder(), args.doc, s.doc);
+    const RecoveryLookup recovery = findRecovery(keeper.folder(), docPath, s.doc);
     if (!recovery.warning.empty()) setStatus(s, recovery.warning, true);
-    if (recovery.offer && args.recover) {
+    if (recovery.offer && acceptRecovery) {
         applyRecovery(s, recovery.offer->copy);
     } else if (recovery.offer) {
         ui.recovery = recovery.offer;
@@ -350,19 +309,13 @@ int runEditor(const EditorArgs& args) {
 
     std::string error;
     WindowOptions options;
-    options.width = size->x;
-    options.height = size->y;
+    options.width = windowSize.x;
+    options.height = windowSize.y;
     options.title = windowTitle(s);
     std::unique_ptr<Window> window = Window::create(options, error);
-    if (!window) {
-        reportError("cannot open the editor's window: " + error);
-        return kExitFailure;
-    }
+    if (!window) return "cannot open the editor's window: " + error;
     std::unique_ptr<Renderer> renderer = Renderer::create(error);
-    if (!renderer) {
-        reportError("cannot start the renderer: " + error);
-        return kExitFailure;
-    }
+    if (!renderer) return "cannot start the renderer: " + error;
     GLFWwindow* w = window->handle();
 
     IMGUI_CHECKVERSION();
@@ -455,7 +408,7 @@ int runEditor(const EditorArgs& args) {
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
     renderer.reset();  // its GL objects go while the context is current
-    return kExitOk;
+    return "";
 }
 
 }  // namespace splinelab

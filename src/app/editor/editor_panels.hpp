@@ -5,8 +5,8 @@
 #include <optional>
 #include <string>
 
-#include "app/editor/editor_state.hpp"
-#include "app/editor/recovery.hpp"
+#include "editor/editor_state.hpp"
+#include "editor/recovery.hpp"
 
 namespace splinelab {
 

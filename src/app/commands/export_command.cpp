@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "app/commands.hpp"
+#include "commands/commands.hpp"
 #include "io/atomic_file.hpp"
 #include "io/document.hpp"
 #include "io/export.hpp"

@@ -1,10 +1,10 @@
 // The editor's real panels in headless renders (`splinelab render --show ui`): an editor state built from
 // the document and style, drawn by the same code as the window, with no interaction.
-#include "app/headless_ui.hpp"
+#include "editor/headless_ui.hpp"
 
 #include <imgui.h>
 
-#include "app/editor_panels.hpp"
+#include "editor/editor_panels.hpp"
 
 namespace splinelab {
 

@@ -11,8 +11,8 @@
 #include <optional>
 #include <sstream>
 
-#include "app/commands.hpp"
-#include "app/headless_ui.hpp"
+#include "commands/commands.hpp"
+#include "editor/headless_ui.hpp"
 #include "io/document.hpp"
 #include "io/png.hpp"
 #include "platform/offscreen_context.hpp"

@@ -1,0 +1,13 @@
+# The command line's commands: the editor (`splinelab [DOC]`), export and render. Each declares its options on a
+# CLI11 app and runs from the parsed values; main only dispatches.
+add_library(splinelab_commands STATIC
+  commands.cpp
+  editor_command.cpp
+  export_command.cpp
+  render_command.cpp
+)
+splinelab_include_root(splinelab_commands commands)
+target_link_libraries(splinelab_commands
+  PUBLIC CLI11::CLI11
+  PRIVATE splinelab_editor_window splinelab_editor splinelab_io splinelab_png splinelab_render splinelab_platform
+          splinelab_imgui_gl splinelab_gl splinelab_curves)
