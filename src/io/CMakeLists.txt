@@ -1,6 +1,7 @@
 # The document layer: JSON documents and the exporters. Depends on the mathematics only (no GL, no app).
 add_library(splinelab_io STATIC
   bounded_json.cpp
+  quick_json.cpp
   number_format.cpp
   atomic_file.cpp
   document.cpp

@@ -281,6 +281,15 @@ private:
 }  // namespace
 
 BoundedJsonResult parseBoundedJson(std::string_view text, int maxDepth, bool packPoints) {
+    if (auto quick = parseWellFormedJson(text, maxDepth, packPoints)) {
+        BoundedJsonResult result;
+        result.value = std::move(quick);
+        return result;
+    }
+    return parseBoundedJsonFully(text, maxDepth, packPoints);
+}
+
+BoundedJsonResult parseBoundedJsonFully(std::string_view text, int maxDepth, bool packPoints) {
     BoundedJsonResult result;
     BoundedDomBuilder builder(maxDepth, packPoints);
     bool ok = false;

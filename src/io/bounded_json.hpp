@@ -25,7 +25,15 @@ struct BoundedJsonResult {
 // [x, y] or [x, y, z] of one length (tangents: or null) become binary values of PackedPoints instead of a DOM
 // node per number: a million points then take 24 MB, not the ~100 bytes each of nlohmann's arrays. Any other
 // content keeps the ordinary DOM, so the loader's messages stay what they are.
+// Well-formed text is read by a quick reader (parseWellFormedJson); anything it gives up on, by the full one.
 BoundedJsonResult parseBoundedJson(std::string_view text, int maxDepth = kMaxJsonDepth, bool packPoints = false);
+
+// The two readers behind parseBoundedJson. The full one (nlohmann's iterative SAX parser) reads any text and
+// names every failure. The quick one reads a subset of well-formed JSON (no escapes in strings, no duplicate
+// keys, numbers in range, packable point arrays) to the very values the full one gives, and returns nullopt
+// for anything else, so that every message comes from the full reader.
+BoundedJsonResult parseBoundedJsonFully(std::string_view text, int maxDepth = kMaxJsonDepth, bool packPoints = false);
+std::optional<nlohmann::json> parseWellFormedJson(std::string_view text, int maxDepth = kMaxJsonDepth, bool packPoints = false);
 
 // The layout of a packed array: per entry x, y, z as doubles (z = 0 for 2D; a null tangent has x = NaN,
 // which JSON cannot write); the binary subtype is the entries' dimension, 2 or 3.

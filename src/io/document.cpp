@@ -122,12 +122,15 @@ struct PackedView {
         std::memcpy(&v, bytes->data() + i * PackedPoints::kEntryBytes + k * sizeof(double), sizeof v);
         return v;
     }
-    std::optional<Problem> read(std::size_t i, const std::string& place, Point& out) const {
+    // Entry i of the array at arrayPlace (its place is only spelled out for a message: a million points
+    // would otherwise build a million strings).
+    std::optional<Problem> read(std::size_t i, const std::string& arrayPlace, Point& out) const {
         double v[3] = {0, 0, 0};
         for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
             v[k] = coord(i, k);
             if (std::abs(v[k]) > kMaxCoordinate)
-                return Problem{at(place, k), formatShortest(v[k]) + " is out of range (coordinates are limited to 1e100 in magnitude)"};
+                return Problem{at(at(arrayPlace, i), k),
+                               formatShortest(v[k]) + " is out of range (coordinates are limited to 1e100 in magnitude)"};
         }
         out = Point(v[0], v[1], v[2]);
         return std::nullopt;
@@ -204,7 +207,7 @@ std::optional<Problem> readCurve(const json& j, const std::string& base, Curve& 
         c.points.resize(packed->size());
         c.dim = packed->dim;
         for (std::size_t i = 0; i < packed->size(); ++i)
-            if (auto prob = packed->read(i, at(pointsPlace, i), c.points[i])) return prob;
+            if (auto prob = packed->read(i, pointsPlace, c.points[i])) return prob;
     } else if (!pointsIt->is_array()) {
         return Problem{pointsPlace, "expected an array of points, got " + typeName(*pointsIt)};
     }
@@ -256,7 +259,7 @@ std::optional<Problem> readCurve(const json& j, const std::string& base, Curve& 
                     return Problem{at(tPlace, i), "expected " + std::to_string(c.dim) + " numbers (the curve is " +
                                                       std::to_string(c.dim) + "D), got " + std::to_string(packed->dim)};
                 Point v;
-                if (auto prob = packed->read(i, at(tPlace, i), v)) return prob;
+                if (auto prob = packed->read(i, tPlace, v)) return prob;
                 c.tangents[i] = v;
                 anyGiven = true;
             }
