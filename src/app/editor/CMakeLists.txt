@@ -42,6 +42,7 @@ add_library(splinelab_editor STATIC
   tour.cpp
   bundled.cpp
   recovery.cpp
+  shortcuts.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/bundled_index.cpp
 )

@@ -1,6 +1,5 @@
 // The editor's panels in Dear ImGui, acting on EditorState through its tools (every edit one undo step).
 //
-// [SECTION] Help text
 // [SECTION] Small helpers
 // [SECTION] File and tour panel
 // [SECTION] Curves panel
@@ -21,42 +20,9 @@
 
 #include "curves/bezier.hpp"
 #include "curves/hermite.hpp"
+#include "editor/shortcuts.hpp"
 
 namespace splinelab {
-
-// ---------------------------------------------------------------------------------------------------------
-// [SECTION] Help text
-// ---------------------------------------------------------------------------------------------------------
-
-const char* editorHelpText() {
-    return "Mouse\n"
-           "  Left-drag a knot, control point or gradient handle    move it (the selection moves together)\n"
-           "  Click                                                 select a point, or a curve by its line\n"
-           "  Shift+click                                           add a point to the selection (again: remove)\n"
-           "  Ctrl while dragging                                   snap to the grid\n"
-           "  Double-click on a curve                               insert a point there (same shape)\n"
-           "  Double-click on empty canvas                          append a point to the selected curve\n"
-           "  Wheel                                                 zoom about the cursor\n"
-           "  Middle-drag, or Space+left-drag                       pan\n"
-           "  Drop a file on the window                             open it\n"
-           "\n"
-           "Keys\n"
-           "  Delete / Backspace     delete the selected points (a selected handle: default gradient)\n"
-           "  Arrows (Shift: x10)    nudge the selection by a pixel\n"
-           "  Escape                 cancel a drag, clear the selection\n"
-           "  F or Home              fit the view to the document\n"
-           "  Tab                    hide or show the panels\n"
-           "  P                      play or pause mu\n"
-           "  PageUp / PageDown      previous / next stop of the lecture tour\n"
-           "  Ctrl+Z                 undo\n"
-           "  Ctrl+Shift+Z, Ctrl+Y   redo\n"
-           "  Ctrl+S                 save (atomically)\n"
-           "  Ctrl+Shift+S           save as\n"
-           "  Ctrl+O                 open\n"
-           "  Ctrl+E                 export (CSV, JSON, SVG, OBJ)\n"
-           "  F1 or ?                this help\n"
-           "  Closing the window with unsaved changes asks first.\n";
-}
 
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] Small helpers
@@ -573,7 +539,8 @@ void helpWindow(EditorUi& ui) {
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     ImGui::Begin("Help: gestures and shortcuts", &ui.helpVisible, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
-    ImGui::TextUnformatted(editorHelpText());
+    static const std::string help = shortcutsHelpText();
+    ImGui::TextUnformatted(help.c_str());
     ImGui::End();
 }
 

@@ -42,7 +42,4 @@ void requestSaveAs(EditorState& s, EditorUi& ui);
 void requestExport(EditorState& s, EditorUi& ui);
 bool requestSave(EditorState& s, EditorUi& ui);  // Save, or Save as when the document has no file yet
 
-// Every gesture and shortcut, as the help window lists them (also for the README).
-const char* editorHelpText();
-
 }  // namespace splinelab

@@ -1,0 +1,70 @@
+// The editor's gestures and shortcuts, and the two texts made from them (in-app help, README table).
+#include "editor/shortcuts.hpp"
+
+#include <algorithm>
+
+namespace splinelab {
+
+namespace {
+
+const Shortcut kShortcuts[] = {
+    {"Mouse", "Left-drag a knot, control point or gradient handle", "move it (the selection moves together)"},
+    {"Mouse", "Click", "select a point, or a curve by its line"},
+    {"Mouse", "Shift+click", "add a point to the selection (again: remove)"},
+    {"Mouse", "Ctrl while dragging", "snap to the grid"},
+    {"Mouse", "Double-click on a curve", "insert a point there (same shape)"},
+    {"Mouse", "Double-click on empty canvas", "append a point to the selected curve"},
+    {"Mouse", "Wheel", "zoom about the cursor"},
+    {"Mouse", "Middle-drag, or Space+left-drag", "pan"},
+    {"Mouse", "Drop a file on the window", "open it"},
+    {"Keys", "Delete / Backspace", "delete the selected points (a selected handle: default gradient)"},
+    {"Keys", "Arrows (Shift: x10)", "nudge the selection by a pixel"},
+    {"Keys", "Escape", "cancel a drag, clear the selection"},
+    {"Keys", "F or Home", "fit the view to the document"},
+    {"Keys", "Tab", "hide or show the panels"},
+    {"Keys", "P", "play or pause mu"},
+    {"Keys", "PageUp / PageDown", "previous / next stop of the lecture tour"},
+    {"Keys", "Ctrl+Z", "undo"},
+    {"Keys", "Ctrl+Shift+Z, Ctrl+Y", "redo"},
+    {"Keys", "Ctrl+S", "save (atomically)"},
+    {"Keys", "Ctrl+Shift+S", "save as"},
+    {"Keys", "Ctrl+O", "open"},
+    {"Keys", "Ctrl+E", "export (CSV, JSON, SVG, OBJ)"},
+    {"Keys", "F1 or ?", "this help"},
+};
+
+}  // namespace
+
+std::span<const Shortcut> editorShortcuts() { return kShortcuts; }
+
+std::string shortcutsHelpText() {
+    std::string out;
+    std::string_view group;
+    size_t width = 0;
+    for (const Shortcut& s : kShortcuts) width = std::max(width, s.input.size());
+    for (const Shortcut& s : kShortcuts) {
+        if (s.group != group) {
+            if (!group.empty()) out += "\n";
+            group = s.group;
+            out.append(group).append("\n");
+        }
+        out.append("  ").append(s.input).append(width + 3 - s.input.size(), ' ').append(s.action).append("\n");
+    }
+    out += "  Closing the window with unsaved changes asks first.\n";
+    return out;
+}
+
+std::string shortcutsMarkdown() {
+    std::string out = "| gesture or key | what it does |\n|---|---|\n";
+    for (const Shortcut& s : kShortcuts) {
+        out += "| ";
+        for (char ch : s.input) {  // a literal bar would end the cell
+            if (ch == '|') out += "\\|";
+            else out += ch;
+        }
+        out.append(" | ").append(s.action).append(" |\n");
+    }
+    return out;
+}
+
+}  // namespace splinelab
