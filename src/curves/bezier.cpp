@@ -45,6 +45,11 @@ Point bezierEval(std::span<const Point> P, double mu) {
     if (n == 0) return Point(0.0);
     if (n == 1 || mu == 0.0) return P[0];
     if (mu == 1.0) return P[n - 1];  // the ends are interpolated exactly, not to rounding
+    if (n == 4) {  // the cubic (every row of a cubic's export): the loop below unrolled, the same operations
+        const Point a = P[0] + mu * (P[1] - P[0]), b = P[1] + mu * (P[2] - P[1]), c = P[2] + mu * (P[3] - P[2]);
+        const Point d = a + mu * (b - a), e = b + mu * (c - b);
+        return d + mu * (e - d);
+    }
     if (n <= 16) {
         Point tmp[16];
         for (size_t i = 0; i < n; ++i) tmp[i] = P[i];

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <span>
 
 #include <nlohmann/json.hpp>
@@ -110,21 +111,24 @@ double exportTolerance(const Document& doc, const ExportSampling& sampling) {
     return sampling.tolerance > 0 ? sampling.tolerance : defaultExportTolerance(effectiveView(doc));
 }
 
-void appendCsvRows(std::string& out, const std::string& index, std::span<const FlatVertex> rows, bool with3D) {
-    for (const FlatVertex& v : rows) {
-        out += index;
-        out += ',';
-        appendShortest(out, v.t);
-        out += ',';
-        appendShortest(out, v.p.x);
-        out += ',';
-        appendShortest(out, v.p.y);
-        if (with3D) {
-            out += ',';
-            appendShortest(out, v.p.z);
-        }
-        out += '\n';
+// A CSV row is at most this long: the curve's index (20 digits at most) and four numbers, with separators.
+inline constexpr std::size_t kMaxCsvRow = 20 + 4 * (1 + kMaxShortestChars) + 1;
+
+// One row "index,t,x,y(,z)\n" written at p, which has room for kMaxCsvRow; returns its end.
+char* writeCsvRow(char* p, std::string_view index, const FlatVertex& v, bool with3D) {
+    p = std::copy(index.begin(), index.end(), p);
+    *p++ = ',';
+    p = writeShortest(p, v.t);
+    *p++ = ',';
+    p = writeShortest(p, v.p.x);
+    *p++ = ',';
+    p = writeShortest(p, v.p.y);
+    if (with3D) {
+        *p++ = ',';
+        p = writeShortest(p, v.p.z);
     }
+    *p++ = '\n';
+    return p;
 }
 
 }  // namespace
@@ -144,7 +148,11 @@ std::vector<std::vector<FlatVertex>> exportPoints(const Document& doc, const Exp
 std::string exportCsv(const Document& doc, const std::vector<std::vector<FlatVertex>>& points) {
     const bool with3D = anyCurve3D(doc);
     std::string out = with3D ? "curve,t,x,y,z\n" : "curve,t,x,y\n";
-    for (std::size_t i = 0; i < points.size(); ++i) appendCsvRows(out, std::to_string(i), points[i], with3D);
+    char row[kMaxCsvRow];
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const std::string index = std::to_string(i);
+        for (const FlatVertex& v : points[i]) out.append(row, writeCsvRow(row, index, v, with3D));
+    }
     return out;
 }
 
@@ -212,24 +220,31 @@ std::string exportObj(const Document& doc, const std::vector<std::vector<FlatVer
 bool streamExport(const Document& doc, ExportFormat format, const ExportSampling& sampling,
                   const std::function<bool(std::string_view)>& write) {
     if (format != ExportFormat::Csv) return write(exportDocument(doc, format, sampling));
+    // Rows are formatted straight into one buffer, handed on when it holds a piece of about 1 MiB: no string
+    // grows a number at a time.
     constexpr std::size_t kPiece = 1u << 20;
     const bool with3D = anyCurve3D(doc);
     const double tol = exportTolerance(doc, sampling);
-    std::string out = with3D ? "curve,t,x,y,z\n" : "curve,t,x,y\n";
+    const std::unique_ptr<char[]> buffer(new char[kPiece + kMaxCsvRow]);
+    const std::string_view header = with3D ? "curve,t,x,y,z\n" : "curve,t,x,y\n";
+    char* end = std::copy(header.begin(), header.end(), buffer.get());
+    char* const full = buffer.get() + kPiece;
     bool ok = true;
     for (std::size_t i = 0; i < doc.curves.size() && ok; ++i) {
         const std::string index = std::to_string(i);
         forEachExportRun(doc.curves[i], sampling, tol, [&](std::span<const FlatVertex> run) {
-            for (std::size_t at = 0; at < run.size() && ok; at += 4096) {
-                appendCsvRows(out, index, run.subspan(at, std::min<std::size_t>(4096, run.size() - at)), with3D);
-                if (out.size() >= kPiece) {
-                    ok = write(out);
-                    out.clear();
+            if (!ok) return;  // the curve's further runs after a refused write
+            for (const FlatVertex& v : run) {
+                end = writeCsvRow(end, index, v, with3D);
+                if (end >= full) {
+                    ok = write(std::string_view(buffer.get(), static_cast<std::size_t>(end - buffer.get())));
+                    end = buffer.get();
+                    if (!ok) return;
                 }
             }
         });
     }
-    return ok && write(out);
+    return ok && write(std::string_view(buffer.get(), static_cast<std::size_t>(end - buffer.get())));
 }
 
 std::string exportDocument(const Document& doc, ExportFormat format, const ExportSampling& sampling) {

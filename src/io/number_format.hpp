@@ -10,4 +10,8 @@ namespace splinelab {
 std::string formatShortest(double v);
 void appendShortest(std::string& out, double v);  // the same, appended
 
+// The same text written at first, which must have room for kMaxShortestChars; returns the end of the text.
+inline constexpr std::size_t kMaxShortestChars = 24;  // "-2.2250738585072014e-308"
+char* writeShortest(char* first, double v);
+
 }  // namespace splinelab
