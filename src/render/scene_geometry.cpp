@@ -266,8 +266,8 @@ constexpr double kLabelHeightPx = 9;
 std::string formatGridValue(double v, int decimals) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    std::string s = buf;
-    if (s.find_first_not_of("-0.") == std::string::npos) s = "0";  // no "-0"
+    const std::string s = buf;
+    if (s.find_first_not_of("-0.") == std::string::npos) return "0";  // no "-0"
     return s;
 }
 

@@ -36,11 +36,13 @@ void expectAllFinite(const Curve& c, double tol, const char* what) {
     for (const BezierPiece& p : curveBezierPieces(c))
         for (const Point& q : p.ctrl) ASSERT_TRUE(finite(q)) << what;
     for (CurveKind k : kAllKinds) {
-        if (auto r = convertKeepShape(c, k))
+        if (auto r = convertKeepShape(c, k)) {
             for (const Point& q : r->points) ASSERT_TRUE(finite(q)) << what << " -> " << kindName(k);
+        }
         const Curve r = reinterpretKeepPoints(c, k);
-        if (!curveProblem(r))
+        if (!curveProblem(r)) {
             for (const FlatVertex& v : flatten(r)) ASSERT_TRUE(finite(v.p)) << what << " as " << kindName(k);
+        }
     }
 }
 

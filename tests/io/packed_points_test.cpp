@@ -50,7 +50,9 @@ void expectSameAsDom(const std::string& text, int depth = kMaxJsonDepth) {
     const BoundedJsonResult packed = parseBoundedJson(text, depth, true);
     ASSERT_EQ(plain.value.has_value(), packed.value.has_value()) << text;
     EXPECT_EQ(plain.error, packed.error) << text;
-    if (plain.value) EXPECT_EQ(numbersAsDoubles(*plain.value), unpacked(*packed.value)) << text;
+    if (plain.value) {
+        EXPECT_EQ(numbersAsDoubles(*plain.value), unpacked(*packed.value)) << text;
+    }
 }
 
 std::string doc(const std::string& curve) { return R"({"splinelab": 1, "curves": [)" + curve + "]}"; }

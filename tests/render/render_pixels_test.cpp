@@ -106,10 +106,12 @@ TEST_F(RenderPixels, CircleOfBezierPatchesStaysOnTheCircle) {
     const double Rpx = R * 10;
     const Palette& pal = paletteFor(Theme::Light);
     for (int r = 0; r < H; ++r)
-        for (int c = 0; c < W; ++c)
-            if (!isBackground(pixel(img, c, r), pal.background))
+        for (int c = 0; c < W; ++c) {
+            if (!isBackground(pixel(img, c, r), pal.background)) {
                 ASSERT_LE(std::abs(glm::length(glm::dvec2(c + 0.5, r + 0.5) - centre) - Rpx), style.lineWidthPx / 2 + 1.0)
                     << c << "," << r;
+            }
+        }
     for (int i = 0; i < 720; ++i) {
         const double a = i * std::numbers::pi / 360;
         const glm::dvec2 p = centre + Rpx * glm::dvec2(std::cos(a), std::sin(a));
@@ -176,8 +178,12 @@ TEST_F(RenderPixels, SharpJoinHasNoGapNoSpikeAndNoDoubleBlending) {
             const glm::dvec2 q{col + 0.5, r + 0.5};
             const double d = std::min(distanceToSegment(q, a, b), distanceToSegment(q, b, c));
             const std::uint8_t* p = pixel(img, col, r);
-            if (d <= 5.4) ASSERT_LT(colourDistance(p, colour), 3) << "gap at " << col << "," << r;
-            if (d >= 7.1) ASSERT_TRUE(isBackground(p, pal.background)) << "spike at " << col << "," << r;
+            if (d <= 5.4) {
+                ASSERT_LT(colourDistance(p, colour), 3) << "gap at " << col << "," << r;
+            }
+            if (d >= 7.1) {
+                ASSERT_TRUE(isBackground(p, pal.background)) << "spike at " << col << "," << r;
+            }
             // Blended exactly once with the union's coverage clamp(w/2 + 0.5 - d, 0, 1): where the two
             // capsules overlap, a second blend would darken the fringe.
             const double cov = std::clamp(style.lineWidthPx / 2 + 0.5 - d, 0.0, 1.0);

@@ -217,9 +217,10 @@ TEST(PointPieces, AnyPieceSizeGivesTheSameBatch) {
                 EXPECT_NEAR(oneGoMarkers[static_cast<size_t>(k)].centre.x, want.x, 1e-3);
                 EXPECT_NEAR(oneGoMarkers[static_cast<size_t>(k)].centre.y, want.y, 1e-3);
             }
-        if (part == PointPart::Points)  // knots of the spline are discs, its control points squares
+        if (part == PointPart::Points) {  // knots of the spline are discs, its control points squares
             for (std::size_t k = 37; k < oneGoMarkers.size(); ++k)
                 EXPECT_EQ(oneGoMarkers[k].shape, (k - 37 + 3) % 3 == 0 ? MarkerShape::Disc : MarkerShape::Square) << k;
+        }
     }
 }
 

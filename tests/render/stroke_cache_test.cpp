@@ -61,11 +61,12 @@ void expectMatchesFreshFlattening(const StrokeCache& cache, std::span<const Curv
             }
         }
         // Bounds hold every control point of their patches, so culling never drops a visible piece.
-        if (cs.piecewise)
+        if (cs.piecewise) {
             for (const StrokeChunk& k : cs.chunks)
                 for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p)
                     for (const Point& q : StrokeCache::patchControls(curves[i], p))
                         ASSERT_TRUE(q.x >= k.lo.x && q.x <= k.hi.x && q.y >= k.lo.y && q.y <= k.hi.y) << context;
+        }
     }
 }
 

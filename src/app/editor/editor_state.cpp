@@ -193,6 +193,9 @@ bool applyDragDelta(EditorState& s, PointDrag& d, const Point& delta) {
 }
 
 // The one undo step of a finished drag: point edits, or whole curves where a default gradient became explicit.
+// (GCC 12 at -O2 sees the vector's moves of std::optional<Curve> as maybe uninitialised: GCC bug 80635.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 std::vector<DocumentChange> dragChanges(const EditorState& s, const PointDrag& d) {
     std::vector<DocumentChange> changes;
     std::set<int> whole;
@@ -214,6 +217,7 @@ std::vector<DocumentChange> dragChanges(const EditorState& s, const PointDrag& d
     }
     return changes;
 }
+#pragma GCC diagnostic pop
 
 std::string pointsLabel(const char* verb, size_t n) {
     return std::string(verb) + (n == 1 ? " 1 point" : " " + std::to_string(n) + " points");
