@@ -1,10 +1,14 @@
-// The editor's window: a GLFW window with an OpenGL 3.3 core context, GL loaded through glad.
+// The editor's window: an OpenGL 3.3 core context (GL loaded through glad) that delivers input events and
+// frames to draw into. The application sees only this interface and platform/input.hpp, never GLFW.
 #pragma once
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <glm/vec2.hpp>
+
+#include "platform/input.hpp"
 
 struct GLFWwindow;
 
@@ -18,8 +22,15 @@ struct WindowOptions {
     bool vsync = true;
 };
 
-// One window per process (GLFW is initialised with the first and terminated with it). Input is read through
-// the GLFWwindow* (callbacks, or Dear ImGui's GLFW backend); this class owns only creation and buffers.
+// What one turn of the main loop gets from the window.
+struct WindowFrame {
+    std::vector<InputEvent> events;     // everything since the last beginFrame, oldest first
+    bool closeRequested = false;        // the user asked to close the window; it stays open until destroyed
+    glm::ivec2 framebufferSize{0, 0};   // pixels to draw into (framebuffer 0); (0, 0) while minimised
+    glm::dvec2 scale{1, 1};             // framebuffer pixels per screen coordinate (2 on a typical high-DPI screen)
+};
+
+// One window per process (GLFW is initialised with the first and terminated with it).
 class Window {
 public:
     // Creates the window, makes its context current and loads GL. nullptr + one-line error on failure
@@ -29,21 +40,26 @@ public:
     Window(const Window&) = delete;
     Window& operator=(const Window&) = delete;
 
-    GLFWwindow* handle() const { return window_; }
+    // Waits for input up to waitSeconds (0: only takes what has arrived), then hands over the events queued
+    // since the last frame. Draw into framebuffer 0 of frame.framebufferSize, then call endFrame.
+    WindowFrame beginFrame(double waitSeconds);
+    void endFrame();                     // shows what was drawn (swaps the buffers)
+
     glm::ivec2 framebufferSize() const;  // pixels: what a RenderTarget for the default framebuffer takes
     glm::ivec2 windowSize() const;       // screen coordinates: what cursor positions are in
-    glm::dvec2 framebufferScale() const; // framebufferSize / windowSize (2 on a typical high-DPI screen)
-    bool shouldClose() const;
-    void setShouldClose(bool value);
+    glm::dvec2 framebufferScale() const; // framebufferSize / windowSize
+    glm::dvec2 cursor() const;           // screen coordinates, as the last motion event left it
     void setTitle(const std::string& title);
-    void swapBuffers();
-    static void pollEvents();
-    static void waitEvents(double timeoutSeconds);  // sleeps until an event or the timeout
     const std::string& glVersion() const { return version_; }
+
+    // For src/platform only (UiContext's GLFW backend): the GLFW window behind this one.
+    GLFWwindow* glfwHandle() const { return window_; }
 
 private:
     Window() = default;
+    struct Events;  // the queue GLFW's callbacks fill
     GLFWwindow* window_ = nullptr;
+    std::unique_ptr<Events> events_;
     std::string version_;
 };
 

@@ -164,7 +164,7 @@ struct Renderer::Impl {
     // -----------------------------------------------------------------------------------------------------
 
     // Our own colour + depth/stencil buffers at the target's size: the picture does not depend on how the
-    // window's or OSMesa's framebuffer was configured, so a golden image shows what a user sees.
+    // window's or the offscreen context's framebuffer was configured, so a golden image shows what a user sees.
     void ensureFramebuffer(int w, int h) {
         if (fbo && w == fboWidth && h == fboHeight) return;
         if (!fbo) {

@@ -1,5 +1,5 @@
 // The OpenGL 3.3 core renderer: draws curves with a ViewTransform and a SceneStyle into a RenderTarget.
-// It never creates a context: src/platform makes one (window or OSMesa) and loads GL first.
+// It never creates a context: src/platform makes one (a window or an offscreen context) and loads GL first.
 //
 // Typical use (headless; the editor does the same with Window and RenderTarget{0, fbWidth, fbHeight}):
 //   auto ctx = OffscreenContext::create(err);               // src/platform

@@ -10,4 +10,4 @@ splinelab_include_root(splinelab_commands commands)
 target_link_libraries(splinelab_commands
   PUBLIC CLI11::CLI11
   PRIVATE splinelab_editor_window splinelab_editor splinelab_io splinelab_png splinelab_render splinelab_platform
-          splinelab_imgui_gl splinelab_gl splinelab_curves)
+          glm::glm)

@@ -1,10 +1,6 @@
-// `splinelab render DOC -o OUT.png`: draws a document headless (OSMesa) through the same Renderer as the
-// editor, and writes a reproducible PNG atomically. Every argument is checked before anything is drawn.
+// `splinelab render DOC -o OUT.png`: draws a document headless (an offscreen context) through the same Renderer
+// as the editor, and writes a reproducible PNG atomically. Every argument is checked before anything is drawn.
 #include <CLI/CLI.hpp>
-
-#include <glad/gl.h>
-#include <imgui.h>
-#include <imgui_impl_opengl3.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -35,34 +31,6 @@ std::optional<glm::ivec2> parseSize(const std::string& text) {
     const int w = number(text.substr(0, x)), h = number(text.substr(x + 1));
     if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide) return std::nullopt;
     return glm::ivec2(w, h);
-}
-
-// The editor's panels over the picture, through Dear ImGui's OpenGL3 backend in the same context.
-void drawUiOverlay(const Document& doc, const SceneStyle& style, RenderTarget target) {
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    io.LogFilename = nullptr;
-    io.DisplaySize = ImVec2(static_cast<float>(target.width), static_cast<float>(target.height));
-    io.DeltaTime = 1.0f / 60.0f;
-    if (style.theme == Theme::Dark)
-        ImGui::StyleColorsDark();
-    else
-        ImGui::StyleColorsLight();
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-    constexpr int kSettleFrames = 3;  // auto-sized windows take a couple of frames to measure themselves
-    for (int frame = 0; frame < kSettleFrames; ++frame) {
-        ImGui_ImplOpenGL3_NewFrame();
-        ImGui::NewFrame();
-        drawHeadlessPanels(doc, style);
-        ImGui::Render();
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-    glViewport(0, 0, target.width, target.height);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui::DestroyContext();
 }
 
 }  // namespace
@@ -154,8 +122,7 @@ int runRender(const RenderArgs& args) {
     SceneEdits firstDraw;  // "everything is new", so the renderer keeps no copy of the curves either
     firstDraw.all();
     renderer->draw(doc.curves, view, style, image.target(), &firstDraw);
-    if (ui) drawUiOverlay(doc, style, image.target());
-    glFinish();
+    if (ui) drawHeadlessPanels(doc, style, image.target());  // the editor's panels over the picture
     const std::vector<std::uint8_t> rgba = readPixelsRgba(image.target());
     const WriteResult written = writePngAtomic(args.output, rgba, size->x, size->y);
     if (!written.ok) {

@@ -47,14 +47,18 @@ add_library(splinelab_editor STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/bundled_index.cpp
 )
 splinelab_include_root(splinelab_editor editor)
-target_link_libraries(splinelab_editor PUBLIC splinelab_io splinelab_render splinelab_scene splinelab_curves glm::glm)
+target_link_libraries(splinelab_editor PUBLIC splinelab_io splinelab_render splinelab_scene splinelab_curves glm::glm
+                      PRIVATE nlohmann_json::nlohmann_json)
 
-# The editor in its window: the main loop, the panels, and the panels drawn headless for `render --show ui`.
+# The editor in its window: the main loop, the input on the canvas, the panels (Dear ImGui), and the panels
+# drawn headless for `render --show ui`. The window, its events and Dear ImGui's set-up come from
+# src/platform: nothing here knows the windowing library or calls GL.
 add_library(splinelab_editor_window STATIC
   editor_window.cpp
+  canvas_input.cpp
   editor_panels.cpp
   headless_ui.cpp
 )
 target_link_libraries(splinelab_editor_window
-  PUBLIC splinelab_editor
-  PRIVATE splinelab_render splinelab_platform splinelab_imgui_gl splinelab_gl splinelab_io splinelab_curves)
+  PUBLIC splinelab_editor splinelab_render splinelab_io
+  PRIVATE splinelab_platform splinelab_imgui splinelab_curves glm::glm)

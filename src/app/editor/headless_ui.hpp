@@ -1,14 +1,14 @@
-// The hook through which `splinelab render --show ui` draws the editor's panels headless.
+// The editor's panels in headless renders (`splinelab render --show ui`), drawn by the same code as the window.
 #pragma once
 
 #include "io/document.hpp"
+#include "render/renderer.hpp"
 #include "render/scene_style.hpp"
 
 namespace splinelab {
 
-// Called between ImGui::NewFrame() and ImGui::Render(), with io.DisplaySize set to the image size, a few
-// frames in a row (so that auto-sized windows settle); only the last frame is drawn. The editor replaces
-// the placeholder body with its real panels built from doc and style, so the picture shows what a user sees.
-void drawHeadlessPanels(const Document& doc, const SceneStyle& style);
+// Draws the editor's panels, as a user would see them on this document and style in a window of the target's
+// size, over what target already holds. Needs the current GL context that drew target (an offscreen one).
+void drawHeadlessPanels(const Document& doc, const SceneStyle& style, RenderTarget target);
 
 }  // namespace splinelab

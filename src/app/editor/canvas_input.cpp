@@ -1,0 +1,169 @@
+// The editor's input: pointer events on the canvas and the keyboard shortcuts, in platform/input.hpp's terms.
+//
+// [SECTION] Canvas input
+// [SECTION] Shortcuts
+// [SECTION] Dispatch
+#include "editor/canvas_input.hpp"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace splinelab {
+
+namespace {
+
+constexpr double kDoubleClickSeconds = 0.4;
+constexpr double kDoubleClickPx = 6;  // in screen coordinates (scaled by the DPI factor)
+
+Modifiers toolModifiers(const InputMods& mods) { return Modifiers{mods.shift, mods.ctrl}; }
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Canvas input
+// ---------------------------------------------------------------------------------------------------------
+
+void handleCanvasEvent(EditorState& s, EditorUi& ui, CanvasInput& in, const InputEvent& e, glm::dvec2 scale,
+                       UiCapture capture, double now) {
+    const bool overUi = capture.mouse || ui.dialog != EditorDialog::None;
+    const glm::dvec2 pixel = e.cursor * scale;  // framebuffer pixels, as the ViewTransform
+    switch (e.type) {
+        case InputEvent::Type::MouseButton: {
+            const bool press = e.action == KeyAction::Press;
+            if (e.button == MouseButton::Middle || (e.button == MouseButton::Left && in.spaceDown && press)) {
+                if (press && !overUi) {
+                    in.panning = true;
+                    in.panLast = pixel;
+                } else if (!press) {
+                    in.panning = false;
+                }
+                return;
+            }
+            if (e.button != MouseButton::Left) return;
+            if (!press) {
+                if (in.panning) in.panning = false;
+                if (in.leftDown) pointerUp(s);
+                in.leftDown = false;
+                return;
+            }
+            if (overUi) return;
+            in.leftDown = true;
+            const bool isDouble = now - in.lastClickTime < kDoubleClickSeconds &&
+                                  glm::length(pixel - in.lastClickPixel) <= kDoubleClickPx * scale.x;
+            if (isDouble) {
+                doubleClick(s, pixel);
+                in.lastClickTime = -1;  // a third click starts anew
+                in.leftDown = false;
+            } else {
+                pointerDown(s, pixel, toolModifiers(e.mods));
+                in.lastClickTime = now;
+                in.lastClickPixel = pixel;
+            }
+            return;
+        }
+        case InputEvent::Type::CursorMove:
+            if (in.panning) {
+                panBy(s, pixel - in.panLast);
+                in.panLast = pixel;
+                return;
+            }
+            if (s.drag || !overUi) pointerMove(s, pixel, toolModifiers(e.mods));
+            else s.style.selection.hovered.reset();
+            return;
+        case InputEvent::Type::Scroll:
+            if (overUi || e.scroll.y == 0) return;
+            zoomAt(s, pixel, std::pow(1.15, e.scroll.y));
+            return;
+        default: return;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Shortcuts
+// ---------------------------------------------------------------------------------------------------------
+
+void handleKey(EditorState& s, EditorUi& ui, CanvasInput& in, const InputEvent& e, glm::dvec2 scale, UiCapture capture) {
+    if (e.type == InputEvent::Type::Char) {
+        if (e.codepoint == '?' && !capture.text) ui.helpVisible = !ui.helpVisible;
+        return;
+    }
+    if (e.key == Key::Space) in.spaceDown = e.action != KeyAction::Release;
+    if (e.action == KeyAction::Release) return;
+    const bool ctrl = e.mods.ctrl, shift = e.mods.shift;
+    if (capture.text || ui.dialog != EditorDialog::None) return;  // the text field has the keys
+    const bool repeat = e.action == KeyAction::Repeat;
+    if (ctrl) {
+        switch (e.key) {
+            case Key::Z:
+                if (shift) redo(s);
+                else undo(s);
+                return;
+            case Key::Y: redo(s); return;
+            case Key::S:
+                if (repeat) return;
+                if (shift) requestSaveAs(s, ui);
+                else requestSave(s, ui);
+                return;
+            case Key::O:
+                if (!repeat) requestOpen(s, ui, "");
+                return;
+            case Key::E:
+                if (!repeat) requestExport(s, ui);
+                return;
+            default: return;
+        }
+    }
+    const double step = (shift ? 10.0 : 1.0) * scale.x;
+    switch (e.key) {
+        case Key::Tab:
+            if (!repeat) ui.panelsVisible = !ui.panelsVisible;
+            return;
+        case Key::F1:
+            if (!repeat) ui.helpVisible = !ui.helpVisible;
+            return;
+        case Key::Delete:
+        case Key::Backspace: deleteSelection(s); return;
+        case Key::Left: nudgeSelection(s, {-step, 0}); return;
+        case Key::Right: nudgeSelection(s, {step, 0}); return;
+        case Key::Up: nudgeSelection(s, {0, -step}); return;
+        case Key::Down: nudgeSelection(s, {0, step}); return;
+        case Key::F:
+        case Key::Home: fitView(s); return;
+        case Key::P:
+            s.playing = !s.playing;
+            if (s.playing) s.style.layers.construction = true;
+            return;
+        case Key::PageUp: goToTourStop(s, s.tourIndex - 1); return;
+        case Key::PageDown: goToTourStop(s, s.tourIndex + 1); return;
+        case Key::Escape:
+            if (s.drag) {
+                cancelDrag(s);
+                in.leftDown = false;
+            } else if (ui.helpVisible) {
+                ui.helpVisible = false;
+            } else {
+                clearSelection(s);
+            }
+            return;
+        default: return;
+    }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Dispatch
+// ---------------------------------------------------------------------------------------------------------
+
+void handleInputEvent(EditorState& s, EditorUi& ui, CanvasInput& in, const InputEvent& e, glm::dvec2 scale,
+                      UiCapture capture, double now) {
+    switch (e.type) {
+        case InputEvent::Type::Key:
+        case InputEvent::Type::Char: handleKey(s, ui, in, e, scale, capture); return;
+        case InputEvent::Type::Drop:
+            if (!e.paths.empty()) requestOpen(s, ui, e.paths.front());
+            return;
+        default: handleCanvasEvent(s, ui, in, e, scale, capture, now); return;
+    }
+}
+
+}  // namespace splinelab

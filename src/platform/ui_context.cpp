@@ -1,0 +1,157 @@
+// Dear ImGui's context and backends, set up once for both uses: the window (GLFW + OpenGL3 backends, its
+// input callbacks chained in front of the window's own) and offscreen pictures (OpenGL3 backend only).
+#include "platform/ui_context.hpp"
+
+#include <glad/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "platform/window.hpp"
+
+namespace splinelab {
+
+namespace {
+
+constexpr const char* kGlslVersion = "#version 330 core";
+
+// Dear ImGui's GLFW backend sees each input callback first, then the window's own (which queues the event
+// for the application). One chain per process, as there is one Dear ImGui context.
+struct GlfwChain {
+    GLFWmousebuttonfun mouseButton = nullptr;
+    GLFWscrollfun scroll = nullptr;
+    GLFWkeyfun key = nullptr;
+    GLFWcharfun character = nullptr;
+    GLFWwindowfocusfun focus = nullptr;
+    GLFWcursorenterfun cursorEnter = nullptr;
+    // Dear ImGui 1.86 reads key state once per frame: a key pressed and released within one frame would never
+    // be seen down. Such releases reach ImGui only after the next NewFrame (see forwardDeferredReleases).
+    std::vector<int> pressedThisFrame;
+    struct Release {
+        int key, scancode, mods;
+    };
+    std::vector<Release> deferredReleases;
+};
+GlfwChain chain;
+
+void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
+    ImGui_ImplGlfw_MouseButtonCallback(w, button, action, mods);
+    if (chain.mouseButton) chain.mouseButton(w, button, action, mods);
+}
+void onScroll(GLFWwindow* w, double dx, double dy) {
+    ImGui_ImplGlfw_ScrollCallback(w, dx, dy);
+    if (chain.scroll) chain.scroll(w, dx, dy);
+}
+void onKey(GLFWwindow* w, int key, int scancode, int action, int mods) {
+    std::vector<int>& pressed = chain.pressedThisFrame;
+    if (action == GLFW_PRESS) pressed.push_back(key);
+    if (action == GLFW_RELEASE && std::find(pressed.begin(), pressed.end(), key) != pressed.end())
+        chain.deferredReleases.push_back({key, scancode, mods});
+    else
+        ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+    if (chain.key) chain.key(w, key, scancode, action, mods);
+}
+void onChar(GLFWwindow* w, unsigned c) {
+    ImGui_ImplGlfw_CharCallback(w, c);
+    if (chain.character) chain.character(w, c);
+}
+void onFocus(GLFWwindow* w, int focused) {
+    ImGui_ImplGlfw_WindowFocusCallback(w, focused);
+    if (chain.focus) chain.focus(w, focused);
+}
+void onCursorEnter(GLFWwindow* w, int entered) {
+    ImGui_ImplGlfw_CursorEnterCallback(w, entered);
+    if (chain.cursorEnter) chain.cursorEnter(w, entered);
+}
+
+// After ImGui::NewFrame has seen this frame's presses.
+void forwardDeferredReleases(GLFWwindow* w) {
+    chain.pressedThisFrame.clear();
+    std::vector<GlfwChain::Release> releases = std::move(chain.deferredReleases);
+    chain.deferredReleases.clear();
+    for (const GlfwChain::Release& r : releases) ImGui_ImplGlfw_KeyCallback(w, r.key, r.scancode, GLFW_RELEASE, r.mods);
+}
+
+void applyTheme(UiTheme theme) {
+    if (theme == UiTheme::Dark) ImGui::StyleColorsDark();
+    else ImGui::StyleColorsLight();
+}
+
+void createContext(UiTheme theme) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // no imgui.ini in the user's folder
+    io.LogFilename = nullptr;
+    applyTheme(theme);
+}
+
+}  // namespace
+
+std::unique_ptr<UiContext> UiContext::forWindow(Window& window, UiTheme theme) {
+    createContext(theme);
+    GLFWwindow* w = window.glfwHandle();
+    ImGui_ImplGlfw_InitForOpenGL(w, false);  // false: the callbacks are chained here, around the deferral
+    ImGui_ImplOpenGL3_Init(kGlslVersion);
+    chain = GlfwChain{};
+    chain.mouseButton = glfwSetMouseButtonCallback(w, onMouseButton);
+    chain.scroll = glfwSetScrollCallback(w, onScroll);
+    chain.key = glfwSetKeyCallback(w, onKey);
+    chain.character = glfwSetCharCallback(w, onChar);
+    chain.focus = glfwSetWindowFocusCallback(w, onFocus);
+    chain.cursorEnter = glfwSetCursorEnterCallback(w, onCursorEnter);
+    std::unique_ptr<UiContext> ui(new UiContext);
+    ui->window_ = &window;
+    return ui;
+}
+
+std::unique_ptr<UiContext> UiContext::offscreen(glm::ivec2 displaySize, UiTheme theme) {
+    createContext(theme);
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(displaySize.x), static_cast<float>(displaySize.y));
+    io.DeltaTime = 1.0f / 60.0f;
+    ImGui_ImplOpenGL3_Init(kGlslVersion);
+    return std::unique_ptr<UiContext>(new UiContext);
+}
+
+UiContext::~UiContext() {
+    ImGui_ImplOpenGL3_Shutdown();
+    if (window_) {
+        GLFWwindow* w = window_->glfwHandle();
+        glfwSetMouseButtonCallback(w, chain.mouseButton);
+        glfwSetScrollCallback(w, chain.scroll);
+        glfwSetKeyCallback(w, chain.key);
+        glfwSetCharCallback(w, chain.character);
+        glfwSetWindowFocusCallback(w, chain.focus);
+        glfwSetCursorEnterCallback(w, chain.cursorEnter);
+        chain = GlfwChain{};
+        ImGui_ImplGlfw_Shutdown();
+    }
+    ImGui::DestroyContext();
+}
+
+void UiContext::setTheme(UiTheme theme) { applyTheme(theme); }
+
+void UiContext::beginFrame() {
+    ImGui_ImplOpenGL3_NewFrame();
+    if (window_) ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    if (window_) forwardDeferredReleases(window_->glfwHandle());
+}
+
+void UiContext::endFrame() { ImGui::Render(); }
+bool UiContext::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
+bool UiContext::wantsText() const { return ImGui::GetIO().WantTextInput; }
+
+void UiContext::draw(unsigned framebuffer, glm::ivec2 size) {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glViewport(0, 0, size.x, size.y);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+}  // namespace splinelab
