@@ -27,15 +27,53 @@ Curve sampleHermite() {
 
 // ---- insertion -------------------------------------------------------------------------------------------
 
-TEST(InsertPoint, BezierIsDegreeElevationTheSameCurve) {
+TEST(RaiseDegree, BezierIsTheSameCurveWithOneMorePoint) {
     const Curve c = makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(1, 3, 0), Point(4, 3, 0), Point(6, -1, 0), Point(8, 2, 0)});
-    const CurveEditResult r = insertPointAt(c, 0.37);
+    const CurveEditResult r = raiseDegree(c);
     ASSERT_TRUE(r.curve) << r.message;
     EXPECT_EQ(r.curve->points.size(), c.points.size() + 1);
     for (int i = 0; i <= 200; ++i) {
         const double t = i / 200.0;
         EXPECT_LT(dist(curveEval(*r.curve, t), curveEval(c, t)), 1e-9) << t;
     }
+    EXPECT_FALSE(raiseDegree(sampleSpline()).curve);
+}
+
+TEST(InsertPoint, CubicBezierBecomesATwoPatchSplineOfTheSameShape) {
+    const Curve c = makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(1, 3, 0), Point(4, 3, 0), Point(6, -1, 0)});
+    const double t = 0.37;
+    const CurveEditResult r = insertPointAt(c, t);
+    ASSERT_TRUE(r.curve) << r.message;
+    EXPECT_EQ(r.curve->kind, CurveKind::BezierSpline);
+    ASSERT_EQ(r.curve->points.size(), 7u);
+    EXPECT_EQ(r.newIndex, 3);
+    EXPECT_LT(dist(r.curve->points[3], curveEval(c, t)), 1e-12);
+    // De Casteljau's split: old mu in [0, t] is new patch 0 at mu / t, [t, 1] is patch 1 at (mu - t) / (1 - t).
+    for (int i = 0; i <= 200; ++i) {
+        const double mu = i / 200.0;
+        const double v = mu <= t ? mu / t : 1 + (mu - t) / (1 - t);
+        EXPECT_LT(dist(curveEval(*r.curve, v), curveEval(c, mu)), 1e-12) << mu;
+    }
+    EXPECT_EQ(r.curve->points.front(), c.points.front());
+    EXPECT_EQ(r.curve->points.back(), c.points.back());
+}
+
+TEST(InsertPoint, OtherBeziersGetAPointOnTheNearestPolygonEdge) {
+    // A quartic: control polygon (0,0) (2,4) (6,4) (8,0) (10,2); a click near the edge P1P2 at x = 3.
+    const Curve c = makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(2, 4, 0), Point(6, 4, 0), Point(8, 0, 0), Point(10, 2, 0)});
+    const CurveEditResult r = insertPointAt(c, 0.3, Point(3, 3.2, 0));
+    ASSERT_TRUE(r.curve) << r.message;
+    EXPECT_EQ(r.curve->kind, CurveKind::Bezier);
+    ASSERT_EQ(r.curve->points.size(), 6u);
+    EXPECT_EQ(r.newIndex, 2);
+    EXPECT_EQ(r.curve->points[2], Point(3, 4, 0));  // the foot of the perpendicular on the horizontal edge
+    EXPECT_NE(r.message.find("P1P2"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("curve changes"), std::string::npos) << r.message;
+    // A straight bezier (2 points) stays the same segment: the new point is on it.
+    const Curve line = makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(4, 0, 0)});
+    const CurveEditResult l = insertPointAt(line, 0.5, Point(1, 1, 0));
+    ASSERT_TRUE(l.curve);
+    EXPECT_EQ(l.curve->points[1], Point(1, 0, 0));
 }
 
 TEST(InsertPoint, BezierSplineSplitsThePatchExactly) {
@@ -114,6 +152,19 @@ void checkHermiteInsertion(const Curve& c, double t) {
         EXPECT_GE(splitError(c, j, s, g + 1e-3 * dir), e0);
     // ... and it is at least as good as the plain derivative there.
     EXPECT_LE(e0, splitError(c, j, s, curveDeriv(c, t)));
+}
+
+TEST(InsertPoint, HermiteReportsTheShapeChangeItMeasured) {
+    for (const double t : {1.4, 0.25, 2.9}) {
+        const Curve c = sampleHermite();
+        const CurveEditResult r = insertPointAt(c, t);
+        ASSERT_TRUE(r.curve && r.shapeChange) << r.message;
+        const int j = static_cast<int>(std::floor(t));
+        // Measured here independently: the nearest point of the other curve for each of 200 samples, both ways.
+        const double truth = test::curveDeviation(c, Domain{double(j), j + 1.0}, *r.curve, Domain{double(j), j + 2.0});
+        EXPECT_GT(truth, 1e-4) << t;  // a Hermite split does change the shape
+        EXPECT_NEAR(*r.shapeChange, truth, 1e-3 * truth + 1e-9) << t;
+    }
 }
 
 TEST(InsertPoint, HermiteNewKnotKeepsOtherPatchesExactly) {

@@ -1,6 +1,8 @@
 // Helpers for editor tests: small documents with known pixel positions, and a temporary folder.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -27,6 +29,37 @@ inline EditorState stateWith(std::vector<Curve> curves) {
     doc.view = Box2{{0, 0}, {kW, kH}};
     doc.curves = std::move(curves);
     return makeEditorState(std::move(doc), "", {kW, kH});
+}
+
+// The distance from q to the curve's points with t in [t0, t1]: the nearest of 1000 samples, then golden section
+// on the squared distance between its neighbours (which resolves distances far below 1e-9 of a curve's size).
+inline double distanceToCurve(const Curve& c, const Point& q, double t0, double t1) {
+    auto d2 = [&](double t) {
+        const Point d = curveEval(c, t) - q;
+        return d.x * d.x + d.y * d.y + d.z * d.z;
+    };
+    constexpr int kSamples = 1000;
+    int best = 0;
+    for (int i = 1; i <= kSamples; ++i)
+        if (d2(t0 + (t1 - t0) * i / kSamples) < d2(t0 + (t1 - t0) * best / kSamples)) best = i;
+    double a = t0 + (t1 - t0) * std::max(best - 1, 0) / kSamples, b = t0 + (t1 - t0) * std::min(best + 1, kSamples) / kSamples;
+    const double g = (std::sqrt(5.0) - 1) / 2;
+    for (int it = 0; it < 200 && b - a > 0; ++it) {
+        const double x1 = b - g * (b - a), x2 = a + g * (b - a);
+        if (d2(x1) <= d2(x2)) b = x2;
+        else a = x1;
+    }
+    return std::sqrt(std::min({d2(a), d2(b), d2((a + b) / 2)}));
+}
+
+// The larger one-sided distance between two curves over parameter ranges, from n + 1 samples of each.
+inline double curveDeviation(const Curve& a, Domain da, const Curve& b, Domain db, int n = 200) {
+    double worst = 0;
+    for (int i = 0; i <= n; ++i) {
+        worst = std::max(worst, distanceToCurve(b, curveEval(a, da.t0 + (da.t1 - da.t0) * i / n), db.t0, db.t1));
+        worst = std::max(worst, distanceToCurve(a, curveEval(b, db.t0 + (db.t1 - db.t0) * i / n), da.t0, da.t1));
+    }
+    return worst;
 }
 
 inline std::filesystem::path tempDir(const std::string& name) {

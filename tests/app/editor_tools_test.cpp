@@ -150,24 +150,55 @@ TEST(EditorNudge, ArrowKeysMoveByPixels) {
     EXPECT_EQ(s.history.undoCount(), 2u);
 }
 
-TEST(EditorDoubleClick, OnACurveInsertsWithoutChangingTheShape) {
+TEST(EditorDoubleClick, OnABezierSplineSplitsAtTheClickKeepingTheShape) {
     const Curve c = spline7();
-    EditorState s = stateWith({c});
-    const Point on = curveEval(c, 0.5);
-    doubleClick(s, px(on.x, on.y));
-    const Curve& r = s.doc.curves[0];
-    ASSERT_EQ(r.points.size(), 10u) << s.status.text;
-    EXPECT_LT(glm::length(r.points[3] - on), 1e-6);  // the new joint is where the user clicked
-    // The same shape: every point of the old curve is on the new one (old patch 0 = new patches 0 and 1).
-    for (int i = 0; i <= 100; ++i) {
-        const double u = 2.0 * i / 100;
-        double best = 1e300;
-        for (int k = 0; k <= 3000; ++k) best = std::min(best, glm::length(curveEval(r, 3.0 * k / 3000) - curveEval(c, u)));
-        EXPECT_LT(best, 0.1) << u;
+    for (const double t : {0.5, 0.23, 1.71}) {
+        EditorState s = stateWith({c});
+        const Point on = curveEval(c, t);
+        const glm::dvec2 click = px(on.x, on.y);
+        doubleClick(s, click);
+        const Curve& r = s.doc.curves[0];
+        ASSERT_EQ(r.points.size(), 10u) << s.status.text;
+        const int joint = t < 1 ? 3 : 6;
+        const Point& j = r.points[static_cast<size_t>(joint)];
+        EXPECT_LE(glm::length(s.view.worldToPixel(glm::dvec2(j.x, j.y)) - click), 1.0) << t;  // the new joint at the click
+        // The same shape: every point of the new curve on the old one to 1e-9 of its size, and the other way round.
+        const double size = 400 * std::sqrt(2.0);  // the control polygon's box is 400 x 300: its diagonal is 500
+        EXPECT_LT(test::curveDeviation(r, curveDomain(r), c, curveDomain(c)), 1e-9 * size) << t;
+        EXPECT_EQ(s.style.selection.points, (std::vector<PointRef>{PointRef{0, joint, false}}));
+        EXPECT_EQ(s.status.text.find("the same curve") != std::string::npos, true) << s.status.text;
+        undo(s);
+        EXPECT_EQ(s.doc.curves[0], c);
     }
-    EXPECT_EQ(s.style.selection.points, (std::vector<PointRef>{PointRef{0, 3, false}}));
-    undo(s);
-    EXPECT_EQ(s.doc.curves[0], c);
+}
+
+TEST(EditorDoubleClick, OnAHermiteCurveReportsThePixelsTheShapeMoved) {
+    // The view [0, 400] x [0, 300] in 800 x 600: 2 px per unit, so the report is twice the world deviation.
+    Document doc;
+    doc.view = Box2{{0, 0}, {400, 300}};
+    doc.curves = {makeCurve(CurveKind::Hermite, {Point(20, 20, 0), Point(200, 250, 0), Point(380, 40, 0)})};
+    EditorState s = makeEditorState(doc, "", {800, 600});
+    const Curve c = doc.curves[0];
+    const Point on = curveEval(c, 0.4);
+    doubleClick(s, s.view.worldToPixel(glm::dvec2(on.x, on.y)));
+    ASSERT_EQ(s.doc.curves[0].points.size(), 4u) << s.status.text;
+    const double truth = 2 * test::curveDeviation(c, Domain{0, 1}, s.doc.curves[0], Domain{0, 2});
+    const size_t at = s.status.text.find("moved by up to ");
+    ASSERT_NE(at, std::string::npos) << s.status.text;
+    const double reported = std::stod(s.status.text.substr(at + 15));
+    EXPECT_GT(truth, 0.1);
+    EXPECT_NEAR(reported, truth, 0.05 + 0.01 * truth) << s.status.text;  // printed to 0.01 px (0.1 px from 10 on)
+    EXPECT_EQ(s.status.text.find("same"), std::string::npos) << s.status.text;  // no claim that it kept the shape
+}
+
+TEST(EditorCurves, RaiseDegreeIsItsOwnCommand) {
+    const Curve c = makeCurve(CurveKind::Bezier, {Point(100, 100, 0), Point(200, 400, 0), Point(600, 400, 0), Point(700, 100, 0)});
+    EditorState s = stateWith({c});
+    ASSERT_TRUE(raiseCurveDegree(s, 0));
+    EXPECT_EQ(s.doc.curves[0].points.size(), 5u);
+    EXPECT_EQ(s.doc.curves[0].kind, CurveKind::Bezier);
+    EXPECT_LT(test::curveDeviation(s.doc.curves[0], Domain{0, 1}, c, Domain{0, 1}), 1e-9 * 600);
+    EXPECT_NE(s.status.text.find("degree raised to 4"), std::string::npos);
 }
 
 TEST(EditorDoubleClick, OnEmptyCanvasAppendsToTheSelectedCurve) {

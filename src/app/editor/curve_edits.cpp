@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include <glm/geometric.hpp>
@@ -17,11 +18,11 @@ namespace {
 // A parameter this close to a joint is the joint: splitting there would add a zero-length patch.
 constexpr double kJointEpsilon = 1e-9;
 
-CurveEditResult refuse(std::string message) { return CurveEditResult{std::nullopt, std::move(message), -1}; }
+CurveEditResult refuse(std::string message) { return CurveEditResult{std::nullopt, std::move(message), -1, std::nullopt}; }
 
 CurveEditResult checked(Curve c, std::string message, int newIndex) {
     if (auto problem = curveProblem(c)) return refuse("refused: it would make the curve invalid (" + *problem + ")");
-    return CurveEditResult{std::move(c), std::move(message), newIndex};
+    return CurveEditResult{std::move(c), std::move(message), newIndex, std::nullopt};
 }
 
 Point flat(const Curve& c, Point p) {
@@ -37,6 +38,74 @@ HermiteBasis hermiteBasis(double v) {
     const double v2 = v * v, v3 = v2 * v;
     return {2 * v3 - 3 * v2 + 1, v3 - 2 * v2 + v, -2 * v3 + 3 * v2, v3 - v2};
 }
+
+// A bezier-spline's patch holding t, split there by de Casteljau: 7 points replace its 4, the same curve.
+CurveEditResult splitChainPatch(const Curve& c, double t) {
+    const int patches = static_cast<int>(c.points.size() - 1) / 3;
+    t = std::clamp(t, 0.0, static_cast<double>(patches));
+    const int j = std::min(static_cast<int>(std::floor(t)), patches - 1);
+    const double mu = t - j;
+    if (mu < kJointEpsilon || mu > 1 - kJointEpsilon) return refuse("there is a joint here already");
+    const auto first = c.points.begin() + 3 * j;
+    const BezierHalves h = bezierSplit(std::span<const Point>(&*first, 4), mu);
+    Curve r = c;
+    std::vector<Point> mid = h.left;
+    mid.insert(mid.end(), h.right.begin() + 1, h.right.end());  // 7 points replace 4
+    for (Point& p : mid) p = flat(c, p);
+    mid.front() = *first;  // the old joints exactly: the split's arithmetic may round them
+    mid.back() = *(first + 3);
+    r.points.erase(r.points.begin() + 3 * j, r.points.begin() + 3 * j + 4);
+    r.points.insert(r.points.begin() + 3 * j, mid.begin(), mid.end());
+    return checked(std::move(r), "patch split at the click: the same curve, one more joint", 3 * j + 3);
+}
+
+double distanceToSegment(const Point& p, const Point& a, const Point& b) {
+    const Point ab = b - a;
+    const double len2 = glm::dot(ab, ab);
+    const double u = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    return glm::length(p - (a + u * ab));
+}
+
+// A bezier of degree other than 3: no kind holds its exact split, so a control point goes into the polygon edge
+// nearest to the click, at the foot of the perpendicular from it.
+CurveEditResult insertIntoPolygon(const Curve& c, const Point& clicked) {
+    size_t best = 0;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i + 1 < c.points.size(); ++i) {
+        const double d = distanceToSegment(clicked, c.points[i], c.points[i + 1]);
+        if (d < bestDistance) bestDistance = d, best = i;
+    }
+    const Point a = c.points[best], b = c.points[best + 1], ab = b - a;
+    const double len2 = glm::dot(ab, ab);
+    const double u = len2 > 0 ? std::clamp(glm::dot(clicked - a, ab) / len2, 0.0, 1.0) : 0.5;
+    Curve r = c;
+    const int at = static_cast<int>(best) + 1;
+    r.points.insert(r.points.begin() + at, flat(c, a + u * ab));
+    const std::string i = std::to_string(best), j = std::to_string(best + 1);
+    return checked(std::move(r),
+                   "control point P" + j + " inserted into the polygon edge P" + i + "P" + j +
+                       ": the curve changes (only a cubic splits into patches; Raise degree keeps the shape)",
+                   at);
+}
+
+// The larger of the two one-sided distances between the polylines through a and b: how far either strays
+// from the other.
+double polylineDeviation(std::span<const Point> a, std::span<const Point> b) {
+    auto oneSided = [](std::span<const Point> from, std::span<const Point> to) {
+        double worst = 0;
+        for (const Point& p : from) {
+            double d = std::numeric_limits<double>::infinity();
+            for (size_t i = 0; i + 1 < to.size(); ++i) d = std::min(d, distanceToSegment(p, to[i], to[i + 1]));
+            worst = std::max(worst, d);
+        }
+        return worst;
+    };
+    return std::max(oneSided(a, b), oneSided(b, a));
+}
+
+// Samples per patch for the shape change: the polylines' chords then err by about (length / 256)^2 x curvature
+// / 8, far below a pixel on any patch that fits on a screen.
+constexpr int kDeviationSamples = 256;
 
 CurveEditResult insertIntoHermite(const Curve& c, double t) {
     const int n = static_cast<int>(c.points.size());
@@ -61,7 +130,14 @@ CurveEditResult insertIntoHermite(const Curve& c, double t) {
     r.points.insert(r.points.begin() + static_cast<std::ptrdiff_t>(at), m);
     tangents.insert(tangents.begin() + static_cast<std::ptrdiff_t>(at), g);
     r.tangents = std::move(tangents);
-    return checked(std::move(r), "new knot; the other patches are unchanged", static_cast<int>(at));
+    CurveEditResult result = checked(std::move(r), "new knot; the other patches are unchanged", static_cast<int>(at));
+    if (!result.curve) return result;
+    // Old patch j on [j, j + 1] against the new patches j, j + 1 on [j, j + 2].
+    std::vector<Point> before, after;
+    for (int i = 0; i <= kDeviationSamples; ++i) before.push_back(curveEval(c, j + double(i) / kDeviationSamples));
+    for (int i = 0; i <= 2 * kDeviationSamples; ++i) after.push_back(curveEval(*result.curve, j + double(i) / kDeviationSamples));
+    result.shapeChange = polylineDeviation(before, after);
+    return result;
 }
 
 }  // namespace
@@ -87,35 +163,21 @@ Point bestSplitGradient(const Point& p0, const Point& t0, const Point& p1, const
     return den > 0 ? num / den : patch.deriv(s);
 }
 
-CurveEditResult insertPointAt(const Curve& c, double t) {
+CurveEditResult insertPointAt(const Curve& c, double t, std::optional<Point> clicked) {
     if (auto problem = curveProblem(c)) return refuse("the curve is invalid: " + *problem);
     switch (c.kind) {
         case CurveKind::Bezier: {
-            Curve r = c;
-            r.points = bezierElevate(c.points);
-            for (Point& p : r.points) p = flat(c, p);
-            return checked(std::move(r),
-                           "degree raised to " + std::to_string(r.points.size() - 1) + ": the same curve, one more control point",
-                           -1);
+            if (c.points.size() == 4) {
+                Curve spline = c;
+                spline.kind = CurveKind::BezierSpline;
+                CurveEditResult r = splitChainPatch(spline, t);
+                if (r.curve) r.message = "cubic bezier split at the click: now a bezier-spline of two patches, the same curve";
+                return r;
+            }
+            // The click is a place on screen (x, y): in 3D the curve's own point stands for it.
+            return insertIntoPolygon(c, clicked && c.dim == 2 ? *clicked : curveEval(c, t));
         }
-        case CurveKind::BezierSpline: {
-            const int patches = static_cast<int>(c.points.size() - 1) / 3;
-            t = std::clamp(t, 0.0, static_cast<double>(patches));
-            const int j = std::min(static_cast<int>(std::floor(t)), patches - 1);
-            const double mu = t - j;
-            if (mu < kJointEpsilon || mu > 1 - kJointEpsilon) return refuse("there is a joint here already");
-            const auto first = c.points.begin() + 3 * j;
-            const BezierHalves h = bezierSplit(std::span<const Point>(&*first, 4), mu);
-            Curve r = c;
-            std::vector<Point> mid = h.left;
-            mid.insert(mid.end(), h.right.begin() + 1, h.right.end());  // 7 points replace 4
-            for (Point& p : mid) p = flat(c, p);
-            mid.front() = *first;                                      // the old joints, bit for bit
-            mid.back() = *(first + 3);
-            r.points.erase(r.points.begin() + 3 * j, r.points.begin() + 3 * j + 4);
-            r.points.insert(r.points.begin() + 3 * j, mid.begin(), mid.end());
-            return checked(std::move(r), "patch split: the same curve, one more joint", 3 * j + 3);
-        }
+        case CurveKind::BezierSpline: return splitChainPatch(c, t);
         case CurveKind::Hermite: return insertIntoHermite(c, t);
         case CurveKind::Polynomial: {
             const int n = static_cast<int>(c.points.size()) - 1;
@@ -136,6 +198,16 @@ CurveEditResult insertPointAt(const Curve& c, double t) {
             return refuse(std::string(kindName(c.kind)) + " has exactly 3 points: switch its kind to add one");
     }
     return refuse("cannot insert here");
+}
+
+CurveEditResult raiseDegree(const Curve& c) {
+    if (c.kind != CurveKind::Bezier) return refuse("only a bezier's degree can be raised");
+    if (auto problem = curveProblem(c)) return refuse("the curve is invalid: " + *problem);
+    Curve r = c;
+    r.points = bezierElevate(c.points);
+    for (Point& p : r.points) p = flat(c, p);
+    return checked(std::move(r),
+                   "degree raised to " + std::to_string(r.points.size() - 1) + ": the same curve, one more control point", -1);
 }
 
 CurveEditResult appendPoint(const Curve& c, const Point& point) {
@@ -198,7 +270,7 @@ CurveEditResult deletePoints(const Curve& c, std::span<const int> points, std::s
     const size_t removed = remove.size();
     std::string what = removed == 1 ? "1 point deleted" : std::to_string(removed) + " points deleted";
     if (removed == 0) what = "gradient reset to the default";
-    return CurveEditResult{std::move(r), what, -1};
+    return CurveEditResult{std::move(r), what, -1, std::nullopt};
 }
 
 Point pointPosition(const Curve& c, const PointRef& ref) {

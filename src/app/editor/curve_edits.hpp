@@ -16,18 +16,30 @@ struct CurveEditResult {
     std::optional<Curve> curve;  // nullopt: refused, see message
     std::string message;         // what happened or why not, for the status line
     int newIndex = -1;           // the point that was added (to select it), -1 when none
+    // An insertion that cannot keep the shape exactly (hermite): how far the new curve strays from the old one,
+    // in world units (the larger of the two one-sided distances between the split patch and the new two patches,
+    // measured on dense samples). nullopt when the shape is kept exactly or the change is not measured.
+    std::optional<double> shapeChange;
 };
 
-// Inserts a point at parameter t of the curve's domain:
-// - bezier: degree elevation (one more control point, the same curve exactly);
-// - bezier-spline: the patch holding t split there by de Casteljau (3 more points, the same curve exactly);
+// Inserts a point at parameter t of the curve's domain (clicked: where the user clicked, in world units; by
+// default the curve's point at t):
+// - bezier-spline: the patch holding t split there by de Casteljau (3 more points, the same curve exactly, the
+//   new joint at P(t));
+// - bezier of 4 points (cubic): the same split, and the curve becomes a two-patch bezier-spline;
+// - bezier of another degree: a control point inserted into the polygon edge nearest to clicked, at the foot
+//   of the perpendicular (the polygon keeps its path, the curve changes; raiseDegree keeps the shape);
 // - hermite: a new knot P(t), the neighbouring knots' gradients frozen (explicit) so every other patch stays
 //   exactly as it was; the new knot's gradient minimises the squared distance to the old patch (a single
-//   gradient per knot cannot reproduce both halves exactly unless the split is at an end);
+//   gradient per knot cannot reproduce both halves exactly unless the split is at an end), and shapeChange
+//   says how far the split patch moved;
 // - polynomial: a new knot P(t) between its neighbours; the curve passes through all old knots and the new
 //   one but is another polynomial (of one degree more);
 // - quadratic, parabola: refused (exactly 3 points).
-CurveEditResult insertPointAt(const Curve& c, double t);
+CurveEditResult insertPointAt(const Curve& c, double t, std::optional<Point> clicked = std::nullopt);
+
+// Degree elevation of a bezier: one more control point, the same curve exactly (refused for other kinds).
+CurveEditResult raiseDegree(const Curve& c);
 
 // Appends a point at the end (double-click on empty canvas): bezier, polynomial, hermite get one more
 // point; bezier-spline gets a patch whose first handle continues the last one smoothly; quadratic and

@@ -231,6 +231,8 @@ void kindPanel(EditorState& s, EditorUi& ui, int ci) {
     if (ImGui::Button("keep shape")) changeKind(s, ci, kAllKinds[ui.convertKind], true);
     ImGui::SameLine();
     if (ImGui::Button("keep points")) changeKind(s, ci, kAllKinds[ui.convertKind], false);
+    if (s.doc.curves[static_cast<size_t>(ci)].kind == CurveKind::Bezier && ImGui::Button("Raise degree (same shape)"))
+        raiseCurveDegree(s, ci);
     if (s.doc.curves[static_cast<size_t>(ci)].kind == CurveKind::Hermite) {
         bool closed = s.doc.curves[static_cast<size_t>(ci)].closed;
         if (ImGui::Checkbox("closed", &closed)) setCurveClosed(s, ci, closed);

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -333,7 +334,8 @@ void doubleClick(EditorState& s, glm::dvec2 pixel) {
     opt.handles = s.style.layers.tangents;
     if (s.pickIndex.pick(s.doc.curves, s.view, pixel, opt)) return;
     if (const auto hit = pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve)) {
-        insertAt(s, hit->curve, hit->t);
+        const glm::dvec2 w = s.view.pixelToWorld(pixel);
+        insertAt(s, hit->curve, hit->t, Point(w.x, w.y, 0.0));
         return;
     }
     if (!validCurveIndex(s, s.style.selection.curve)) {
@@ -357,6 +359,14 @@ bool recordCurveChange(EditorState& s, int ci, Curve after, std::string label) {
     if (!sameGeometry(before, after)) noteCurve(s, ci);
     s.history.record(std::move(label), {CurveEdit{ci, std::move(before), std::move(after)}});
     return true;
+}
+
+// "0.42 px", "12.3 px", "140 px", "less than 0.01 px": a distance on screen as the status reports it.
+std::string pixelsText(double px) {
+    if (!(px >= 0.005)) return "less than 0.01 px";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, px < 10 ? "%.2f px" : px < 100 ? "%.1f px" : "%.0f px", px);
+    return buf;
 }
 
 std::string curveLabel(const EditorState& s, int ci) {
@@ -437,15 +447,28 @@ bool setTangentDefault(EditorState& s, int curve, int knot) {
     return recordCurveChange(s, curve, std::move(*r.curve), "reset a gradient");
 }
 
-bool insertAt(EditorState& s, int curve, double t) {
+bool insertAt(EditorState& s, int curve, double t, std::optional<Point> clicked) {
     if (!validCurveIndex(s, curve)) return false;
-    CurveEditResult r = insertPointAt(curveAt(s, curve), t);
+    CurveEditResult r = insertPointAt(curveAt(s, curve), t, clicked);
+    if (r.curve && r.shapeChange) r.message = "new knot at the click; the split patch moved by up to " +
+                                              pixelsText(*r.shapeChange * s.view.scale) +
+                                              " (one gradient per knot cannot keep both halves exactly)";
     setStatus(s, r.message, !r.curve);
     if (!r.curve) return false;
     recordCurveChange(s, curve, std::move(*r.curve), "insert a point");
     s.style.selection.curve = curve;
     s.style.selection.points.clear();
     if (r.newIndex >= 0) s.style.selection.points.push_back(PointRef{curve, r.newIndex, false});
+    return true;
+}
+
+bool raiseCurveDegree(EditorState& s, int curve) {
+    if (!validCurveIndex(s, curve)) return false;
+    CurveEditResult r = raiseDegree(curveAt(s, curve));
+    setStatus(s, r.message, !r.curve);
+    if (!r.curve) return false;
+    recordCurveChange(s, curve, std::move(*r.curve), "raise the degree");
+    validateSelection(s);
     return true;
 }
 

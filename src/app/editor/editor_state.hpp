@@ -144,7 +144,10 @@ bool deleteSelection(EditorState& s);                         // points; selecte
 bool setPoint(EditorState& s, const PointRef& ref, const Point& value);  // numeric field: position or, for a
                                                                          // handle, the gradient itself
 bool setTangentDefault(EditorState& s, int curve, int knot);  // back to the central difference
-bool insertAt(EditorState& s, int curve, double t);
+// Inserts a point at parameter t (see insertPointAt; clicked: where the user clicked, world units). The status
+// says whether the shape was kept, and for a hermite curve by how many pixels the split patch moved.
+bool insertAt(EditorState& s, int curve, double t, std::optional<Point> clicked = std::nullopt);
+bool raiseCurveDegree(EditorState& s, int curve);              // bezier: degree elevation, the same shape
 bool appendTo(EditorState& s, int curve, const Point& world);
 bool addCurve(EditorState& s, CurveKind kind);                // a small example of the kind, centred in view
 bool removeCurve(EditorState& s, int curve);

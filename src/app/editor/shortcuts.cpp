@@ -12,7 +12,7 @@ const Shortcut kShortcuts[] = {
     {"Mouse", "Click", "select a point, or a curve by its line"},
     {"Mouse", "Shift+click", "add a point to the selection (again: remove)"},
     {"Mouse", "Ctrl while dragging", "snap to the grid"},
-    {"Mouse", "Double-click on a curve", "insert a point there (same shape)"},
+    {"Mouse", "Double-click on a curve", "insert a point there (splines split exactly; the status says if the shape moved)"},
     {"Mouse", "Double-click on empty canvas", "append a point to the selected curve"},
     {"Mouse", "Wheel", "zoom about the cursor"},
     {"Mouse", "Middle-drag, or Space+left-drag", "pan"},
