@@ -1,4 +1,4 @@
-// splinelab's command line: `splinelab [DOC]` opens the editor; `export` and `render` work headless.
+// splinelab's command line: `splinelab [DOC]` opens the editor; `export`, `render` and `measure` work headless.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -28,6 +28,10 @@ int main(int argc, char** argv) {
     CLI::App* renderCmd = app.add_subcommand("render", "Draw a document into a PNG, headless (no display needed)");
     addRenderOptions(*renderCmd, renderArgs);
 
+    MeasureArgs measureArgs;
+    CLI::App* measureCmd = app.add_subcommand("measure", "Report each curve's length, bounds, extrema, inflections, joints and curvature");
+    addMeasureOptions(*measureCmd, measureArgs);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -44,6 +48,7 @@ int main(int argc, char** argv) {
     try {
         if (exportCmd->parsed()) return runExport(exportArgs);
         if (renderCmd->parsed()) return runRender(renderArgs);
+        if (measureCmd->parsed()) return runMeasure(measureArgs);
         return runEditor(editorArgs);
     } catch (const std::exception& e) {
         reportError(std::string("internal error: ") + e.what());

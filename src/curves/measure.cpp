@@ -106,9 +106,13 @@ Tracked curvatureSign(const MeasurePiece& p) {
 
 // Parameters strictly inside the domain where the piece-wise scalar f changes sign: at a root inside a piece, or at
 // a boundary between pieces whose one-sided signs differ. Pieces where f is zero up to rounding break the chain.
+struct SignChange {
+    double t;
+    bool fromPositive;  // + to - (a maximum of the integral), or - to +
+};
 template <class F>
-std::vector<double> signChanges(const PiecedCurve& pc, F f, double zeroRel) {
-    std::vector<double> out;
+std::vector<SignChange> signChanges(const PiecedCurve& pc, F f, double zeroRel) {
+    std::vector<SignChange> out;
     MeasurePiece p;
     int prev = 0;
     for (size_t i = 0; i < pc.count; ++i) {
@@ -127,9 +131,9 @@ std::vector<double> signChanges(const PiecedCurve& pc, F f, double zeroRel) {
             const double v = bernsteinValue(g.v, 0.5 * (a + b));
             signs.push_back(v > 0 ? 1 : (v < 0 ? -1 : 0));
         }
-        if (i > 0 && prev * signs.front() < 0) out.push_back(p.t0);
+        if (i > 0 && prev * signs.front() < 0) out.push_back({p.t0, prev > 0});
         for (size_t k = 0; k < roots.size(); ++k)
-            if (signs[k] * signs[k + 1] < 0) out.push_back(tOf(p, roots[k]));
+            if (signs[k] * signs[k + 1] < 0) out.push_back({tOf(p, roots[k]), signs[k] > 0});
         prev = signs.back();
     }
     return out;
@@ -181,8 +185,8 @@ std::vector<Extremum> curveExtrema(const PiecedCurve& pc) {
     std::vector<Extremum> out;
     MeasurePiece p;
     for (int axis = 0; axis < pc.dim; ++axis)
-        for (double t : signChanges(pc, [axis](const MeasurePiece& q) { return coordinateSlope(q, axis); }, kSlopeZeroRel))
-            out.push_back({t, axis, Point(0.0)});
+        for (const SignChange& s : signChanges(pc, [axis](const MeasurePiece& q) { return coordinateSlope(q, axis); }, kSlopeZeroRel))
+            out.push_back({s.t, axis, s.fromPositive, Point(0.0)});
     for (Extremum& e : out) e.point = curvePointAt(pc, e.t);
     std::sort(out.begin(), out.end(), [](const Extremum& a, const Extremum& b) {
         return a.t != b.t ? a.t < b.t : a.axis < b.axis;
@@ -193,7 +197,7 @@ std::vector<Extremum> curveExtrema(const PiecedCurve& pc) {
 std::vector<Inflection> curveInflections(const PiecedCurve& pc) {
     std::vector<Inflection> out;
     if (pc.dim != 2) return out;
-    for (double t : signChanges(pc, curvatureSign, kTurnZeroRel)) out.push_back({t, curvePointAt(pc, t)});
+    for (const SignChange& s : signChanges(pc, curvatureSign, kTurnZeroRel)) out.push_back({s.t, curvePointAt(pc, s.t)});
     return out;
 }
 

@@ -22,7 +22,8 @@ Bounds3 curveBounds(const PiecedCurve& pc);
 
 struct Extremum {
     double t;
-    int axis;    // 0 x, 1 y, 2 z
+    int axis;      // 0 x, 1 y, 2 z
+    bool maximum;  // a maximum of that coordinate (else a minimum)
     Point point;
 };
 // Local extrema of one coordinate strictly inside the domain: a root of its derivative where the sign changes, or a

@@ -7,6 +7,8 @@ add_library(splinelab_io STATIC
   document.cpp
   export_points.cpp
   export_svg.cpp
+  json_text.cpp
+  measure_report.cpp
 )
 splinelab_include_root(splinelab_io io)
 target_link_libraries(splinelab_io PUBLIC splinelab_curves nlohmann_json::nlohmann_json)

@@ -5,10 +5,9 @@
 #include <memory>
 #include <span>
 
-#include <nlohmann/json.hpp>
-
 #include "curves/hermite.hpp"
 #include "io/export.hpp"
+#include "io/json_text.hpp"
 #include "io/number_format.hpp"
 
 namespace splinelab {
@@ -18,10 +17,6 @@ bool anyCurve3D(const Document& doc) {
     for (const Curve& c : doc.curves)
         if (c.dim == 3) return true;
     return false;
-}
-
-void appendJsonString(std::string& out, const std::string& s) {
-    out += nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 // One line of text: control characters (a newline in a name) would break OBJ's line structure.

@@ -243,6 +243,8 @@ TEST(Extrema, AtTheAnalyticRootsOfADesignedCubic) {
     EXPECT_NEAR(e[1].t, 0.75, 1e-14);
     EXPECT_EQ(e[0].axis, 1);
     EXPECT_EQ(e[1].axis, 1);
+    EXPECT_TRUE(e[0].maximum);  // y' = 48 (mu - 1/4)(mu - 3/4) is + then - then +
+    EXPECT_FALSE(e[1].maximum);
     EXPECT_NEAR(e[0].point.y, 48 * (1 / 192.0 - 1 / 32.0 + 3 / 64.0), 1e-12);
     // x = 4 mu (1 - mu) turns at 1/2; y = mu is monotone.
     const std::vector<Extremum> q = curveExtrema(piecedCurve(makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(2, 0.5, 0), Point(0, 1, 0)})));
@@ -260,6 +262,7 @@ TEST(Extrema, AJointWhereTheOneSidedSlopesDifferInSignAndNotTheDomainEnds) {
     EXPECT_EQ(e[0].t, 1.0);
     EXPECT_EQ(e[0].axis, 1);
     EXPECT_EQ(e[0].point, Point(3, 3, 0));
+    EXPECT_TRUE(e[0].maximum);
     // A rational circle: y max at t = 1, x min at t = 2, y min at t = 3; t = 0 (x max) is the domain's start.
     std::vector<MeasurePiece> pieces;
     for (int q = 0; q < 4; ++q) pieces.push_back(quarterCircle(2.0, q));

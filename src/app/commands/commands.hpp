@@ -2,6 +2,7 @@
 // Exit status: 0 success, 2 bad usage or bad input (one line on stderr), 1 anything else.
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace CLI {
@@ -34,6 +35,15 @@ struct RenderArgs {
 };
 void addRenderOptions(CLI::App& cmd, RenderArgs& args);
 int runRender(const RenderArgs& args);
+
+struct MeasureArgs {
+    std::string doc;
+    std::optional<std::string> curve;  // a name or an index; nullopt: every curve
+    std::string format;                // empty: text
+    std::string output;                // empty: stdout
+};
+void addMeasureOptions(CLI::App& cmd, MeasureArgs& args);
+int runMeasure(const MeasureArgs& args);
 
 struct EditorArgs {
     std::string doc;     // empty: the bundled default document
