@@ -98,15 +98,33 @@ TEST(EditorDrag, GridStepFollowsTheRenderersRule) {
     EXPECT_DOUBLE_EQ(gridSnapStep(ViewTransform::fit(Box2{{0, 0}, {10, 5}}, {800, 600})), 0.2);    // 1 / 5 at 80 px
 }
 
-TEST(EditorDrag, AParabolaNeverGetsTwoKnotsOnOneX) {
+TEST(EditorDrag, AParabolaKnotStopsBesideAnotherKnotsXAndSaysWhy) {
     const Curve p = makeCurve(CurveKind::Parabola, {Point(100, 100, 0), Point(400, 400, 0), Point(700, 100, 0)});
-    EditorState s = stateWith({p});
+    EditorState s = stateWith({p});  // 1 px per unit
     pointerDown(s, px(400, 400), {});
     pointerMove(s, px(300, 400), {});
-    pointerMove(s, px(100, 300), {});  // the x of knot 0: refused, stays at the last good place
     EXPECT_EQ(s.doc.curves[0].points[1], Point(300, 400, 0));
+    EXPECT_FALSE(s.status.error);
+    pointerMove(s, px(100, 300), {});  // onto the x of knot 0: it stops 4 px short, and y still follows
+    EXPECT_EQ(s.doc.curves[0].points[1], Point(104, 300, 0));
+    EXPECT_NE(s.status.text.find("function"), std::string::npos) << s.status.text;
+    EXPECT_NE(s.status.text.find("knot 0"), std::string::npos) << s.status.text;
+    pointerMove(s, px(20, 250), {});  // past it: it does not cross
+    EXPECT_EQ(s.doc.curves[0].points[1], Point(104, 250, 0));
+    pointerMove(s, px(650, 250), {});  // towards knot 2, within the gap of its x = 700: free
+    EXPECT_EQ(s.doc.curves[0].points[1], Point(650, 250, 0));
+    pointerMove(s, px(699, 250), {});
+    EXPECT_EQ(s.doc.curves[0].points[1], Point(696, 250, 0));
     pointerUp(s);
     EXPECT_FALSE(curveProblem(s.doc.curves[0]));
+    // Two knots dragged together keep their distance; only the third knot's x limits them.
+    s.style.selection.points = {PointRef{0, 0, false}, PointRef{0, 1, false}};
+    setStatus(s, "");
+    EXPECT_FALSE(nudgeSelection(s, {500, 0}));  // knot 1 is at the limit already: nothing moves
+    EXPECT_NE(s.status.text.find("function"), std::string::npos) << s.status.text;
+    ASSERT_TRUE(nudgeSelection(s, {-50, 0}));
+    EXPECT_EQ(s.doc.curves[0].points[0].x, 50.0);
+    EXPECT_EQ(s.doc.curves[0].points[1].x, 646.0);
 }
 
 TEST(EditorDrag, AHandleDragMakesTheGradientExplicitAndUndoRestoresTheDefault) {

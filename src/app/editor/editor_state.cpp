@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -150,9 +151,48 @@ PointDrag beginPointDrag(const EditorState& s, glm::dvec2 pixel, const PointRef&
 
 bool finitePoint(const Point& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
-// Moves every point of the drag to start + delta. A step that would make a curve invalid (two parabola
-// knots on one x, a coordinate overflowing) is not taken: the points stay where the last good step put them.
-bool applyDragDelta(EditorState& s, PointDrag& d, const Point& delta) {
+// A parabola's dragged knots stop this far (in pixels) from the x of its other knots: y = a2 x^2 + a1 x + a0 is a
+// function of x, so two knots on one x have no parabola through them, and closer ones one that shoots off screen.
+constexpr double kParabolaGapPx = 4;
+
+// The x move of a parabola's dragged knots, limited so that none reaches within the gap of a knot that stays
+// (nor passes it: a knot cannot cross another's x without landing on it). Sets why on a limit.
+double parabolaLimitedDx(const EditorState& s, const PointDrag& d, int ci, double dx, std::string& why) {
+    const Curve& c = s.doc.curves[static_cast<size_t>(ci)];
+    const double gap = kParabolaGapPx / s.view.scale;
+    std::vector<bool> moving(c.points.size(), false);
+    for (const PointDrag::Moved& m : d.moved)
+        if (m.ref.curve == ci) moving[static_cast<size_t>(m.ref.index)] = true;
+    double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+    int loFrom = -1, loTo = -1, hiFrom = -1, hiTo = -1;
+    for (const PointDrag::Moved& m : d.moved) {
+        if (m.ref.curve != ci) continue;
+        for (size_t k = 0; k < c.points.size(); ++k) {
+            if (moving[k]) continue;
+            const double fx = c.points[k].x;
+            if (m.start.x > fx && fx + gap - m.start.x > lo) lo = fx + gap - m.start.x, loFrom = m.ref.index, loTo = static_cast<int>(k);
+            if (m.start.x < fx && fx - gap - m.start.x < hi) hi = fx - gap - m.start.x, hiFrom = m.ref.index, hiTo = static_cast<int>(k);
+        }
+    }
+    if (lo > hi) lo = hi = std::clamp(0.0, hi, lo);  // it started inside a gap: it keeps its x
+    if (dx >= lo && dx <= hi) return dx;
+    const bool low = dx < lo;
+    const int from = low ? loFrom : hiFrom, to = low ? loTo : hiTo;
+    why = "knot " + std::to_string(from) + " stops beside knot " + std::to_string(to) +
+          "'s x: a parabola y = a2 x^2 + a1 x + a0 must stay a function of x, so no two knots share an x";
+    return low ? lo : hi;
+}
+
+// Moves every point of the drag to start + delta (a parabola's knots limited in x, see parabolaLimitedDx). A step
+// that would still make a curve invalid (a coordinate overflowing) is not taken: the points stay where the last
+// good step put them.
+bool applyDragDelta(EditorState& s, PointDrag& d, const Point& requested) {
+    std::map<int, double> parabolaDx;
+    std::string why;
+    for (const PointDrag::Moved& m : d.moved)
+        if (!parabolaDx.count(m.ref.curve) && curveAt(s, m.ref.curve).kind == CurveKind::Parabola)
+            parabolaDx[m.ref.curve] = parabolaLimitedDx(s, d, m.ref.curve, requested.x, why);
+    if (!why.empty()) setStatus(s, why, true);
     struct Undo {
         PointRef ref;
         Point point;
@@ -167,6 +207,8 @@ bool applyDragDelta(EditorState& s, PointDrag& d, const Point& delta) {
         Curve& c = curveAt(s, m.ref.curve);
         const size_t i = static_cast<size_t>(m.ref.index);
         previous.push_back({m.ref, c.points[i], i < c.tangents.size() ? c.tangents[i] : std::nullopt, c.tangents.empty()});
+        const auto limited = parabolaDx.find(m.ref.curve);
+        const Point delta = limited == parabolaDx.end() ? requested : Point(limited->second, requested.y, requested.z);
         const Point target = m.start + delta;
         if (!finitePoint(target)) ok = false;
         setPointPosition(c, m.ref, target);
