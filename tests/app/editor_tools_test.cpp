@@ -271,6 +271,43 @@ TEST(EditorKinds, NoExactConversionIsRefused) {
     EXPECT_EQ(s.doc.curves[0], c);
 }
 
+// The nearest distance in pixels between two curves' dense samples.
+double pixelGap(const EditorState& s, const Curve& a, const Curve& b) {
+    const std::vector<FlatVertex> pa = sampleCurve(a, 400), pb = sampleCurve(b, 400);
+    double best = 1e300;
+    for (const FlatVertex& u : pa)
+        for (const FlatVertex& v : pb) best = std::min(best, glm::length(s.view.worldToPixel(u.p) - s.view.worldToPixel(v.p)));
+    return best;
+}
+
+TEST(EditorCurves, ANewCurveGoesIntoEmptySpaceInTheView) {
+    // An empty view: the new curve is centred, as it always was.
+    EditorState empty = stateWith({});
+    ASSERT_TRUE(addCurve(empty, CurveKind::Hermite));
+    EXPECT_EQ(empty.doc.curves[0].points[1].x, 400);  // at(0, 0.6): the middle knot above the view's centre
+    // A curve across the middle of the view: every kind lands clear of it and of each other, inside the view.
+    EditorState s = stateWith({spline7(), makeCurve(CurveKind::Bezier, {Point(380, 20, 0), Point(420, 580, 0)})});
+    for (CurveKind k : kAllKinds) {
+        ASSERT_TRUE(addCurve(s, k)) << kindName(k);
+        EXPECT_EQ(s.status.text.find("no empty place"), std::string::npos) << s.status.text;
+        const Curve& added = s.doc.curves.back();
+        for (size_t i = 0; i + 1 < s.doc.curves.size(); ++i)
+            EXPECT_GT(pixelGap(s, added, s.doc.curves[i]), 8.0) << kindName(k) << " against curve " << i;
+        for (const FlatVertex& v : sampleCurve(added, 200)) {
+            const glm::dvec2 p = s.view.worldToPixel(v.p);
+            EXPECT_TRUE(p.x >= 0 && p.x <= test::kW && p.y >= 0 && p.y <= test::kH) << kindName(k);
+        }
+    }
+    // A view with no room left: the centre, and the status says so.
+    // Horizontal lines 10 px apart fill it.
+    EditorState full = stateWith({});
+    for (int i = 0; i <= 60; ++i)
+        full.doc.curves.push_back(makeCurve(CurveKind::Bezier, {Point(0, i * 10.0, 0), Point(800, i * 10.0 + 5, 0)}));
+    noteEdit(full, {});
+    ASSERT_TRUE(addCurve(full, CurveKind::Bezier));
+    EXPECT_NE(full.status.text.find("no empty place"), std::string::npos) << full.status.text;
+}
+
 TEST(EditorCurves, AddRenameHideRemoveAndUndoThemAll) {
     EditorState s = stateWith({hermite3()});
     const Document original = s.doc;

@@ -37,6 +37,7 @@ add_library(splinelab_editor STATIC
   history.cpp
   curve_edits.cpp
   picking.cpp
+  placement.cpp
   point_index.cpp
   editor_state.cpp
   tour.cpp

@@ -19,6 +19,7 @@
 #include <set>
 
 #include "editor/curve_edits.hpp"
+#include "editor/placement.hpp"
 #include "io/atomic_file.hpp"
 
 namespace splinelab {
@@ -527,8 +528,19 @@ bool appendTo(EditorState& s, int curve, const Point& world) {
 
 bool addCurve(EditorState& s, CurveKind kind) {
     const Box2 vis = s.view.visibleWorld();
-    const glm::dvec2 c = (vis.min + vis.max) * 0.5;
-    const double r = std::min(vis.max.x - vis.min.x, vis.max.y - vis.min.y) / 5;
+    glm::dvec2 c = (vis.min + vis.max) * 0.5;
+    double r = std::min(vis.max.x - vis.min.x, vis.max.y - vis.min.y) / 5;
+    // In empty space: the examples span [-1, 1] x [-0.8, 1] r, and the curves swing out a little further. At a
+    // fifth of the view, else smaller, else (a crowded view) at the centre.
+    bool placed = false;
+    for (int attempt = 0; attempt < 3 && !placed; ++attempt, r /= 1.6) {
+        const double rp = s.view.worldToPixels(r);
+        if (const auto at = emptyPlaceInView(s.doc.curves, s.view, glm::dvec2(2.3 * rp, 2.2 * rp))) {
+            c = s.view.pixelToWorld(*at + glm::dvec2(0, 0.1 * rp));  // the box is centred on y = 0.1 r
+            placed = true;
+        }
+    }
+    if (!placed) r = std::min(vis.max.x - vis.min.x, vis.max.y - vis.min.y) / 5;
     auto at = [&](double x, double y) { return Point(c.x + x * r, c.y + y * r, 0.0); };
     Curve curve;
     curve.kind = kind;
@@ -552,7 +564,7 @@ bool addCurve(EditorState& s, CurveKind kind) {
     noteEdit(s, {SceneEdit::Kind::Inserted, index, 0, -1});
     s.history.record("add a " + std::string(kindName(kind)), {CurveEdit{index, std::nullopt, curve}});
     selectCurve(s, index);
-    setStatus(s, "added " + curve.name);
+    setStatus(s, "added " + curve.name + (placed ? "" : " at the centre: the view has no empty place for it"));
     return true;
 }
 
