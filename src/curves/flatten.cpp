@@ -613,12 +613,13 @@ struct ColumnVertices {
     ColumnVertices operator--(int) { ColumnVertices c = *this; --i; return c; }
     ColumnVertices& operator+=(difference_type k) { return i += k, *this; }
     ColumnVertices& operator-=(difference_type k) { return i -= k, *this; }
-    friend ColumnVertices operator+(ColumnVertices c, difference_type k) { return c += k; }
-    friend ColumnVertices operator+(difference_type k, ColumnVertices c) { return c += k; }
-    friend ColumnVertices operator-(ColumnVertices c, difference_type k) { return c -= k; }
+    // The whole random-access iterator interface, as std::random_access_iterator asks, even where unused.
+    [[maybe_unused]] friend ColumnVertices operator+(ColumnVertices c, difference_type k) { return c += k; }
+    [[maybe_unused]] friend ColumnVertices operator+(difference_type k, ColumnVertices c) { return c += k; }
+    [[maybe_unused]] friend ColumnVertices operator-(ColumnVertices c, difference_type k) { return c -= k; }
     friend difference_type operator-(const ColumnVertices& a, const ColumnVertices& b) { return a.i - b.i; }
     friend bool operator==(const ColumnVertices& a, const ColumnVertices& b) { return a.i == b.i; }
-    friend auto operator<=>(const ColumnVertices& a, const ColumnVertices& b) { return a.i <=> b.i; }
+    [[maybe_unused]] friend auto operator<=>(const ColumnVertices& a, const ColumnVertices& b) { return a.i <=> b.i; }
 };
 
 // The planar cubic: parameters, then points and derivatives, then the quick proof of every segment, in columns so

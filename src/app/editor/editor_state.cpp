@@ -238,8 +238,10 @@ bool applyDragDelta(EditorState& s, PointDrag& d, const Point& requested) {
 
 // The one undo step of a finished drag: point edits, or whole curves where a default gradient became explicit.
 // (GCC 12 at -O2 sees the vector's moves of std::optional<Curve> as maybe uninitialised: GCC bug 80635.)
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 std::vector<DocumentChange> dragChanges(const EditorState& s, const PointDrag& d) {
     std::vector<DocumentChange> changes;
     std::set<int> whole;
@@ -261,7 +263,9 @@ std::vector<DocumentChange> dragChanges(const EditorState& s, const PointDrag& d
     }
     return changes;
 }
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 std::string pointsLabel(const char* verb, size_t n) {
     return std::string(verb) + (n == 1 ? " 1 point" : " " + std::to_string(n) + " points");
