@@ -36,12 +36,20 @@ def main():
           f"ours {rows['BM_Ours']['segments']:.0f}, Wang {rows['BM_WangUniform']['segments']:.0f}.")
     if len(sys.argv) > 2:
         h = json.load(open(sys.argv[2]))
-        print("\n| whole export of 10,000 cubics at 0.25 to CSV | wall (mean +- sd) | user + system CPU |")
-        print("|---|---|---|")
-        for r in h["results"]:
-            print(f"| `{r['command']}` | {r['mean'] * 1e3:.0f} +- {r['stddev'] * 1e3:.0f} ms | "
-                  f"{(r['user'] + r['system']) * 1e3:.0f} ms |")
-
+        results = h["results"]
+        cairo = next((r for r in results if "cairo_export_csv" in r["command"]), None)
+        start = next((r for r in results if r["command"].endswith("--version")), None)
+        print("\n| whole process, hyperfine | median | mean +- sd | user + system CPU | median / Cairo's |")
+        print("|---|---|---|---|---|")
+        for r in results:
+            ratio = f"{r['median'] / cairo['median']:.2f}" if cairo else ""
+            print(f"| `{r['command']}` | {r['median'] * 1e3:.0f} ms | {r['mean'] * 1e3:.0f} +- {r['stddev'] * 1e3:.0f} ms | "
+                  f"{(r['user'] + r['system']) * 1e3:.0f} ms | {ratio} |")
+        if cairo and start:
+            ours = next(r for r in results if "splinelab export" in r["command"])
+            work = ours["median"] - start["median"]
+            print(f"\nWithout splinelab's process start (the `--version` median): {work * 1e3:.0f} ms, "
+                  f"{work / cairo['median']:.2f} of the Cairo program's whole process.")
 
 if __name__ == "__main__":
     main()

@@ -13,3 +13,8 @@ add_library(splinelab_curves STATIC
 )
 splinelab_include_root(splinelab_curves curves)
 target_link_libraries(splinelab_curves PUBLIC glm::glm)
+# The flattener's column loops (density, placement, the quick proof) vectorise only at -O3: at the README's
+# RelWithDebInfo (-O2) it ran 458 ns per cubic against 323 ns at -O3. Optimised builds get -O3 for this one
+# file, so users run what docs/benchmarks.md measures; GCC reorders no floating-point operation at -O3 either
+# (no -ffast-math), so the vertices are the same bits.
+set_source_files_properties(flatten.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release,MinSizeRel>:-O3>")
