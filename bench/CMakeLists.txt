@@ -5,7 +5,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(AGG REQUIRED IMPORTED_TARGET libagg)
 
 add_executable(flatten_bench flatten_bench.cpp)
-target_link_libraries(flatten_bench PRIVATE splinelab_curves benchmark::benchmark PkgConfig::CAIRO PkgConfig::AGG)
+target_link_libraries(flatten_bench PRIVATE splinelab_curves_reference benchmark::benchmark PkgConfig::CAIRO PkgConfig::AGG)
 
 # Writes the 10,000-cubic document that the export benchmark reads.
 add_executable(make_cubic_document make_cubic_document.cpp)

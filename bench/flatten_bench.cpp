@@ -12,6 +12,7 @@
 
 #include "cubic_set.hpp"
 #include "curves/flatten.hpp"
+#include "curves/flatten_reference.hpp"
 
 namespace {
 

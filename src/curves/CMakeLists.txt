@@ -10,6 +10,8 @@ add_library(splinelab_curves STATIC
   pieced_curve.cpp
   arc_length.cpp
   measure.cpp
+  patches.cpp
+  convert.cpp
 )
 splinelab_include_root(splinelab_curves curves)
 target_link_libraries(splinelab_curves PUBLIC glm::glm)
@@ -18,3 +20,7 @@ target_link_libraries(splinelab_curves PUBLIC glm::glm)
 # file, so users run what docs/benchmarks.md measures; GCC reorders no floating-point operation at -O3 either
 # (no -ffast-math), so the vertices are the same bits.
 set_source_files_properties(flatten.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release,MinSizeRel>:-O3>")
+
+# What tests and benchmarks measure the flattener against; not part of what ships.
+add_library(splinelab_curves_reference STATIC flatten_reference.cpp)
+target_link_libraries(splinelab_curves_reference PUBLIC splinelab_curves)

@@ -1,6 +1,8 @@
 // The cubic patch in power form and its exact four-point Bezier equivalent.
 #include "curves/cubic.hpp"
 
+#include "curves/hermite.hpp"
+
 namespace splinelab {
 
 Point CubicCoeffs::eval(double mu) const { return ((a3 * mu + a2) * mu + a1) * mu + a0; }
@@ -18,7 +20,7 @@ CubicCoeffs bezierToCubicCoeffs(const std::array<Point, 4>& P) {
 
 std::array<Point, 4> cubicCoeffsToBezier(const CubicCoeffs& c) {
     const Point p0 = c.a0;
-    const Point p1 = c.a0 + c.a1 / 3.0;
+    const Point p1 = hermiteHandle(c.a0, c.a1);  // P1 = P0 + P'(0) / 3
     const Point p2 = c.a0 + 2.0 * c.a1 / 3.0 + c.a2 / 3.0;
     const Point p3 = c.a0 + c.a1 + c.a2 + c.a3;
     return {p0, p1, p2, p3};

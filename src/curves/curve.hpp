@@ -1,5 +1,5 @@
 // A curve of any kind of the lecture, and what every kind can do: validate, evaluate, sample, flatten,
-// give its exact Bezier form, and convert to another kind.
+// give its exact Bezier form (patch by patch: patches.hpp), and convert to another kind.
 #pragma once
 
 #include <array>
@@ -44,19 +44,21 @@ struct Domain {
 Domain curveDomain(const Curve& c);     // see the document format: [0,1], [0,k], [0,n], or [xmin,xmax]
 Point curveEval(const Curve& c, double t);
 Point curveDeriv(const Curve& c, double t);
-std::vector<double> curveJoints(const Curve& c);  // parameters of the ends and every knot / patch joint, ascending
+// The parameters of the joints between the curve's patches (patches.hpp), the ends included, ascending.
+std::vector<double> curveJoints(const Curve& c);
 
 std::vector<Point> curveTangents(const Curve& c); // hermite: resolved gradients per knot; empty otherwise
 Point curveTangentAt(const Curve& c, size_t knot);  // hermite: one knot's resolved gradient in O(1) (knot < points.size())
 
-// The exact Bezier form, piece by piece: piece j maps mu in [0,1] to t in [t0,t1].
+// The exact Bezier form, piece by piece: piece j maps mu in [0,1] to t in [t0,t1]. All of a curve's patches at once
+// (patches.hpp's CurvePatches gives one at a time); empty for an invalid curve.
 struct BezierPiece {
     std::vector<Point> ctrl;
     double t0 = 0, t1 = 1;
 };
 std::vector<BezierPiece> curveBezierPieces(const Curve& c);
-// Chains of cubics (bezier-spline, Hermite) patch by patch in O(1) each, with no vector of pieces: the number of
-// patches (0 for other kinds) and patch i's four control points, for t in [i, i + 1].
+// Until their callers ask CurvePatches: the patches of a chain (bezier-spline, hermite; 0 for other kinds) and patch
+// i's control points.
 size_t chainPatchCount(const Curve& c);
 std::array<Point, 4> chainPatch(const Curve& c, size_t i);
 
@@ -66,23 +68,19 @@ std::vector<FlatVertex> sampleCurve(const Curve& c, int n);  // n >= 2 evenly sp
 inline constexpr size_t kMaxPolynomialKnots = 64;     // degree 63: beyond, equispaced interpolation cannot be computed
                                                       // usefully (Lebesgue constant > 10^16)
 inline constexpr size_t kMaxBezierPoints = 1025;      // degree 1024: binomials stay finite
-inline constexpr int kMaxPolynomialBezierDegree = 20; // above it the Bezier form loses digits (see curve.cpp)
+inline constexpr int kMaxPolynomialBezierDegree = 20; // above it the Bezier form loses digits: sampled (patches.hpp)
 
 // Flattening: every point of the curve lies within tol of the polyline segment that stands for it; vertices
-// are on the curve with their parameter; the ends and every joint (curveJoints) are vertices. Polynomials of
-// degree above kMaxPolynomialBezierDegree are flattened from barycentric evaluations, checked on 15 interior
-// samples per segment (a measured, not a proven bound: their Bezier form is too ill-conditioned to bound them).
+// are on the curve with their parameter; the ends and every joint (curveJoints) are vertices. The patches'
+// flattenings (PatchFlattener in patches.hpp) end to end, each joint once.
 std::vector<FlatVertex> flattenCurve(const Curve& c, double tol);
 // The same for the mapped curve (tol in mapped units, e.g. pixels); vertices are mapped points. With a clip box
-// (mapped x, y), parts of the curve provably outside it (every control point beyond one side) are not refined:
-// what is off screen costs nothing, however far a curve swings out.
+// (mapped x, y), a patch provably outside it (every control point beyond one side) is its chord, not refined.
 std::vector<FlatVertex> flattenCurveMapped(const Curve& c, double tol, const AxisMap& map,
                                            const std::optional<Box2>& clip = std::nullopt);
-// True when every point lies beyond one and the same side of the box (x, y): a Bezier with these control points
-// is out of sight there. The clip rule of flattenCurveMapped.
-bool allBeyondOneSide(std::span<const Point> pts, const Box2& box);
 inline constexpr size_t kMaxSampledFlattenVertices = size_t(1) << 18;  // per curve, the sampled polynomial path
 
+// In convert.cpp:
 // The same shape as another kind, where an exact conversion exists (nullopt otherwise, with no change).
 std::optional<Curve> convertKeepShape(const Curve& c, CurveKind target);
 // The same points read as another kind (counts adjusted minimally so the result is valid).

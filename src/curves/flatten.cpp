@@ -48,16 +48,16 @@
 #include <glm/vec3.hpp>
 
 #include "curves/bezier.hpp"
+#include "curves/flatten_detail.hpp"
 
 namespace splinelab {
 namespace {
 
+using namespace flatten_detail;
+
 // =========================================================================================================
 // [SECTION] Vector helpers (2D and 3D alike)
 // =========================================================================================================
-
-using V2 = glm::dvec2;
-using V3 = glm::dvec3;
 
 inline double crossSq(const V2& a, const V2& b) {
     const double c = a.x * b.y - a.y * b.x;
@@ -69,43 +69,6 @@ inline double crossSq(const V3& a, const V3& b) {
 }
 inline double crossNorm(const V2& a, const V2& b) { return std::abs(a.x * b.y - a.y * b.x); }
 inline double crossNorm(const V3& a, const V3& b) { return glm::length(glm::cross(a, b)); }
-
-template <class V>
-V fromPoint(const Point& p);
-template <>
-inline V2 fromPoint<V2>(const Point& p) {
-    return V2(p.x, p.y);
-}
-template <>
-inline V3 fromPoint<V3>(const Point& p) {
-    return p;
-}
-inline Point toPoint(const V2& v) { return Point(v.x, v.y, 0.0); }
-inline Point toPoint(const V3& v) { return v; }
-
-template <class V>
-double distSqToSegment(const V& p, const V& a, const V& b) {
-    const V ab = b - a;
-    const double len2 = glm::dot(ab, ab);
-    V d = p - a;
-    if (len2 > 0.0) {
-        const double s = std::clamp(glm::dot(d, ab) / len2, 0.0, 1.0);
-        d = p - (a + s * ab);
-    }
-    return glm::dot(d, d);
-}
-
-bool allFinite(std::span<const Point> ctrl) {
-    for (const Point& p : ctrl)
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
-    return true;
-}
-
-bool allPlanar(std::span<const Point> ctrl) {
-    for (const Point& p : ctrl)
-        if (p.z != 0.0) return false;
-    return true;
-}
 
 // =========================================================================================================
 // [SECTION] The rigorous segment bound
@@ -185,17 +148,33 @@ constexpr double kDensityMargin = 1.12;
 constexpr int kCubicNodes = 32;  // density nodes on a 3D cubic (the planar path has its own count)
 constexpr int kPlanarNodes = 24;  // the same for the planar fast path, where a cheaper placement admits fewer
 
+// A cut at parameter `at` (as the caller sees it) that double precision can tell from its neighbours. A cut that does
+// not resolve is skipped (its segment merges with the next), so that parameters strictly increase.
+inline bool cutResolves(double before, double at, double after) { return at > before && at < after; }
+
+// A segment whose proven bound is bound2 (squared) becomes k pieces of about bound / k^2 each (the deviation shrinks
+// with the square of the length), k from 2 to 8.
+inline double splitPieces(double bound2, double tol2) {
+    const double k = std::ceil(std::sqrt(std::sqrt(bound2 / tol2)) * 1.02);
+    return std::clamp(std::isfinite(k) ? k : 8.0, 2.0, 8.0);
+}
+
+// [ta, tb] cut into k equal pieces, each cut that resolves (flattener.mapT) kept: f(sa, sb, last) for each piece.
+template <class Flattener, class F>
+void forEachSplit(double ta, double tb, double k, const Flattener& flattener, F&& f) {
+    const int ki = static_cast<int>(k);
+    double sa = ta;
+    for (int j = 1; j <= ki; ++j) {
+        const double sb = j == ki ? tb : ta + (tb - ta) * j / k;
+        if (j != ki && !cutResolves(flattener.mapT(sa), flattener.mapT(sb), flattener.mapT(tb))) continue;
+        f(sa, sb, j == ki);
+        sa = sb;
+    }
+}
+
 // =========================================================================================================
 // [SECTION] Cubic flattener (degree 2 is elevated to it)
 // =========================================================================================================
-
-template <class V>
-struct Cubic {
-    V c0, c1, c2, c3;  // B(t) = c0 + c1 t + c2 t^2 + c3 t^3
-    V eval(double t) const { return ((c3 * t + c2) * t + c1) * t + c0; }
-    V deriv(double t) const { return ((3.0 * t) * c3 + 2.0 * c2) * t + c1; }
-    V second(double t) const { return (6.0 * t) * c3 + 2.0 * c2; }
-};
 
 // The quick proof of one cubic segment from pa to pb (derivatives da, db, h3 = (tb - ta) / 3): the inner control
 // points Q1 = pa + h3 da and Q2 = pb - h3 db project inside the chord and are at most tol / (3/4) from its line.
@@ -240,33 +219,22 @@ struct CubicFlattener {
             emit(tb, pb);
             return;
         }
-        // The deviation shrinks with the square of the length: k pieces of ~bound / k^2 each (two up to 14.8 tol^2,
-        // which is (2 / 1.02)^4).
-        double k = 2.0;
-        if (!(bound2 <= 14.8 * tol2)) {
-            k = std::ceil(std::sqrt(std::sqrt(bound2 / tol2)) * 1.02);
-            k = std::clamp(std::isfinite(k) ? k : 8.0, 2.0, 8.0);
-        }
-        const int ki = static_cast<int>(k);
-        double sa = ta;
+        // Two pieces up to 14.8 tol^2 (about (2 / 1.02)^4), with no square roots.
+        const double k = bound2 <= 14.8 * tol2 ? 2.0 : splitPieces(bound2, tol2);
         V qa = pa, ea = da;
-        for (int j = 1; j <= ki; ++j) {
-            const double sb = j == ki ? tb : ta + (tb - ta) * j / k;
-            // A split that the parameter (as the caller sees it) cannot resolve is skipped.
-            if (j != ki && (!(mapT(sb) > mapT(sa)) || !(mapT(sb) < mapT(tb)))) continue;
-            const V qb = j == ki ? pb : B.eval(sb);
-            const V eb = j == ki ? db : B.deriv(sb);
+        forEachSplit(ta, tb, k, *this, [&](double sa, double sb, bool last) {
+            const V qb = last ? pb : B.eval(sb);
+            const V eb = last ? db : B.deriv(sb);
             segment(sa, qa, ea, sb, qb, eb, depth + 1);
-            sa = sb;
             qa = qb;
             ea = eb;
-        }
+        });
     }
 
     // [ta, tb] is known to fail: its two halves, each proven or split again.
     void halve(double ta, const V& pa, const V& da, double tb, const V& pb, const V& db) {
         const double tm = 0.5 * (ta + tb);
-        if (segments >= kMaxSegments || !(mapT(tm) > mapT(ta)) || !(mapT(tm) < mapT(tb))) {
+        if (segments >= kMaxSegments || !cutResolves(mapT(ta), mapT(tm), mapT(tb))) {
             emit(tb, pb);  // over the cap, or a split the caller's parameter cannot resolve: as segment() would
             return;
         }
@@ -387,7 +355,7 @@ void emitProvenSequential(const Cubic<V>& B, const V& p3, const V& d3, const dou
         if (i < n) {
             tb = params[i];
             Tb = slow.mapT(tb);
-            if (!(tb > ta) || !(Tb > Ta) || !(Tb < slow.t1)) continue;  // unresolvable in double: merge with the next
+            if (!(tb > ta) || !cutResolves(Ta, Tb, slow.t1)) continue;  // unresolvable in double: merge with the next
             pb = B.eval(tb);
             db = B.deriv(tb);
         }
@@ -681,11 +649,11 @@ void flattenPlanarCubic(std::span<const Point> P, const Cubic<V2>& B, double tol
 
 template <class V>
 void flattenCubic(std::span<const Point> P, double tol, double t0, double t1, std::vector<FlatVertex>& out) {
-    const V p0 = fromPoint<V>(P[0]), p1 = fromPoint<V>(P[1]), p2 = fromPoint<V>(P[2]), p3 = fromPoint<V>(P[3]);
-    const Cubic<V> B{p0, 3.0 * (p1 - p0), 3.0 * (p2 - 2.0 * p1 + p0), p3 - 3.0 * p2 + 3.0 * p1 - p0};
+    const Cubic<V> B = Cubic<V>::fromBezier(P);
     if constexpr (std::is_same_v<V, V2>) {
         flattenPlanarCubic(P, B, tol, t0, t1, out);
     } else {
+        const V p2 = fromPoint<V>(P[2]), p3 = fromPoint<V>(P[3]);
         const V d3 = 3.0 * (p3 - p2);
         const CubicDensity density(B, tol);
         const int n = density.n;
@@ -705,8 +673,9 @@ void flattenCubic(std::span<const Point> P, double tol, double t0, double t1, st
 // The same scheme with de Casteljau (stable at high degree): a density sampled on panels, vertices evaluated on the
 // curve, and the proof on the sub-curve's control points (two exact splits).
 
-// sqrt(|B' x B''| / |B'|): the segments per unit parameter, times sqrt(8 tol).
-double densityAt(std::span<const Point> d1, std::span<const Point> d2, double mu) {
+}  // namespace
+
+double flatten_detail::densityAt(std::span<const Point> d1, std::span<const Point> d2, double mu) {
     const Point v = bezierEval(d1, mu);
     const Point a = d2.empty() ? Point(0.0) : bezierEval(d2, mu);
     const double speed = glm::length(v);
@@ -714,6 +683,8 @@ double densityAt(std::span<const Point> d1, std::span<const Point> d2, double mu
     const double r = glm::length(glm::cross(v, a)) / speed;
     return std::isfinite(r) ? std::sqrt(r) : 0.0;
 }
+
+namespace {
 
 struct GeneralFlattener {
     std::span<const Point> P;
@@ -734,19 +705,12 @@ struct GeneralFlattener {
             ++segments;
             return;
         }
-        double k = std::ceil(std::sqrt(std::sqrt(bound2 / tol2)) * 1.02);
-        k = std::clamp(std::isfinite(k) ? k : 8.0, 2.0, 8.0);
-        const int ki = static_cast<int>(k);
-        double sa = ta;
         Point qa = pa;
-        for (int j = 1; j <= ki; ++j) {
-            const double sb = j == ki ? tb : ta + (tb - ta) * j / k;
-            if (j != ki && (!(mapT(sb) > mapT(sa)) || !(mapT(sb) < mapT(tb)))) continue;
-            const Point qb = j == ki ? pb : bezierEval(P, sb);
+        forEachSplit(ta, tb, splitPieces(bound2, tol2), *this, [&](double sa, double sb, bool last) {
+            const Point qb = last ? pb : bezierEval(P, sb);
             segment(sa, qa, sb, qb, depth + 1);
-            sa = sb;
             qa = qb;
-        }
+        });
     }
 };
 
@@ -775,7 +739,7 @@ void flattenGeneral(std::span<const Point> P, double tol, double t0, double t1, 
             while (k + 1 < static_cast<size_t>(panels) && target >= cum[k + 1]) ++k;
             const double w = cum[k + 1] - cum[k];
             tb = (static_cast<double>(k) + (w > 0.0 ? (target - cum[k]) / w : 1.0)) / panels;
-            if (!(tb > ta) || !(f.mapT(tb) > f.mapT(ta)) || !(f.mapT(tb) < t1)) continue;
+            if (!(tb > ta) || !cutResolves(f.mapT(ta), f.mapT(tb), t1)) continue;
             pb = bezierEval(P, tb);
         }
         f.segment(ta, pa, tb, pb, 0);
@@ -823,87 +787,6 @@ void flattenBezier(std::span<const Point> ctrl, double tol, double t0, double t1
     }
     flattenGeneral(ctrl, tol, t0, t1, out);
     out.back().p = ctrl.back();
-}
-
-int wangSegmentCount(std::span<const Point> ctrl, double tol) {
-    const int d = static_cast<int>(ctrl.size()) - 1;
-    if (d < 2) return 1;
-    double M = 0.0;
-    for (size_t i = 0; i + 2 < ctrl.size(); ++i) {
-        const Point s = ctrl[i + 2] - 2.0 * ctrl[i + 1] + ctrl[i];
-        M = std::max(M, std::sqrt(s.x * s.x + s.y * s.y + s.z * s.z));
-    }
-    if (!(tol > 0.0)) return 1;
-    const double n = std::ceil(std::sqrt(d * (d - 1) * M / (8.0 * tol)));
-    return std::max(1, static_cast<int>(std::min(n, 1.0e7)));
-}
-
-namespace {
-
-template <class V>
-void uniformCubic(std::span<const Point> P, int n, double t0, double t1, std::vector<FlatVertex>& out) {
-    const V p0 = fromPoint<V>(P[0]), p1 = fromPoint<V>(P[1]), p2 = fromPoint<V>(P[2]), p3 = fromPoint<V>(P[3]);
-    const Cubic<V> B{p0, 3.0 * (p1 - p0), 3.0 * (p2 - 2.0 * p1 + p0), p3 - 3.0 * p2 + 3.0 * p1 - p0};
-    const double dt = 1.0 / n, dT = (t1 - t0) / n;
-    for (int i = 1; i < n; ++i) out.push_back({toPoint(B.eval(i * dt)), t0 + i * dT});
-    out.push_back({P[3], t1});
-}
-
-}  // namespace
-
-void flattenBezierUniformWang(std::span<const Point> ctrl, double tol, double t0, double t1,
-                              std::vector<FlatVertex>& out, bool appendFirst) {
-    if (ctrl.empty()) return;
-    if (appendFirst) out.push_back({ctrl.front(), t0});
-    if (ctrl.size() == 1) return;
-    const int n = wangSegmentCount(ctrl, tol);
-    out.reserve(out.size() + static_cast<size_t>(n));
-    if (ctrl.size() == 4) {
-        if (allPlanar(ctrl))
-            uniformCubic<V2>(ctrl, n, t0, t1, out);
-        else
-            uniformCubic<V3>(ctrl, n, t0, t1, out);
-        return;
-    }
-    for (int i = 1; i < n; ++i) out.push_back({bezierEval(ctrl, double(i) / n), t0 + (t1 - t0) * i / n});
-    out.push_back({ctrl.back(), t1});
-}
-
-double flatteningOptimumSegments(std::span<const Point> ctrl, double tol, int panels) {
-    if (ctrl.size() < 3 || !(tol > 0.0) || !allFinite(ctrl)) return 0.0;
-    const std::vector<Point> d1 = bezierDerivative(ctrl);
-    const std::vector<Point> d2 = bezierDerivative(d1);
-    // Composite Gauss-Legendre, 5 nodes per panel: the density has square-root kinks at inflections and narrow
-    // peaks at near-cusps, so the panels are many rather than the order high.
-    static constexpr double x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
-                                    0.9061798459386640};
-    static constexpr double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
-                                    0.2369268850561891};
-    panels = std::max(panels, 1);
-    double sum = 0.0;
-    const double h = 1.0 / panels;
-    for (int k = 0; k < panels; ++k) {
-        const double mid = (k + 0.5) * h;
-        for (int q = 0; q < 5; ++q) sum += w[q] * 0.5 * h * densityAt(d1, d2, mid + 0.5 * h * x[q]);
-    }
-    return sum / std::sqrt(8.0 * tol);
-}
-
-double flatteningDeviation(std::span<const Point> ctrl, std::span<const FlatVertex> poly, double t0, double t1,
-                           int samplesPerSegment) {
-    double worst = 0.0;
-    const double span = t1 - t0;
-    for (size_t i = 0; i + 1 < poly.size(); ++i) {
-        const FlatVertex& a = poly[i];
-        const FlatVertex& b = poly[i + 1];
-        for (int s = 0; s <= samplesPerSegment; ++s) {
-            const double t = a.t + (b.t - a.t) * s / samplesPerSegment;
-            const double mu = span != 0.0 ? (t - t0) / span : 0.0;
-            const Point p = bezierEval(ctrl, mu);
-            worst = std::max(worst, std::sqrt(distSqToSegment<V3>(p, a.p, b.p)));
-        }
-    }
-    return worst;
 }
 
 }  // namespace splinelab

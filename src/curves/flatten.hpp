@@ -26,21 +26,4 @@ inline constexpr double kDefaultPixelTolerance = 0.25;  // px: invisible with an
 void flattenBezier(std::span<const Point> ctrl, double tol, double t0, double t1, std::vector<FlatVertex>& out,
                    bool appendFirst = true);
 
-// The same contract with n = wangSegmentCount(ctrl, tol) segments at evenly spaced parameters (keeps tol, 2x the
-// segments of flattenBezier on typical cubics): the baseline for benchmarks.
-void flattenBezierUniformWang(std::span<const Point> ctrl, double tol, double t0, double t1,
-                              std::vector<FlatVertex>& out, bool appendFirst = true);
-
-// The optimum segment count that any flattening within tol approaches: the integral of sqrt(|curvature| / (8 tol))
-// ds over the curve, by composite 5-point Gauss-Legendre on `panels` panels (for tests and benchmarks).
-double flatteningOptimumSegments(std::span<const Point> ctrl, double tol, int panels = 512);
-
-// Uniform flattening with the segment count of Wang's formula: n = ceil(sqrt(d (d-1) M / (8 tol)))
-// where M is the largest second difference; a baseline for benchmarks.
-int wangSegmentCount(std::span<const Point> ctrl, double tol);
-
-// The largest distance from the Bezier to the polyline, measured by dense evaluation (for tests and benchmarks).
-double flatteningDeviation(std::span<const Point> ctrl, std::span<const FlatVertex> poly, double t0, double t1,
-                           int samplesPerSegment = 64);
-
 }  // namespace splinelab

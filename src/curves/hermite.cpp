@@ -43,21 +43,18 @@ int hermitePatchCount(int knotCount, bool closed) {
     return closed ? knotCount : knotCount - 1;
 }
 
-std::vector<Point> centralDifferenceTangents(std::span<const Point> knots, bool closed) {
+Point centralDifferenceTangent(std::span<const Point> knots, size_t i, bool closed) {
     const size_t n = knots.size();
-    std::vector<Point> t(n, Point(0.0));
-    if (n < 2) return t;
-    for (size_t i = 0; i < n; ++i) {
-        if (closed) {
-            t[i] = (knots[(i + 1) % n] - knots[(i + n - 1) % n]) / 2.0;
-        } else if (i == 0) {
-            t[i] = knots[1] - knots[0];
-        } else if (i == n - 1) {
-            t[i] = knots[n - 1] - knots[n - 2];
-        } else {
-            t[i] = (knots[i + 1] - knots[i - 1]) / 2.0;
-        }
-    }
+    if (n < 2) return Point(0.0);
+    if (closed) return (knots[(i + 1) % n] - knots[(i + n - 1) % n]) / 2.0;
+    if (i == 0) return knots[1] - knots[0];
+    if (i == n - 1) return knots[n - 1] - knots[n - 2];
+    return (knots[i + 1] - knots[i - 1]) / 2.0;
+}
+
+std::vector<Point> centralDifferenceTangents(std::span<const Point> knots, bool closed) {
+    std::vector<Point> t(knots.size());
+    for (size_t i = 0; i < t.size(); ++i) t[i] = centralDifferenceTangent(knots, i, closed);
     return t;
 }
 
@@ -79,9 +76,8 @@ std::vector<Point> hermiteToBezierChain(std::span<const Point> knots, std::span<
     chain.push_back(knots[0]);
     for (int j = 0; j < patches; ++j) {
         const size_t a = static_cast<size_t>(j), b = static_cast<size_t>((j + 1) % n);
-        chain.push_back(knots[a] + tangents[a] / 3.0);
-        chain.push_back(knots[b] - tangents[b] / 3.0);
-        chain.push_back(knots[b]);
+        const std::array<Point, 4> P = hermitePatchControls(knots[a], tangents[a], knots[b], tangents[b]);
+        chain.insert(chain.end(), P.begin() + 1, P.end());
     }
     return chain;
 }
@@ -109,9 +105,9 @@ std::optional<HermiteForm> bezierChainToHermite(std::span<const Point> chain, do
     for (size_t i = 0; i < knots; ++i) {
         const bool hasOut = i < k;
         const bool hasIn = i > 0 || h.closed;
-        const Point out = hasOut ? 3.0 * (chain[3 * i + 1] - chain[3 * i]) : Point(0.0);
+        const Point out = hasOut ? gradientFromHandle(chain[3 * i], chain[3 * i + 1]) : Point(0.0);
         const size_t inIdx = i == 0 ? 3 * k : 3 * i;
-        const Point in = hasIn ? 3.0 * (chain[inIdx] - chain[inIdx - 1]) : Point(0.0);
+        const Point in = hasIn ? -gradientFromHandle(chain[inIdx], chain[inIdx - 1]) : Point(0.0);
         if (hasOut && hasIn && !nearlyEqual(out, in, relTol, scale)) return std::nullopt;
         h.tangents[i] = hasOut ? out : in;
     }

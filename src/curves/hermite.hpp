@@ -21,12 +21,26 @@ Mat4 multiply(const Mat4& A, const Mat4& B);
 
 CubicCoeffs hermitePatchCoeffs(const Point& p0, const Point& t0, const Point& p1, const Point& t1);
 
+// The handle rule, the one place it is written: a knot with gradient g has its outgoing handle at knot + g / 3
+// (the inner Bezier control point of the cubic patch leaving it, since B'(0) = 3 (P1 - P0)); its incoming handle
+// is hermiteHandle(knot, -g) = knot - g / 3.
+inline Point hermiteHandle(const Point& knot, const Point& gradient) { return knot + gradient / 3.0; }
+// The inverse: the gradient that puts the outgoing handle at `handle`, 3 (handle - knot) (the incoming one at
+// `handle`: its negation).
+inline Point gradientFromHandle(const Point& knot, const Point& handle) { return 3.0 * (handle - knot); }
+// The chain control-point rule: the Hermite patch from p0 (gradient g0) to p1 (gradient g1) as a cubic Bezier,
+// {p0, p0 + g0 / 3, p1 - g1 / 3, p1}, exactly.
+inline std::array<Point, 4> hermitePatchControls(const Point& p0, const Point& g0, const Point& p1, const Point& g1) {
+    return {p0, hermiteHandle(p0, g0), hermiteHandle(p1, -g1), p1};
+}
+
 // Number of patches of a Hermite spline of n knots: n-1 open, n closed (n >= 2).
 int hermitePatchCount(int knotCount, bool closed);
 
 // Default gradients: (P[i+1] - P[i-1]) / 2 inside; open ends one-sided P[1]-P[0] and P[n]-P[n-1];
 // closed curves wrap around.
 std::vector<Point> centralDifferenceTangents(std::span<const Point> knots, bool closed);
+Point centralDifferenceTangent(std::span<const Point> knots, size_t i, bool closed);  // knot i's alone, in O(1)
 
 // Gradients per knot: the given one where set, the central difference otherwise.
 // given is empty (all default) or has one entry per knot.

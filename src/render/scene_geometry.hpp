@@ -12,6 +12,7 @@
 #include <glm/vec4.hpp>
 
 #include "curves/curve.hpp"
+#include "curves/hermite.hpp"  // gradientFromHandle, for the handle drags
 #include "render/scene_style.hpp"
 #include "render/view_transform.hpp"
 
@@ -155,8 +156,6 @@ bool isOnCurvePoint(const Curve& c, int index);
 // equivalent cubic patch). Only for hermite curves; index in range.
 Point hermiteHandlePosition(const Curve& c, int knot);
 std::vector<Point> hermiteHandlePositions(const Curve& c);  // all knots at once; empty unless hermite
-// The gradient that puts knot's handle at `handle`: 3 (handle - knot). What a handle drag writes.
-inline Point gradientFromHandle(const Point& knot, const Point& handle) { return 3.0 * (handle - knot); }
 
 // The patch de Casteljau's construction shows at mu in [0, 1] over the whole curve, and its local
 // parameter: patch j = min(floor(mu k), k - 1) of a chain of k patches, local mu k - j. Bezier kinds only.

@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "curves/hermite.hpp"
+#include "curves/patches.hpp"
 
 namespace splinelab {
 

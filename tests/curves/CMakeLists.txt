@@ -1,3 +1,3 @@
 splinelab_test(curves_tests
-  SOURCES bezier_test.cpp cubic_test.cpp hermite_test.cpp interpolate_test.cpp flatten_test.cpp curve_test.cpp robustness_test.cpp measure_test.cpp
-  LIBS splinelab_curves)
+  SOURCES bezier_test.cpp cubic_test.cpp hermite_test.cpp interpolate_test.cpp flatten_test.cpp curve_test.cpp patches_test.cpp robustness_test.cpp measure_test.cpp
+  LIBS splinelab_curves splinelab_curves_reference)

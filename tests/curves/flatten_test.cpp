@@ -8,6 +8,7 @@
 
 #include "curves/bezier.hpp"
 #include "curves/flatten.hpp"
+#include "curves/flatten_reference.hpp"
 #include "test_support.hpp"
 
 using namespace splinelab;

@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "curves/patches.hpp"
 #include "editor/curve_edits.hpp"
 
 namespace splinelab {

@@ -1,0 +1,297 @@
+// Every kind as a sequence of Bezier patches, the patch at a parameter, the joints, and the patch-by-patch flattening
+// that flattenCurve, export, the stroke cache and picking all go through.
+#include "curves/patches.hpp"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "curves/bezier.hpp"
+#include "curves/hermite.hpp"
+#include "curves/interpolate.hpp"
+
+namespace splinelab {
+
+namespace {
+
+bool isChain(const Curve& c) { return c.kind == CurveKind::BezierSpline || c.kind == CurveKind::Hermite; }
+
+// The pieces of the kinds that are one polynomial (or two quadratics) cut at their knots.
+std::vector<BezierPiece> globalFormPieces(const Curve& c) {
+    std::vector<BezierPiece> pieces;
+    const size_t n = c.points.size();
+    switch (c.kind) {
+        case CurveKind::Quadratic: {
+            // Split at mu = 1/2 so that the middle knot is a joint (and a flattening vertex).
+            const auto b = quadraticToBezier(c.points[0], c.points[1], c.points[2]);
+            const BezierHalves h = bezierSplit(std::span<const Point>(b.data(), 3), 0.5);
+            pieces.push_back({h.left, 0.0, 0.5});
+            pieces.push_back({h.right, 0.5, 1.0});
+            pieces[0].ctrl.back() = pieces[1].ctrl.front() = c.points[1];
+            break;
+        }
+        case CurveKind::Parabola: {
+            const auto p = parabolaThrough(c.points[0], c.points[1], c.points[2]);
+            std::array<size_t, 3> idx{0, 1, 2};
+            std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return c.points[a].x < c.points[b].x; });
+            for (int s = 0; s < 2; ++s) {
+                const Point& A = c.points[idx[static_cast<size_t>(s)]];
+                const Point& B = c.points[idx[static_cast<size_t>(s) + 1]];
+                auto b = parabolaToBezier(*p, A.x, B.x);
+                b[0] = A;  // the knots themselves, exactly
+                b[2] = B;
+                pieces.push_back({{b.begin(), b.end()}, A.x, B.x});
+            }
+            break;
+        }
+        case CurveKind::Polynomial: {
+            // One piece per knot interval, so that every knot is a joint.
+            const std::vector<Point> B = polynomialToBezier(c.points);
+            const size_t m = n - 1;
+            for (size_t i = 0; i < m; ++i) {
+                const double a = static_cast<double>(i) / m, b = static_cast<double>(i + 1) / m;
+                BezierPiece piece{bezierSubsegment(B, a, b), a, b};
+                piece.ctrl.front() = c.points[i];
+                piece.ctrl.back() = c.points[i + 1];
+                pieces.push_back(std::move(piece));
+            }
+            break;
+        }
+        case CurveKind::Bezier:
+        case CurveKind::BezierSpline:
+        case CurveKind::Hermite: break;  // stored in the curve, or derived a patch at a time
+    }
+    return pieces;
+}
+
+}  // namespace
+
+size_t patchCount(const Curve& c) {
+    const size_t n = c.points.size();
+    switch (c.kind) {
+        case CurveKind::Bezier: return n >= 2 ? 1 : 0;
+        case CurveKind::BezierSpline: return n >= 4 ? (n - 1) / 3 : 0;
+        case CurveKind::Hermite: return static_cast<size_t>(hermitePatchCount(static_cast<int>(n), c.closed));
+        case CurveKind::Quadratic:
+        case CurveKind::Parabola: return n == 3 ? 2 : 0;
+        case CurveKind::Polynomial: return n >= 2 ? n - 1 : 0;
+    }
+    return 0;
+}
+
+PatchAt unitPatchAt(double t, size_t count) {
+    const double end = static_cast<double>(count);
+    t = t >= 0.0 ? std::min(t, end) : 0.0;  // NaN fails t >= 0
+    const double j = std::min(std::floor(t), end - 1.0);
+    return {static_cast<size_t>(j), t - j};
+}
+
+CurvePatches::CurvePatches(const Curve& c) : c_(&c) {
+    // The chains are checked by their caller (a check here would cost O(n) per patch asked for); the few-point
+    // kinds are checked before their global form is computed.
+    if (isChain(c)) {
+        count_ = patchCount(c);
+        return;
+    }
+    if (curveProblem(c)) return;
+    count_ = patchCount(c);
+    pieces_ = globalFormPieces(c);
+}
+
+Domain CurvePatches::interval(size_t j) const {
+    if (isChain(*c_)) return {static_cast<double>(j), static_cast<double>(j + 1)};
+    if (c_->kind == CurveKind::Bezier) return {0.0, 1.0};
+    return {pieces_[j].t0, pieces_[j].t1};
+}
+
+int CurvePatches::degree(size_t j) const {
+    if (isChain(*c_)) return 3;
+    if (c_->kind == CurveKind::Bezier) return static_cast<int>(c_->points.size()) - 1;
+    return static_cast<int>(pieces_[j].ctrl.size()) - 1;
+}
+
+std::span<const Point> CurvePatches::controls(size_t j, std::vector<Point>& scratch) const {
+    const std::span<const Point> P(c_->points);
+    switch (c_->kind) {
+        case CurveKind::Bezier: return P;
+        case CurveKind::BezierSpline: return P.subspan(3 * j, 4);
+        case CurveKind::Hermite: {
+            const size_t a = j, b = (j + 1) % P.size();
+            const std::array<Point, 4> Q = hermitePatchControls(P[a], curveTangentAt(*c_, a), P[b], curveTangentAt(*c_, b));
+            scratch.assign(Q.begin(), Q.end());
+            return scratch;
+        }
+        default: return pieces_[j].ctrl;
+    }
+}
+
+BezierPiece CurvePatches::patch(size_t j) const {
+    std::vector<Point> scratch;
+    const std::span<const Point> P = controls(j, scratch);
+    const Domain d = interval(j);
+    return {std::vector<Point>(P.begin(), P.end()), d.t0, d.t1};
+}
+
+PatchAt CurvePatches::at(double t) const {
+    if (isChain(*c_)) return unitPatchAt(t, count_);
+    const double lo = interval(0).t0, hi = interval(count_ - 1).t1;
+    t = t >= lo ? std::min(t, hi) : lo;
+    size_t j = 0;
+    while (j + 1 < count_ && interval(j + 1).t0 <= t) ++j;
+    const Domain d = interval(j);
+    return {j, std::clamp((t - d.t0) / (d.t1 - d.t0), 0.0, 1.0)};
+}
+
+PatchAt CurvePatches::atConstructionMu(double mu) const {
+    mu = mu >= 0.0 ? std::min(mu, 1.0) : 0.0;
+    return unitPatchAt(mu * static_cast<double>(count_), count_);
+}
+
+double CurvePatches::jointParameter(size_t i) const { return i < count_ ? interval(i).t0 : interval(count_ - 1).t1; }
+
+Point CurvePatches::jointPoint(size_t i) const {
+    std::vector<Point> scratch;
+    if (i < count_) return controls(i, scratch).front();
+    return controls(count_ - 1, scratch).back();
+}
+
+bool CurvePatches::closed() const { return c_->kind == CurveKind::Hermite && c_->closed && count_ > 0; }
+
+// ---------------------------------------------------------------------------------------------------------
+// Flattening
+
+bool allBeyondOneSide(std::span<const Point> pts, const Box2& box) {
+    bool left = true, right = true, below = true, above = true;
+    for (const Point& p : pts) {
+        left = left && p.x < box.min.x;
+        right = right && p.x > box.max.x;
+        below = below && p.y < box.min.y;
+        above = above && p.y > box.max.y;
+    }
+    return left || right || below || above;
+}
+
+PatchFlattener::PatchFlattener(const CurvePatches& patches, const PatchFlattening& how) : patches_(patches), how_(how) {
+    const Curve& c = patches.curve();
+    sampled_ = c.kind == CurveKind::Polynomial && c.points.size() > static_cast<size_t>(kMaxPolynomialBezierDegree) + 1;
+}
+
+FlatPatch PatchFlattener::flatten(size_t j) {
+    out_.clear();
+    bool clipped = false;
+    const Curve& c = patches_.curve();
+    if (sampled_) {
+        flattenSampled(j);
+    } else {
+        const std::span<const Point> P = patches_.controls(j, ctrl_);
+        mapped_.clear();
+        for (const Point& p : P) mapped_.push_back(how_.map.apply(p));
+        const Domain d = patches_.interval(j);
+        clipped = how_.clip && allBeyondOneSide(mapped_, *how_.clip);
+        if (clipped) {
+            // Off screen: a chord (its ends are on the curve) is all that is needed to keep joints and parameters.
+            out_.push_back({mapped_.front(), d.t0});
+            out_.push_back({mapped_.back(), d.t1});
+        } else {
+            flattenBezier(mapped_, how_.tol, d.t0, d.t1, out_, true);
+        }
+        if (c.kind == CurveKind::Polynomial)  // vertices on the barycentric form, not on its rounded Bezier form
+            for (FlatVertex& v : out_) v.p = how_.map.apply(polynomialEval(c.points, v.t));
+    }
+    concatenated_ += concatenated_ == 0 ? out_.size() : out_.size() - 1;
+    return {j, out_, clipped};
+}
+
+namespace {
+
+double segDistance(const Point& p, const Point& a, const Point& b) {
+    const Point ab = b - a;
+    const double l2 = glm::dot(ab, ab);
+    double s = l2 > 0 ? glm::dot(p - a, ab) / l2 : 0.0;
+    s = std::clamp(s, 0.0, 1.0);
+    const Point d = p - (a + s * ab);
+    return std::sqrt(glm::dot(d, d));
+}
+
+}  // namespace
+
+// Knot interval j of a polynomial too high in degree for its Bezier form: halved until 15 interior samples of each
+// segment are within tol of its chord (or beyond one side of the clip box), to depth 40.
+void PatchFlattener::flattenSampled(size_t j) {
+    const Curve& c = patches_.curve();
+    const AxisMap& map = how_.map;
+    const size_t m = c.points.size() - 1;
+    auto at = [&](double t) { return map.apply(polynomialEval(c.points, t)); };
+    struct Span {
+        double a, b;
+        Point pa, pb;
+        int depth;
+    };
+    const double a = static_cast<double>(j) / m, b = static_cast<double>(j + 1) / m;
+    out_.push_back({map.apply(c.points[j]), a});
+    const size_t before = concatenated_ == 0 ? 0 : concatenated_ - 1;  // vertices of the earlier patches, as joined
+    std::vector<Span> stack{{a, b, map.apply(c.points[j]), map.apply(c.points[j + 1]), 0}};
+    while (!stack.empty()) {
+        const Span s = stack.back();
+        stack.pop_back();
+        bool ok = s.depth >= 40 || before + out_.size() >= kMaxSampledFlattenVertices;
+        if (!ok) {
+            Point samples[17];
+            samples[0] = s.pa;
+            samples[16] = s.pb;
+            for (int k = 1; k < 16; ++k) samples[k] = at(s.a + (s.b - s.a) * k / 16.0);
+            ok = how_.clip && allBeyondOneSide(samples, *how_.clip);
+            for (int k = 1; k < 16 && !ok; ++k)
+                if (segDistance(samples[k], s.pa, s.pb) > how_.tol) break;
+                else if (k == 15) ok = true;
+        }
+        if (ok) {
+            out_.push_back({s.pb, s.b});
+            continue;
+        }
+        const double mid = 0.5 * (s.a + s.b);
+        const Point pm = at(mid);
+        stack.push_back({mid, s.b, pm, s.pb, s.depth + 1});
+        stack.push_back({s.a, mid, s.pa, pm, s.depth + 1});
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// The whole curve (curve.hpp's functions)
+
+std::vector<BezierPiece> curveBezierPieces(const Curve& c) {
+    std::vector<BezierPiece> pieces;
+    if (curveProblem(c)) return pieces;
+    const CurvePatches patches(c);
+    for (size_t j = 0; j < patches.count(); ++j) pieces.push_back(patches.patch(j));
+    return pieces;
+}
+
+std::vector<double> curveJoints(const Curve& c) {
+    const CurvePatches patches(c);
+    std::vector<double> joints;
+    for (size_t i = 0; i < patches.jointCount(); ++i) joints.push_back(patches.jointParameter(i));
+    return joints;
+}
+
+std::vector<FlatVertex> flattenCurveMapped(const Curve& c, double tol, const AxisMap& map,
+                                           const std::optional<Box2>& clip) {
+    std::vector<FlatVertex> out;
+    if (curveProblem(c)) return out;
+    flattenPatches(CurvePatches(c), PatchFlattening{tol, map, clip}, [&](const FlatPatch& p) {
+        out.insert(out.end(), p.vertices.begin() + (p.index == 0 ? 0 : 1), p.vertices.end());  // joints once
+    });
+    return out;
+}
+
+std::vector<FlatVertex> flattenCurve(const Curve& c, double tol) { return flattenCurveMapped(c, tol, AxisMap{}); }
+
+size_t chainPatchCount(const Curve& c) { return isChain(c) ? patchCount(c) : 0; }
+
+std::array<Point, 4> chainPatch(const Curve& c, size_t i) {
+    std::vector<Point> scratch;
+    const std::span<const Point> P = CurvePatches(c).controls(i, scratch);
+    return {P[0], P[1], P[2], P[3]};
+}
+
+}  // namespace splinelab

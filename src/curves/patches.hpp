@@ -1,0 +1,130 @@
+// A curve as a sequence of Bezier patches, the one home of what a patch is: how many a curve has, each one's control
+// points and parameter interval, which patch holds a parameter, the joints between them, and a flattening streamed
+// patch by patch with the clip rule. Export, drawing, picking and the editor ask here; none derives a patch itself.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "curves/axis_map.hpp"
+#include "curves/curve.hpp"
+#include "curves/flatten.hpp"
+#include "curves/point.hpp"
+
+namespace splinelab {
+
+// Patch j of a curve covers t in [t0, t1] of its domain as a Bezier of mu in [0, 1], t = t0 + (t1 - t0) mu, and the
+// patches, end to end, are the curve exactly. Per kind:
+//   bezier         1 patch: the curve itself, of any degree, on [0, 1]
+//   bezier-spline  k cubics, patch j on [j, j+1]: points 3j .. 3j+3
+//   hermite        n-1 cubics (n when closed), patch j on [j, j+1]: hermitePatchControls of knots j and j+1 (mod n)
+//   quadratic      2 quadratics, on [0, 1/2] and [1/2, 1]: the middle knot is a joint
+//   parabola       2 quadratics, between the knots in the order of x (t = x)
+//   polynomial     n-1 pieces of degree n-1, one per knot interval [i/(n-1), (i+1)/(n-1)]
+// A new piecewise kind adds its row here (patchCount, CurvePatches) and every caller follows.
+
+// The number of patches, in O(1) (0 when the curve has too few points for its kind).
+size_t patchCount(const Curve& c);
+
+// A patch and the local parameter mu in [0, 1] within it.
+struct PatchAt {
+    size_t index = 0;
+    double mu = 0;
+};
+
+// The rule for `count` unit patches on [0, count] (the chains): t is clamped to the domain (NaN to 0), the patch is
+// j = min(floor(t), count - 1), so that a joint t = j belongs to the patch it starts and the domain's end to the
+// last one, and mu = t - j. count >= 1.
+PatchAt unitPatchAt(double t, size_t count);
+
+// The patches of one curve. The curve must be valid (curveProblem empty) and outlive this view. O(1) to make for the
+// chains, which hold their control points (or derive them in O(1) a patch); kinds whose patches come from one global
+// form (quadratic, parabola, polynomial) compute them once here.
+class CurvePatches {
+public:
+    explicit CurvePatches(const Curve& c);
+
+    const Curve& curve() const { return *c_; }
+    size_t count() const { return count_; }
+    Domain interval(size_t j) const;  // patch j's [t0, t1]; j < count()
+    int degree(size_t j) const;       // its control points minus one
+    // Patch j's control points: a view into the curve (or into this object) where they are stored, else written to
+    // scratch (whose capacity is reused: no allocation per patch in a loop). Valid until scratch or the curve changes.
+    std::span<const Point> controls(size_t j, std::vector<Point>& scratch) const;
+    BezierPiece patch(size_t j) const;  // the same, as a value
+
+    // The patch holding curve parameter t, and mu within it: t clamped to the domain; a joint belongs to the patch
+    // it starts, the end of the domain to the last patch (mu = 1). count() >= 1.
+    PatchAt at(double t) const;
+    // The patch that de Casteljau's construction shows at mu in [0, 1] over the whole curve: of k patches the one
+    // holding mu k, that is unitPatchAt(mu k, k) (mu clamped). count() >= 1.
+    PatchAt atConstructionMu(double mu) const;
+
+    // The joints: count() + 1 of them, joint 0 the start of patch 0, joint i the end of patch i - 1 and the start
+    // of patch i, joint count() the end of the last patch.
+    size_t jointCount() const { return count_ ? count_ + 1 : 0; }
+    double jointParameter(size_t i) const;
+    Point jointPoint(size_t i) const;  // the curve's point there (a control point: the patches' ends are on it)
+    bool closed() const;               // the last joint is the first one (a closed hermite)
+
+private:
+    const Curve* c_;
+    size_t count_ = 0;
+    std::vector<BezierPiece> pieces_;  // kinds with a global form only
+};
+
+// The clip rule: true when every point lies beyond one and the same side of the box (x, y). A Bezier with these
+// control points is then out of sight there (convex hull), and its flattening can be its chord.
+bool allBeyondOneSide(std::span<const Point> pts, const Box2& box);
+
+// How to flatten: within tol of the mapped curve (tol in mapped units, e.g. pixels), vertices mapped by map. With a
+// clip box (mapped x, y), a patch whose mapped control points are allBeyondOneSide of it is not refined: its
+// flattening is its chord, marked clipped, so that what is off screen costs nothing however far the curve swings.
+struct PatchFlattening {
+    double tol = kDefaultPixelTolerance;
+    AxisMap map{};
+    std::optional<Box2> clip;
+};
+
+// One patch's flattening: vertices on the mapped curve with their curve parameter, strictly increasing, from the
+// patch's first joint to its last (both included, so consecutive patches repeat their shared joint).
+struct FlatPatch {
+    size_t index = 0;
+    std::span<const FlatVertex> vertices;
+    bool clipped = false;  // all control points beyond one side of the clip box: vertices are the chord
+};
+
+// Flattens patches of one curve one at a time, in any order, with its scratch kept between calls. Each patch is
+// flattenBezier of its mapped control points (the clip rule first), except: a polynomial's vertices are moved onto
+// its barycentric form (its Bezier form only rounds it), and a polynomial above kMaxPolynomialBezierDegree is
+// flattened from barycentric evaluations checked on 15 interior samples per segment (a measured, not a proven bound:
+// its Bezier form is too ill-conditioned to bound it), at most kMaxSampledFlattenVertices vertices per flattener.
+class PatchFlattener {
+public:
+    PatchFlattener(const CurvePatches& patches, const PatchFlattening& how);
+    FlatPatch flatten(size_t j);  // j < patches.count(); the span is valid until the next call
+
+private:
+    void flattenSampled(size_t j);
+    const CurvePatches& patches_;
+    PatchFlattening how_;
+    bool sampled_ = false;
+    size_t concatenated_ = 0;  // vertices flattened so far, joints counted once (for the sampled path's cap)
+    std::vector<Point> ctrl_, mapped_;
+    std::vector<FlatVertex> out_;
+};
+
+// Streams patches [first, last) of the curve (last clamped to the count) to f(const FlatPatch&), in order.
+template <class F>
+void flattenPatches(const CurvePatches& patches, const PatchFlattening& how, F&& f, size_t first = 0,
+                    size_t last = std::numeric_limits<size_t>::max()) {
+    PatchFlattener flattener(patches, how);
+    last = std::min(last, patches.count());
+    for (size_t j = first; j < last; ++j) f(flattener.flatten(j));
+}
+
+}  // namespace splinelab
