@@ -149,6 +149,85 @@ TEST(EditorDrag, EscapeCancels) {
     EXPECT_EQ(s.history.undoCount(), 0u);
 }
 
+std::vector<PointRef> refs(int curve, std::initializer_list<int> indices) {
+    std::vector<PointRef> out;
+    for (int i : indices) out.push_back(PointRef{curve, i, false});
+    return out;
+}
+
+TEST(EditorSelection, ABoxOnEmptyCanvasSelectsThePointsInsideAndShiftAdds) {
+    EditorState s = stateWith({hermite3(), spline7()});
+    // World x in [90, 320], y in [280, 470]: spline points 0 (100, 300) .. 3 (300, 300), no Hermite knot.
+    pointerDown(s, px(90, 470), {});
+    EXPECT_FALSE(s.drag);
+    pointerMove(s, px(200, 400), {});
+    ASSERT_TRUE(selectionBox(s));
+    EXPECT_EQ(selectionBox(s)->first, px(90, 470));
+    EXPECT_EQ(s.style.selection.points, refs(1, {1}));  // live, as it moves: x in [90, 200], y in [400, 470]
+    pointerMove(s, px(320, 280), {});
+    pointerUp(s);
+    EXPECT_FALSE(selectionBox(s));
+    EXPECT_EQ(s.style.selection.points, refs(1, {0, 1, 2, 3}));
+    EXPECT_EQ(s.history.undoCount(), 0u);  // selecting is not an edit
+    // Shift adds the Hermite end knot (700, 150) from a box around it.
+    pointerDown(s, px(760, 60), Modifiers{true, false});
+    pointerMove(s, px(680, 170), Modifiers{true, false});
+    pointerUp(s);
+    std::vector<PointRef> expected = refs(1, {0, 1, 2, 3});
+    expected.push_back(PointRef{0, 2, false});
+    EXPECT_EQ(s.style.selection.points, expected);
+    // Without Shift a new box replaces the selection; Escape during it gives the old selection back.
+    pointerDown(s, px(760, 60), {});
+    pointerMove(s, px(680, 170), {});
+    EXPECT_EQ(s.style.selection.points, refs(0, {2}));
+    cancelDrag(s);
+    EXPECT_FALSE(gestureInProgress(s));
+    EXPECT_EQ(s.style.selection.points, expected);
+    // A hidden curve's points are not taken.
+    setCurveHidden(s, 1, true);
+    pointerDown(s, px(90, 470), {});
+    pointerMove(s, px(320, 280), {});
+    pointerUp(s);
+    EXPECT_TRUE(s.style.selection.points.empty());
+}
+
+TEST(EditorSelection, CtrlASelectsEveryVisiblePointAndTheArrowsNudgeThemAll) {
+    const Curve h = hermite3(), sp = spline7();
+    Curve hidden = makeCurve(CurveKind::Bezier, {Point(10, 10, 0), Point(20, 20, 0)});
+    hidden.hidden = true;
+    EditorState s = stateWith({h, sp, hidden});
+    selectAll(s);
+    EXPECT_EQ(s.style.selection.points.size(), 10u);
+    ASSERT_TRUE(nudgeSelection(s, {1, 0}));
+    ASSERT_TRUE(nudgeSelection(s, {0, -10}));
+    for (size_t i = 0; i < 3; ++i) EXPECT_EQ(s.doc.curves[0].points[i], h.points[i] + Point(1, 10, 0));
+    for (size_t i = 0; i < 7; ++i) EXPECT_EQ(s.doc.curves[1].points[i], sp.points[i] + Point(1, 10, 0));
+    EXPECT_EQ(s.doc.curves[2], hidden);
+    EXPECT_EQ(s.history.undoCount(), 2u);  // one step per nudge
+    undo(s);
+    undo(s);
+    EXPECT_EQ(s.doc.curves[0], h);
+    EXPECT_EQ(s.doc.curves[1], sp);
+}
+
+TEST(EditorSelection, EscapeDuringADragOfEverythingPutsEveryPointBack) {
+    const Curve h = hermite3(), sp = spline7();
+    EditorState s = stateWith({h, sp});
+    selectAll(s);
+    pointerDown(s, px(400, 400), {});  // the Hermite knot, selected already: the whole selection drags
+    ASSERT_TRUE(gestureInProgress(s));
+    pointerMove(s, px(430, 380), {});
+    pointerMove(s, px(470, 350), {});
+    EXPECT_EQ(s.doc.curves[1].points[0], sp.points[0] + Point(70, -50, 0));
+    cancelDrag(s);
+    EXPECT_EQ(s.doc.curves[0], h);
+    EXPECT_EQ(s.doc.curves[1], sp);
+    EXPECT_EQ(s.history.undoCount(), 0u);
+    EXPECT_FALSE(s.dirty());
+    pointerUp(s);  // the release after Escape records nothing either
+    EXPECT_EQ(s.history.undoCount(), 0u);
+}
+
 TEST(EditorHover, ShowsWhatAClickWouldPick) {
     EditorState s = stateWith({hermite3()});
     pointerMove(s, px(703, 152), {});

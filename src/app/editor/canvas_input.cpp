@@ -66,8 +66,12 @@ void handleCanvasEvent(EditorState& s, EditorUi& ui, CanvasInput& in, const Inpu
                 in.panLast = pixel;
                 return;
             }
-            if (s.drag || !overUi) pointerMove(s, pixel, toolModifiers(e.mods));
-            else s.style.selection.hovered.reset();
+            if (gestureInProgress(s) || !overUi) {
+                pointerMove(s, pixel, toolModifiers(e.mods));
+            } else {
+                s.style.selection.hovered.reset();
+                s.cursorPixel.reset();
+            }
             return;
         case InputEvent::Type::Scroll:
             if (overUi || e.scroll.y == 0) return;
@@ -109,6 +113,9 @@ void handleKey(EditorState& s, EditorUi& ui, CanvasInput& in, const InputEvent& 
             case Key::E:
                 if (!repeat) requestExport(s, ui);
                 return;
+            case Key::A:
+                if (!repeat) selectAll(s);
+                return;
             default: return;
         }
     }
@@ -135,7 +142,7 @@ void handleKey(EditorState& s, EditorUi& ui, CanvasInput& in, const InputEvent& 
         case Key::PageUp: goToTourStop(s, s.tourIndex - 1); return;
         case Key::PageDown: goToTourStop(s, s.tourIndex + 1); return;
         case Key::Escape:
-            if (s.drag) {
+            if (gestureInProgress(s)) {
                 cancelDrag(s);
                 in.leftDown = false;
             } else if (ui.helpVisible) {

@@ -589,6 +589,13 @@ void drawEditorPanels(EditorState& s, EditorUi& ui) {
     if (ui.panelsVisible || s.status.error) statusLine(s);  // an error (a failed save) shows with the panels hidden too
     if (ui.helpVisible) helpWindow(ui);
     if (!ui.headless) dialogs(s, ui);
+    if (const auto box = selectionBox(s)) {  // the rubber band, over everything
+        const ImVec2 k = ImGui::GetIO().DisplayFramebufferScale;
+        const ImVec2 a(float(box->first.x) / k.x, float(box->first.y) / k.y), b(float(box->second.x) / k.x, float(box->second.y) / k.y);
+        ImDrawList* draw = ImGui::GetForegroundDrawList();
+        draw->AddRectFilled(a, b, IM_COL32(60, 120, 220, 40));
+        draw->AddRect(a, b, IM_COL32(60, 120, 220, 220));
+    }
 }
 
 }  // namespace splinelab

@@ -275,6 +275,35 @@ Point snapToGrid(const Point& p, double step) {
     return Point(std::round(p.x / step) * step, std::round(p.y / step) * step, p.z);
 }
 
+bool boxIsBigEnough(const BoxSelect& b) {
+    const glm::dvec2 d = glm::abs(b.currentPixel - b.startPixel);
+    return d.x >= kBoxSelectMinPx || d.y >= kBoxSelectMinPx;
+}
+
+// The rubber band's selection: its base, and every knot and control point of a visible curve inside the band
+// (when the points are shown). Handles are not taken: they travel with their knots.
+void selectInBox(EditorState& s) {
+    const BoxSelect& b = *s.box;
+    auto& sel = s.style.selection.points;
+    sel = b.base;
+    if (!boxIsBigEnough(b) || !s.style.layers.points) return;
+    const glm::dvec2 w0 = s.view.pixelToWorld(b.startPixel), w1 = s.view.pixelToWorld(b.currentPixel);
+    const glm::dvec2 lo = glm::min(w0, w1), hi = glm::max(w0, w1);
+    std::set<std::pair<int, int>> already;
+    for (const PointRef& r : b.base)
+        if (!r.handle) already.insert({r.curve, r.index});
+    for (size_t ci = 0; ci < s.doc.curves.size(); ++ci) {
+        const Curve& c = s.doc.curves[ci];
+        if (c.hidden) continue;
+        for (size_t i = 0; i < c.points.size(); ++i) {
+            const Point& p = c.points[i];
+            if (p.x < lo.x || p.x > hi.x || p.y < lo.y || p.y > hi.y) continue;
+            if (!already.empty() && already.count({static_cast<int>(ci), static_cast<int>(i)})) continue;
+            sel.push_back(PointRef{static_cast<int>(ci), static_cast<int>(i), false});
+        }
+    }
+}
+
 }  // namespace
 
 double gridSnapStep(const ViewTransform& view) {
@@ -295,6 +324,7 @@ double gridSnapStep(const ViewTransform& view) {
 
 void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
     if (s.drag) pointerUp(s);
+    s.box.reset();
     PickOptions opt = s.pick;
     opt.preferredCurve = s.style.selection.curve;
     opt.points = s.style.layers.points;
@@ -317,10 +347,18 @@ void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
         s.style.selection.curve = hit->curve;
         return;
     }
+    const Selection before = s.style.selection;
     if (!mods.shift) sel.clear();
+    s.box = BoxSelect{pixel, pixel, sel, before};
 }
 
 void pointerMove(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
+    s.cursorPixel = pixel;
+    if (s.box) {
+        s.box->currentPixel = pixel;
+        selectInBox(s);
+        return;
+    }
     if (s.drag) {
         const glm::dvec2 w0 = s.view.pixelToWorld(s.drag->startPixel), w1 = s.view.pixelToWorld(pixel);
         Point delta(w1.x - w0.x, w1.y - w0.y, 0.0);
@@ -346,6 +384,7 @@ void pointerMove(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
 }
 
 void pointerUp(EditorState& s) {
+    s.box.reset();  // its selection was made as it moved
     if (!s.drag) return;
     const PointDrag d = std::move(*s.drag);
     s.drag.reset();
@@ -357,6 +396,11 @@ void pointerUp(EditorState& s) {
 }
 
 void cancelDrag(EditorState& s) {
+    if (s.box) {
+        s.style.selection = s.box->beforePress;
+        s.box.reset();
+        validateSelection(s);
+    }
     if (!s.drag) return;
     PointDrag d = std::move(*s.drag);
     s.drag.reset();
@@ -373,7 +417,27 @@ void cancelDrag(EditorState& s) {
     for (int ci : whole) noteCurve(s, ci);
 }
 
+bool gestureInProgress(const EditorState& s) { return s.drag.has_value() || s.box.has_value(); }
+
+std::optional<std::pair<glm::dvec2, glm::dvec2>> selectionBox(const EditorState& s) {
+    if (!s.box || !boxIsBigEnough(*s.box)) return std::nullopt;
+    return std::pair{glm::min(s.box->startPixel, s.box->currentPixel), glm::max(s.box->startPixel, s.box->currentPixel)};
+}
+
+void selectAll(EditorState& s) {
+    if (s.drag) cancelDrag(s);
+    auto& sel = s.style.selection.points;
+    sel.clear();
+    for (size_t ci = 0; ci < s.doc.curves.size(); ++ci) {
+        const Curve& c = s.doc.curves[ci];
+        if (c.hidden) continue;
+        for (size_t i = 0; i < c.points.size(); ++i) sel.push_back(PointRef{static_cast<int>(ci), static_cast<int>(i), false});
+    }
+    setStatus(s, sel.empty() ? "nothing to select: every curve is hidden" : pointsLabel("selected", sel.size()));
+}
+
 void doubleClick(EditorState& s, glm::dvec2 pixel) {
+    s.box.reset();
     if (s.drag) cancelDrag(s);
     PickOptions opt = s.pick;
     opt.preferredCurve = s.style.selection.curve;
@@ -717,6 +781,7 @@ void advanceAnimation(EditorState& s, double seconds) {
 
 void adoptDocument(EditorState& s, Document doc, std::string path) {
     s.drag.reset();
+    s.box.reset();
     s.pan.reset();
     s.doc = std::move(doc);
     noteEdit(s, {});
@@ -818,6 +883,7 @@ bool goToTourStop(EditorState& s, int index) {
     TourStop& t = s.tour[static_cast<size_t>(index)];
     s.tourIndex = index;
     s.drag.reset();
+    s.box.reset();
     s.pan.reset();
     s.doc = std::move(t.document);
     t.document = {};

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -57,6 +58,17 @@ struct PanDrag {
     glm::dvec2 lastPixel{0, 0};
 };
 
+// A rubber band dragged from empty canvas: the points inside it are selected as it moves (added to those
+// selected before with Shift). Escape gives the selection back as it was before the press.
+struct BoxSelect {
+    glm::dvec2 startPixel{0, 0}, currentPixel{0, 0};
+    std::vector<PointRef> base;      // kept while the band moves: the selection before (Shift), else nothing
+    Selection beforePress;           // what Escape restores
+};
+
+// A box smaller than this (pixels, both sides) is a click, not a box.
+inline constexpr double kBoxSelectMinPx = 3;
+
 // One stop of the lecture tour: a figure, what it shows, and the user's edits of it.
 struct TourStop {
     std::string title;
@@ -90,6 +102,8 @@ struct EditorState {
     double playSpeed = 0.25;        // mu per second
     std::optional<PointDrag> drag;
     std::optional<PanDrag> pan;
+    std::optional<BoxSelect> box;   // a rubber band in progress
+    std::optional<glm::dvec2> cursorPixel;  // where the pointer last moved over the canvas (none: it left)
     std::vector<TourStop> tour;     // empty unless the bundled tour is open
     int tourIndex = -1;
     // Every change to doc goes through noteEdit (the tools below do it): the pick index follows at once, and
@@ -120,14 +134,21 @@ void validateSelection(EditorState& s);         // drops references that no long
 
 // Left button down: picks a point (selects it, shift toggles it in the selection, and starts a drag of the
 // selection), else a curve (selects it), else clears the point selection (the selected curve stays, so a
-// double-click on empty canvas can append to it).
+// double-click on empty canvas can append to it; Shift keeps it) and starts a rubber band.
 void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods);
-// Mouse moved: drags the selection (Ctrl snaps the point under the mouse to the grid) or updates the hover.
+// Mouse moved: drags the selection (Ctrl snaps the point under the mouse to the grid), moves the rubber band
+// (selecting the points inside it), or updates the hover.
 void pointerMove(EditorState& s, glm::dvec2 pixel, Modifiers mods);
-// Left button up: ends the drag; a drag that moved something is one undo step.
+// Left button up: ends the drag (a drag that moved something is one undo step) or the rubber band.
 void pointerUp(EditorState& s);
-// Escape during a drag: everything goes back to where it was, nothing is recorded.
+// Escape during a drag: everything goes back to where it was, nothing is recorded; during a rubber band, the
+// selection goes back to what it was before the press.
 void cancelDrag(EditorState& s);
+bool gestureInProgress(const EditorState& s);  // a point drag or a rubber band: Escape cancels it
+// The rubber band's corners in framebuffer pixels (for drawing), when one is being dragged far enough to count.
+std::optional<std::pair<glm::dvec2, glm::dvec2>> selectionBox(const EditorState& s);
+// Every knot and control point of every visible curve (Ctrl+A); the arrow keys then nudge them all.
+void selectAll(EditorState& s);
 // Double-click: on a curve inserts a point there (see insertPointAt); on empty canvas appends a point to the
 // selected curve. On a point it does nothing more than the click did.
 void doubleClick(EditorState& s, glm::dvec2 pixel);
