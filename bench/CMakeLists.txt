@@ -18,3 +18,6 @@ target_link_libraries(cairo_export_csv PRIVATE nlohmann_json::nlohmann_json PkgC
 # Editing at scale: a drag step (CPU, and the whole headless frame) and a pick at 10^3 to 10^6 points.
 add_executable(editing_bench editing_bench.cpp)
 target_link_libraries(editing_bench PRIVATE splinelab_editor splinelab_render splinelab_platform splinelab_gl benchmark::benchmark)
+
+# The startup table's yardstick (scripts/bench.sh): a C++ hello-world, to compare `splinelab --version` with.
+add_executable(startup_hello hello.cpp)

@@ -24,3 +24,5 @@ else
     echo "hyperfine not found (apt-get install hyperfine): export comparison skipped" >&2
     python3 bench/bench_table.py "$BUILD/flatten_bench.json"
 fi
+# Startup of the commands that do not draw (docs/benchmarks-startup.md), in the README's build.
+sh scripts/bench-startup.sh

@@ -1,5 +1,8 @@
-// OSMesa core-profile context creation and GL loading for headless rendering.
+// OSMesa core-profile context creation and GL loading for headless rendering; OSMesa is dlopen'ed here, on
+// the first context, so that commands which never draw do not load it (nor LLVM, which it pulls in).
 #include "platform/offscreen_context.hpp"
+
+#include <dlfcn.h>
 
 #include <glad/gl.h>
 // glad's header guards out the system's GL/gl.h, which osmesa.h includes and which would define these.
@@ -9,6 +12,7 @@
 #ifndef GLAPIENTRY
 #define GLAPIENTRY
 #endif
+// Only for the constants and the functions' types: nothing here links libOSMesa.
 #include <GL/osmesa.h>
 
 #include <vector>
@@ -17,9 +21,46 @@ namespace splinelab {
 
 namespace {
 constexpr int kPlaceholderSize = 16;
+constexpr const char* kOsmesaLibrary = "libOSMesa.so.8";  // Debian: libosmesa6
+
+// The four OSMesa entry points we call, looked up once per process. The library stays loaded until exit:
+// Mesa keeps global state (and glad's function pointers point into it).
+struct OsmesaApi {
+    decltype(&OSMesaCreateContextAttribs) createContextAttribs = nullptr;
+    decltype(&OSMesaMakeCurrent) makeCurrent = nullptr;
+    decltype(&OSMesaGetProcAddress) getProcAddress = nullptr;
+    decltype(&OSMesaDestroyContext) destroyContext = nullptr;
+    std::string error;  // empty when every entry point was found
+};
+
+template <class Fn>
+bool lookUp(void* library, const char* name, Fn& fn, std::string& error) {
+    fn = reinterpret_cast<Fn>(dlsym(library, name));
+    if (!fn && error.empty()) error = std::string(kOsmesaLibrary) + " has no " + name;
+    return fn != nullptr;
+}
+
+const OsmesaApi& osmesa() {
+    static const OsmesaApi api = [] {
+        OsmesaApi a;
+        void* library = dlopen(kOsmesaLibrary, RTLD_NOW | RTLD_LOCAL);
+        if (!library) {
+            const char* why = dlerror();
+            a.error = std::string("cannot load ") + kOsmesaLibrary + " (Debian package libosmesa6)" +
+                      (why ? std::string(": ") + why : std::string());
+            return a;
+        }
+        lookUp(library, "OSMesaCreateContextAttribs", a.createContextAttribs, a.error);
+        lookUp(library, "OSMesaMakeCurrent", a.makeCurrent, a.error);
+        lookUp(library, "OSMesaGetProcAddress", a.getProcAddress, a.error);
+        lookUp(library, "OSMesaDestroyContext", a.destroyContext, a.error);
+        return a;
+    }();
+    return api;
+}
 
 GLADapiproc osmesaLoad(const char* name) {
-    return reinterpret_cast<GLADapiproc>(OSMesaGetProcAddress(name));
+    return reinterpret_cast<GLADapiproc>(osmesa().getProcAddress(name));
 }
 }  // namespace
 
@@ -29,6 +70,11 @@ struct OffscreenContext::Impl {
 };
 
 std::unique_ptr<OffscreenContext> OffscreenContext::create(std::string& error) {
+    const OsmesaApi& api = osmesa();
+    if (!api.error.empty()) {
+        error = api.error;
+        return nullptr;
+    }
     const int attribs[] = {OSMESA_FORMAT,                OSMESA_RGBA,
                            OSMESA_DEPTH_BITS,            24,
                            OSMESA_STENCIL_BITS,          8,
@@ -38,7 +84,7 @@ std::unique_ptr<OffscreenContext> OffscreenContext::create(std::string& error) {
                            0};
     std::unique_ptr<OffscreenContext> result(new OffscreenContext);
     result->impl_ = std::make_unique<Impl>();
-    result->impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+    result->impl_->ctx = api.createContextAttribs(attribs, nullptr);
     if (!result->impl_->ctx) {
         error = "cannot create an OSMesa OpenGL 3.3 core context";
         return nullptr;
@@ -56,12 +102,12 @@ std::unique_ptr<OffscreenContext> OffscreenContext::create(std::string& error) {
 }
 
 OffscreenContext::~OffscreenContext() {
-    if (impl_ && impl_->ctx) OSMesaDestroyContext(impl_->ctx);
+    if (impl_ && impl_->ctx) osmesa().destroyContext(impl_->ctx);
 }
 
 bool OffscreenContext::makeCurrent() {
-    return OSMesaMakeCurrent(impl_->ctx, impl_->placeholder.data(), GL_UNSIGNED_BYTE, kPlaceholderSize,
-                             kPlaceholderSize) == GL_TRUE;
+    return osmesa().makeCurrent(impl_->ctx, impl_->placeholder.data(), GL_UNSIGNED_BYTE, kPlaceholderSize,
+                                kPlaceholderSize) == GL_TRUE;
 }
 
 }  // namespace splinelab

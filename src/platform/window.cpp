@@ -7,6 +7,7 @@
 #include <GLFW/glfw3.h>
 
 #include "platform/glfw_input.hpp"
+#include "platform/glfw_library.hpp"
 
 namespace splinelab {
 
@@ -68,6 +69,7 @@ struct Window::Events {
 };
 
 std::unique_ptr<Window> Window::create(const WindowOptions& options, std::string& error) {
+    if (!loadGlfwLibrary(error)) return nullptr;
     glfwSetErrorCallback(onGlfwError);
     lastGlfwError.clear();
     if (!glfwInit()) {

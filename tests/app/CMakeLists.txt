@@ -24,3 +24,8 @@ foreach(e2e recovery window)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${e2e}_e2e_test.sh $<TARGET_FILE:splinelab> ${CMAKE_CURRENT_BINARY_DIR}/${e2e}-e2e)
   set_tests_properties(${e2e}_e2e PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 240)
 endforeach()
+
+# Issue 14, startup in milliseconds: commands that do not draw load no GL library.
+add_test(NAME startup_libraries
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/startup_libraries_test.sh $<TARGET_FILE:splinelab>
+                 ${CMAKE_CURRENT_BINARY_DIR}/startup-libraries)
