@@ -21,6 +21,8 @@ target_link_libraries(splinelab_curves PUBLIC glm::glm)
 # (no -ffast-math), so the vertices are the same bits.
 set_source_files_properties(flatten.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release,MinSizeRel>:-O3>")
 
-# What tests and benchmarks measure the flattener against; not part of what ships.
+# What tests and benchmarks measure the flattener against; not part of what ships. Wang's uniform flattening
+# is compiled as the flattener is (-O3), so that docs/benchmarks.md compares like with like.
 add_library(splinelab_curves_reference STATIC flatten_reference.cpp)
 target_link_libraries(splinelab_curves_reference PUBLIC splinelab_curves)
+set_source_files_properties(flatten_reference.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release,MinSizeRel>:-O3>")
