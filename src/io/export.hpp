@@ -22,11 +22,19 @@ inline constexpr double kDefaultToleranceDivisor = 6000;
 double defaultExportTolerance(const Box2& view);
 
 // How points are chosen: samples >= 2 evenly spaced parameters over the curve's domain (ends included),
-// or, when samples == 0, the adaptive flattening within tolerance (> 0, world units).
+// or, when samples == 0, the adaptive flattening within tolerance (> 0, world units). By arc length instead:
+// spacing > 0 puts points at arc length 0, D, 2D, ... from the start and at the end (arcLengthRows), and
+// arcLength with samples puts that many points equally spaced in arc length, ends included; each row's t is the
+// parameter at that length (ArcLength::paramAt), so the arc length to it is k D within 1e-9 of the curve's length.
 struct ExportSampling {
     int samples = 0;
     double tolerance = 0;
+    double spacing = 0;      // > 0: by arc length, every `spacing` world units
+    bool arcLength = false;  // with samples: equally spaced in arc length rather than in t
 };
+// The rows of a curve of this length at this spacing: 0, D, 2D, ... strictly below the length, and the end; a
+// multiple of D within 1e-9 of the length is the end itself (not repeated). A zero-length curve has one row.
+double arcLengthRows(double length, double spacing);  // a double: it may exceed any integer limit
 
 // The points of every curve in document order (hidden curves included: export is about the document).
 // Every point is curveEval(curve, t) at its t exactly; a 2D curve's points get z = 0.

@@ -5,6 +5,7 @@
 #include <memory>
 #include <span>
 
+#include "curves/arc_length.hpp"
 #include "curves/hermite.hpp"
 #include "io/export.hpp"
 #include "io/json_text.hpp"
@@ -45,6 +46,21 @@ double defaultExportTolerance(const Box2& view) {
 
 namespace {
 
+// The multiples of D below the length by more than 1e-9 of it: the rows before the end.
+constexpr double kEndMerge = 1e-9;
+
+}  // namespace
+
+double arcLengthRows(double length, double spacing) {
+    if (!(length > 0)) return 1;
+    const double below = length * (1 - kEndMerge);
+    double k = std::floor(below / spacing);  // the last multiple at or below `below`
+    if (k * spacing >= below && k > 0) k -= 1;
+    return k + 2;  // 0, D, ..., kD and the end
+}
+
+namespace {
+
 // The exported points of one curve, handed to f in runs (samples are computed a run at a time, so a curve of
 // 2,000,000 samples needs no 2,000,000-entry vector).
 template <class F>
@@ -55,6 +71,27 @@ void forEachExportRun(const Curve& c, const ExportSampling& sampling, double tol
         fv.p = curveEval(c, fv.t);
         if (c.dim != 3) fv.p.z = 0;
     };
+    if (sampling.spacing > 0 || (sampling.arcLength && sampling.samples >= 2)) {
+        if (c.points.empty() || curveProblem(c)) return;
+        const ArcLength length(c);
+        const double total = length.total();
+        const Domain d = curveDomain(c);
+        const std::size_t n = sampling.spacing > 0 ? static_cast<std::size_t>(arcLengthRows(total, sampling.spacing))
+                                                   : static_cast<std::size_t>(sampling.samples);
+        std::vector<FlatVertex> run;
+        for (std::size_t first = 0; first < n; first += 4096) {
+            run.clear();
+            for (std::size_t i = first; i < std::min(n, first + 4096); ++i) {
+                const double s = sampling.spacing > 0 ? static_cast<double>(i) * sampling.spacing
+                                                      : total * static_cast<double>(i) / static_cast<double>(n - 1);
+                const double t = i == 0 ? d.t0 : (i == n - 1 ? d.t1 : length.paramAt(s));
+                run.push_back({Point(0.0), t});
+                finish(run.back());
+            }
+            f(std::span<const FlatVertex>(run));
+        }
+        return;
+    }
     if (sampling.samples >= 2) {
         if (c.points.empty()) return;
         const int n = sampling.samples;

@@ -1,5 +1,5 @@
 splinelab_test(io_tests
-  SOURCES document_load_test.cpp document_save_test.cpp export_test.cpp export_cli_test.cpp atomic_fault_test.cpp packed_points_test.cpp quick_json_test.cpp export_stream_test.cpp measure_cli_test.cpp
+  SOURCES document_load_test.cpp document_save_test.cpp export_test.cpp export_cli_test.cpp atomic_fault_test.cpp packed_points_test.cpp quick_json_test.cpp export_stream_test.cpp measure_cli_test.cpp export_arc_length_test.cpp
   LIBS splinelab_io)
 # The CLI tests run the real executable.
 add_dependencies(io_tests splinelab)

@@ -104,6 +104,41 @@ TEST_F(ExportCli, BadUsage) {
     expectBadInput(run("export " + doc() + " --no-such-flag"), "no-such-flag");
 }
 
+TEST_F(ExportCli, ByArcLength) {
+    // The bezier (0,0), (1,2), (3,2), (4,0) as the library places its rows; the run writes those exact rows.
+    const Document d = *parseDocument(kDoc, "x").document;
+    ExportSampling spacing;
+    spacing.spacing = 0.75;
+    RunResult r = run("export " + doc() + " --spacing 0.75");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, exportDocument(d, ExportFormat::Csv, spacing));
+    EXPECT_EQ(r.out.rfind("curve,t,x,y,z\n0,0,0,0,0\n", 0), 0u) << r.out;
+    ExportSampling even;
+    even.samples = 5;
+    even.arcLength = true;
+    r = run("export " + doc() + " --samples 5 --arc-length --format json");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, exportDocument(d, ExportFormat::Json, even));
+    EXPECT_NE(r.out, exportDocument(d, ExportFormat::Json, ExportSampling{5, 0}));
+    r = run("export " + doc() + " --spacing 0.5 -f obj");
+    EXPECT_EQ(r.status, 0) << r.err;
+}
+
+TEST_F(ExportCli, ArcLengthUsageErrors) {
+    expectBadInput(run("export " + doc() + " --spacing 1 --format svg"), "svg keeps the exact path");
+    expectBadInput(run("export " + doc() + " --samples 4 --arc-length --format svg"), "svg keeps the exact path");
+    expectBadInput(run("export " + doc() + " --spacing 1 --samples 4"), "excludes");
+    expectBadInput(run("export " + doc() + " --spacing 1 --tolerance 0.1"), "excludes");
+    expectBadInput(run("export " + doc() + " --arc-length"), "requires --samples");
+    expectBadInput(run("export " + doc() + " --arc-length --tolerance 0.1"), "--arc-length");
+    expectBadInput(run("export " + doc() + " --spacing 0"), "spacing must be a finite number > 0, got 0");
+    expectBadInput(run("export " + doc() + " --spacing -2"), "spacing must be a finite number > 0");
+    expectBadInput(run("export " + doc() + " --spacing nan"), "spacing must be a finite number > 0");
+    expectBadInput(run("export " + doc() + " --spacing inf"), "spacing must be a finite number > 0");
+    expectBadInput(run("export " + doc() + " --spacing wide"), "spacing must be a number, got wide");
+    expectBadInput(run("export " + doc() + " --spacing 1e-9"), "more than 10000000 points");
+}
+
 TEST_F(ExportCli, InvalidDocument) {
     const auto bad = dir_ / "bad.json";
     writeText(bad, "{\"splinelab\": 1, \"curves\": [{\"kind\": \"bezier\", \"points\": [[0, 0], [1]]}]}");

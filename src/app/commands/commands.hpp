@@ -20,6 +20,8 @@ struct ExportArgs {
     std::string format;  // empty: csv
     int samples = 0;     // 0: not given
     double tolerance = 0;
+    double spacing = 0;     // 0: not given
+    bool arcLength = false;
     std::string output;  // empty: stdout
 };
 void addExportOptions(CLI::App& cmd, ExportArgs& args);
