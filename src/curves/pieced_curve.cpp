@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <memory>
+#include <span>
 
 #include <glm/vec4.hpp>
+
+#include "curves/patches.hpp"
 
 namespace splinelab {
 
@@ -36,24 +39,19 @@ PiecedCurve piecedCurve(const Curve& c) {
     PiecedCurve pc;
     pc.dim = c.dim;
     if (curveProblem(c)) return pc;
-    if (chainPatchCount(c) > 0) {
-        // Patch by patch in O(1) each: a million knots need no million piece vectors.
-        pc.dim = c.dim;
-        pc.count = chainPatchCount(c);
-        pc.piece = [&c](size_t i, MeasurePiece& out) {
-            const std::array<Point, 4> p = chainPatch(c, i);
-            out.ctrl.assign(p.begin(), p.end());
-            out.weights.clear();
-            out.t0 = static_cast<double>(i);
-            out.t1 = static_cast<double>(i + 1);
-        };
-        pc.jointed = true;
-        pc.closed = c.closed;
-    } else {
-        std::vector<MeasurePiece> pieces;
-        for (BezierPiece& b : curveBezierPieces(c)) pieces.push_back({std::move(b.ctrl), {}, b.t0, b.t1});
-        pc = piecedCurve(std::move(pieces), c.dim, !isSinglePolynomial(c.kind), c.closed);
-    }
+    // Patch by patch from the curve's one home of patches: a chain of a million knots needs no vector of pieces.
+    auto patches = std::make_shared<const CurvePatches>(c);
+    pc.count = patches->count();
+    pc.piece = [patches](size_t i, MeasurePiece& out) {
+        std::span<const Point> ctrl = patches->controls(i, out.ctrl);
+        if (ctrl.data() != out.ctrl.data()) out.ctrl.assign(ctrl.begin(), ctrl.end());
+        out.weights.clear();
+        const Domain d = patches->interval(i);
+        out.t0 = d.t0;
+        out.t1 = d.t1;
+    };
+    pc.jointed = !isSinglePolynomial(c.kind);
+    pc.closed = patches->closed();
     if (c.kind == CurveKind::Polynomial && c.points.size() > static_cast<size_t>(kMaxPolynomialBezierDegree) + 1)
     {  // the Bezier form has lost digits: points and speed from the barycentric form
         pc.evalOverride = [&c](double t) { return curveEval(c, t); };
