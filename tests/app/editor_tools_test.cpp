@@ -2,7 +2,9 @@
 // double-click, deletion, kinds, curves, undo and redo, view and tour.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <random>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -523,6 +525,45 @@ TEST(EditorTour, EveryStopKeepsItsEdits) {
     EXPECT_EQ(s.doc.curves[0].points[0], Point(105, 100, 0));
     ASSERT_TRUE(undo(s));  // and its history
     EXPECT_EQ(s.doc.curves[0], hermite3());
+}
+
+TEST(EditorTour, ClosingNamesEveryEditedStopAndEachChoiceDoesWhatItSays) {
+    EditorState s = stateWith({});
+    std::vector<TourStop> stops(8);
+    for (size_t i = 0; i < stops.size(); ++i) {
+        stops[i].title = "stop " + std::to_string(i + 1);
+        stops[i].sourceName = "lecture/0" + std::to_string(i + 1) + "-figure.json";
+        stops[i].document.view = Box2{{0, 0}, {800, 600}};
+        stops[i].document.curves = {hermite3()};
+    }
+    startTour(s, stops);
+    for (int i : {0, 4, 6}) {  // stops 1, 5 and 7 edited, then stop 2 shown (clean)
+        goToTourStop(s, i);
+        s.style.selection.points = {PointRef{0, 0, false}};
+        ASSERT_TRUE(nudgeSelection(s, {double(i + 1), 0}));
+    }
+    goToTourStop(s, 1);
+    EXPECT_EQ(editedTourStops(s), (std::vector<int>{0, 4, 6}));  // all three named, not only the first
+    // Saving one keeps the other two edited.
+    const auto dir = test::tempDir("tour-close");
+    ASSERT_TRUE(saveTourStopAs(s, 4, (dir / "five.json").string()));
+    EXPECT_EQ(editedTourStops(s), (std::vector<int>{0, 6}));
+    LoadResult five = loadDocument((dir / "five.json").string());
+    ASSERT_TRUE(five.document) << five.error;
+    EXPECT_EQ(five.document->curves[0].points[0], Point(105, 100, 0));
+    // Saving all into a folder writes exactly the edited ones, under their bundled names.
+    goToTourStop(s, 6);  // the shown stop is saved as well as the stashed ones
+    ASSERT_TRUE(saveEditedTourStopsInto(s, (dir / "all").string())) << s.status.text;
+    EXPECT_TRUE(editedTourStops(s).empty());
+    EXPECT_FALSE(anyTourStopDirty(s));
+    EXPECT_FALSE(std::filesystem::exists(dir / "all" / "05-figure.json"));  // saved before: not edited any more
+    EXPECT_FALSE(std::filesystem::exists(dir / "all" / "02-figure.json"));  // never edited
+    for (const auto& [file, dx] : {std::pair{"01-figure.json", 1.0}, std::pair{"07-figure.json", 7.0}}) {
+        LoadResult r = loadDocument((dir / "all" / file).string());
+        ASSERT_TRUE(r.document) << file << ": " << r.error;
+        EXPECT_EQ(r.document->curves[0].points[0], Point(100 + dx, 100, 0)) << file;
+    }
+    std::filesystem::remove_all(dir);
 }
 
 }  // namespace

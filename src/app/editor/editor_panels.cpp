@@ -474,6 +474,17 @@ void dialogs(EditorState& s, EditorUi& ui) {
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.4f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     switch (ui.dialog) {
         case EditorDialog::SaveAs:
+            if (ui.saveStop >= 0) {  // one stop of the unsaved-changes list; then back to the list, or on
+                if (pathDialog(name, ui, "Save", false) && saveTourStopAs(s, ui.saveStop, ui.pathField)) {
+                    ui.saveStop = -1;
+                    if (!editedTourStops(s).empty()) openDialog(ui, EditorDialog::Unsaved);
+                    else runPending(s, ui);
+                } else if (ui.dialog == EditorDialog::None) {
+                    ui.saveStop = -1;
+                    if (ui.pending != PendingAction::None) openDialog(ui, EditorDialog::Unsaved);
+                }
+                break;
+            }
             if (pathDialog(name, ui, "Save", false) && saveDocumentAs(s, ui.pathField) && ui.pending != PendingAction::None)
                 runPending(s, ui);
             break;
@@ -485,8 +496,48 @@ void dialogs(EditorState& s, EditorUi& ui) {
             break;
         case EditorDialog::Unsaved:
             if (ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-                ImGui::TextUnformatted(s.dirty() ? (s.displayName + " has unsaved changes.").c_str()
-                                                 : "A stop of the tour has unsaved changes.");
+                const std::vector<int> edited = editedTourStops(s);
+                if (!edited.empty()) {  // the tour: every edited stop, each with its own Save
+                    ImGui::TextUnformatted(edited.size() == 1 ? "This stop of the tour has unsaved edits:"
+                                                              : "These stops of the tour have unsaved edits:");
+                    for (int i : edited) {
+                        const TourStop& t = s.tour[static_cast<size_t>(i)];
+                        ImGui::PushID(i);
+                        if (ImGui::Button("Save as...")) {
+                            ui.saveStop = i;
+                            const std::string file = std::filesystem::path(t.path.empty() ? t.sourceName : t.path).filename().string();
+                            ui.pathField = t.path.empty() ? (std::filesystem::current_path() / file).string() : t.path;
+                            ImGui::CloseCurrentPopup();
+                            openDialog(ui, EditorDialog::SaveAs);
+                        }
+                        ImGui::SameLine();
+                        ImGui::TextUnformatted(t.title.c_str());
+                        ImGui::PopID();
+                    }
+                    if (ui.folderField.empty()) ui.folderField = (std::filesystem::current_path() / "splinelab-tour").string();
+                    ImGui::SetNextItemWidth(360);
+                    ImGui::InputText("##folder", &ui.folderField);
+                    ImGui::SameLine();
+                    if (ImGui::Button("Save all into this folder") && saveEditedTourStopsInto(s, ui.folderField)) {
+                        ImGui::CloseCurrentPopup();
+                        ui.dialog = EditorDialog::None;
+                        runPending(s, ui);
+                    }
+                    if (ImGui::Button("Discard all")) {
+                        ImGui::CloseCurrentPopup();
+                        ui.dialog = EditorDialog::None;
+                        runPending(s, ui);
+                    }
+                    ImGui::SameLine();
+                    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+                        ImGui::CloseCurrentPopup();
+                        ui.dialog = EditorDialog::None;
+                        ui.pending = PendingAction::None;
+                    }
+                    ImGui::EndPopup();
+                    break;
+                }
+                ImGui::TextUnformatted((s.displayName + " has unsaved changes.").c_str());
                 if (s.dirty()) {
                     if (ImGui::Button(s.path.empty() ? "Save as..." : "Save")) {
                         ImGui::CloseCurrentPopup();

@@ -30,6 +30,8 @@ struct EditorUi {
     int renameFieldCurve = -1;
     bool dialogJustOpened = false;
     std::optional<RecoveryOffer> recovery;  // EditorDialog::Recover: the copy a crash left, offered back
+    int saveStop = -1;            // the Save as dialog saves this tour stop (from the unsaved-changes list)
+    std::string folderField;      // the unsaved-changes list's "save all into" folder
 };
 
 // Between ImGui::NewFrame() and ImGui::Render(): the panels (when visible), the help, the open dialog.
