@@ -7,7 +7,8 @@ PACKAGES="build-essential cmake ninja-build pkg-config git
   libgtest-dev libgmock-dev libbenchmark-dev
   libcairo2-dev libagg-dev librsvg2-bin hyperfine
   clang libclang-rt-14-dev valgrind
-  xvfb xdotool x11-apps imagemagick"
+  xvfb xdotool x11-apps imagemagick
+  desktop-file-utils shared-mime-info libglib2.0-bin"
 SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
 missing=""

@@ -29,3 +29,10 @@ endforeach()
 add_test(NAME startup_libraries
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/startup_libraries_test.sh $<TARGET_FILE:splinelab>
                  ${CMAKE_CURRENT_BINARY_DIR}/startup-libraries)
+
+# Issue 14, an install that desktops know: `cmake --install` into a temporary prefix and the .deb from cpack,
+# checked file by file and run from outside the source tree. Needs the whole build (the icons, the man page).
+add_test(NAME install_tree
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install
+                 ${PROJECT_VERSION})
+set_tests_properties(install_tree PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
