@@ -19,7 +19,7 @@ target_compile_definitions(editor_robustness_tests PRIVATE SPLINELAB_EXE="$<TARG
 
 # The recovery copy after a SIGKILL, and the window under abuse (1 x 1, minimise, fast drags, bad drops),
 # in real windows under Xvfb (skipped, exit 77, when DISPLAY is unset).
-foreach(e2e recovery window)
+foreach(e2e recovery window selection)
   add_test(NAME ${e2e}_e2e
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${e2e}_e2e_test.sh $<TARGET_FILE:splinelab> ${CMAKE_CURRENT_BINARY_DIR}/${e2e}-e2e)
   set_tests_properties(${e2e}_e2e PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 240)
