@@ -12,6 +12,10 @@ add_library(splinelab_curves STATIC
   measure.cpp
   patches.cpp
   convert.cpp
+  bspline.cpp
+  natural_cubic.cpp
+  catmull_rom.cpp
+  rational.cpp
 )
 splinelab_include_root(splinelab_curves curves)
 target_link_libraries(splinelab_curves PUBLIC glm::glm)

@@ -206,6 +206,13 @@ Curve reinterpretKeepPoints(const Curve& c, CurveKind target) {
             while (pts.size() < 3) midpointAppend();
             if (pts.size() > 3) pts = {pts.front(), pts[pts.size() / 2], pts.back()};
             break;
+        case CurveKind::NaturalCubic:
+        case CurveKind::CatmullRom:
+            while (pts.size() < 2) midpointAppend();
+            break;
+        case CurveKind::BSpline:
+            while (pts.size() < 4) midpointAppend();  // degree 3 needs 4 control points
+            break;
     }
     Curve r = withPoints(c, target, std::move(pts));
     if (target == CurveKind::Parabola) r.dim = 2;

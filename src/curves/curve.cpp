@@ -9,10 +9,14 @@
 #include <glm/geometric.hpp>
 
 #include "curves/bezier.hpp"
+#include "curves/bspline.hpp"
+#include "curves/catmull_rom.hpp"
 #include "curves/cubic.hpp"
 #include "curves/hermite.hpp"
 #include "curves/interpolate.hpp"
 #include "curves/patches.hpp"
+#include "curves/natural_cubic.hpp"
+#include "curves/rational.hpp"
 
 namespace splinelab {
 
@@ -24,6 +28,9 @@ std::string_view kindName(CurveKind k) {
         case CurveKind::Quadratic: return "quadratic";
         case CurveKind::Parabola: return "parabola";
         case CurveKind::Polynomial: return "polynomial";
+        case CurveKind::BSpline: return "bspline";
+        case CurveKind::NaturalCubic: return "natural-cubic";
+        case CurveKind::CatmullRom: return "catmull-rom";
     }
     return "bezier";
 }
@@ -34,7 +41,9 @@ std::optional<CurveKind> kindFromName(std::string_view name) {
     return std::nullopt;
 }
 
-bool isInterpolating(CurveKind k) { return k != CurveKind::Bezier && k != CurveKind::BezierSpline; }
+bool isInterpolating(CurveKind k) {
+    return k != CurveKind::Bezier && k != CurveKind::BezierSpline && k != CurveKind::BSpline;
+}
 
 namespace {
 
@@ -44,6 +53,46 @@ std::string fmt(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.17g", v);
     return buf;
+}
+
+bool isFamilyKind(CurveKind k) {
+    return k == CurveKind::BSpline || k == CurveKind::NaturalCubic || k == CurveKind::CatmullRom;
+}
+
+// The spline families' own rules (their files hold them), then the fields that belong to one kind only.
+std::optional<CurveIssue> familyIssue(const Curve& c) {
+    switch (c.kind) {
+        case CurveKind::BSpline:
+            if (auto i = bsplineIssue(c)) return i;
+            break;
+        case CurveKind::NaturalCubic:
+            if (auto i = naturalCubicIssue(c)) return i;
+            break;
+        case CurveKind::CatmullRom:
+            if (auto i = catmullRomIssue(c)) return i;
+            break;
+        default: break;
+    }
+    if (c.kind != CurveKind::BSpline) {
+        if (c.degree != 3) return CurveIssue{"degree", "only bspline curves have a degree"};
+        if (!c.knots.empty()) return CurveIssue{"knots", "only bspline curves have knots"};
+        if (!c.weights.empty()) return CurveIssue{"weights", "only bspline curves have weights"};
+    }
+    if (c.kind != CurveKind::CatmullRom && c.alpha != 0.5) return CurveIssue{"alpha", "only catmull-rom curves have alpha"};
+    if (c.kind != CurveKind::NaturalCubic && (c.endTangents[0] || c.endTangents[1]))
+        return CurveIssue{"end_tangents", "only natural-cubic curves have end tangents"};
+    return std::nullopt;
+}
+
+std::string joined(const CurveIssue& i) { return i.place.empty() ? i.message : i.place + ": " + i.message; }
+
+// A bspline whose sizes let it be evaluated at all (the full check, knot by knot, is curveProblem's): evaluation
+// of a long curve must not cost O(m) per point.
+bool bsplineEvaluable(const Curve& c) {
+    const size_t m = c.points.size();
+    const auto p = static_cast<size_t>(c.degree);
+    return c.degree >= 1 && c.degree <= kMaxBSplineDegree && m >= p + 1 &&
+           (c.knots.empty() || (!c.closed && c.knots.size() == m + p + 1)) && (c.weights.empty() || c.weights.size() == m);
 }
 
 }  // namespace
@@ -76,6 +125,9 @@ std::optional<std::string> curveProblem(const Curve& c) {
         case CurveKind::Parabola:
             if (n != 3) return kind + " needs exactly 3 points, got " + std::to_string(n);
             break;
+        case CurveKind::BSpline:
+        case CurveKind::NaturalCubic:
+        case CurveKind::CatmullRom: break;
     }
     if (c.kind == CurveKind::Parabola) {
         if (c.dim != 2) return "parabola is y = a2 x^2 + a1 x + a0: its points must be 2D";
@@ -89,7 +141,7 @@ std::optional<std::string> curveProblem(const Curve& c) {
     }
     if (c.kind != CurveKind::Hermite) {
         if (!c.tangents.empty()) return "tangents apply to hermite curves only";
-        if (c.closed) return "closed applies to hermite curves only";
+        if (c.closed && !isFamilyKind(c.kind)) return "closed applies to hermite, bspline, natural-cubic and catmull-rom curves only";
     } else if (!c.tangents.empty()) {
         if (c.tangents.size() != n)
             return "tangents: expected one per knot (" + std::to_string(n) + "), got " + std::to_string(c.tangents.size());
@@ -97,13 +149,24 @@ std::optional<std::string> curveProblem(const Curve& c) {
             if (c.tangents[i] && (!finite(*c.tangents[i]) || (c.dim == 2 && c.tangents[i]->z != 0.0)))
                 return "tangents[" + std::to_string(i) + "]: not a finite " + std::to_string(c.dim) + "D vector";
     }
+    if (auto i = familyIssue(c)) return joined(*i);
     return std::nullopt;
+}
+
+std::optional<CurveIssue> curveIssue(const Curve& c) {
+    const std::optional<std::string> problem = curveProblem(c);
+    if (!problem) return std::nullopt;
+    if (auto i = familyIssue(c); i && joined(*i) == *problem) return i;
+    return CurveIssue{"", *problem};
 }
 
 Domain curveDomain(const Curve& c) {
     switch (c.kind) {
         case CurveKind::BezierSpline:
         case CurveKind::Hermite: return {0.0, static_cast<double>(std::max<size_t>(1, patchCount(c)))};
+        case CurveKind::BSpline: return bsplineEvaluable(c) ? bsplineDomain(c) : Domain{};
+        case CurveKind::NaturalCubic: return {0.0, static_cast<double>(std::max<size_t>(1, naturalCubicPieceCount(c)))};
+        case CurveKind::CatmullRom: return {0.0, static_cast<double>(std::max<size_t>(1, catmullRomPieceCount(c)))};
         case CurveKind::Parabola: {
             if (c.points.size() < 3) return {0.0, 1.0};
             const double x0 = c.points[0].x, x1 = c.points[1].x, x2 = c.points[2].x;
@@ -150,6 +213,16 @@ Point curveEval(const Curve& c, double t) {
             return Point(t, p->eval(t), 0.0);
         }
         case CurveKind::Polynomial: return polynomialEval(c.points, t);
+        case CurveKind::BSpline:
+            if (!bsplineEvaluable(c)) break;
+            return bsplineEval(c, t);
+        case CurveKind::NaturalCubic:
+        case CurveKind::CatmullRom: {
+            if (n < 2) break;
+            const PatchAt a = unitPatchAt(t, c.kind == CurveKind::NaturalCubic ? naturalCubicPieceCount(c) : catmullRomPieceCount(c));
+            const std::array<Point, 4> q = c.kind == CurveKind::NaturalCubic ? naturalCubicPiece(c, a.index) : catmullRomPiece(c, a.index);
+            return bezierEval(q, a.mu);
+        }
     }
     return c.points[0];
 }
@@ -181,6 +254,15 @@ Point curveDeriv(const Curve& c, double t) {
             return Point(1.0, p->deriv(t), 0.0);
         }
         case CurveKind::Polynomial: return polynomialDeriv(c.points, t);
+        case CurveKind::BSpline:
+            if (!bsplineEvaluable(c)) break;
+            return bsplineDeriv(c, t);
+        case CurveKind::NaturalCubic:
+        case CurveKind::CatmullRom: {
+            const PatchAt a = unitPatchAt(t, c.kind == CurveKind::NaturalCubic ? naturalCubicPieceCount(c) : catmullRomPieceCount(c));
+            const std::array<Point, 4> q = c.kind == CurveKind::NaturalCubic ? naturalCubicPiece(c, a.index) : catmullRomPiece(c, a.index);
+            return bezierDeriv(q, a.mu);
+        }
     }
     return Point(0.0);
 }

@@ -15,14 +15,16 @@
 
 namespace splinelab {
 
-enum class CurveKind { Bezier, BezierSpline, Hermite, Quadratic, Parabola, Polynomial };
+enum class CurveKind { Bezier, BezierSpline, Hermite, Quadratic, Parabola, Polynomial, BSpline, NaturalCubic, CatmullRom };
 
 inline constexpr CurveKind kAllKinds[] = {CurveKind::Bezier,    CurveKind::BezierSpline, CurveKind::Hermite,
-                                          CurveKind::Quadratic, CurveKind::Parabola,     CurveKind::Polynomial};
+                                          CurveKind::Quadratic, CurveKind::Parabola,     CurveKind::Polynomial,
+                                          CurveKind::BSpline,   CurveKind::NaturalCubic, CurveKind::CatmullRom};
 
 std::string_view kindName(CurveKind k);                       // "bezier", "bezier-spline", "hermite", ...
 std::optional<CurveKind> kindFromName(std::string_view name);
-bool isInterpolating(CurveKind k);                            // passes through its points (hermite, quadratic, parabola, polynomial)
+bool isInterpolating(CurveKind k);  // passes through its points (hermite, quadratic, parabola, polynomial,
+                                    // natural-cubic, catmull-rom); bezier, bezier-spline and bspline approximate
 
 struct Curve {
     std::string name;
@@ -30,13 +32,27 @@ struct Curve {
     int dim = 2;                                  // 2 or 3; 2D curves keep z = 0
     std::vector<Point> points;                    // knots or control points
     std::vector<std::optional<Point>> tangents;   // hermite only: empty, or one per knot (nullopt: default)
-    bool closed = false;                          // hermite only
+    bool closed = false;                          // hermite, bspline (periodic uniform), natural-cubic, catmull-rom
     bool hidden = false;                          // editor state, saved with the document
+    int degree = 3;                               // bspline only: p in 1..kMaxBSplineDegree
+    std::vector<double> knots;                    // bspline only: empty (clamped uniform) or m + p + 1 values
+    std::vector<double> weights;                  // bspline only: empty (non-rational) or one > 0 per point (NURBS)
+    double alpha = 0.5;                           // catmull-rom only: 0 uniform, 0.5 centripetal, 1 chordal
+    std::array<std::optional<Point>, 2> endTangents;  // natural-cubic only: a first derivative replaces that end's
+                                                      // natural condition (nullopt: natural end)
     bool operator==(const Curve&) const = default;
 };
 
 // The first reason the curve cannot be built, e.g. "bezier-spline needs 3k+1 points (k >= 1), got 5"; nullopt if valid.
 std::optional<std::string> curveProblem(const Curve& c);
+// The same first problem with its place in the curve apart (place "knots[3]", message "decreases: ..."), so that a
+// loader can name the place in its own terms; place is empty when the problem is the whole curve's (curveProblem
+// is then the message; otherwise "place: message").
+struct CurveIssue {
+    std::string place;
+    std::string message;
+};
+std::optional<CurveIssue> curveIssue(const Curve& c);
 
 struct Domain {
     double t0 = 0, t1 = 1;
@@ -50,11 +66,13 @@ std::vector<double> curveJoints(const Curve& c);
 std::vector<Point> curveTangents(const Curve& c); // hermite: resolved gradients per knot; empty otherwise
 Point curveTangentAt(const Curve& c, size_t knot);  // hermite: one knot's resolved gradient in O(1) (knot < points.size())
 
-// The exact Bezier form, piece by piece: piece j maps mu in [0,1] to t in [t0,t1]. All of a curve's patches at once
-// (patches.hpp's CurvePatches gives one at a time); empty for an invalid curve.
+// The exact Bezier form, piece by piece: piece j maps mu in [0,1] to t in [t0,t1]. A rational piece (NURBS) has
+// one positive weight per control point: P(mu) = sum B_i(mu) w_i ctrl_i / sum B_i(mu) w_i; ctrl are then the
+// projected points, and the piece lies in their convex hull.
 struct BezierPiece {
     std::vector<Point> ctrl;
     double t0 = 0, t1 = 1;
+    std::vector<double> weights{};  // empty: a polynomial piece
 };
 std::vector<BezierPiece> curveBezierPieces(const Curve& c);
 // Until their callers ask CurvePatches: the patches of a chain (bezier-spline, hermite; 0 for other kinds) and patch
@@ -69,6 +87,7 @@ inline constexpr size_t kMaxPolynomialKnots = 64;     // degree 63: beyond, equi
                                                       // usefully (Lebesgue constant > 10^16)
 inline constexpr size_t kMaxBezierPoints = 1025;      // degree 1024: binomials stay finite
 inline constexpr int kMaxPolynomialBezierDegree = 20; // above it the Bezier form loses digits: sampled (patches.hpp)
+inline constexpr int kMaxBSplineDegree = 20;          // the same limit for a bspline's Bezier pieces
 
 // Flattening: every point of the curve lies within tol of the polyline segment that stands for it; vertices
 // are on the curve with their parameter; the ends and every joint (curveJoints) are vertices. The patches'

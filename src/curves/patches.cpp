@@ -7,8 +7,12 @@
 #include <glm/geometric.hpp>
 
 #include "curves/bezier.hpp"
+#include "curves/bspline.hpp"
+#include "curves/catmull_rom.hpp"
 #include "curves/hermite.hpp"
 #include "curves/interpolate.hpp"
+#include "curves/natural_cubic.hpp"
+#include "curves/rational.hpp"
 
 namespace splinelab {
 
@@ -57,6 +61,9 @@ std::vector<BezierPiece> globalFormPieces(const Curve& c) {
             }
             break;
         }
+        case CurveKind::BSpline: return bsplineBezierPieces(c);  // per knot span; homogeneous pieces for NURBS
+        case CurveKind::NaturalCubic: return naturalCubicBezierPieces(c);  // one solve of the tridiagonal system
+        case CurveKind::CatmullRom: return catmullRomBezierPieces(c);
         case CurveKind::Bezier:
         case CurveKind::BezierSpline:
         case CurveKind::Hermite: break;  // stored in the curve, or derived a patch at a time
@@ -75,6 +82,15 @@ size_t patchCount(const Curve& c) {
         case CurveKind::Quadratic:
         case CurveKind::Parabola: return n == 3 ? 2 : 0;
         case CurveKind::Polynomial: return n >= 2 ? n - 1 : 0;
+        case CurveKind::BSpline: {
+            const auto p = static_cast<size_t>(c.degree);
+            const bool sized = c.degree >= 1 && c.degree <= kMaxBSplineDegree && n >= p + 1 &&
+                               (c.knots.empty() || (!c.closed && c.knots.size() == n + p + 1)) &&
+                               (c.weights.empty() || c.weights.size() == n);
+            return sized ? bsplinePieceCount(c) : 0;
+        }
+        case CurveKind::NaturalCubic: return naturalCubicPieceCount(c);
+        case CurveKind::CatmullRom: return catmullRomPieceCount(c);
     }
     return 0;
 }
@@ -129,7 +145,9 @@ BezierPiece CurvePatches::patch(size_t j) const {
     std::vector<Point> scratch;
     const std::span<const Point> P = controls(j, scratch);
     const Domain d = interval(j);
-    return {std::vector<Point>(P.begin(), P.end()), d.t0, d.t1};
+    BezierPiece piece{std::vector<Point>(P.begin(), P.end()), d.t0, d.t1};
+    if (!pieces_.empty()) piece.weights = pieces_[j].weights;  // a NURBS piece's
+    return piece;
 }
 
 PatchAt CurvePatches::at(double t) const {
@@ -192,6 +210,10 @@ FlatPatch PatchFlattener::flatten(size_t j) {
             // Off screen: a chord (its ends are on the curve) is all that is needed to keep joints and parameters.
             out_.push_back({mapped_.front(), d.t0});
             out_.push_back({mapped_.back(), d.t1});
+        } else if (const BezierPiece piece = patches_.patch(j); !piece.weights.empty()) {
+            // A rational piece (NURBS): the hull bound of flattenRationalBezier (the map is affine, so mapping the
+            // projected points with their weights maps the curve).
+            flattenRationalBezier(mapped_, piece.weights, how_.tol, d.t0, d.t1, out_, true);
         } else {
             flattenBezier(mapped_, how_.tol, d.t0, d.t1, out_, true);
         }

@@ -12,6 +12,14 @@ using splinelab::test::makeCurve;
 
 namespace {
 
+Curve bsplineOf(std::vector<Point> P, std::vector<double> knots, bool closed) {
+    Curve c = makeCurve(CurveKind::BSpline, std::move(P), closed ? 3 : 2);
+    c.knots = std::move(knots);
+    c.closed = closed;
+    c.degree = closed ? 2 : 3;
+    return c;
+}
+
 std::vector<Curve> oneOfEachKind() {
     return {
         makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(100, 200, 0), Point(300, 250, 0), Point(400, 0, 0), Point(500, 90, 0)}),
@@ -26,6 +34,11 @@ std::vector<Curve> oneOfEachKind() {
                                      Point(320, 0, 0)}),
         makeCurve(CurveKind::Quadratic, {Point(0, 0, 5), Point(150, 200, -20), Point(300, 50, 30)}, 3),
         makeCurve(CurveKind::Hermite, {Point(0, 0, 0), Point(10, 15, 5), Point(25, 10, -5)}, 3),
+        bsplineOf({Point(0, 0, 0), Point(50, 120, 0), Point(150, 130, 0), Point(200, 0, 0), Point(260, -60, 0), Point(320, 40, 0)},
+                  {0, 0, 0, 0, 1, 1.5, 3, 3, 3, 3}, false),
+        bsplineOf({Point(0, 0, 10), Point(80, 10, 0), Point(90, 90, -10), Point(10, 80, 0)}, {}, true),
+        makeCurve(CurveKind::NaturalCubic, {Point(0, 0, 0), Point(100, 150, 0), Point(250, 100, 0), Point(300, 0, 0)}),
+        makeCurve(CurveKind::CatmullRom, {Point(0, 0, 0), Point(10, 15, 5), Point(11, 15, 5), Point(25, 10, -5)}, 3),
     };
 }
 
@@ -80,7 +93,9 @@ TEST(CurveEval, InterpolatingKindsPassThroughTheirKnots) {
         for (int i = 0; i < n; ++i) {
             double t = 0;
             switch (c.kind) {
-                case CurveKind::Hermite: t = i; break;
+                case CurveKind::Hermite:
+                case CurveKind::NaturalCubic:
+                case CurveKind::CatmullRom: t = i; break;
                 case CurveKind::Quadratic: t = i / 2.0; break;
                 case CurveKind::Polynomial: t = double(i) / (n - 1); break;
                 case CurveKind::Parabola: t = c.points[static_cast<size_t>(i)].x; break;

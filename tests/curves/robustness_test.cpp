@@ -59,6 +59,21 @@ TEST(Robustness, CoincidentKnotsAndZeroGradients) {
     expectAllFinite(makeCurve(CurveKind::Quadratic, {Point(1, 1, 0), Point(1, 1, 0), Point(1, 1, 0)}), 0.25, "point quadratic");
 }
 
+TEST(Robustness, TheSplineFamiliesOnCoincidentPoints) {
+    const std::vector<Point> same{Point(5, 5, 0), Point(5, 5, 0), Point(5, 5, 0), Point(5, 5, 0)};
+    for (CurveKind k : {CurveKind::BSpline, CurveKind::NaturalCubic, CurveKind::CatmullRom})
+        for (int closed = 0; closed < 2; ++closed) {
+            Curve c = makeCurve(k, same);
+            c.closed = closed;
+            expectAllFinite(c, 0.25, "coincident family curve");
+            c.alpha = 1.0;
+            if (k == CurveKind::CatmullRom) expectAllFinite(c, 0.25, "coincident chordal");
+        }
+    Curve nurbs = makeCurve(CurveKind::BSpline, same);
+    nurbs.weights = {1e-300, 1, 1e300, 1};
+    expectAllFinite(nurbs, 0.25, "extreme weights");
+}
+
 TEST(Robustness, CollinearControlPoints) {
     expectAllFinite(makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(10, 10, 0), Point(-5, -5, 0), Point(20, 20, 0)}), 0.25,
                     "collinear");
