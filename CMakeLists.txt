@@ -36,6 +36,7 @@ find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
 
 include(cmake/IncludeRoot.cmake)
+include(cmake/TestSeams.cmake)
 enable_testing()
 
 if(SPLINELAB_FUZZ)

@@ -7,3 +7,10 @@ target_compile_definitions(splinelab PRIVATE SPLINELAB_VERSION="${PROJECT_VERSIO
 target_link_libraries(splinelab PRIVATE splinelab_commands CLI11::CLI11)
 # At the top of the build folder, where the README's first command (./build/splinelab) finds it.
 set_target_properties(splinelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# splinelab-test: the same program with the test seams linked in (cmake/TestSeams.cmake), for the tests that
+# inject a failed write or a dropped file. Only the tests run it; it stays in its build folder.
+add_executable(splinelab-test main.cpp)
+target_compile_definitions(splinelab-test PRIVATE SPLINELAB_VERSION="${PROJECT_VERSION}")
+target_link_libraries(splinelab-test PRIVATE splinelab_io_test_seams splinelab_editor_window_test_seams
+                                             splinelab_commands CLI11::CLI11)

@@ -12,6 +12,8 @@ add_library(splinelab_io STATIC
 )
 splinelab_include_root(splinelab_io io)
 target_link_libraries(splinelab_io PUBLIC splinelab_curves nlohmann_json::nlohmann_json)
+# For the tests: SPLINELAB_TEST_FAIL_WRITE, the injected write failures (io/atomic_file.hpp).
+splinelab_test_seams(splinelab_io atomic_file.cpp)
 
 # PNG writing and reading (issue 3: render), its own target so that the document layer needs no libpng.
 add_library(splinelab_png STATIC png.cpp)

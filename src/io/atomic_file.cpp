@@ -20,7 +20,8 @@ std::string failure(const std::string& what, const std::string& path, int err) {
     return "cannot " + what + " " + path + ": " + std::strerror(err);
 }
 
-// The fault SPLINELAB_TEST_FAIL_WRITE asks for (see atomic_file.hpp); nullopt in normal use.
+// The fault SPLINELAB_TEST_FAIL_WRITE asks for (see atomic_file.hpp); always nullopt in the shipped program,
+// which is compiled without SPLINELAB_TEST_SEAMS and so never reads the variable.
 struct InjectedFault {
     enum Stage { Open, Write, Fsync, Close, Rename } stage;
     std::size_t afterBytes = 0;  // Write: the bytes that are written before the failure
@@ -28,6 +29,9 @@ struct InjectedFault {
 };
 
 std::optional<InjectedFault> injectedFault() {
+#ifndef SPLINELAB_TEST_SEAMS
+    return std::nullopt;
+#else
     const char* env = std::getenv(kFailWriteEnv);
     if (!env || !*env) return std::nullopt;
     const std::string_view spec(env);
@@ -54,6 +58,7 @@ std::optional<InjectedFault> injectedFault() {
         return std::nullopt;
     }
     return f;
+#endif
 }
 
 bool failsAt(const std::optional<InjectedFault>& f, InjectedFault::Stage stage) {

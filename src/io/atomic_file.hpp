@@ -22,7 +22,9 @@ WriteResult writeFileAtomic(const std::string& path, std::string_view bytes);
 using ByteSink = std::function<bool(std::string_view)>;
 WriteResult writeFileAtomicStreamed(const std::string& path, const std::function<bool(const ByteSink&)>& produce);
 
-// Test-only fault injection (issue 6: a failed save keeps the old file). When the environment variable
+#ifdef SPLINELAB_TEST_SEAMS
+// Test builds only (issue 6: a failed save keeps the old file): compiled with SPLINELAB_TEST_SEAMS, as in
+// splinelab-test and the test executables, never in the shipped splinelab. When the environment variable
 // SPLINELAB_TEST_FAIL_WRITE is set, writeFileAtomic fails at one stage as the system would:
 //   open:ERR        creating the temporary file fails        (e.g. open:EACCES: no permission)
 //   write@N:ERR     the bytes after the first N fail to write (e.g. write@4096:ENOSPC: the disk fills up)
@@ -30,5 +32,6 @@ WriteResult writeFileAtomicStreamed(const std::string& path, const std::function
 // ERR is one of ENOSPC, EDQUOT, EACCES, EPERM, EROFS, EIO, EXDEV, ENOTDIR. A value that does not parse
 // injects nothing. Read on every call, so a test may set and unset it between saves.
 inline constexpr const char* kFailWriteEnv = "SPLINELAB_TEST_FAIL_WRITE";
+#endif
 
 }  // namespace splinelab

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "curves/curve.hpp"
@@ -14,7 +15,10 @@
 namespace splinelab {
 
 enum class ExportFormat { Csv, Json, Svg, Obj };
-std::optional<ExportFormat> exportFormatFromName(std::string_view name);  // "csv", "json", "svg", "obj"
+// The formats by the names the command line gives them, in the order its help lists them.
+inline constexpr std::pair<std::string_view, ExportFormat> kExportFormatNames[] = {
+    {"csv", ExportFormat::Csv}, {"json", ExportFormat::Json}, {"svg", ExportFormat::Svg}, {"obj", ExportFormat::Obj}};
+std::optional<ExportFormat> exportFormatFromName(std::string_view name);  // one of kExportFormatNames
 
 // The tolerance used when none is asked for: the view's diagonal / 6000, which is about 0.25 px when the
 // view fills a 1280x720 picture (whose diagonal is 1469 px), the width of invisible anti-aliased error.

@@ -31,10 +31,8 @@ std::string oneLine(const std::string& s) {
 }  // namespace
 
 std::optional<ExportFormat> exportFormatFromName(std::string_view name) {
-    if (name == "csv") return ExportFormat::Csv;
-    if (name == "json") return ExportFormat::Json;
-    if (name == "svg") return ExportFormat::Svg;
-    if (name == "obj") return ExportFormat::Obj;
+    for (const auto& [formatName, format] : kExportFormatNames)
+        if (name == formatName) return format;
     return std::nullopt;
 }
 

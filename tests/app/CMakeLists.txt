@@ -12,16 +12,21 @@ set_tests_properties(editor_e2e PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE T
 # the editor's open path), failed saves in the editor, the recovery store.
 splinelab_test(editor_robustness_tests
   SOURCES hostile_documents_test.cpp editor_save_failure_test.cpp recovery_test.cpp
-  LIBS splinelab_editor)
+  LIBS splinelab_io_test_seams splinelab_editor)
 add_dependencies(editor_robustness_tests splinelab)
 target_include_directories(editor_robustness_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
 target_compile_definitions(editor_robustness_tests PRIVATE SPLINELAB_EXE="$<TARGET_FILE:splinelab>")
 
 # The recovery copy after a SIGKILL, and the window under abuse (1 x 1, minimise, fast drags, bad drops),
 # in real windows under Xvfb (skipped, exit 77, when DISPLAY is unset).
+# The window test drops files through splinelab-test's seam (SPLINELAB_TEST_DROP).
 foreach(e2e recovery window selection)
+  set(exe splinelab)
+  if(e2e STREQUAL "window")
+    set(exe splinelab-test)
+  endif()
   add_test(NAME ${e2e}_e2e
-           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${e2e}_e2e_test.sh $<TARGET_FILE:splinelab> ${CMAKE_CURRENT_BINARY_DIR}/${e2e}-e2e)
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${e2e}_e2e_test.sh $<TARGET_FILE:${exe}> ${CMAKE_CURRENT_BINARY_DIR}/${e2e}-e2e)
   set_tests_properties(${e2e}_e2e PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 240)
 endforeach()
 
@@ -36,3 +41,12 @@ add_test(NAME install_tree
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install
                  ${PROJECT_VERSION})
 set_tests_properties(install_tree PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+
+# The command line through the real executable: every option's check, its message and exit status 2, and
+# --help naming every command the README lists.
+splinelab_test(command_line_tests
+  SOURCES command_line_test.cpp
+  LIBS splinelab_png)
+add_dependencies(command_line_tests splinelab)
+target_include_directories(command_line_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
+target_compile_definitions(command_line_tests PRIVATE SPLINELAB_EXE="$<TARGET_FILE:splinelab>")

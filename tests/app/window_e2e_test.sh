@@ -4,9 +4,9 @@
 # outside the window too), very fast hovering, and bad files dropped on the window. After each the editor must
 # be alive; at the end it must still work: the dragged knot is where the last motion left it, Ctrl+S saves,
 # and closing the window quits with status 0.
-# Drops: xdotool cannot drag files, so the editor's test-only hook SPLINELAB_TEST_DROP=PATH makes SIGUSR1
-# drop PATH through the same callback a window system's drop uses.
-# Usage: window_e2e_test.sh SPLINELAB_EXECUTABLE WORK_DIR. Exit 77 (skipped) when there is no display.
+# Drops: xdotool cannot drag files, so the editor's test seam SPLINELAB_TEST_DROP=PATH makes SIGUSR1 drop PATH
+# through the same callback a window system's drop uses. Only splinelab-test has the seam (cmake/TestSeams.cmake).
+# Usage: window_e2e_test.sh SPLINELAB_TEST_EXECUTABLE WORK_DIR. Exit 77 (skipped) when there is no display.
 set -eu
 EXE=$1
 WORK=$2

@@ -1,5 +1,6 @@
 // Failed saves keep the previous file: write failures injected at every stage of writeFileAtomic (through
-// SPLINELAB_TEST_FAIL_WRITE), real obstacles (a folder in the way), and the export and render commands.
+// SPLINELAB_TEST_FAIL_WRITE, a seam of test builds only), real obstacles (a folder in the way), and the export
+// and render commands (splinelab-test, the program with the seam; the shipped splinelab has none).
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -153,7 +154,7 @@ protected:
         writeText(dir_ / "old.out", kOld);
     }
     RunResult run(const std::string& fault, const std::string& args) {
-        return runShell("cd " + shellQuote(dir_.path().string()) + " && " + std::string(kFailWriteEnv) + "=" + shellQuote(fault) + " timeout 60 " + shellQuote(SPLINELAB_EXE) +
+        return runShell("cd " + shellQuote(dir_.path().string()) + " && " + std::string(kFailWriteEnv) + "=" + shellQuote(fault) + " timeout 60 " + shellQuote(SPLINELAB_TEST_EXE) +
                             " " + args,
                         dir_.path());
     }
@@ -179,6 +180,31 @@ TEST_F(CommandWriteFault, ExportWithoutPermission) {
 TEST_F(CommandWriteFault, RenderOnAFullDisk) {
     const auto out = shellQuote((dir_ / "old.out").string());
     expectOldKept(run("write@8:ENOSPC", "render doc.json --size 64x48 -o " + out), "No space left on device");
+}
+
+// ---- The shipped program has no seam ----
+
+TEST(ShippedProgram, IgnoresTheFaultVariable) {
+    ScratchDir dir;
+    writeText(dir / "doc.json", R"({"splinelab": 1, "curves": [{"kind": "bezier", "points": [[0, 0], [1, 2], [3, 0]]}]})");
+    const auto out = dir / "out.csv";
+    const RunResult r = runShell("cd " + shellQuote(dir.path().string()) + " && " + kFailWriteEnv +
+                                     "=open:EACCES timeout 60 " + shellQuote(SPLINELAB_EXE) + " export doc.json -o " +
+                                     shellQuote(out.string()),
+                                 dir.path());
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(readText(out).rfind("curve,t,x,y\n", 0), 0u) << "written, as if the variable were not set";
+}
+
+TEST(ShippedProgram, NamesNoTestVariable) {
+    // What `strings splinelab | grep SPLINELAB_TEST` would find: the seams' variable names are in
+    // splinelab-test (the control: this search can find them) and nowhere in splinelab.
+    const std::string shipped = readText(SPLINELAB_EXE), seamed = readText(SPLINELAB_TEST_EXE);
+    ASSERT_FALSE(shipped.empty());
+    EXPECT_NE(seamed.find("SPLINELAB_TEST_FAIL_WRITE"), std::string::npos);
+    EXPECT_NE(seamed.find("SPLINELAB_TEST_DROP"), std::string::npos);
+    EXPECT_EQ(shipped.find("SPLINELAB_TEST"), std::string::npos);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 # CLI11 app and runs from the parsed values; main only dispatches.
 add_library(splinelab_commands STATIC
   commands.cpp
+  options.cpp
   editor_command.cpp
   export_command.cpp
   render_command.cpp
@@ -9,6 +10,5 @@ add_library(splinelab_commands STATIC
 )
 splinelab_include_root(splinelab_commands commands)
 target_link_libraries(splinelab_commands
-  PUBLIC CLI11::CLI11
-  PRIVATE splinelab_editor_window splinelab_editor splinelab_io splinelab_png splinelab_render splinelab_platform
-          glm::glm)
+  PUBLIC CLI11::CLI11 splinelab_io splinelab_render glm::glm
+  PRIVATE splinelab_editor_window splinelab_editor splinelab_png splinelab_platform)

@@ -5,6 +5,11 @@
 #include <optional>
 #include <string>
 
+#include <glm/vec2.hpp>
+
+#include "io/export.hpp"
+#include "render/scene_style.hpp"
+
 namespace CLI {
 class App;
 }
@@ -17,23 +22,25 @@ inline constexpr int kExitBadInput = 2;
 
 struct ExportArgs {
     std::string doc;
-    std::string format;  // empty: csv
-    int samples = 0;     // 0: not given
-    double tolerance = 0;
-    double spacing = 0;     // 0: not given
-    bool arcLength = false;
-    std::string output;  // empty: stdout
+    ExportFormat format = ExportFormat::Csv;
+    ExportSampling sampling;  // none of --samples, --tolerance, --spacing: the export's default tolerance
+    std::string output;       // empty: stdout
 };
 void addExportOptions(CLI::App& cmd, ExportArgs& args);
 int runExport(const ExportArgs& args);
 
+// The layers --show names: those of the scene, and the editor's panels ("ui").
+struct ShownLayers {
+    Layers layers;
+    bool ui = false;
+};
 struct RenderArgs {
     std::string doc;
     std::string output;
-    std::string size = "1280x720";
-    double mu = -1;      // < 0: not given
-    std::string show;    // empty: the default layers
-    std::string theme;   // empty: light
+    glm::ivec2 size{1280, 720};
+    std::optional<double> mu;         // also shows the construction unless --show says otherwise
+    std::optional<ShownLayers> show;  // not given: the default layers
+    Theme theme = Theme::Light;
 };
 void addRenderOptions(CLI::App& cmd, RenderArgs& args);
 int runRender(const RenderArgs& args);
@@ -49,7 +56,7 @@ int runMeasure(const MeasureArgs& args);
 
 struct EditorArgs {
     std::string doc;     // empty: the bundled default document
-    std::string window = "1280x720";
+    glm::ivec2 window{1280, 720};
     bool recover = false;  // --recover: accept a recovery copy of unsaved changes without asking
 };
 void addEditorOptions(CLI::App& app, EditorArgs& args);

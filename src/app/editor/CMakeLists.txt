@@ -63,3 +63,5 @@ add_library(splinelab_editor_window STATIC
 target_link_libraries(splinelab_editor_window
   PUBLIC splinelab_editor splinelab_render splinelab_io
   PRIVATE splinelab_platform splinelab_imgui splinelab_curves glm::glm)
+# For the tests: SPLINELAB_TEST_DROP, a file dropped on the window on SIGUSR1 (editor_window.cpp).
+splinelab_test_seams(splinelab_editor_window editor_window.cpp)

@@ -23,10 +23,12 @@ namespace splinelab {
 
 namespace {
 
-// Test-only: with SPLINELAB_TEST_DROP=PATH set, SIGUSR1 drops PATH on the window as the window system would
-// (xdotool cannot drag files), so tests/app/window_e2e_test.sh exercises the drop's path.
+#ifdef SPLINELAB_TEST_SEAMS
+// Test builds only (splinelab-test): with SPLINELAB_TEST_DROP=PATH set, SIGUSR1 drops PATH on the window as the
+// window system would (xdotool cannot drag files), so tests/app/window_e2e_test.sh exercises the drop's path.
 std::atomic<bool> testDropRequested{false};
 void onTestDropSignal(int) { testDropRequested = true; }
+#endif
 
 double now() {
     using namespace std::chrono;
@@ -62,8 +64,10 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
     if (!renderer) return "cannot start the renderer: " + error;
     Theme uiTheme = s.style.theme;
     std::unique_ptr<UiContext> imgui = UiContext::forWindow(*window, uiThemeOf(uiTheme));
+#ifdef SPLINELAB_TEST_SEAMS
     const char* testDrop = std::getenv("SPLINELAB_TEST_DROP");
     if (testDrop && *testDrop) std::signal(SIGUSR1, onTestDropSignal);
+#endif
 
     CanvasInput input;
     std::string title = windowTitle(s);
@@ -75,6 +79,7 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
 
     while (!ui.quitNow) {
         WindowFrame frame = window->beginFrame(busyFrames > 0 || s.playing || s.drag ? 0.0 : 0.5);
+#ifdef SPLINELAB_TEST_SEAMS
         if (testDropRequested.exchange(false)) {
             InputEvent drop;
             drop.type = InputEvent::Type::Drop;
@@ -82,6 +87,7 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
             drop.paths = {testDrop};
             frame.events.push_back(std::move(drop));
         }
+#endif
         if (frame.closeRequested) {
             if (ui.dialog == EditorDialog::None) requestQuit(s, ui);
             if (ui.quitNow) break;
