@@ -46,7 +46,7 @@ set_tests_properties(install_tree PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 # --help naming every command the README lists.
 splinelab_test(command_line_tests
   SOURCES command_line_test.cpp
-  LIBS splinelab_png)
+  LIBS splinelab_curves)
 add_dependencies(command_line_tests splinelab)
 target_include_directories(command_line_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
 target_compile_definitions(command_line_tests PRIVATE SPLINELAB_EXE="$<TARGET_FILE:splinelab>")
