@@ -122,18 +122,7 @@ double ArcLength::integrate(double a, double b) const {
     return sum;
 }
 
-size_t ArcLength::locate(double t) const {
-    // Pieces are in order and cover the domain: the first whose end is at or past t.
-    size_t lo = 0, hi = pc_.count - 1;
-    MeasurePiece p;
-    while (lo < hi) {
-        const size_t mid = (lo + hi) / 2;
-        pc_.piece(mid, p);
-        if (p.t1 < t) lo = mid + 1;
-        else hi = mid;
-    }
-    return lo;
-}
+size_t ArcLength::locate(double t) const { return pieceHolding(pc_, t); }
 
 void ArcLength::select(size_t i) const {
     if (curIndex_ == i) return;

@@ -75,10 +75,6 @@ struct BezierPiece {
     std::vector<double> weights{};  // empty: a polynomial piece
 };
 std::vector<BezierPiece> curveBezierPieces(const Curve& c);
-// Until their callers ask CurvePatches: the patches of a chain (bezier-spline, hermite; 0 for other kinds) and patch
-// i's control points.
-size_t chainPatchCount(const Curve& c);
-std::array<Point, 4> chainPatch(const Curve& c, size_t i);
 
 std::vector<FlatVertex> sampleCurve(const Curve& c, int n);  // n >= 2 evenly spaced parameters, ends included
 

@@ -175,6 +175,16 @@ Point CurvePatches::jointPoint(size_t i) const {
 
 bool CurvePatches::closed() const { return c_->kind == CurveKind::Hermite && c_->closed && count_ > 0; }
 
+Point knotHandle(const Curve& c, size_t knot) { return hermiteHandle(c.points[knot], curveTangentAt(c, knot)); }
+
+std::vector<Point> knotHandles(const Curve& c) {
+    std::vector<Point> handles;
+    if (c.kind != CurveKind::Hermite) return handles;
+    handles.reserve(c.points.size());
+    for (size_t i = 0; i < c.points.size(); ++i) handles.push_back(knotHandle(c, i));
+    return handles;
+}
+
 // ---------------------------------------------------------------------------------------------------------
 // Flattening
 
@@ -307,13 +317,5 @@ std::vector<FlatVertex> flattenCurveMapped(const Curve& c, double tol, const Axi
 }
 
 std::vector<FlatVertex> flattenCurve(const Curve& c, double tol) { return flattenCurveMapped(c, tol, AxisMap{}); }
-
-size_t chainPatchCount(const Curve& c) { return isChain(c) ? patchCount(c) : 0; }
-
-std::array<Point, 4> chainPatch(const Curve& c, size_t i) {
-    std::vector<Point> scratch;
-    const std::span<const Point> P = CurvePatches(c).controls(i, scratch);
-    return {P[0], P[1], P[2], P[3]};
-}
 
 }  // namespace splinelab

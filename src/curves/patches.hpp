@@ -77,6 +77,12 @@ private:
     std::vector<BezierPiece> pieces_;  // kinds with a global form only
 };
 
+// A hermite curve's knot handles: hermiteHandle(knot, its resolved gradient), the outgoing one (the incoming one is
+// hermiteHandle(knot, -gradient)). knotHandle is O(1) (knot < points.size()); knotHandles is every knot's, empty
+// unless the curve is a hermite.
+Point knotHandle(const Curve& c, size_t knot);
+std::vector<Point> knotHandles(const Curve& c);
+
 // The clip rule: true when every point lies beyond one and the same side of the box (x, y). A Bezier with these
 // control points is then out of sight there (convex hull), and its flattening can be its chord.
 bool allBeyondOneSide(std::span<const Point> pts, const Box2& box);

@@ -118,9 +118,7 @@ Jet pieceJet(const MeasurePiece& pc, double mu) {
 double muOf(const MeasurePiece& p, double t) { return std::clamp((t - p.t0) / (p.t1 - p.t0), 0.0, 1.0); }
 double tOf(const MeasurePiece& p, double mu) { return mu == 1.0 ? p.t1 : p.t0 + (p.t1 - p.t0) * mu; }
 
-Point curvePointAt(const PiecedCurve& pc, double t) {
-    if (pc.count == 0) return Point(0.0);
-    if (pc.evalOverride) return pc.evalOverride(t);
+size_t pieceHolding(const PiecedCurve& pc, double t) {
     size_t lo = 0, hi = pc.count - 1;
     MeasurePiece p;
     while (lo < hi) {
@@ -129,7 +127,14 @@ Point curvePointAt(const PiecedCurve& pc, double t) {
         if (p.t1 < t) lo = mid + 1;
         else hi = mid;
     }
-    pc.piece(lo, p);
+    return lo;
+}
+
+Point curvePointAt(const PiecedCurve& pc, double t) {
+    if (pc.count == 0) return Point(0.0);
+    if (pc.evalOverride) return pc.evalOverride(t);
+    MeasurePiece p;
+    pc.piece(pieceHolding(pc, t), p);
     return pieceJet(p, muOf(p, t)).p;
 }
 

@@ -43,6 +43,8 @@ struct Jet {
 Jet pieceJet(const MeasurePiece& piece, double mu);        // the ends exactly; rational pieces by the quotient rule
 double muOf(const MeasurePiece& piece, double t);          // clamped to [0, 1]
 double tOf(const MeasurePiece& piece, double mu);          // t1 exactly at mu = 1
+// The piece holding t: the first whose end is at or past t (a joint belongs to the piece it ends), by bisection.
+size_t pieceHolding(const PiecedCurve& pc, double t);     // pc.count >= 1
 Point curvePointAt(const PiecedCurve& pc, double t);       // the point at t (the override if any)
 
 }  // namespace splinelab

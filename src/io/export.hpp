@@ -39,6 +39,9 @@ struct ExportSampling {
 // The rows of a curve of this length at this spacing: 0, D, 2D, ... strictly below the length, and the end; a
 // multiple of D within 1e-9 of the length is the end itself (not repeated). A zero-length curve has one row.
 double arcLengthRows(double length, double spacing);  // a double: it may exceed any integer limit
+// The tolerance an export flattens to: sampling.tolerance when > 0, else defaultExportTolerance of the document's
+// view (effectiveView). The one place that decides it.
+double exportTolerance(const Document& doc, const ExportSampling& sampling);
 
 // The points of every curve in document order (hidden curves included: export is about the document).
 // Every point is curveEval(curve, t) at its t exactly; a 2D curve's points get z = 0.

@@ -6,7 +6,7 @@
 #include <span>
 
 #include "curves/arc_length.hpp"
-#include "curves/hermite.hpp"
+#include "curves/patches.hpp"
 #include "io/export.hpp"
 #include "io/json_text.hpp"
 #include "io/number_format.hpp"
@@ -34,6 +34,10 @@ std::optional<ExportFormat> exportFormatFromName(std::string_view name) {
     for (const auto& [formatName, format] : kExportFormatNames)
         if (name == formatName) return format;
     return std::nullopt;
+}
+
+double exportTolerance(const Document& doc, const ExportSampling& sampling) {
+    return sampling.tolerance > 0 ? sampling.tolerance : defaultExportTolerance(effectiveView(doc));
 }
 
 double defaultExportTolerance(const Box2& view) {
@@ -107,38 +111,20 @@ void forEachExportRun(const Curve& c, const ExportSampling& sampling, double tol
         }
         return;
     }
-    if ((c.kind == CurveKind::BezierSpline || c.kind == CurveKind::Hermite) && !curveProblem(c)) {
-        // flattenCurve's loop over the patches, a few thousand at a time: the same vertices, never all at once.
-        const std::size_t n = c.points.size();
-        const std::size_t count = c.kind == CurveKind::BezierSpline
-                                      ? (n - 1) / 3
-                                      : static_cast<std::size_t>(hermitePatchCount(static_cast<int>(n), c.closed));
-        std::vector<FlatVertex> run;
-        for (std::size_t j = 0; j < count; ++j) {
-            std::array<Point, 4> ctrl;
-            if (c.kind == CurveKind::BezierSpline) {
-                for (std::size_t k = 0; k < 4; ++k) ctrl[k] = c.points[3 * j + k];
-            } else {
-                const std::size_t a = j, b = (j + 1) % n;
-                ctrl = {c.points[a], c.points[a] + curveTangentAt(c, a) / 3.0, c.points[b] - curveTangentAt(c, b) / 3.0,
-                        c.points[b]};
-            }
-            flattenBezier(ctrl, tol, static_cast<double>(j), static_cast<double>(j + 1), run, j == 0);
-            if (run.size() >= 4096 || j + 1 == count) {
-                for (FlatVertex& fv : run) finish(fv);
-                f(std::span<const FlatVertex>(run));
-                run.clear();
-            }
+    if (curveProblem(c)) return;
+    // flattenCurve's vertices, streamed patch by patch and handed on a few thousand at a time: never all at once.
+    std::vector<FlatVertex> run;
+    const CurvePatches patches(c);
+    flattenPatches(patches, PatchFlattening{tol, AxisMap{}, std::nullopt}, [&](const FlatPatch& p) {
+        for (FlatVertex fv : p.vertices.subspan(p.index == 0 ? 0 : 1)) {  // each joint once
+            finish(fv);
+            run.push_back(fv);
         }
-        return;
-    }
-    std::vector<FlatVertex> v = flattenCurve(c, tol);
-    for (FlatVertex& fv : v) finish(fv);
-    f(std::span<const FlatVertex>(v));
-}
-
-double exportTolerance(const Document& doc, const ExportSampling& sampling) {
-    return sampling.tolerance > 0 ? sampling.tolerance : defaultExportTolerance(effectiveView(doc));
+        if (run.size() >= 4096 || p.index + 1 == patches.count()) {
+            f(std::span<const FlatVertex>(run));
+            run.clear();
+        }
+    });
 }
 
 // A CSV row is at most this long: the curve's index (20 digits at most) and four numbers, with separators.

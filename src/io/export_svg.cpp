@@ -82,7 +82,7 @@ std::string exportSvg(const Document& doc, const ExportSampling& sampling) {
     const Box2 view = effectiveView(doc);
     const double w = view.max.x - view.min.x, h = view.max.y - view.min.y;
     const double scale = kPictureLongSide / std::max(w, h);  // px per world unit
-    const double tolerance = sampling.tolerance > 0 ? sampling.tolerance : defaultExportTolerance(view);
+    const double tolerance = exportTolerance(doc, sampling);
     const SvgCoords xy{view.max.y};
 
     std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";

@@ -18,6 +18,8 @@
 #include <glm/geometric.hpp>
 
 #include "curves/bezier.hpp"
+#include "curves/hermite.hpp"
+#include "curves/patches.hpp"
 #include "render/stroke_cache.hpp"
 #include "render/stroke_font.hpp"
 
@@ -126,11 +128,6 @@ std::vector<StrokeSegment> strokeSegments(std::span<const glm::dvec2> polyline) 
 
 namespace {
 
-// A Hermite handle in O(1) (hermiteHandlePositions' expression, for a curve known to be valid).
-Point handleOf(const Curve& c, int k) {
-    return c.points[static_cast<size_t>(k)] + curveTangentAt(c, static_cast<size_t>(k)) / 3.0;
-}
-
 // How many primitives span sp of a batch of this part makes.
 std::size_t spanSize(PointPart part, const PointSpan& sp, std::span<const Curve> curves) {
     if (sp.last <= sp.first) return 0;
@@ -173,9 +170,11 @@ std::size_t PointPieces::next(std::vector<StrokeSegment>& out, std::size_t max) 
         for (; next_ < count && made < max; ++next_, ++made) {
             const int k = sp.first + next_;
             if (batch_.part == PointPart::GradientLines) {
-                const Point handle = handleOf(c, k);
-                const Point back = 2.0 * c.points[static_cast<size_t>(k)] - handle;
-                out.push_back({glm::vec2(view_.worldToPixel(back)), glm::vec2(view_.worldToPixel(handle)), 0});
+                // From the incoming handle to the outgoing one, through the knot.
+                const Point& knot = c.points[static_cast<size_t>(k)];
+                const Point g = curveTangentAt(c, static_cast<size_t>(k));
+                out.push_back({glm::vec2(view_.worldToPixel(hermiteHandle(knot, -g))),
+                               glm::vec2(view_.worldToPixel(hermiteHandle(knot, g))), 0});
             } else if (sp.first == static_cast<int>(c.points.size()) - 1) {  // a lone point (strokeSegments' dot)
                 const glm::vec2 p(view_.worldToPixel(c.points[static_cast<size_t>(k)]));
                 out.push_back({p, p, 0});
@@ -203,7 +202,7 @@ std::size_t PointPieces::next(std::vector<Marker>& out, std::size_t max) {
         for (; next_ < count && made < max; ++next_, ++made) {
             const int k = sp.first + next_;
             if (batch_.part == PointPart::GradientEnds) {
-                out.push_back({glm::vec2(view_.worldToPixel(handleOf(c, k))), r - 0.5f, MarkerShape::Diamond, pal.handle,
+                out.push_back({glm::vec2(view_.worldToPixel(knotHandle(c, static_cast<size_t>(k)))), r - 0.5f, MarkerShape::Diamond, pal.handle,
                                pal.background, 1});
                 continue;
             }
@@ -230,37 +229,35 @@ bool isOnCurvePoint(const Curve& c, int index) {
     }
 }
 
-std::vector<Point> hermiteHandlePositions(const Curve& c) {
-    std::vector<Point> out;
-    if (c.kind != CurveKind::Hermite || curveProblem(c)) return out;
-    const std::vector<Point> tangents = curveTangents(c);
-    for (size_t i = 0; i < c.points.size() && i < tangents.size(); ++i) out.push_back(c.points[i] + tangents[i] / 3.0);
-    return out;
-}
-
-Point hermiteHandlePosition(const Curve& c, int knot) {
-    const std::vector<Point> handles = hermiteHandlePositions(c);
-    return knot >= 0 && knot < static_cast<int>(handles.size()) ? handles[knot] : c.points.at(knot);
-}
-
 std::optional<ConstructionPatch> constructionPatch(const Curve& c, double mu) {
+    if (c.kind != CurveKind::Bezier && c.kind != CurveKind::BezierSpline) return std::nullopt;
     if (curveProblem(c)) return std::nullopt;
-    mu = std::clamp(mu, 0.0, 1.0);
-    if (c.kind == CurveKind::Bezier) return ConstructionPatch{c.points, mu};
-    if (c.kind != CurveKind::BezierSpline) return std::nullopt;
-    const int k = (static_cast<int>(c.points.size()) - 1) / 3;
-    const int j = std::min(static_cast<int>(std::floor(mu * k)), k - 1);
-    return ConstructionPatch{std::vector<Point>(c.points.begin() + 3 * j, c.points.begin() + 3 * j + 4), mu * k - j};
+    const CurvePatches patches(c);
+    const PatchAt at = patches.atConstructionMu(mu);
+    return ConstructionPatch{patches.patch(at.index).ctrl, at.mu};
 }
 
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] Grid
 // ---------------------------------------------------------------------------------------------------------
 
+GridSpacing gridSpacing(const ViewTransform& view) {
+    constexpr double kGridTargetPx = 70;  // major lines at least this far apart
+    constexpr double kMinorMinPx = 8;     // minor lines only when at least this far apart
+    const double raw = kGridTargetPx / view.scale;
+    const double base = std::pow(10.0, std::floor(std::log10(raw)));
+    const double m = raw / base;
+    const int mant = m <= 1 ? 1 : m <= 2 ? 2 : m <= 5 ? 5 : 10;
+    GridSpacing g;
+    g.major = mant * base;
+    g.minorDiv = mant == 2 ? 4 : 5;
+    g.minor = g.major / g.minorDiv;
+    g.minorShown = g.minor * view.scale >= kMinorMinPx;
+    return g;
+}
+
 namespace {
 
-constexpr double kGridTargetPx = 70;     // major lines at least this far apart
-constexpr double kMinorMinPx = 8;        // minor lines only when at least this far apart
 constexpr double kLabelHeightPx = 9;
 
 std::string formatGridValue(double v, int decimals) {
@@ -282,20 +279,16 @@ double crisp(double p) { return std::floor(p) + 0.5; }
 
 void buildGrid(const ViewTransform& view, const Palette& pal, std::vector<DrawItem>& items) {
     const Box2 vis = view.visibleWorld();
-    const double raw = kGridTargetPx / view.scale;
-    const double base = std::pow(10.0, std::floor(std::log10(raw)));
-    const double m = raw / base;
-    const int mant = m <= 1 ? 1 : m <= 2 ? 2 : m <= 5 ? 5 : 10;
-    const double step = mant * base;
-    const int minorDiv = mant == 2 ? 4 : 5;
-    const double minor = step / minorDiv;
+    const GridSpacing grid = gridSpacing(view);
+    const double step = grid.major, minor = grid.minor;
+    const int minorDiv = grid.minorDiv;
     const int decimals = step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
     const double W = view.size.x, H = view.size.y;
 
     StrokeBatch minorLines{{pal.gridMinor, 1}, {}}, majorLines{{pal.gridMajor, 1}, {}}, axes{{pal.axis, 1}, {}};
     StrokeBatch labels{{pal.label, 1.1f}, {}};
 
-    if (minor * view.scale >= kMinorMinPx) {
+    if (grid.minorShown) {
         for (long long i = static_cast<long long>(std::ceil(vis.min.x / minor)); i * minor <= vis.max.x; ++i)
             if (i % minorDiv != 0) {
                 const double x = crisp(view.worldToPixel(glm::dvec2(i * minor, 0)).x);
@@ -445,7 +438,7 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         const Curve& c = curves[ref.curve];
         if (ref.index < 0 || ref.index >= static_cast<int>(c.points.size())) return;
         if (ref.handle ? !(L.tangents && c.kind == CurveKind::Hermite) : !L.points) return;
-        const Point p = ref.handle ? handleOf(c, ref.index) : c.points[ref.index];
+        const Point p = ref.handle ? knotHandle(c, static_cast<size_t>(ref.index)) : c.points[ref.index];
         Rgba ink = pal.ink;
         ink.a = alpha;
         rings.markers.push_back({glm::vec2(px(view, p)), r + 4, MarkerShape::Disc, Rgba(0), ink, 2});

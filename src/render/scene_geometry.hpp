@@ -12,7 +12,6 @@
 #include <glm/vec4.hpp>
 
 #include "curves/curve.hpp"
-#include "curves/hermite.hpp"  // gradientFromHandle, for the handle drags
 #include "render/scene_style.hpp"
 #include "render/view_transform.hpp"
 
@@ -152,13 +151,18 @@ private:
 // the joints (index % 3 == 0) of a bezier-spline. Drawn as discs; the others as hollow squares.
 bool isOnCurvePoint(const Curve& c, int index);
 
-// The Hermite gradient handle of knot i: points[i] + gradient[i] / 3 (the inner Bezier control point of the
-// equivalent cubic patch). Only for hermite curves; index in range.
-Point hermiteHandlePosition(const Curve& c, int knot);
-std::vector<Point> hermiteHandlePositions(const Curve& c);  // all knots at once; empty unless hermite
+// The grid at this zoom, drawn by the scene and snapped to by the editor: major lines on a 1-2-5 sequence at least
+// 70 px apart, minor lines (a fifth, a quarter of a 2) shown when at least 8 px apart.
+struct GridSpacing {
+    double major = 1, minor = 0.2;  // world units
+    int minorDiv = 5;               // minor lines per major step
+    bool minorShown = true;
+    double snapStep() const { return minorShown ? minor : major; }  // the finest lines drawn
+};
+GridSpacing gridSpacing(const ViewTransform& view);
 
-// The patch de Casteljau's construction shows at mu in [0, 1] over the whole curve, and its local
-// parameter: patch j = min(floor(mu k), k - 1) of a chain of k patches, local mu k - j. Bezier kinds only.
+// The patch de Casteljau's construction shows at mu in [0, 1] over the whole curve, and its local parameter
+// (CurvePatches::atConstructionMu: of k patches the one holding mu k). Bezier kinds only.
 struct ConstructionPatch {
     std::vector<Point> ctrl;  // the patch's control points (world)
     double localMu = 0;

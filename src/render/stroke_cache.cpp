@@ -23,11 +23,9 @@ bool finitePoint(const Curve& c, const Point& p) {
 }
 
 
+// Chunks hold patches of a chain; another kind is one chunk, flattened whole.
 int patchCountOf(const Curve& c) {
-    const int n = static_cast<int>(c.points.size());
-    if (c.kind == CurveKind::BezierSpline) return (n - 1) / 3;
-    if (c.kind == CurveKind::Hermite) return hermitePatchCount(n, c.closed);
-    return 1;
+    return c.kind == CurveKind::BezierSpline || c.kind == CurveKind::Hermite ? static_cast<int>(patchCount(c)) : 1;
 }
 
 int floorDiv3(int v) { return v >= 0 ? v / 3 : -((-v + 2) / 3); }
@@ -42,14 +40,6 @@ bool boundsInView(glm::dvec2 lo, glm::dvec2 hi, const ViewTransform& view, doubl
            pmin.y <= view.size.y + marginPx;
 }
 
-std::array<Point, 4> StrokeCache::patchControls(const Curve& c, int j) {
-    const auto s = static_cast<std::size_t>(j);
-    if (c.kind == CurveKind::BezierSpline) return {c.points[3 * s], c.points[3 * s + 1], c.points[3 * s + 2], c.points[3 * s + 3]};
-    const std::size_t a = s, b = (s + 1) % c.points.size();
-    // hermiteToBezierChain's expressions, so the strokes match curveBezierPieces bit for bit.
-    return {c.points[a], c.points[a] + curveTangentAt(c, a) / 3.0, c.points[b] - curveTangentAt(c, b) / 3.0, c.points[b]};
-}
-
 // ---------------------------------------------------------------------------------------------------------
 // Following edits
 
@@ -59,13 +49,16 @@ void StrokeCache::computeBounds(StrokeChunk& k, const Curve& c) {
         lo = glm::min(lo, glm::dvec2(p.x, p.y));
         hi = glm::max(hi, glm::dvec2(p.x, p.y));
     };
+    const CurvePatches patches(c);
+    std::vector<Point> scratch;
     for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p)
-        for (const Point& q : patchControls(c, p)) add(q);
-    if (c.kind == CurveKind::Hermite)  // the whole gradient line of every knot the chunk draws
+        for (const Point& q : patches.controls(static_cast<std::size_t>(p), scratch)) add(q);
+    if (c.kind == CurveKind::Hermite)  // the whole gradient line of every knot the chunk draws: both handles
         for (int i = k.firstPoint; i < k.firstPoint + k.pointCount; ++i) {
-            const Point third = curveTangentAt(c, static_cast<std::size_t>(i)) / 3.0;
-            add(c.points[static_cast<std::size_t>(i)] + third);
-            add(c.points[static_cast<std::size_t>(i)] - third);
+            const Point& knot = c.points[static_cast<std::size_t>(i)];
+            const Point g = curveTangentAt(c, static_cast<std::size_t>(i));
+            add(hermiteHandle(knot, g));
+            add(hermiteHandle(knot, -g));
         }
     k.lo = lo;
     k.hi = hi;
@@ -234,19 +227,11 @@ void StrokeCache::compareWithCopies(std::span<const Curve> curves) {
 // ---------------------------------------------------------------------------------------------------------
 // Flattening what is in view
 
-void StrokeCache::flattenPatch(const Curve& c, int patch, std::vector<StrokeSegment>& out) {
-    std::array<Point, 4> ctrl = patchControls(c, patch);
-    for (Point& p : ctrl) p = map_.apply(p);
-    flat_.clear();
-    if (allBeyondOneSide(ctrl, clip_)) {  // off screen: the chord keeps the joints
-        flat_.push_back({ctrl[0], static_cast<double>(patch)});
-        flat_.push_back({ctrl[3], static_cast<double>(patch + 1)});
-    } else {
-        flattenBezier(ctrl, tolPx_, patch, patch + 1, flat_, true);
-    }
+void StrokeCache::flattenPatch(PatchFlattener& flattener, int patch, std::vector<StrokeSegment>& out) {
+    const std::span<const FlatVertex> flat = flattener.flatten(static_cast<std::size_t>(patch)).vertices;
     double s = 0;  // lengths from the patch's start: curves are solid, so no later patch depends on them
-    for (std::size_t i = 1; i < flat_.size(); ++i) {
-        const glm::dvec2 a(flat_[i - 1].p.x, flat_[i - 1].p.y), b(flat_[i].p.x, flat_[i].p.y);
+    for (std::size_t i = 1; i < flat.size(); ++i) {
+        const glm::dvec2 a(flat[i - 1].p.x, flat[i - 1].p.y), b(flat[i].p.x, flat[i].p.y);
         out.push_back({glm::vec2(a), glm::vec2(b), static_cast<float>(s)});
         s += glm::length(b - a);
     }
@@ -277,8 +262,10 @@ int StrokeCache::flattenChunkInto(const StrokeChunk& k, const Curve& c, const Cu
         stats_.patchesFlattened += std::max(1, cs.patches);
         return std::max(1, cs.patches);
     }
+    const CurvePatches patches(c);
+    PatchFlattener flattener(patches, flattening());
     for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p) {
-        flattenPatch(c, p, out);
+        flattenPatch(flattener, p, out);
         if (patchEnd) patchEnd->push_back(static_cast<std::uint32_t>(out.size()));
     }
     return k.patchCount;
@@ -317,11 +304,13 @@ void StrokeCache::rebuildChunk(StrokeChunk& k, const Curve& c, const CurveStroke
 void StrokeCache::refreshStale(StrokeChunk& k, const Curve& c) {
     std::sort(k.stale.begin(), k.stale.end());
     k.stale.erase(std::unique(k.stale.begin(), k.stale.end()), k.stale.end());
+    const CurvePatches patches(c);
+    PatchFlattener flattener(patches, flattening());
     for (int p : k.stale) {
         const std::size_t local = static_cast<std::size_t>(p - k.firstPatch);
         const std::size_t begin = local ? k.patchEnd[local - 1] : 0, end = k.patchEnd[local];
         scratch_.clear();
-        flattenPatch(c, p, scratch_);
+        flattenPatch(flattener, p, scratch_);
         const std::ptrdiff_t delta = static_cast<std::ptrdiff_t>(scratch_.size()) - static_cast<std::ptrdiff_t>(end - begin);
         if (delta == 0) {
             std::copy(scratch_.begin(), scratch_.end(), k.segments.begin() + static_cast<std::ptrdiff_t>(begin));

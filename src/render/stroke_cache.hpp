@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "curves/curve.hpp"
+#include "curves/patches.hpp"
 #include "scene/scene_edits.hpp"
 #include "render/scene_geometry.hpp"
 #include "render/view_transform.hpp"
@@ -88,9 +89,6 @@ public:
     const StrokeCacheStats& lastStats() const { return stats_; }
     std::size_t memoryBytes() const;
 
-    // The Bezier control points of patch j of a hermite or bezier-spline, in O(1) (the same values as
-    // curveBezierPieces(c)[j].ctrl).
-    static std::array<Point, 4> patchControls(const Curve& c, int j);
 
 private:
     void reset(CurveStrokes& cs, const Curve& c);
@@ -99,7 +97,8 @@ private:
     void applyEdits(std::span<const Curve> curves, const SceneEdits& edits);
     void compareWithCopies(std::span<const Curve> curves);
     void build(CurveStrokes& cs, const Curve& c, bool hidden);
-    void flattenPatch(const Curve& c, int patch, std::vector<StrokeSegment>& out);
+    void flattenPatch(PatchFlattener& flattener, int patch, std::vector<StrokeSegment>& out);
+    PatchFlattening flattening() const { return {tolPx_, map_, clip_}; }  // in pixels, clipped to the image
     int flattenChunkInto(const StrokeChunk& k, const Curve& c, const CurveStrokes& cs, std::vector<StrokeSegment>& out,
                          std::vector<std::uint32_t>* patchEnd);
     void rebuildChunk(StrokeChunk& k, const Curve& c, const CurveStrokes& cs);
@@ -113,7 +112,6 @@ private:
     AxisMap map_;
     Box2 clip_;
     StrokeCacheStats stats_;
-    std::vector<FlatVertex> flat_;  // scratch
     std::vector<StrokeSegment> scratch_;
     std::vector<std::uint32_t> released_;
 };

@@ -7,6 +7,8 @@
 #include <glm/geometric.hpp>
 
 #include "curves/curve.hpp"
+#include "curves/hermite.hpp"
+#include "curves/patches.hpp"
 #include "render/scene_geometry.hpp"
 
 namespace splinelab {
@@ -81,16 +83,16 @@ TEST(HermiteHandles, AtKnotPlusGradientOverThree) {
     c.kind = CurveKind::Hermite;
     c.points = {{0, 0, 0}, {4, 2, 0}, {8, 0, 0}};
     c.tangents = {Point(3, 6, 0), std::nullopt, std::nullopt};
-    const Point h0 = hermiteHandlePosition(c, 0);
+    const Point h0 = knotHandle(c, 0);
     EXPECT_DOUBLE_EQ(h0.x, 1);
     EXPECT_DOUBLE_EQ(h0.y, 2);
-    const Point h1 = hermiteHandlePosition(c, 1);  // central difference (8 - 0, 0 - 0) / 2 = (4, 0)
+    const Point h1 = knotHandle(c, 1);  // central difference (8 - 0, 0 - 0) / 2 = (4, 0)
     EXPECT_DOUBLE_EQ(h1.x, 4 + 4.0 / 3);
     EXPECT_DOUBLE_EQ(h1.y, 2);
     const Point g = gradientFromHandle(c.points[0], h0);
     EXPECT_DOUBLE_EQ(g.x, 3);
     EXPECT_DOUBLE_EQ(g.y, 6);
-    EXPECT_TRUE(hermiteHandlePositions(bezier({{0, 0, 0}, {1, 1, 0}})).empty());
+    EXPECT_TRUE(knotHandles(bezier({{0, 0, 0}, {1, 1, 0}})).empty());
 }
 
 TEST(OnCurvePoints, KnotsVersusControlPoints) {
@@ -213,7 +215,7 @@ TEST(PointPieces, AnyPieceSizeGivesTheSameBatch) {
         }
         if (part == PointPart::GradientEnds)  // at knot + gradient / 3
             for (int k = 0; k < 17; ++k) {
-                const glm::dvec2 want = v.worldToPixel(hermiteHandlePosition(h, k));
+                const glm::dvec2 want = v.worldToPixel(knotHandle(h, static_cast<size_t>(k)));
                 EXPECT_NEAR(oneGoMarkers[static_cast<size_t>(k)].centre.x, want.x, 1e-3);
                 EXPECT_NEAR(oneGoMarkers[static_cast<size_t>(k)].centre.y, want.y, 1e-3);
             }

@@ -64,29 +64,10 @@ void expectMatchesFreshFlattening(const StrokeCache& cache, std::span<const Curv
         if (cs.piecewise) {
             for (const StrokeChunk& k : cs.chunks)
                 for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p)
-                    for (const Point& q : StrokeCache::patchControls(curves[i], p))
+                    for (const Point& q : CurvePatches(curves[i]).patch(static_cast<size_t>(p)).ctrl)
                         ASSERT_TRUE(q.x >= k.lo.x && q.x <= k.hi.x && q.y >= k.lo.y && q.y <= k.hi.y) << context;
         }
     }
-}
-
-TEST(StrokeCache, PatchControlsAreTheBezierPieces) {
-    Rng r(3);
-    for (bool closed : {false, true}) {
-        Curve c = wavyHermite(40, closed, r);
-        c.tangents.assign(c.points.size(), std::nullopt);
-        for (size_t i = 0; i < c.tangents.size(); i += 3) c.tangents[i] = Point(r.uniform(-50, 50), r.uniform(-50, 50), 0.0);
-        const std::vector<BezierPiece> pieces = curveBezierPieces(c);
-        for (size_t j = 0; j < pieces.size(); ++j) {
-            const auto ctrl = StrokeCache::patchControls(c, static_cast<int>(j));
-            for (int k = 0; k < 4; ++k) EXPECT_EQ(ctrl[static_cast<size_t>(k)], pieces[j].ctrl[static_cast<size_t>(k)]);
-        }
-    }
-    Curve s = wavySpline(10, r);
-    const std::vector<BezierPiece> pieces = curveBezierPieces(s);
-    for (size_t j = 0; j < pieces.size(); ++j)
-        for (int k = 0; k < 4; ++k)
-            EXPECT_EQ(StrokeCache::patchControls(s, static_cast<int>(j))[static_cast<size_t>(k)], pieces[j].ctrl[static_cast<size_t>(k)]);
 }
 
 // A knot of a central-difference Hermite spline reaches patches i-2..i+1; a spline's inner control point its

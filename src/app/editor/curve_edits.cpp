@@ -10,6 +10,7 @@
 
 #include "curves/bezier.hpp"
 #include "curves/hermite.hpp"
+#include "curves/patches.hpp"
 
 namespace splinelab {
 
@@ -227,8 +228,9 @@ CurveEditResult appendPoint(const Curve& c, const Point& point) {
             const Point out = last - prev;
             const double outLength = glm::length(out);
             // The new patch leaves the joint along the previous patch's end direction (a smooth joint).
-            const Point c1 = outLength > 0 ? last + out * (reach / outLength) : last + (p - last) / 3.0;
-            const Point c2 = p + (last - p) / 3.0;
+            // Otherwise (and at its far end) the handles of the straight chord: a third of it from each end.
+            const Point c1 = outLength > 0 ? last + out * (reach / outLength) : hermiteHandle(last, p - last);
+            const Point c2 = hermiteHandle(p, last - p);
             r.points.insert(r.points.end(), {flat(c, c1), flat(c, c2), p});
             break;
         }
@@ -276,13 +278,7 @@ CurveEditResult deletePoints(const Curve& c, std::span<const int> points, std::s
 Point pointPosition(const Curve& c, const PointRef& ref) {
     const Point& knot = c.points[static_cast<size_t>(ref.index)];
     if (!ref.handle) return knot;
-    return knot + curveTangentAt(c, static_cast<size_t>(ref.index)) / 3.0;  // O(1): a drag in 10^6 knots starts at once
-}
-
-std::vector<Point> handlePositions(const Curve& c) {
-    std::vector<Point> out = curveTangents(c);
-    for (size_t i = 0; i < out.size(); ++i) out[i] = c.points[i] + out[i] / 3.0;
-    return out;
+    return knotHandle(c, static_cast<size_t>(ref.index));  // O(1): a drag in 10^6 knots starts at once
 }
 
 void setPointPosition(Curve& c, const PointRef& ref, const Point& position) {
@@ -293,7 +289,7 @@ void setPointPosition(Curve& c, const PointRef& ref, const Point& position) {
         return;
     }
     if (c.tangents.empty()) c.tangents.assign(c.points.size(), std::nullopt);
-    c.tangents[i] = 3.0 * (p - c.points[i]);
+    c.tangents[i] = gradientFromHandle(c.points[i], p);
 }
 
 }  // namespace splinelab

@@ -51,12 +51,10 @@ CurveEditResult appendPoint(const Curve& c, const Point& p);
 // bezier-spline handle alone cannot go. Refuses when the result would be invalid (a parabola keeps 3 points).
 CurveEditResult deletePoints(const Curve& c, std::span<const int> points, std::span<const int> handles);
 
-// The world position of a pickable point: points[index], or the gradient handle knot + gradient / 3.
+// The world position of a pickable point: points[index], or the knot's gradient handle (knotHandle).
 Point pointPosition(const Curve& c, const PointRef& ref);
-// The gradient handle of every knot (hermite only; empty otherwise): points[i] + gradient[i] / 3.
-std::vector<Point> handlePositions(const Curve& c);
 // Moves one point to a world position (2D curves keep z = 0). A handle move makes that knot's gradient
-// explicit: gradient = 3 (handle - knot). No validity check: see curveProblem.
+// explicit (gradientFromHandle). No validity check: see curveProblem.
 void setPointPosition(Curve& c, const PointRef& ref, const Point& position);
 
 // The Hermite patch pieces of the insertion (exposed for tests): the squared-error minimising gradient at

@@ -20,6 +20,7 @@
 
 #include "curves/bezier.hpp"
 #include "curves/hermite.hpp"
+#include "curves/patches.hpp"
 #include "editor/shortcuts.hpp"
 
 namespace splinelab {
@@ -295,13 +296,13 @@ struct PatchAtMu {
     int index = 0, count = 0;
 };
 
-// The Bezier piece that mu in [0, 1] over the whole curve falls in (the renderer's rule: piece floor(mu k)).
+// The patch that de Casteljau's construction shows at mu in [0, 1] over the whole curve (atConstructionMu).
 std::optional<PatchAtMu> patchAtMu(const Curve& c, double mu) {
-    const std::vector<BezierPiece> pieces = curveBezierPieces(c);
-    if (pieces.empty()) return std::nullopt;
-    const int k = static_cast<int>(pieces.size());
-    const int j = std::min(static_cast<int>(std::floor(mu * k)), k - 1);
-    return PatchAtMu{pieces[static_cast<size_t>(j)].ctrl, mu * k - j, j, k};
+    if (curveProblem(c)) return std::nullopt;
+    const CurvePatches patches(c);
+    if (patches.count() == 0) return std::nullopt;
+    const PatchAt at = patches.atConstructionMu(mu);
+    return PatchAtMu{patches.patch(at.index).ctrl, at.mu, static_cast<int>(at.index), static_cast<int>(patches.count())};
 }
 
 void coefficientsPanel(const Curve& c, double mu) {
@@ -314,16 +315,17 @@ void coefficientsPanel(const Curve& c, double mu) {
         ImGui::TextDisabled("degree %d: not a cubic patch (no a0..a3 form)", static_cast<int>(P.size()) - 1);
         return;
     }
-    // The geometry vector (P_i, P'_i, P_i+1, P'_i+1) of the patch's Hermite form: P' = 3 (P1 - P0), 3 (P3 - P2).
-    const Point G[4] = {P[0], 3.0 * (P[1] - P[0]), P[3], 3.0 * (P[3] - P[2])};
+    // The geometry vector (P_i, P'_i, P_i+1, P'_i+1) of the patch's Hermite form: the gradients of its handles.
+    const Point G[4] = {P[0], gradientFromHandle(P[0], P[1]), P[3], -gradientFromHandle(P[3], P[2])};
+    const CubicCoeffs coeffs = hermitePatchCoeffs(G[0], G[1], G[2], G[3]);
+    const Point A[4] = {coeffs.a0, coeffs.a1, coeffs.a2, coeffs.a3};
     const Mat4 Hinv = hermiteInverseMatrix();
     const char* gNames[4] = {"P_i", "P'_i", "P_i+1", "P'_i+1"};
     ImGui::TextUnformatted("(a0 a1 a2 a3)^T = H^-1 (P_i P'_i P_i+1 P'_i+1)^T");
     if (ImGui::BeginTable("coeffs", 9, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_BordersInnerV)) {
         for (int r = 0; r < 4; ++r) {
             ImGui::TableNextRow();
-            Point a(0.0);
-            for (int k = 0; k < 4; ++k) a += Hinv[static_cast<size_t>(r)][static_cast<size_t>(k)] * G[k];
+            const Point& a = A[r];
             ImGui::TableNextColumn();
             ImGui::Text("a%d =", r);
             for (int k = 0; k < 4; ++k) {

@@ -21,6 +21,7 @@
 #include "editor/curve_edits.hpp"
 #include "editor/placement.hpp"
 #include "io/atomic_file.hpp"
+#include "render/scene_geometry.hpp"
 
 namespace splinelab {
 
@@ -306,17 +307,7 @@ void selectInBox(EditorState& s) {
 
 }  // namespace
 
-double gridSnapStep(const ViewTransform& view) {
-    // The rule of buildGrid in render/scene_geometry.cpp: major lines at least 70 px apart on a 1-2-5
-    // sequence, minor lines (a fifth, or a quarter of a 2) drawn when at least 8 px apart.
-    const double raw = 70.0 / view.scale;
-    const double base = std::pow(10.0, std::floor(std::log10(raw)));
-    const double m = raw / base;
-    const int mant = m <= 1 ? 1 : m <= 2 ? 2 : m <= 5 ? 5 : 10;
-    const double step = mant * base;
-    const double minor = step / (mant == 2 ? 4 : 5);
-    return minor * view.scale >= 8 ? minor : step;
-}
+double gridSnapStep(const ViewTransform& view) { return gridSpacing(view).snapStep(); }
 
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] Pointer tools
@@ -782,7 +773,6 @@ void advanceAnimation(EditorState& s, double seconds) {
 void adoptDocument(EditorState& s, Document doc, std::string path) {
     s.drag.reset();
     s.box.reset();
-    s.pan.reset();
     s.doc = std::move(doc);
     noteEdit(s, {});
     s.path = std::move(path);
@@ -884,7 +874,6 @@ bool goToTourStop(EditorState& s, int index) {
     s.tourIndex = index;
     s.drag.reset();
     s.box.reset();
-    s.pan.reset();
     s.doc = std::move(t.document);
     t.document = {};
     noteEdit(s, {});

@@ -54,10 +54,6 @@ struct PointDrag {
     bool changed = false;
 };
 
-struct PanDrag {
-    glm::dvec2 lastPixel{0, 0};
-};
-
 // A rubber band dragged from empty canvas: the points inside it are selected as it moves (added to those
 // selected before with Shift). Escape gives the selection back as it was before the press.
 struct BoxSelect {
@@ -101,7 +97,6 @@ struct EditorState {
     bool playing = false;           // mu animates
     double playSpeed = 0.25;        // mu per second
     std::optional<PointDrag> drag;
-    std::optional<PanDrag> pan;
     std::optional<BoxSelect> box;   // a rubber band in progress
     std::optional<glm::dvec2> cursorPixel;  // where the pointer last moved over the canvas (none: it left)
     std::vector<TourStop> tour;     // empty unless the bundled tour is open

@@ -35,7 +35,7 @@ void scanCurve(const Curve& c, int ci, const ViewTransform& view, glm::dvec2 pix
         if (d2 <= r2) best.offer(d2, ref);
     };
     if (o.handles && c.kind == CurveKind::Hermite && !curveProblem(c)) {
-        const std::vector<Point> h = handlePositions(c);
+        const std::vector<Point> h = knotHandles(c);
         for (size_t i = 0; i < h.size(); ++i) consider(h[i], PointRef{ci, static_cast<int>(i), true});
     }
     if (o.points)
@@ -73,8 +73,8 @@ std::optional<CurveHit> nearestOnCurve(const Curve& c, int ci, const ViewTransfo
                                        double radiusPx) {
     if (c.hidden || curveProblem(c)) return std::nullopt;
     // Flattened in pixels, and only near the pixel: a piece whose control points all lie beyond one side of the pick
-    // square is farther than the radius, as all of it is. A chain is walked patch by patch, so that a long curve
-    // costs a hull test per patch, not its whole flattening at the screen's tolerance.
+    // square (a clipped patch) is farther than the radius, as all of it is. The curve is streamed patch by patch, so
+    // that a long curve costs a hull test per patch, not its whole flattening at the screen's tolerance.
     const AxisMap map = view.toPixels();
     const double reach = radiusPx + 1.0;
     const Box2 near{{pixel.x - reach, pixel.y - reach}, {pixel.x + reach, pixel.y + reach}};
@@ -83,7 +83,7 @@ std::optional<CurveHit> nearestOnCurve(const Curve& c, int ci, const ViewTransfo
     };
     std::vector<Segment> segs;
     double bestD2 = std::numeric_limits<double>::infinity();
-    auto addPolyline = [&](const std::vector<FlatVertex>& poly) {
+    auto addPolyline = [&](std::span<const FlatVertex> poly) {
         for (size_t i = 0; i + 1 < poly.size(); ++i) {
             double along = 0;
             const double d2 = segmentDistance2(pixel, glm::dvec2(poly[i].p.x, poly[i].p.y),
@@ -92,20 +92,9 @@ std::optional<CurveHit> nearestOnCurve(const Curve& c, int ci, const ViewTransfo
             bestD2 = std::min(bestD2, d2);
         }
     };
-    if (const size_t count = chainPatchCount(c)) {
-        std::vector<FlatVertex> local;
-        std::array<Point, 4> ctrl;
-        for (size_t i = 0; i < count; ++i) {
-            const std::array<Point, 4> P = chainPatch(c, i);
-            for (size_t k = 0; k < 4; ++k) ctrl[k] = map.apply(P[k]);
-            if (allBeyondOneSide(ctrl, near)) continue;
-            local.clear();
-            flattenBezier(ctrl, 0.25, static_cast<double>(i), static_cast<double>(i + 1), local, true);
-            addPolyline(local);
-        }
-    } else {
-        addPolyline(flattenCurveMapped(c, 0.25, map, near));
-    }
+    flattenPatches(CurvePatches(c), PatchFlattening{kDefaultPixelTolerance, map, near}, [&](const FlatPatch& p) {
+        if (!p.clipped) addPolyline(p.vertices);
+    });
     // The curve is within 0.25 px of its polyline, so the nearest point of the curve lies on a piece whose segment
     // is within 0.5 px of the nearest segment: each such piece is searched on the true curve, by golden section
     // within its parameter interval (the distance is unimodal there at that tolerance), and the best wins.

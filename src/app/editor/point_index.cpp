@@ -10,6 +10,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "curves/patches.hpp"
+
 namespace splinelab {
 
 namespace {
@@ -158,9 +160,8 @@ void PointIndex::build(Grid& g, const Curve& c) {
     g.pos.resize(count);
     for (std::size_t i = 0; i < n; ++i) g.pos[i] = {c.points[i].x, c.points[i].y};
     if (g.handles) {
-        const std::vector<Point> tangents = curveTangents(c);
         for (std::size_t i = 0; i < n; ++i) {
-            const Point h = c.points[i] + tangents[i] / 3.0;  // handlePositions' expression, bit for bit
+            const Point h = knotHandle(c, i);
             g.pos[n + i] = {h.x, h.y};
         }
     }
@@ -219,7 +220,7 @@ void PointIndex::updatePoints(Grid& g, const Curve& c, int first, int last) {
         int k = j;
         if (c.closed) k = (j % n + n) % n;
         else if (k < 0 || k >= n) continue;
-        const Point h = c.points[static_cast<std::size_t>(k)] + curveTangentAt(c, static_cast<std::size_t>(k)) / 3.0;
+        const Point h = knotHandle(c, static_cast<std::size_t>(k));
         move(g, static_cast<std::uint32_t>(n + k), {h.x, h.y});
     }
 }
@@ -280,9 +281,8 @@ void PointIndex::pickIn(std::span<const Curve> curves, int ci, const ViewTransfo
     if (g.points != c.points.size() || g.kind != c.kind || g.closed != c.closed) {
         // Not what the index saw: pickPoint's scan of this curve.
         if (o.handles && c.kind == CurveKind::Hermite && !curveProblem(c)) {
-            const std::vector<Point> t = curveTangents(c);
             for (std::int64_t i = 0; i < n; ++i) {
-                const Point h = c.points[static_cast<std::size_t>(i)] + t[static_cast<std::size_t>(i)] / 3.0;
+                const Point h = knotHandle(c, static_cast<std::size_t>(i));
                 consider({h.x, h.y}, i, PointRef{ci, static_cast<int>(i), true});
             }
         }
