@@ -400,7 +400,7 @@ TEST(EditorCurves, AddRenameHideRemoveAndUndoThemAll) {
     EXPECT_TRUE(renameCurve(s, 0, "renamed"));
     EXPECT_TRUE(setCurveHidden(s, 1, true));
     EXPECT_TRUE(removeCurve(s, 2));
-    EXPECT_EQ(s.doc.curves.size(), 6u);
+    EXPECT_EQ(s.doc.curves.size(), std::size(kAllKinds));  // one at first, one added per kind, one removed
     EXPECT_EQ(s.doc.curves[0].name, "renamed");
     EXPECT_TRUE(s.doc.curves[1].hidden);
     while (undo(s)) {

@@ -55,7 +55,7 @@ void binaryJunk(const std::filesystem::path& p) {
     writeText(p, bytes);
 }
 
-const std::string kKinds = "bezier, bezier-spline, hermite, quadratic, parabola, polynomial";
+const std::string kKinds = "bezier, bezier-spline, hermite, quadratic, parabola, polynomial, bspline, natural-cubic, catmull-rom";
 const std::string kValid = R"({"splinelab": 1, "view": {"min": [0, 0], "max": [4, 3]},
   "curves": [{"kind": "bezier", "points": [[0, 0], [1, 2], [3, 2], [4, 0]]}]})";  // cut in half: line 2, column 11
 

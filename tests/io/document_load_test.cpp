@@ -23,7 +23,7 @@ struct BadDocument {
 };
 
 std::vector<BadDocument> badDocuments() {
-    const std::string kinds = "bezier, bezier-spline, hermite, quadratic, parabola, polynomial";
+    const std::string kinds = "bezier, bezier-spline, hermite, quadratic, parabola, polynomial, bspline, natural-cubic, catmull-rom";
     return {
         // The file and the JSON
         {"Empty", "", "doc.json: the file is empty (expected a splinelab JSON document)"},

@@ -612,6 +612,11 @@ bool addCurve(EditorState& s, CurveKind kind) {
         case CurveKind::Quadratic:
         case CurveKind::Parabola: curve.points = {at(-1, -0.5), at(0, 0.5), at(1, -0.5)}; break;
         case CurveKind::Polynomial: curve.points = {at(-1, 0), at(-0.33, 0.7), at(0.33, -0.7), at(1, 0)}; break;
+        case CurveKind::BSpline:  // degree 3 on the default clamped knots: five control points, two segments
+            curve.points = {at(-1, -0.5), at(-0.5, 1), at(0, -0.3), at(0.5, 1), at(1, -0.5)};
+            break;
+        case CurveKind::NaturalCubic:
+        case CurveKind::CatmullRom: curve.points = {at(-1, -0.3), at(-0.33, 0.6), at(0.33, -0.4), at(1, 0.3)}; break;
     }
     curve.name = std::string(kindName(kind)) + " " + std::to_string(s.doc.curves.size());
     if (auto problem = curveProblem(curve)) {  // only when the view is degenerate
