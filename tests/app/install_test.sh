@@ -85,7 +85,9 @@ run_installed() {  # ROOT_BIN_DIR SHARE_DIR LABEL
 }
 # It reads nothing from the source or build tree (shaders and bundled documents are embedded).
 if command -v strace >/dev/null; then
-  (cd "$WORK/elsewhere" && strace -f -qq -e trace=open,openat -o "$WORK/files.txt" "$P/bin/splinelab" render \
+  # LeakSanitizer cannot run under ptrace: in a sanitizer build, the traced run checks files, not leaks.
+  (cd "$WORK/elsewhere" && ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" \
+       strace -f -qq -e trace=open,openat -o "$WORK/files.txt" "$P/bin/splinelab" render \
        "$P/share/splinelab/lecture/06-bezier.json" -o "$WORK/strace.png" --size 64x40) || fail "render under strace"
   # Files opened for reading, that is; WORK itself may lie in the build tree (ctest runs the test there).
   ! grep -E "open(at)?\(.*\"($SOURCE|$BUILD)/" "$WORK/files.txt" | grep -v O_DIRECTORY | grep -v "\"$WORK/" ||
