@@ -45,7 +45,10 @@ PiecedCurve piecedCurve(const Curve& c) {
     pc.piece = [patches](size_t i, MeasurePiece& out) {
         std::span<const Point> ctrl = patches->controls(i, out.ctrl);
         if (ctrl.data() != out.ctrl.data()) out.ctrl.assign(ctrl.begin(), ctrl.end());
-        out.weights.clear();
+        if (patches->curve().kind == CurveKind::BSpline && !patches->curve().weights.empty())
+            out.weights = patches->patch(i).weights;  // a NURBS piece is rational
+        else
+            out.weights.clear();
         const Domain d = patches->interval(i);
         out.t0 = d.t0;
         out.t1 = d.t1;
