@@ -367,6 +367,44 @@ std::optional<CurvatureMax> curveMaxCurvature(const PiecedCurve& pc) {
     return best;
 }
 
+double signedPlanarCurvature(const Jet& j) {
+    const double v2 = j.d1.x * j.d1.x + j.d1.y * j.d1.y;
+    if (v2 == 0.0) return NAN;
+    return (j.d1.x * j.d2.y - j.d1.y * j.d2.x) / (v2 * std::sqrt(v2));
+}
+
+std::vector<CurvatureSample> curvatureCombSamples(const PiecedCurve& pc, int perPiece, size_t maxSamples) {
+    std::vector<CurvatureSample> out;
+    if (pc.count == 0 || perPiece < 1 || maxSamples < 2) return out;
+    MeasurePiece p;
+    auto add = [&](double mu, size_t run) {
+        const Jet j = pieceJet(p, mu);
+        const double k = signedPlanarCurvature(j);
+        if (!std::isfinite(k)) return;
+        const double v = std::hypot(j.d1.x, j.d1.y);
+        out.push_back({tOf(p, mu), pc.evalOverride ? pc.evalOverride(tOf(p, mu)) : j.p, Point(-j.d1.y / v, j.d1.x / v, 0.0), k,
+                       run});
+    };
+    const size_t per = static_cast<size_t>(perPiece);
+    if (pc.count <= maxSamples / (per + 1)) {
+        for (size_t i = 0; i < pc.count; ++i) {
+            pc.piece(i, p);
+            for (size_t k = 0; k <= per; ++k) add(static_cast<double>(k) / static_cast<double>(per), i);
+        }
+        return out;
+    }
+    MeasurePiece first, last;
+    pc.piece(0, first);
+    pc.piece(pc.count - 1, last);
+    const double t0 = first.t0, t1 = last.t1;
+    for (size_t k = 0; k < maxSamples; ++k) {
+        const double t = k + 1 == maxSamples ? t1 : t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(maxSamples - 1);
+        pc.piece(pieceHolding(pc, t), p);
+        add(muOf(p, t), 0);
+    }
+    return out;
+}
+
 CurveMeasurements measureCurve(const Curve& c) {
     CurveMeasurements m;
     m.domain = curveDomain(c);

@@ -62,6 +62,24 @@ struct CurvatureMax {
 // section between its neighbouring samples.
 std::optional<CurvatureMax> curveMaxCurvature(const PiecedCurve& pc);
 
+// The signed curvature of the (x, y) projection at a jet: (x'y'' - y'x'') / |(x', y')|^3, positive where the curve
+// turns counter-clockwise (y up). For a 2D curve its curvature; for a 3D curve that of the drawn projection. NaN
+// where the projection's speed is zero.
+double signedPlanarCurvature(const Jet& j);
+
+// A curvature comb's samples (the projection's, as signedPlanarCurvature): each piece at perPiece + 1 evenly spaced
+// mu, ends included, so that a joint has both one-sided values; when that would exceed maxSamples, maxSamples evenly
+// spaced t over the whole domain instead. Samples at zero speed are left out. `run` numbers the unbroken runs (a
+// piece each, or one run in the second case): a comb's envelope joins samples of the same run only.
+struct CurvatureSample {
+    double t;
+    Point point;
+    Point normal;      // the unit left normal (-y', x') / |(x', y')| of the projection
+    double curvature;  // signed, as signedPlanarCurvature
+    size_t run;
+};
+std::vector<CurvatureSample> curvatureCombSamples(const PiecedCurve& pc, int perPiece, size_t maxSamples);
+
 // Everything at once, as `splinelab measure` reports it.
 struct CurveMeasurements {
     Domain domain;

@@ -398,3 +398,52 @@ TEST(Curvature, MaximaOfDesignedCurvesAndNullAtACusp) {
         EXPECT_GE(got->curvature, best * (1 - 1e-6)) << kindName(c.kind);
     }
 }
+
+TEST(Curvature, SignedPlanarCurvatureTurnsWithTheCurve) {
+    // y = x^2 traced left to right turns counter-clockwise: +2 / (1 + 4 x^2)^(3/2); traced right to left, clockwise.
+    const Curve up = makeCurve(CurveKind::Bezier, {Point(-1, 1, 0), Point(0, -1, 0), Point(1, 1, 0)});  // x = 2mu-1
+    const Curve down = makeCurve(CurveKind::Bezier, {Point(1, 1, 0), Point(0, -1, 0), Point(-1, 1, 0)});
+    const PiecedCurve pu = piecedCurve(up), pd = piecedCurve(down);
+    MeasurePiece a, b;
+    pu.piece(0, a);
+    pd.piece(0, b);
+    for (double mu : {0.0, 0.2, 0.5, 0.9}) {
+        const double x = 2 * mu - 1, k = 2 / std::pow(1 + 4 * x * x, 1.5);
+        EXPECT_NEAR(signedPlanarCurvature(pieceJet(a, mu)), k, 1e-12);
+        EXPECT_NEAR(signedPlanarCurvature(pieceJet(b, 1 - mu)), -k, 1e-12);
+    }
+    // A 3D curve: the curvature of its (x, y) projection; zero speed: NaN.
+    const Curve helixLike = makeCurve(CurveKind::Bezier, {Point(-1, 1, 0), Point(0, -1, 5), Point(1, 1, -3)}, 3);
+    const PiecedCurve ph = piecedCurve(helixLike);
+    ph.piece(0, a);
+    EXPECT_NEAR(signedPlanarCurvature(pieceJet(a, 0.5)), 2, 1e-12);
+    EXPECT_TRUE(std::isnan(signedPlanarCurvature(Jet{Point(0.0), Point(0.0), Point(1, 0, 0)})));
+}
+
+TEST(Curvature, CombSamplesOfANurbsCircleAreOneOverItsRadius) {
+    const double R = 2.5, w = std::sqrt(0.5);
+    Curve c = makeCurve(CurveKind::BSpline, {Point(R, 0, 0), Point(R, R, 0), Point(0, R, 0), Point(-R, R, 0), Point(-R, 0, 0),
+                                             Point(-R, -R, 0), Point(0, -R, 0), Point(R, -R, 0), Point(R, 0, 0)});
+    c.degree = 2;
+    c.knots = {0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4};
+    c.weights = {1, w, 1, w, 1, w, 1, w, 1};
+    ASSERT_FALSE(curveProblem(c));
+    const std::vector<CurvatureSample> s = curvatureCombSamples(piecedCurve(c), 8, 1000);
+    ASSERT_EQ(s.size(), 4u * 9u);  // four pieces, both ends of each
+    for (size_t i = 0; i < s.size(); ++i) {
+        const CurvatureSample& k = s[i];
+        EXPECT_EQ(k.run, i / 9);
+        EXPECT_DOUBLE_EQ(k.t, static_cast<double>(i / 9) + static_cast<double>(i % 9) / 8);
+        EXPECT_NEAR(k.curvature, 1 / R, 1e-12) << "t = " << k.t;  // counter-clockwise
+        EXPECT_NEAR(std::hypot(k.point.x, k.point.y), R, 1e-12);
+        EXPECT_NEAR(k.normal.x, -k.point.x / R, 1e-12);  // the left normal points to the centre
+        EXPECT_NEAR(k.normal.y, -k.point.y / R, 1e-12);
+    }
+    // Beyond maxSamples: that many, evenly spaced over the whole domain, one run.
+    const std::vector<CurvatureSample> few = curvatureCombSamples(piecedCurve(c), 8, 5);
+    ASSERT_EQ(few.size(), 5u);
+    for (size_t i = 0; i < few.size(); ++i) {
+        EXPECT_DOUBLE_EQ(few[i].t, static_cast<double>(i));
+        EXPECT_EQ(few[i].run, 0u);
+    }
+}
