@@ -1,9 +1,11 @@
-// Builds a scene's strokes and markers in pixel space: grid, control polygons, de Casteljau's construction,
-// curves, Hermite handles, points and the editor's highlights.
+// Builds a scene's strokes and markers in pixel space: grid, control polygons, de Casteljau's and de Boor's
+// constructions, the curvature comb, curves, Hermite handles, points, their names, the joints' continuity and
+// the editor's highlights.
 //
 // [SECTION] Palette
 // [SECTION] Curves in pixel space
 // [SECTION] What grows with the points, a piece at a time
+// [SECTION] Overlays
 // [SECTION] Picking helpers
 // [SECTION] Grid
 // [SECTION] Scene
@@ -18,6 +20,7 @@
 #include <glm/geometric.hpp>
 
 #include "curves/bezier.hpp"
+#include "curves/bspline.hpp"
 #include "curves/hermite.hpp"
 #include "curves/patches.hpp"
 #include "render/stroke_cache.hpp"
@@ -217,6 +220,145 @@ std::size_t PointPieces::next(std::vector<Marker>& out, std::size_t max) {
 }
 
 // ---------------------------------------------------------------------------------------------------------
+// [SECTION] Overlays
+// ---------------------------------------------------------------------------------------------------------
+
+glm::dvec2 placeBeside(glm::dvec2 anchor, glm::dvec2 dir, glm::dvec2 size, double clearance) {
+    // The box's extent along dir from its centre is its support |dx| w/2 + |dy| h/2.
+    const double support = std::abs(dir.x) * size.x * 0.5 + std::abs(dir.y) * size.y * 0.5;
+    const glm::dvec2 centre = anchor + dir * (clearance + support);
+    return centre - size * 0.5;
+}
+
+glm::dvec2 labelDirection(const Curve& c, int index, const ViewTransform& view) {
+    const int n = static_cast<int>(c.points.size());
+    const glm::dvec2 q = view.worldToPixel(c.points[static_cast<size_t>(index)]);
+    glm::dvec2 sum{0, 0}, along{0, 0};
+    int neighbours = 0;
+    for (int step : {-1, 1}) {
+        int k = index + step;
+        if (c.closed) k = (k + n) % n;
+        if (k < 0 || k >= n || k == index) continue;
+        const glm::dvec2 d = view.worldToPixel(c.points[static_cast<size_t>(k)]) - q;
+        const double l = glm::length(d);
+        if (l < 1e-9) continue;
+        sum += d / l;
+        along = d / l;
+        ++neighbours;
+    }
+    if (neighbours == 0) return glm::normalize(glm::dvec2(1, -1));
+    if (glm::length(sum) > 0.25) return -sum / glm::length(sum);
+    const glm::dvec2 perp{along.y, -along.x};  // in line: to the side, the upper one on screen
+    return perp.y <= 0 ? perp : -perp;
+}
+
+namespace {
+
+bool inImage(const ViewTransform& view, glm::dvec2 q, double margin) {
+    return q.x >= -margin && q.y >= -margin && q.x <= view.size.x + margin && q.y <= view.size.y + margin;
+}
+
+// Clear of a point's marker and of the selection ring drawn around it (radius r + 4, 2 px wide), with a gap.
+double overlayClearance(const SceneStyle& style) { return style.pointRadiusPx + 4 + 1 + 2; }
+
+}  // namespace
+
+std::vector<TextLabel> pointLabels(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style) {
+    std::vector<TextLabel> out;
+    const double h = kOverlayTextPx;
+    for (int i = 0; i < static_cast<int>(curves.size()); ++i) {
+        const Curve& c = curves[static_cast<size_t>(i)];
+        if (c.hidden || curveProblem(c)) continue;
+        for (int k = 0; k < static_cast<int>(c.points.size()); ++k) {
+            const glm::dvec2 q = view.worldToPixel(c.points[static_cast<size_t>(k)]);
+            if (!inImage(view, q, 0)) continue;
+            if (out.size() >= kMaxOverlayTexts) return out;
+            TextLabel l;
+            l.text = "P" + std::to_string(k);
+            l.size = {strokeTextWidth(l.text, h), h};
+            l.origin = placeBeside(q, labelDirection(c, k, view), l.size, overlayClearance(style));
+            l.anchor = q;
+            l.curve = i;
+            l.index = k;
+            out.push_back(std::move(l));
+        }
+    }
+    return out;
+}
+
+std::string continuityBadgeText(const JointContinuity& j) {
+    std::string s = "C" + std::to_string(j.parametric);
+    if (j.parametric >= 0 && j.geometric != j.parametric) s += " G" + std::to_string(j.geometric);
+    return s;
+}
+
+namespace {
+
+// The point of c at a chain's joint t, when the joint is one (points[t] or points[3 t] on unit-patch chains).
+std::optional<int> pointAtJoint(const Curve& c, double t, const ViewTransform& view, glm::dvec2 q) {
+    const double u = t - curveDomain(c).t0;
+    if (!(u >= 0) || u > 1e15) return std::nullopt;
+    const long long j = std::llround(u);
+    const long long n = static_cast<long long>(c.points.size());
+    for (long long k : {j, 3 * j}) {
+        if (c.closed && n > 0) k %= n;
+        if (k < 0 || k >= n) continue;
+        if (glm::length(view.worldToPixel(c.points[static_cast<size_t>(k)]) - q) < 0.5) return static_cast<int>(k);
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<TextLabel> continuityBadges(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style) {
+    std::vector<TextLabel> out;
+    const double h = kOverlayTextPx;
+    for (int i = 0; i < static_cast<int>(curves.size()); ++i) {
+        const Curve& c = curves[static_cast<size_t>(i)];
+        if (c.hidden || curveProblem(c)) continue;
+        const std::vector<JointContinuity> joints = curveJointContinuity(piecedCurve(c));
+        for (size_t k = 0; k < joints.size(); ++k) {
+            const JointContinuity& j = joints[k];
+            const glm::dvec2 q = view.worldToPixel(j.point);
+            if (!inImage(view, q, 0)) continue;
+            if (out.size() >= kMaxOverlayTexts) return out;
+            // The normal on screen (y down) of the curve's direction there; any side when it has none.
+            const Point d = curveDeriv(c, j.t);
+            glm::dvec2 tangent{d.x, -d.y};
+            glm::dvec2 dir = glm::length(tangent) > 0 ? glm::dvec2(-tangent.y, tangent.x) / glm::length(tangent) : glm::dvec2(0, 1);
+            if (const std::optional<int> p = pointAtJoint(c, j.t, view, q)) {
+                if (glm::dot(dir, labelDirection(c, *p, view)) > 0) dir = -dir;
+            } else if (dir.y < 0) {
+                dir = -dir;  // below the curve
+            }
+            TextLabel b;
+            b.text = continuityBadgeText(j);
+            b.size = {strokeTextWidth(b.text, h), h};
+            b.origin = placeBeside(q, dir, b.size, overlayClearance(style));
+            b.anchor = q;
+            b.curve = i;
+            b.index = static_cast<int>(k);
+            out.push_back(std::move(b));
+        }
+    }
+    return out;
+}
+
+std::vector<CombTooth> curvatureComb(const Curve& c, const ViewTransform& view, double scale) {
+    std::vector<CombTooth> out;
+    const PiecedCurve pc = piecedCurve(c);
+    if (pc.count == 0) return out;
+    // Enough teeth to read a single Bezier's comb, fewer per patch on long chains.
+    const int perPiece = static_cast<int>(std::clamp<size_t>(128 / pc.count, 8, 48));
+    for (const CurvatureSample& s : curvatureCombSamples(pc, perPiece, kMaxCombTeeth)) {
+        // Outwards: against the left normal where the curve turns left (positive curvature), along it otherwise.
+        const Point tip = s.point - (scale * s.curvature) * s.normal;
+        out.push_back({view.worldToPixel(s.point), view.worldToPixel(tip), s.run});
+    }
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------------------------
 // [SECTION] Picking helpers
 // ---------------------------------------------------------------------------------------------------------
 
@@ -225,6 +367,14 @@ bool isOnCurvePoint(const Curve& c, int index) {
     switch (c.kind) {
     case CurveKind::Bezier: return index == 0 || index == n - 1;
     case CurveKind::BezierSpline: return index % 3 == 0;
+    case CurveKind::BSpline: {
+        // Only a clamped end: the start is P0 when u_1 = ... = u_p, the end P(m-1) when u_m = ... = u_(m+p-1).
+        if (c.closed || (index != 0 && index != n - 1)) return false;
+        if (c.knots.empty()) return true;  // the clamped default
+        const size_t p = static_cast<size_t>(std::max(c.degree, 1)), m = c.points.size();
+        if (c.knots.size() != m + p + 1) return false;
+        return index == 0 ? c.knots[1] == c.knots[p] : c.knots[m] == c.knots[m + p - 1];
+    }
     default: return true;
     }
 }
@@ -235,6 +385,12 @@ std::optional<ConstructionPatch> constructionPatch(const Curve& c, double mu) {
     const CurvePatches patches(c);
     const PatchAt at = patches.atConstructionMu(mu);
     return ConstructionPatch{patches.patch(at.index).ctrl, at.mu};
+}
+
+double deBoorParameter(const Curve& c, double mu) {
+    const Domain d = curveDomain(c);
+    mu = std::clamp(std::isnan(mu) ? 0.0 : mu, 0.0, 1.0);
+    return mu == 1.0 ? d.t1 : d.t0 + mu * (d.t1 - d.t0);
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -324,7 +480,8 @@ void buildGrid(const ViewTransform& view, const Palette& pal, std::vector<DrawIt
 // [SECTION] Scene
 // ---------------------------------------------------------------------------------------------------------
 
-bool isBezierKind(CurveKind k) { return k == CurveKind::Bezier || k == CurveKind::BezierSpline; }
+// The approximating kinds: their points are a control polygon.
+bool hasControlPolygon(CurveKind k) { return k == CurveKind::Bezier || k == CurveKind::BezierSpline || k == CurveKind::BSpline; }
 
 glm::dvec2 px(const ViewTransform& view, const Point& p) { return view.worldToPixel(p); }
 
@@ -375,22 +532,51 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
 
     if (L.polygon)
         for (int i = 0; i < count; ++i) {
-            if (!visible(i) || !isBezierKind(curves[i].kind)) continue;
+            if (!visible(i) || !hasControlPolygon(curves[i].kind)) continue;
             PointBatch batch = pointBatch(PointPart::Polygon, {pal.polygon, thin, 5, 4});
             spansOf(i, batch.spans);  // each range with the point that joins it to the next
             items.push_back(std::move(batch));
         }
 
+    if (L.comb) {
+        const double scale = style.combScale > 0 ? style.combScale : defaultCombScale(view.visibleWorld());
+        for (int i = 0; i < count; ++i) {
+            if (!visible(i)) continue;
+            const std::vector<CombTooth> teeth = curvatureComb(curves[i], view, scale);
+            Rgba toothColour = pal.curveColour(i), envelopeColour = toothColour;
+            toothColour.a = 0.45f;
+            envelopeColour.a = 0.85f;
+            StrokeBatch lines{{toothColour, 1}, {}}, envelope{{envelopeColour, thin}, {}};
+            for (size_t k = 0; k < teeth.size(); ++k) {
+                addLine(lines, teeth[k].base, teeth[k].tip);
+                if (k > 0 && teeth[k - 1].run == teeth[k].run) addLine(envelope, teeth[k - 1].tip, teeth[k].tip);
+            }
+            if (!lines.segments.empty()) items.push_back(std::move(lines));
+            if (!envelope.segments.empty()) items.push_back(std::move(envelope));
+        }
+    }
+
     MarkerBatch constructionPoints, pointOfMu;
     if (L.construction)
         for (int i = 0; i < count; ++i) {
             if (!visible(i) || (style.selection.curve >= 0 && style.selection.curve != i)) continue;
-            const std::optional<ConstructionPatch> patch = constructionPatch(curves[i], style.mu);
-            if (!patch) continue;
-            const auto levels = deCasteljauLevels(patch->ctrl, patch->localMu);
+            std::vector<std::vector<Point>> levels;
+            int firstLevel = L.polygon ? 1 : 0;  // level 0 is the control polygon: drawn here when no layer draws it
+            if (curves[i].kind == CurveKind::BSpline) {
+                if (curveProblem(curves[i])) continue;
+                // de Boor: level 0 is the p + 1 active control points, drawn solid and ringed.
+                levels = deBoorLevels(curves[i], deBoorParameter(curves[i], style.mu)).levels;
+                firstLevel = 0;
+                const Rgba colour = pal.constructionLevel(0, static_cast<int>(levels.size()) - 1);
+                for (const Point& p : levels[0])
+                    constructionPoints.markers.push_back({glm::vec2(px(view, p)), r + 3.5f, MarkerShape::Square, Rgba(0), colour, 1.5f});
+            } else {
+                const std::optional<ConstructionPatch> patch = constructionPatch(curves[i], style.mu);
+                if (!patch) continue;
+                levels = deCasteljauLevels(patch->ctrl, patch->localMu);
+            }
             const int n = static_cast<int>(levels.size()) - 1;  // the degree
-            // Level 0 is the control polygon: drawn here only when the polygon layer does not draw it.
-            for (int l = L.polygon ? 1 : 0; l < n; ++l) {
+            for (int l = firstLevel; l < n; ++l) {
                 const Rgba colour = pal.constructionLevel(l, n);
                 std::vector<glm::dvec2> poly;
                 for (const Point& p : levels[l]) poly.push_back(px(view, p));
@@ -430,6 +616,16 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
     }
 
     if (!pointOfMu.markers.empty()) items.push_back(std::move(pointOfMu));
+
+    // Names and badges over everything but the highlights: text in the label colour, badges in ink.
+    auto addTexts = [&](const std::vector<TextLabel>& texts, Rgba colour, float width) {
+        StrokeBatch b{{colour, width}, {}};
+        for (const TextLabel& t : texts)
+            for (const auto& line : strokeText(t.text, t.origin, t.size.y)) addPolyline(b, line);
+        if (!b.segments.empty()) items.push_back(std::move(b));
+    };
+    if (L.labels) addTexts(pointLabels(curves, view, style), pal.label, 1.2f);
+    if (L.badges) addTexts(continuityBadges(curves, view, style), pal.ink, 1.2f);
 
     // The editor's highlights: rings around selected points (solid) and the hovered one (faint).
     MarkerBatch rings;

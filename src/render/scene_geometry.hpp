@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include <glm/vec4.hpp>
 
 #include "curves/curve.hpp"
+#include "curves/measure.hpp"
 #include "render/scene_style.hpp"
 #include "render/view_transform.hpp"
 
@@ -144,11 +146,58 @@ private:
 };
 
 // ---------------------------------------------------------------------------------------------------------
+// [SECTION] Overlays: the points' names, the curvature comb, the joints' continuity
+// ---------------------------------------------------------------------------------------------------------
+
+// A line of stroke-font text (strokeText) in pixels, beside the thing it names.
+struct TextLabel {
+    std::string text;
+    glm::dvec2 origin{0, 0};  // the text's top-left corner
+    glm::dvec2 size{0, 0};    // its width and height
+    glm::dvec2 anchor{0, 0};  // the marker or joint it names
+    int curve = -1;
+    int index = -1;           // the point (labels) or the joint, in curveJointContinuity's order (badges)
+};
+inline constexpr double kOverlayTextPx = 10;  // the height of labels and badges
+
+// Where a box of this size goes beside anchor in the unit direction dir: every point b of the box has
+// dot(b - anchor, dir) >= clearance, and the box's centre is on the ray. Returns the top-left corner.
+glm::dvec2 placeBeside(glm::dvec2 anchor, glm::dvec2 dir, glm::dvec2 size, double clearance);
+
+// Which way from point index of c its label goes (pixels, unit): away from its neighbours in the points' order
+// (the bisector of the outside angle), perpendicular to them (upwards) when they are in line, up-right when alone.
+glm::dvec2 labelDirection(const Curve& c, int index, const ViewTransform& view);
+
+// The labels layer: "P<i>" (the editor's name of points[i]) beside each shown point in the image, clear of its
+// marker and of the selection ring around it (radius pointRadiusPx + 4, 2 px wide). At most kMaxOverlayTexts.
+inline constexpr size_t kMaxOverlayTexts = 4000;
+std::vector<TextLabel> pointLabels(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style);
+
+// A joint's continuity as a badge: its parametric class, and the geometric one when it differs: "C2", "C1",
+// "C0 G1", "C1 G2", "C1 G0" (a stationary joint); "C-1" when even the positions differ.
+std::string continuityBadgeText(const JointContinuity& j);
+// The badges layer: for each shown curve, every joint of curveJointContinuity (measure's, one home) in the image,
+// its text beside it along the curve's normal there, clear of the point's marker, on the side away from its label
+// when the joint is a labelled point.
+std::vector<TextLabel> continuityBadges(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style);
+
+// The comb layer's teeth of one curve (pixels): at curvatureCombSamples' parameters, from the curve's point a line
+// along the normal, scale x |signed curvature| world units long, to the outside of the bend (away from the centre
+// of curvature); the envelope joins the tips of one run in order. A 3D curve's comb is its drawn projection's.
+struct CombTooth {
+    glm::dvec2 base, tip;
+    size_t run;
+};
+inline constexpr size_t kMaxCombTeeth = 4096;  // per curve
+std::vector<CombTooth> curvatureComb(const Curve& c, const ViewTransform& view, double scale);
+
+// ---------------------------------------------------------------------------------------------------------
 // [SECTION] What the editor picks and drags (world units)
 // ---------------------------------------------------------------------------------------------------------
 
 // True when points[index] lies on the curve: every point of an interpolating kind, the ends of a Bezier,
-// the joints (index % 3 == 0) of a bezier-spline. Drawn as discs; the others as hollow squares.
+// the joints (index % 3 == 0) of a bezier-spline, a bspline's clamped ends. Drawn as discs; the others as hollow
+// squares.
 bool isOnCurvePoint(const Curve& c, int index);
 
 // The grid at this zoom, drawn by the scene and snapped to by the editor: major lines on a 1-2-5 sequence at least
@@ -168,5 +217,7 @@ struct ConstructionPatch {
     double localMu = 0;
 };
 std::optional<ConstructionPatch> constructionPatch(const Curve& c, double mu);
+// The parameter of de Boor's construction at mu in [0, 1] over a bspline's whole domain: t0 + mu (t1 - t0).
+double deBoorParameter(const Curve& c, double mu);
 
 }  // namespace splinelab

@@ -16,14 +16,18 @@ enum class Theme { Light, Dark };
 struct Layers {
     bool curve = true;          // the curves themselves
     bool points = true;         // knots (on the curve: filled discs) and control points (off it: hollow squares)
-    bool polygon = true;        // Bezier kinds: the control polygon, thin and dashed
-    bool construction = false;  // Bezier kinds: de Casteljau's construction at mu and the point P(mu)
+    bool polygon = true;        // Bezier kinds and bsplines: the control polygon, thin and dashed
+    bool construction = false;  // Bezier kinds: de Casteljau's construction at mu, bsplines de Boor's; the point at mu
     bool tangents = true;       // Hermite: gradient lines knot -+ gradient / 3, the handle (knot + gradient / 3) marked
     bool grid = true;           // grid lines, axes and numeric labels
+    bool labels = false;        // every point's name as the editor's points table spells it (P0, P1, ...) beside it
+    bool comb = false;          // the curvature comb: teeth along the normal, combScale x curvature long, and their envelope
+    bool badges = false;        // each joint's continuity as measure reports it ("C1", "C0 G1", ...) beside it
     bool operator==(const Layers&) const = default;
 };
 
-// Names as the command line spells them ("curve", "points", "polygon", "construction", "tangents", "grid");
+// Names as the command line spells them ("curve", "points", "polygon", "construction", "tangents", "grid", "labels",
+// "comb", "badges");
 // sets the layer and returns true, or returns false for an unknown name.
 bool setLayerByName(Layers& layers, std::string_view name, bool on);
 
@@ -35,8 +39,14 @@ struct SceneStyle {
     double tolerancePx = kDefaultPixelTolerance;   // flattening: the drawn curve is within this of the truth
     double mu = 0.5;                               // construction parameter in [0, 1] over the whole curve:
                                                    // a chain of k patches shows the patch holding mu * k
+    double combScale = 0;                          // world units^2: a comb tooth is combScale x |curvature| long
+                                                   // (world units); 0: defaultCombScale of the visible world
     Selection selection;                           // the editor's: drawn highlighted
     bool operator==(const SceneStyle&) const = default;
 };
+
+// The comb scale a view box suggests: (its shorter side / 8)^2, so that a circle of radius a quarter of that side has
+// teeth a sixteenth of it long.
+double defaultCombScale(const Box2& view);
 
 }  // namespace splinelab

@@ -1,5 +1,6 @@
-// A tiny stroke font for the grid's numbers (digits, '-', '.'): drawn with the renderer's own strokes, so
-// labels need no texture and look the same headless and in the window.
+// A tiny stroke font for the grid's numbers, the points' names and the joints' continuity (digits, '-', '.', '+',
+// 'e', 'P', 'C', 'G'): drawn with the renderer's own strokes, so labels need no texture and look the same headless
+// and in the window.
 #pragma once
 
 #include <string_view>
@@ -10,7 +11,7 @@
 namespace splinelab {
 
 // Polylines (pixels) of text whose top-left corner is at origin, glyphs heightPx tall. Characters other than
-// "0123456789-.+e" are skipped with a space's advance.
+// "0123456789-.+ePCG" are skipped with a space's advance.
 std::vector<std::vector<glm::dvec2>> strokeText(std::string_view text, glm::dvec2 origin, double heightPx);
 double strokeTextWidth(std::string_view text, double heightPx);
 

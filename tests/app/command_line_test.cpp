@@ -16,7 +16,7 @@ namespace {
 
 const char* kDoc = R"({"splinelab": 1, "curves": [{"kind": "bezier", "points": [[0, 0], [1, 2], [3, 0]]}]})";
 const std::string kHelpHint = " (see splinelab --help)";
-const std::string kLayers = "curve, points, polygon, construction, tangents, grid, ui";
+const std::string kLayers = "curve, points, polygon, construction, tangents, grid, labels, comb, badges, ui";
 
 class CommandLine : public ::testing::Test {
 protected:
@@ -102,10 +102,19 @@ TEST_F(CommandLine, UnknownOrEmptyLayersAreRefused) {
     };
     for (const auto& [list, message] : cases)
         expectRefused("render doc.json -o out.png --show " + shellQuote(list), "--show: " + message + kHelpHint);
-    for (const char* list : {"curve", "curve,points,polygon,construction,tangents,grid,ui", "ui", "grid,grid"}) {
+    for (const char* list : {"curve", "curve,points,polygon,construction,tangents,grid,ui", "ui", "grid,grid",
+                             "labels,comb,badges"}) {
         SCOPED_TRACE(list);
         EXPECT_EQ(run("render doc.json -o out.png --size 40x30 --show " + std::string(list)).status, 0);
     }
+}
+
+TEST_F(CommandLine, CombScaleMustBeAPositiveNumber) {
+    for (const char* scale : {"0", "-1", "inf", "nan", "1e400"})
+        expectRefused("render doc.json -o out.png --show comb --comb-scale " + std::string(scale),
+                      "--comb-scale: comb scale must be a finite number > 0, got " + std::string(scale) + kHelpHint);
+    expectRefused("render doc.json -o out.png --comb-scale x", "--comb-scale: comb scale must be a number, got x" + kHelpHint);
+    EXPECT_EQ(run("render doc.json -o out.png --size 40x30 --show curve,comb --comb-scale 0.5").status, 0);
 }
 
 TEST_F(CommandLine, ShowCurveAloneDrawsOnlyTheCurve) {

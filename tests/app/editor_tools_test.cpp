@@ -566,5 +566,44 @@ TEST(EditorTour, ClosingNamesEveryEditedStopAndEachChoiceDoesWhatItSays) {
     std::filesystem::remove_all(dir);
 }
 
+TEST(EditorLayers, LabelsAreOnForDocumentsOfUpToFiftyPoints) {
+    auto points = [](size_t n) {
+        std::vector<Point> p;
+        for (size_t i = 0; i < n; ++i) p.push_back(Point(10.0 * static_cast<double>(i), 100, 0));
+        return p;
+    };
+    Document doc;
+    doc.curves = {makeCurve(CurveKind::Hermite, points(30)), makeCurve(CurveKind::Bezier, points(20))};
+    EXPECT_TRUE(labelsShownByDefault(doc));
+    doc.curves[1].hidden = true;  // hidden points count: showing the curve must not crowd the canvas
+    doc.curves[1].points.push_back(Point(0, 0, 0));
+    EXPECT_FALSE(labelsShownByDefault(doc));
+    EXPECT_TRUE(labelsShownByDefault(Document{}));
+    // Opening a document applies the rule; so does the tour, stop by stop.
+    EditorState s = stateWith({makeCurve(CurveKind::Hermite, points(50))});
+    EXPECT_TRUE(s.style.layers.labels);
+    adoptDocument(s, doc, "");
+    EXPECT_FALSE(s.style.layers.labels);
+    TourStop small, big;
+    small.document.curves = {makeCurve(CurveKind::Hermite, points(3))};
+    big.document = doc;
+    startTour(s, {small, big});
+    EXPECT_TRUE(s.style.layers.labels);
+    goToTourStop(s, 1);
+    EXPECT_FALSE(s.style.layers.labels);
+    goToTourStop(s, 0);
+    EXPECT_TRUE(s.style.layers.labels);
+}
+
+TEST(EditorLayers, TheCombScaleFollowsTheDocumentsView) {
+    EditorState s = stateWith({hermite3()});  // view 0..kW x 0..kH
+    EXPECT_DOUBLE_EQ(s.style.combScale, defaultCombScale(effectiveView(s.doc)));
+    Document doc;
+    doc.view = Box2{{0, 0}, {16, 8}};
+    doc.curves = {hermite3()};
+    adoptDocument(s, doc, "");
+    EXPECT_DOUBLE_EQ(s.style.combScale, 1.0);  // (8 / 8)^2
+}
+
 }  // namespace
 }  // namespace splinelab

@@ -41,6 +41,7 @@ struct RenderArgs {
     std::optional<double> mu;         // also shows the construction unless --show says otherwise
     std::optional<ShownLayers> show;  // not given: the default layers
     Theme theme = Theme::Light;
+    std::optional<double> combScale;  // not given: defaultCombScale of the document's view
 };
 void addRenderOptions(CLI::App& cmd, RenderArgs& args);
 int runRender(const RenderArgs& args);

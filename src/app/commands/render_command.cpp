@@ -17,12 +17,12 @@ namespace splinelab {
 namespace {
 
 constexpr int kMaxImageSide = 16384;
-constexpr const char* kLayerList = "curve, points, polygon, construction, tangents, grid, ui";
+constexpr const char* kLayerList = "curve, points, polygon, construction, tangents, grid, labels, comb, badges, ui";
 
 // --show: a comma list of layer names, each of the scene's layers or "ui"; the layers not named are off.
 Parsed<ShownLayers> parseLayerList(const std::string& text) {
     ShownLayers shown;
-    shown.layers = Layers{false, false, false, false, false, false};
+    shown.layers = Layers{false, false, false, false, false, false, false, false, false};
     std::size_t start = 0;
     while (true) {
         const std::size_t comma = text.find(',', start);
@@ -45,13 +45,18 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& args) {
     addSizeOption(cmd, "--size", args.size, kMaxImageSide, "Image size WxH in pixels");
     cmd.add_option_function<double>(
            "--mu", [&args](double mu) { args.mu = mu; },
-           "Parameter in [0, 1] of de Casteljau's construction (shows it by default)")
+           "Parameter in [0, 1] of de Casteljau's (bspline: de Boor's) construction (shows it by default)")
         ->type_name("M")
         ->check(numberIn("mu", 0, 1));
     addParsedOption<ShownLayers>(cmd, "--show", args.show, parseLayerList,
                                  std::string("Comma list of layers among ") + kLayerList +
                                      " (default: curve,points,polygon,tangents,grid, plus construction when --mu is given)",
                                  "LAYERS");
+    cmd.add_option_function<double>(
+           "--comb-scale", [&args](double s) { args.combScale = s; },
+           "The comb layer's scale: a tooth is S x |curvature| world units long (default: (the view's shorter side / 8)^2)")
+        ->type_name("S")
+        ->check(positiveNumber("comb scale", "S > 0"));
     addChoiceOption<Theme>(
         cmd, "--theme", args.theme, {{"light", Theme::Light}, {"dark", Theme::Dark}},
         [](const std::string& text) { return "expected light or dark, got '" + text + "'"; }, "light (default) or dark",
@@ -78,6 +83,7 @@ int runRender(const RenderArgs& args) {
         return kExitBadInput;
     }
     const Document& doc = *loaded.document;
+    style.combScale = args.combScale ? *args.combScale : defaultCombScale(effectiveView(doc));
 
     std::string error;
     const std::unique_ptr<OffscreenContext> context = OffscreenContext::create(error);

@@ -421,6 +421,15 @@ void viewPanel(EditorState& s) {
     ImGui::Checkbox("tangents", &L.tangents);
     ImGui::SameLine();
     ImGui::Checkbox("grid", &L.grid);
+    ImGui::Checkbox("labels", &L.labels);
+    ImGui::SameLine();
+    ImGui::Checkbox("comb", &L.comb);
+    ImGui::SameLine();
+    ImGui::Checkbox("badges", &L.badges);
+    if (L.comb) {  // a tooth is scale x |curvature| long; a hundredth to a hundred times the document's default
+        const double a = defaultCombScale(effectiveView(s.doc)), lo = a / 100, hi = a * 100;
+        ImGui::SliderScalar("comb scale", ImGuiDataType_Double, &s.style.combScale, &lo, &hi, "%.3g", ImGuiSliderFlags_Logarithmic);
+    }
     const double tlo = 0.01, thi = 5;
     ImGui::SliderScalar("tolerance px", ImGuiDataType_Double, &s.style.tolerancePx, &tlo, &thi, "%.3f",
                         ImGuiSliderFlags_Logarithmic);

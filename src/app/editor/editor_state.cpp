@@ -786,7 +786,15 @@ void adoptDocument(EditorState& s, Document doc, std::string path) {
     s.savedId = s.history.currentId();
     clearSelection(s);
     s.style.selection.hovered.reset();
+    s.style.layers.labels = labelsShownByDefault(s.doc);
+    s.style.combScale = defaultCombScale(effectiveView(s.doc));
     fitView(s);
+}
+
+bool labelsShownByDefault(const Document& doc) {
+    size_t points = 0;
+    for (const Curve& c : doc.curves) points += c.points.size();
+    return points <= kLabelsByDefaultMaxPoints;
 }
 
 bool openDocument(EditorState& s, const std::string& path) {
@@ -867,6 +875,7 @@ void startTour(EditorState& s, std::vector<TourStop> stops) {
     s.tour = std::move(stops);
     s.tourIndex = -1;
     if (s.tour.empty()) return;
+    for (TourStop& t : s.tour) t.layers.labels = t.layers.labels || labelsShownByDefault(t.document);
     goToTourStop(s, 0);
 }
 
@@ -889,6 +898,7 @@ bool goToTourStop(EditorState& s, int index) {
     s.displayName = t.path.empty() ? t.sourceName : fileNameOf(t.path);
     s.style.layers = t.layers;
     s.style.mu = t.mu;
+    s.style.combScale = defaultCombScale(effectiveView(s.doc));
     clearSelection(s);
     s.style.selection.hovered.reset();
     fitView(s);

@@ -199,8 +199,13 @@ void advanceAnimation(EditorState& s, double seconds);        // mu while playin
 
 // Loads path; on failure the open document is untouched and the status shows the loader's message.
 bool openDocument(EditorState& s, const std::string& path);
-// Replaces the open document by an already loaded one (a new history).
+// Replaces the open document by an already loaded one (a new history). The labels layer is set by
+// labelsShownByDefault, the comb's scale to defaultCombScale of the document's view.
 void adoptDocument(EditorState& s, Document doc, std::string path);
+// Point names help while they do not crowd the canvas: on for documents of at most kLabelsByDefaultMaxPoints points
+// (every curve's, hidden ones included), off beyond.
+inline constexpr size_t kLabelsByDefaultMaxPoints = 50;
+bool labelsShownByDefault(const Document& doc);
 bool saveDocument(EditorState& s);                             // to s.path; refused when there is none
 bool saveDocumentAs(EditorState& s, const std::string& path);  // then s.path = path
 bool exportTo(EditorState& s, const std::string& path, ExportFormat format);  // as `splinelab export` writes it
@@ -209,7 +214,8 @@ bool exportTo(EditorState& s, const std::string& path, ExportFormat format);  //
 // [SECTION] The lecture tour
 // ---------------------------------------------------------------------------------------------------------
 
-// Opens the tour (stops as given); the first stop becomes the open document.
+// Opens the tour (stops as given; each stop's labels layer on when its show list names it or labelsShownByDefault);
+// the first stop becomes the open document.
 void startTour(EditorState& s, std::vector<TourStop> stops);
 // Shows stop i (clamped); the current stop keeps its edits and history for when the user comes back.
 bool goToTourStop(EditorState& s, int index);

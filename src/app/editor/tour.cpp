@@ -6,18 +6,11 @@
 namespace splinelab {
 
 bool layersFromList(std::string_view list, Layers& layers) {
-    Layers l{false, false, false, false, false, false};
+    Layers l{false, false, false, false, false, false, false, false, false};
     size_t start = 0;
     while (start <= list.size()) {
         const size_t comma = std::min(list.find(',', start), list.size());
-        const std::string_view name = list.substr(start, comma - start);
-        if (name == "curve") l.curve = true;
-        else if (name == "points") l.points = true;
-        else if (name == "polygon") l.polygon = true;
-        else if (name == "construction") l.construction = true;
-        else if (name == "tangents") l.tangents = true;
-        else if (name == "grid") l.grid = true;
-        else return false;
+        if (!setLayerByName(l, list.substr(start, comma - start), true)) return false;
         start = comma + 1;
     }
     layers = l;
@@ -41,7 +34,7 @@ TourResult parseTour(std::string_view text, const BundledLookup& lookup) {
         stop.title = s.value("title", stop.sourceName);
         stop.text = s.value("text", "");
         if (s.contains("show") && (!s["show"].is_string() || !layersFromList(s["show"].get<std::string>(), stop.layers)))
-            return {{}, place + ".show: expected a comma list of curve, points, polygon, construction, tangents, grid"};
+            return {{}, place + ".show: expected a comma list of curve, points, polygon, construction, tangents, grid, labels, comb, badges"};
         if (s.contains("mu")) {
             if (!s["mu"].is_number() || !(s["mu"].get<double>() >= 0 && s["mu"].get<double>() <= 1))
                 return {{}, place + ".mu: expected a number in [0, 1]"};
