@@ -344,13 +344,36 @@ std::vector<TextLabel> continuityBadges(std::span<const Curve> curves, const Vie
     return out;
 }
 
+namespace {
+
+// The comb's samples of a curve: enough teeth to read a single Bezier's comb, fewer per patch on long chains.
+std::vector<CurvatureSample> combSamples(const Curve& c) {
+    const PiecedCurve pc = piecedCurve(c);
+    if (pc.count == 0) return {};
+    const int perPiece = static_cast<int>(std::clamp<size_t>(128 / pc.count, 8, 48));
+    return curvatureCombSamples(pc, perPiece, kMaxCombTeeth);
+}
+
+}  // namespace
+
+double defaultCombScale(std::span<const Curve> curves, const Box2& view) {
+    const double side = std::min(view.max.x - view.min.x, view.max.y - view.min.y);
+    if (!(side > 0) || !std::isfinite(side)) return 1.0;
+    std::vector<double> k;
+    for (const Curve& c : curves)
+        if (!c.hidden)
+            for (const CurvatureSample& s : combSamples(c)) k.push_back(std::abs(s.curvature));
+    const double straight = (side / 8) * (side / 8);
+    if (k.empty()) return straight;
+    const auto q = k.begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(k.size() - 1));
+    std::nth_element(k.begin(), q, k.end());
+    const double scale = side / 10 / *q;
+    return *q > 1e-12 / side && std::isfinite(scale) ? scale : straight;
+}
+
 std::vector<CombTooth> curvatureComb(const Curve& c, const ViewTransform& view, double scale) {
     std::vector<CombTooth> out;
-    const PiecedCurve pc = piecedCurve(c);
-    if (pc.count == 0) return out;
-    // Enough teeth to read a single Bezier's comb, fewer per patch on long chains.
-    const int perPiece = static_cast<int>(std::clamp<size_t>(128 / pc.count, 8, 48));
-    for (const CurvatureSample& s : curvatureCombSamples(pc, perPiece, kMaxCombTeeth)) {
+    for (const CurvatureSample& s : combSamples(c)) {
         // Outwards: against the left normal where the curve turns left (positive curvature), along it otherwise.
         const Point tip = s.point - (scale * s.curvature) * s.normal;
         out.push_back({view.worldToPixel(s.point), view.worldToPixel(tip), s.run});
@@ -539,7 +562,7 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         }
 
     if (L.comb) {
-        const double scale = style.combScale > 0 ? style.combScale : defaultCombScale(view.visibleWorld());
+        const double scale = style.combScale > 0 ? style.combScale : defaultCombScale(curves, view.visibleWorld());
         for (int i = 0; i < count; ++i) {
             if (!visible(i)) continue;
             const std::vector<CombTooth> teeth = curvatureComb(curves[i], view, scale);

@@ -190,6 +190,10 @@ struct CombTooth {
 };
 inline constexpr size_t kMaxCombTeeth = 4096;  // per curve
 std::vector<CombTooth> curvatureComb(const Curve& c, const ViewTransform& view, double scale);
+// The comb scale that suits these curves in this view: the one at which a tooth at the 90th percentile of |curvature|
+// over the shown curves' comb samples is a tenth of the view's shorter side (so a sharp tip does not shrink the rest
+// of the comb to nothing); (side / 8)^2 when the curves are straight.
+double defaultCombScale(std::span<const Curve> curves, const Box2& view);
 
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] What the editor picks and drags (world units)

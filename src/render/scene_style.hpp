@@ -40,13 +40,10 @@ struct SceneStyle {
     double mu = 0.5;                               // construction parameter in [0, 1] over the whole curve:
                                                    // a chain of k patches shows the patch holding mu * k
     double combScale = 0;                          // world units^2: a comb tooth is combScale x |curvature| long
-                                                   // (world units); 0: defaultCombScale of the visible world
+                                                   // (world units); 0: defaultCombScale (scene_geometry.hpp) of
+                                                   // the visible world
     Selection selection;                           // the editor's: drawn highlighted
     bool operator==(const SceneStyle&) const = default;
 };
-
-// The comb scale a view box suggests: (its shorter side / 8)^2, so that a circle of radius a quarter of that side has
-// teeth a sixteenth of it long.
-double defaultCombScale(const Box2& view);
 
 }  // namespace splinelab

@@ -11,6 +11,7 @@
 #include "editor/curve_edits.hpp"
 #include "editor/editor_state.hpp"
 #include "editor_test_support.hpp"
+#include "render/scene_geometry.hpp"
 
 namespace splinelab {
 namespace {
@@ -595,14 +596,14 @@ TEST(EditorLayers, LabelsAreOnForDocumentsOfUpToFiftyPoints) {
     EXPECT_TRUE(s.style.layers.labels);
 }
 
-TEST(EditorLayers, TheCombScaleFollowsTheDocumentsView) {
+TEST(EditorLayers, TheCombScaleFollowsTheDocument) {
     EditorState s = stateWith({hermite3()});  // view 0..kW x 0..kH
-    EXPECT_DOUBLE_EQ(s.style.combScale, defaultCombScale(effectiveView(s.doc)));
+    EXPECT_DOUBLE_EQ(s.style.combScale, defaultCombScale(s.doc.curves, effectiveView(s.doc)));
     Document doc;
     doc.view = Box2{{0, 0}, {16, 8}};
-    doc.curves = {hermite3()};
+    doc.curves = {makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(16, 0, 0)})};
     adoptDocument(s, doc, "");
-    EXPECT_DOUBLE_EQ(s.style.combScale, 1.0);  // (8 / 8)^2
+    EXPECT_DOUBLE_EQ(s.style.combScale, 1.0);  // straight: (8 / 8)^2
 }
 
 }  // namespace

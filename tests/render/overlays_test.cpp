@@ -130,6 +130,24 @@ TEST(CurvatureComb, ANurbsCircleHasEqualTeethPointingAwayFromItsCentre) {
     }
 }
 
+TEST(CurvatureComb, TheDefaultScaleMakesTheTypicalToothATenthOfTheView) {
+    // Every sample of a circle of radius R has curvature 1 / R: a tooth of side / 10 needs the scale side R / 10.
+    const double R = 3, w = std::sqrt(0.5);
+    Curve c = curve(CurveKind::BSpline, {{R, 0, 0}, {R, R, 0}, {0, R, 0}, {-R, R, 0}, {-R, 0, 0}, {-R, -R, 0},
+                                         {0, -R, 0}, {R, -R, 0}, {R, 0, 0}});
+    c.degree = 2;
+    c.knots = {0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4};
+    c.weights = {1, w, 1, w, 1, w, 1, w, 1};
+    std::vector<Curve> curves{c};
+    const Box2 view{{-5, -4}, {5, 4}};
+    EXPECT_NEAR(defaultCombScale(curves, view), 8 * R / 10, 1e-12);
+    // A straight line beside it, with as many samples of curvature 0: the 90th percentile is still the circle's.
+    curves.push_back(curve(CurveKind::BezierSpline, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}}));
+    EXPECT_NEAR(defaultCombScale(curves, view), 8 * R / 10, 1e-12);
+    // Only straight curves: (side / 8)^2.
+    EXPECT_DOUBLE_EQ(defaultCombScale(std::span<const Curve>(curves).subspan(1), view), 1.0);
+}
+
 TEST(CurvatureComb, AStraightCurveHasTeethOfNoLengthAndAnSCurveFlipsSides) {
     const ViewTransform view = ViewTransform::fit({{-1, -1}, {4, 4}}, {500, 500});
     for (const CombTooth& t : curvatureComb(curve(CurveKind::Bezier, {{0, 0, 0}, {1, 1, 0}, {3, 3, 0}}), view, 5))

@@ -54,7 +54,8 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& args) {
                                  "LAYERS");
     cmd.add_option_function<double>(
            "--comb-scale", [&args](double s) { args.combScale = s; },
-           "The comb layer's scale: a tooth is S x |curvature| world units long (default: (the view's shorter side / 8)^2)")
+           "The comb layer's scale: a tooth is S x |curvature| world units long (default: a tooth at the 90th percentile "
+           "of |curvature| is a tenth of the view's shorter side)")
         ->type_name("S")
         ->check(positiveNumber("comb scale", "S > 0"));
     addChoiceOption<Theme>(
@@ -83,7 +84,7 @@ int runRender(const RenderArgs& args) {
         return kExitBadInput;
     }
     const Document& doc = *loaded.document;
-    style.combScale = args.combScale ? *args.combScale : defaultCombScale(effectiveView(doc));
+    style.combScale = args.combScale ? *args.combScale : defaultCombScale(doc.curves, effectiveView(doc));
 
     std::string error;
     const std::unique_ptr<OffscreenContext> context = OffscreenContext::create(error);

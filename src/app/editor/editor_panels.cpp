@@ -426,8 +426,9 @@ void viewPanel(EditorState& s) {
     ImGui::Checkbox("comb", &L.comb);
     ImGui::SameLine();
     ImGui::Checkbox("badges", &L.badges);
-    if (L.comb) {  // a tooth is scale x |curvature| long; a hundredth to a hundred times the document's default
-        const double a = defaultCombScale(effectiveView(s.doc)), lo = a / 100, hi = a * 100;
+    if (L.comb) {  // a tooth is scale x |curvature| long: from a radius of curvature of 10^-5 to 10 views, a tenth of it
+        const Box2 v = effectiveView(s.doc);
+        const double side2 = std::pow(std::min(v.max.x - v.min.x, v.max.y - v.min.y), 2), lo = side2 * 1e-6, hi = side2 * 10;
         ImGui::SliderScalar("comb scale", ImGuiDataType_Double, &s.style.combScale, &lo, &hi, "%.3g", ImGuiSliderFlags_Logarithmic);
     }
     const double tlo = 0.01, thi = 5;

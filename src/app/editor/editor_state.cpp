@@ -787,7 +787,7 @@ void adoptDocument(EditorState& s, Document doc, std::string path) {
     clearSelection(s);
     s.style.selection.hovered.reset();
     s.style.layers.labels = labelsShownByDefault(s.doc);
-    s.style.combScale = defaultCombScale(effectiveView(s.doc));
+    s.style.combScale = defaultCombScale(s.doc.curves, effectiveView(s.doc));
     fitView(s);
 }
 
@@ -898,7 +898,7 @@ bool goToTourStop(EditorState& s, int index) {
     s.displayName = t.path.empty() ? t.sourceName : fileNameOf(t.path);
     s.style.layers = t.layers;
     s.style.mu = t.mu;
-    s.style.combScale = defaultCombScale(effectiveView(s.doc));
+    s.style.combScale = defaultCombScale(s.doc.curves, effectiveView(s.doc));
     clearSelection(s);
     s.style.selection.hovered.reset();
     fitView(s);

@@ -200,7 +200,8 @@ void advanceAnimation(EditorState& s, double seconds);        // mu while playin
 // Loads path; on failure the open document is untouched and the status shows the loader's message.
 bool openDocument(EditorState& s, const std::string& path);
 // Replaces the open document by an already loaded one (a new history). The labels layer is set by
-// labelsShownByDefault, the comb's scale to defaultCombScale of the document's view.
+// labelsShownByDefault, the comb's scale to defaultCombScale of its curves
+// in its view.
 void adoptDocument(EditorState& s, Document doc, std::string path);
 // Point names help while they do not crowd the canvas: on for documents of at most kLabelsByDefaultMaxPoints points
 // (every curve's, hidden ones included), off beyond.
