@@ -254,8 +254,9 @@ glm::dvec2 labelDirection(const Curve& c, int index, const ViewTransform& view) 
 
 namespace {
 
-bool inImage(const ViewTransform& view, glm::dvec2 q, double margin) {
-    return q.x >= -margin && q.y >= -margin && q.x <= view.size.x + margin && q.y <= view.size.y + margin;
+// In the world rectangle the view shows (the image, or the canvas within it).
+bool inView(const Box2& shown, const Point& p) {
+    return p.x >= shown.min.x && p.y >= shown.min.y && p.x <= shown.max.x && p.y <= shown.max.y;
 }
 
 // Clear of a point's marker and of the selection ring drawn around it (radius r + 4, 2 px wide), with a gap.
@@ -265,13 +266,14 @@ double overlayClearance(const SceneStyle& style) { return style.pointRadiusPx + 
 
 std::vector<TextLabel> pointLabels(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style) {
     std::vector<TextLabel> out;
+    const Box2 shown = view.visibleWorld();
     const double h = kOverlayTextPx;
     for (int i = 0; i < static_cast<int>(curves.size()); ++i) {
         const Curve& c = curves[static_cast<size_t>(i)];
         if (c.hidden || curveProblem(c)) continue;
         for (int k = 0; k < static_cast<int>(c.points.size()); ++k) {
+            if (!inView(shown, c.points[static_cast<size_t>(k)])) continue;
             const glm::dvec2 q = view.worldToPixel(c.points[static_cast<size_t>(k)]);
-            if (!inImage(view, q, 0)) continue;
             if (out.size() >= kMaxOverlayTexts) return out;
             TextLabel l;
             l.text = "P" + std::to_string(k);
@@ -312,6 +314,7 @@ std::optional<int> pointAtJoint(const Curve& c, double t, const ViewTransform& v
 
 std::vector<TextLabel> continuityBadges(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style) {
     std::vector<TextLabel> out;
+    const Box2 shown = view.visibleWorld();
     const double h = kOverlayTextPx;
     for (int i = 0; i < static_cast<int>(curves.size()); ++i) {
         const Curve& c = curves[static_cast<size_t>(i)];
@@ -319,8 +322,8 @@ std::vector<TextLabel> continuityBadges(std::span<const Curve> curves, const Vie
         const std::vector<JointContinuity> joints = curveJointContinuity(piecedCurve(c));
         for (size_t k = 0; k < joints.size(); ++k) {
             const JointContinuity& j = joints[k];
+            if (!inView(shown, j.point)) continue;
             const glm::dvec2 q = view.worldToPixel(j.point);
-            if (!inImage(view, q, 0)) continue;
             if (out.size() >= kMaxOverlayTexts) return out;
             // The normal on screen (y down) of the curve's direction there; any side when it has none.
             const Point d = curveDeriv(c, j.t);

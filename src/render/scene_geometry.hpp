@@ -168,7 +168,7 @@ glm::dvec2 placeBeside(glm::dvec2 anchor, glm::dvec2 dir, glm::dvec2 size, doubl
 // (the bisector of the outside angle), perpendicular to them (upwards) when they are in line, up-right when alone.
 glm::dvec2 labelDirection(const Curve& c, int index, const ViewTransform& view);
 
-// The labels layer: "P<i>" (the editor's name of points[i]) beside each shown point in the image, clear of its
+// The labels layer: "P<i>" (the editor's name of points[i]) beside each shown point in view, clear of its
 // marker and of the selection ring around it (radius pointRadiusPx + 4, 2 px wide). At most kMaxOverlayTexts.
 inline constexpr size_t kMaxOverlayTexts = 4000;
 std::vector<TextLabel> pointLabels(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style);
@@ -176,7 +176,7 @@ std::vector<TextLabel> pointLabels(std::span<const Curve> curves, const ViewTran
 // A joint's continuity as a badge: its parametric class, and the geometric one when it differs: "C2", "C1",
 // "C0 G1", "C1 G2", "C1 G0" (a stationary joint); "C-1" when even the positions differ.
 std::string continuityBadgeText(const JointContinuity& j);
-// The badges layer: for each shown curve, every joint of curveJointContinuity (measure's, one home) in the image,
+// The badges layer: for each shown curve, every joint of curveJointContinuity (measure's, one home) in view,
 // its text beside it along the curve's normal there, clear of the point's marker, on the side away from its label
 // when the joint is a labelled point.
 std::vector<TextLabel> continuityBadges(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style);
