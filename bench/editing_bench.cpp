@@ -138,7 +138,7 @@ void BM_DragFrame(benchmark::State& st) {
         return;
     }
     Fixture& f = fixture(static_cast<Kind>(st.range(0)), static_cast<int>(st.range(1)));
-    setView(f, kZoomed);
+    setView(f, static_cast<ViewKind>(st.range(2)));
     EditorState& s = f.state;
     std::string error;
     std::unique_ptr<Renderer> renderer = Renderer::create(error);
@@ -220,7 +220,10 @@ void BM_PickScan(benchmark::State& st) {
     st.counters["points"] = f.points;
 }
 
-// pickCurve, a click off the points (select a curve, double-click to insert): at the same pixels as Pick.
+// A click off the points (select a curve, double-click to insert), at the same pixels as Pick: the editor's
+// PointIndex::pickCurve (chunks whose bounds reach the pixel) and, as PickCurveSearch, pickCurve's search of every
+// patch, which it must agree with (PointIndex tests).
+template <bool kIndexed>
 void BM_PickCurve(benchmark::State& st) {
     Fixture& f = fixture(static_cast<Kind>(st.range(0)), static_cast<int>(st.range(1)));
     setView(f, static_cast<ViewKind>(st.range(2)));
@@ -228,7 +231,9 @@ void BM_PickCurve(benchmark::State& st) {
     const std::vector<glm::dvec2> pixels = pickPixels(s);
     size_t k = 0, hits = 0;
     for (auto _ : st) {
-        const auto r = pickCurve(s.doc.curves, s.view, pixels[k++ & 1023], s.pick.radiusPx, 0);
+        const glm::dvec2 at = pixels[k++ & 1023];
+        const auto r = kIndexed ? s.pickIndex.pickCurve(s.doc.curves, s.view, at, s.pick.radiusPx, 0)
+                                : pickCurve(s.doc.curves, s.view, at, s.pick.radiusPx, 0);
         hits += r.has_value();
         benchmark::DoNotOptimize(r);
     }
@@ -252,11 +257,14 @@ void registerAll() {
                 ->Args({d.kind, d.points, v})->Unit(benchmark::kMicrosecond);
             benchmark::RegisterBenchmark(("Pick/" + std::string(name) + "/" + view).c_str(), BM_Pick)
                 ->Args({d.kind, d.points, v})->Unit(benchmark::kMicrosecond);
-            benchmark::RegisterBenchmark(("PickCurve/" + std::string(name) + "/" + view).c_str(), BM_PickCurve)
+            benchmark::RegisterBenchmark(("PickCurve/" + std::string(name) + "/" + view).c_str(), BM_PickCurve<true>)
                 ->Args({d.kind, d.points, v})->Unit(benchmark::kMicrosecond);
+            benchmark::RegisterBenchmark(("PickCurveSearch/" + std::string(name) + "/" + view).c_str(), BM_PickCurve<false>)
+                ->Args({d.kind, d.points, v})->Unit(benchmark::kMicrosecond);
+            // A fitted frame draws every point of the document: its markers at one per pixel (kMarkerDetailLimit).
+            benchmark::RegisterBenchmark(("DragFrame/" + std::string(name) + "/" + view).c_str(), BM_DragFrame)
+                ->Args({d.kind, d.points, v})->Unit(benchmark::kMicrosecond)->MinTime(0.5);
         }
-        benchmark::RegisterBenchmark(("DragFrame/" + std::string(name) + "/zoomed").c_str(), BM_DragFrame)
-            ->Args({d.kind, d.points})->Unit(benchmark::kMicrosecond)->MinTime(0.5);
         benchmark::RegisterBenchmark(("PickScan/" + std::string(name) + "/zoomed").c_str(), BM_PickScan)
             ->Args({d.kind, d.points})->Unit(benchmark::kMicrosecond)->MinTime(0.2);
     }

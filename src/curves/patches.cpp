@@ -95,6 +95,30 @@ size_t patchCount(const Curve& c) {
     return 0;
 }
 
+std::vector<PatchRange> patchesTouchedBy(const Curve& c, size_t first, size_t last) {
+    const auto count = static_cast<long long>(patchCount(c));
+    if (count == 0 || first > last) return {};
+    long long lo = 0, hi = count - 1;  // inclusive, possibly beyond [0, count) on a closed curve
+    const auto f = static_cast<long long>(first), l = static_cast<long long>(last);
+    if (c.kind == CurveKind::Hermite) {
+        lo = f - 2;
+        hi = l + 1;
+    } else if (c.kind == CurveKind::BezierSpline) {
+        lo = f == 0 ? 0 : (f - 1) / 3;  // point 3j belongs to patches j - 1 and j
+        hi = l / 3;
+    }
+    if (c.kind == CurveKind::Hermite && c.closed) {
+        if (hi - lo + 1 >= count) return {{0, static_cast<size_t>(count)}};  // round the whole loop
+        const long long a = ((lo % count) + count) % count, b = ((hi % count) + count) % count;
+        if (a <= b) return {{static_cast<size_t>(a), static_cast<size_t>(b) + 1}};
+        return {{0, static_cast<size_t>(b) + 1}, {static_cast<size_t>(a), static_cast<size_t>(count)}};
+    }
+    lo = std::max(lo, 0LL);
+    hi = std::min(hi, count - 1);
+    if (lo > hi) return {};
+    return {{static_cast<size_t>(lo), static_cast<size_t>(hi) + 1}};
+}
+
 PatchAt unitPatchAt(double t, size_t count) {
     const double end = static_cast<double>(count);
     t = t >= 0.0 ? std::min(t, end) : 0.0;  // NaN fails t >= 0

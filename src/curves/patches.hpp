@@ -77,6 +77,17 @@ private:
     std::vector<BezierPiece> pieces_;  // kinds with a global form only
 };
 
+// Patches [first, last) of a curve.
+struct PatchRange {
+    size_t first = 0, last = 0;
+    bool operator==(const PatchRange&) const = default;
+};
+// The patches whose control points change when points [first, last] of a valid curve move: a hermite knot's own
+// two patches and its neighbours' (their central-difference gradients use it), patches i-2 .. i+1, wrapping round
+// a closed curve; a bezier-spline point's patch (a joint both of its own); every patch of the other kinds (one
+// global form). At most two ranges, ascending; empty when the curve has no patches.
+std::vector<PatchRange> patchesTouchedBy(const Curve& c, size_t first, size_t last);
+
 // A hermite curve's knot handles: hermiteHandle(knot, its resolved gradient), the outgoing one (the incoming one is
 // hermiteHandle(knot, -gradient)). knotHandle is O(1) (knot < points.size()); knotHandles is every knot's, empty
 // unless the curve is a hermite.

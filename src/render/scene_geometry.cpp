@@ -145,12 +145,19 @@ std::size_t spanSize(PointPart part, const PointSpan& sp, std::span<const Curve>
 PointPieces::PointPieces(const PointBatch& batch, std::span<const Curve> curves, const ViewTransform& view)
     : batch_(batch), curves_(curves), view_(view) {
     for (const PointSpan& sp : batch.spans) size_ += spanSize(batch.part, sp, curves);
+    if (!batch.strokes() && size_ > kMarkerDetailLimit) {
+        thin_ = true;
+        cellMargin_ = static_cast<int>(std::ceil(batch.pointRadiusPx)) + 1;
+        cells_ = view.size + glm::ivec2(2 * cellMargin_);
+        taken_.assign((static_cast<std::size_t>(cells_.x) * static_cast<std::size_t>(cells_.y) + 63) / 64, 0);
+    }
 }
 
 void PointPieces::restart() {
     span_ = 0;
     next_ = 0;
     s_ = 0;
+    if (thin_) std::fill(taken_.begin(), taken_.end(), 0);
 }
 
 bool PointPieces::advance() {
@@ -202,14 +209,31 @@ std::size_t PointPieces::next(std::vector<Marker>& out, std::size_t max) {
         const Curve& c = curves_[static_cast<size_t>(sp.curve)];
         const Rgba colour = pal.curveColour(sp.curve);
         const int count = sp.last - sp.first;
-        for (; next_ < count && made < max; ++next_, ++made) {
+        // At the level of detail, whether the marker centred at q is drawn: its cell's first.
+        auto firstInCell = [&](glm::dvec2 q) {
+            if (!thin_) return true;
+            const double cx = std::floor(q.x) + cellMargin_, cy = std::floor(q.y) + cellMargin_;
+            if (!(cx >= 0 && cy >= 0 && cx < cells_.x && cy < cells_.y)) return false;  // wholly outside the image
+            const std::size_t cell = static_cast<std::size_t>(cy) * static_cast<std::size_t>(cells_.x) +
+                                     static_cast<std::size_t>(cx);
+            const std::uint64_t bit = std::uint64_t(1) << (cell % 64);
+            if (taken_[cell / 64] & bit) return false;
+            taken_[cell / 64] |= bit;
+            return true;
+        };
+        for (; next_ < count && made < max; ++next_) {
             const int k = sp.first + next_;
             if (batch_.part == PointPart::GradientEnds) {
-                out.push_back({glm::vec2(view_.worldToPixel(knotHandle(c, static_cast<size_t>(k)))), r - 0.5f, MarkerShape::Diamond, pal.handle,
-                               pal.background, 1});
+                const glm::dvec2 h = view_.worldToPixel(knotHandle(c, static_cast<size_t>(k)));
+                if (!firstInCell(h)) continue;
+                out.push_back({glm::vec2(h), r - 0.5f, MarkerShape::Diamond, pal.handle, pal.background, 1});
+                ++made;
                 continue;
             }
-            const glm::vec2 q(view_.worldToPixel(c.points[static_cast<size_t>(k)]));
+            const glm::dvec2 qd = view_.worldToPixel(c.points[static_cast<size_t>(k)]);
+            if (!firstInCell(qd)) continue;
+            ++made;
+            const glm::vec2 q(qd);
             if (isOnCurvePoint(c, k))
                 out.push_back({q, r, MarkerShape::Disc, colour, pal.background, 1.5f});
             else

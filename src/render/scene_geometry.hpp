@@ -3,6 +3,8 @@
 // tests and the editor's picking read the same positions.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -122,12 +124,21 @@ struct PixelPolyline {
 PixelPolyline flattenToPixels(const Curve& c, const ViewTransform& view, double tolPx);  // empty if invalid
 std::vector<StrokeSegment> strokeSegments(std::span<const glm::dvec2> polyline);       // with running lengths
 
+// A marker batch of more than this many points is drawn at a level of detail: one marker per pixel cell (the
+// first one whose centre falls in it), and none whose centre is farther outside the image than a marker's
+// radius. A fitted view of 10^6 points then draws a few thousand markers instead of 2,000,000; the picture
+// changes only where markers overlap to within a pixel. Smaller batches, and every golden image, draw them all.
+inline constexpr std::size_t kMarkerDetailLimit = 20000;
+
 // A PointBatch's primitives a piece at a time, in the batch's order; the curves and view must be those it was
 // built for (valid curves). Restart to go through it again (strokes are drawn in two passes).
 class PointPieces {
 public:
     PointPieces(const PointBatch& batch, std::span<const Curve> curves, const ViewTransform& view);
-    std::size_t size() const { return size_; }  // primitives in all pieces together
+    // Primitives in all pieces together: exactly what next gives, except that a marker batch over
+    // kMarkerDetailLimit gives at most this many (one per pixel cell).
+    std::size_t size() const { return size_; }
+    bool thinned() const { return thin_; }  // markers at one per pixel cell (kMarkerDetailLimit)
     // Appends up to max of the next primitives to out (segments for the stroke parts, markers for the others);
     // returns how many it appended: 0 once everything was given.
     std::size_t next(std::vector<StrokeSegment>& out, std::size_t max);
@@ -143,6 +154,10 @@ private:
     std::size_t span_ = 0;
     int next_ = 0;     // the next point of spans[span_] to emit
     double s_ = 0;     // a polygon's running length so far in this span
+    bool thin_ = false;                   // markers: one per pixel cell
+    int cellMargin_ = 0;                  // cells kept beyond each side of the image (a marker's radius)
+    glm::ivec2 cells_{0, 0};              // the image and its margins, in pixel cells
+    std::vector<std::uint64_t> taken_;    // a bit per cell: a marker's centre fell in it
 };
 
 // ---------------------------------------------------------------------------------------------------------

@@ -28,8 +28,6 @@ int patchCountOf(const Curve& c) {
     return c.kind == CurveKind::BezierSpline || c.kind == CurveKind::Hermite ? static_cast<int>(patchCount(c)) : 1;
 }
 
-int floorDiv3(int v) { return v >= 0 ? v / 3 : -((-v + 2) / 3); }
-
 }  // namespace
 
 bool boundsInView(glm::dvec2 lo, glm::dvec2 hi, const ViewTransform& view, double marginPx) {
@@ -114,20 +112,9 @@ void StrokeCache::markPoints(CurveStrokes& cs, const Curve& c, int first, int la
         cs.touched.push_back(0);
         return;
     }
-    int lo, hi;
-    if (c.kind == CurveKind::Hermite) {
-        lo = first - 2;  // the knot's own patches, and those of its neighbours' central differences
-        hi = last + 1;
-    } else {
-        lo = floorDiv3(first - 1);  // a joint belongs to the patches on both sides
-        hi = last / 3;
-    }
     std::vector<int> patches;
-    if (c.kind == CurveKind::Hermite && c.closed && hi - lo + 1 < cs.patches) {
-        for (int p = lo; p <= hi; ++p) patches.push_back((p % cs.patches + cs.patches) % cs.patches);
-    } else {
-        for (int p = std::max(lo, 0); p <= std::min(hi, cs.patches - 1); ++p) patches.push_back(p);
-    }
+    for (const PatchRange& r : patchesTouchedBy(c, static_cast<size_t>(first), static_cast<size_t>(last)))
+        for (size_t p = r.first; p < r.last; ++p) patches.push_back(static_cast<int>(p));
     for (int p : patches) {
         StrokeChunk& k = cs.chunks[static_cast<std::size_t>(p / kPatchesPerChunk)];
         k.boundsStale = true;

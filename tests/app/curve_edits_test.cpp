@@ -317,3 +317,69 @@ TEST(PointPosition, HandleIsKnotPlusGradientOverThree) {
 
 }  // namespace
 }  // namespace splinelab
+
+namespace splinelab {
+namespace {
+
+// Boehm's insertion keeps the curve and its parameter: the new curve at t is the old one at t, everywhere.
+TEST(InsertPoint, BSplineInsertsAKnotAndKeepsTheCurve) {
+    for (bool rational : {false, true}) {
+        Curve c = test::makeCurve(CurveKind::BSpline, {Point(0, 0, 0), Point(1, 3, 0), Point(4, 3, 0), Point(6, -1, 0),
+                                                       Point(8, 2, 0), Point(9, 0, 0)});
+        if (rational) c.weights = {1, 2, 0.5, 1, 3, 1};
+        const Domain d = curveDomain(c);
+        const double t = d.t0 + 0.37 * (d.t1 - d.t0);
+        const CurveEditResult r = insertPointAt(c, t, std::nullopt);
+        ASSERT_TRUE(r.curve) << r.message;
+        EXPECT_EQ(r.curve->points.size(), c.points.size() + 1);
+        EXPECT_EQ(r.curve->knots.size(), c.points.size() + 1 + static_cast<size_t>(c.degree) + 1);
+        for (int k = 0; k <= 200; ++k) {
+            const double u = d.t0 + (d.t1 - d.t0) * k / 200.0;
+            EXPECT_LT(glm::length(glm::dvec3(curveEval(*r.curve, u) - curveEval(c, u))), 1e-12) << u;
+        }
+        EXPECT_NE(r.message.find("the same curve"), std::string::npos);
+    }
+    Curve closed = test::makeCurve(CurveKind::BSpline, {Point(0, 0, 0), Point(4, 0, 0), Point(4, 4, 0), Point(0, 4, 0)});
+    closed.closed = true;
+    EXPECT_FALSE(insertPointAt(closed, 1.5, std::nullopt).curve);
+}
+
+// An interpolating spline gets a knot at the curve's point under the click, and still passes through every knot.
+TEST(InsertPoint, NaturalCubicAndCatmullRomGetAKnotOnTheCurve) {
+    for (CurveKind kind : {CurveKind::NaturalCubic, CurveKind::CatmullRom})
+        for (bool closed : {false, true}) {
+            Curve c = test::makeCurve(kind, {Point(0, 0, 0), Point(2, 3, 0), Point(5, 1, 0), Point(7, 4, 0)});
+            c.closed = closed;
+            const double t = closed ? 3.4 : 1.25;
+            const Point at = curveEval(c, t);
+            const CurveEditResult r = insertPointAt(c, t, std::nullopt);
+            ASSERT_TRUE(r.curve) << r.message;
+            ASSERT_EQ(r.curve->points.size(), 5u);
+            EXPECT_EQ(r.curve->points[static_cast<size_t>(r.newIndex)], at);
+            for (size_t j = 0; j < 5; ++j)
+                EXPECT_LT(glm::length(glm::dvec3(curveEval(*r.curve, static_cast<double>(j)) - r.curve->points[j])), 1e-12);
+            EXPECT_FALSE(insertPointAt(c, 2.0, std::nullopt).curve);  // a knot is there
+        }
+}
+
+TEST(AppendPoint, NewFamiliesTakeAPointAtTheEnd) {
+    for (CurveKind kind : {CurveKind::BSpline, CurveKind::NaturalCubic, CurveKind::CatmullRom}) {
+        Curve c = test::makeCurve(kind, {Point(0, 0, 0), Point(2, 3, 0), Point(5, 1, 0), Point(7, 4, 0)});
+        if (kind == CurveKind::BSpline) c.weights = {1, 1, 2, 1};
+        const CurveEditResult r = appendPoint(c, Point(9, 9, 0));
+        ASSERT_TRUE(r.curve) << r.message;
+        EXPECT_EQ(r.curve->points.back(), Point(9, 9, 0));
+        if (kind == CurveKind::BSpline) {
+            EXPECT_EQ(r.curve->weights.size(), 5u);
+        }
+        const CurveEditResult d = deletePoints(*r.curve, std::vector<int>{1}, {});
+        ASSERT_TRUE(d.curve) << d.message;
+        EXPECT_EQ(d.curve->points.size(), 4u);
+        if (kind == CurveKind::BSpline) {
+            EXPECT_EQ(d.curve->weights, (std::vector<double>{1, 2, 1, 1}));
+        }
+    }
+}
+
+}  // namespace
+}  // namespace splinelab

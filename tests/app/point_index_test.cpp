@@ -98,6 +98,37 @@ void expectSameAsScan(const PointIndex& index, const std::vector<Curve>& curves,
     }
 }
 
+std::string describe(const std::optional<CurveHit>& h) {
+    if (!h) return "none";
+    return "curve " + std::to_string(h->curve);
+}
+
+// The index's curve pick against pickCurve's full search: the same curve, distance and parameter.
+void expectSameCurvePick(const PointIndex& index, const std::vector<Curve>& curves, Rng& r, int queries,
+                         const std::string& context) {
+    for (int q = 0; q < queries; ++q) {
+        const ViewTransform v = randomView(r);
+        const double radius = r.uniform(0.5, 20);
+        const int preferred = r.integer(-1, static_cast<int>(curves.size()));
+        glm::dvec2 pixel = randomPixel(r, curves, v);
+        if (!curves.empty() && r.chance(0.5)) {  // on or near a curve, where hits are
+            const Curve& c = curves[static_cast<size_t>(r.integer(0, static_cast<int>(curves.size()) - 1))];
+            if (!curveProblem(c)) {
+                const Domain d = curveDomain(c);
+                pixel = v.worldToPixel(curveEval(c, r.uniform(d.t0, d.t1))) + glm::dvec2(r.uniform(-8, 8), r.uniform(-8, 8));
+            }
+        }
+        const auto expected = pickCurve(curves, v, pixel, radius, preferred);
+        const auto got = index.pickCurve(curves, v, pixel, radius, preferred);
+        ASSERT_EQ(describe(got), describe(expected)) << context << ", query " << q;
+        if (got) {
+            EXPECT_NEAR(got->distancePx, expected->distancePx, 1e-9) << context << ", query " << q;
+            EXPECT_NEAR(got->t, expected->t, 1e-9 * std::max(1.0, curveDomain(curves[static_cast<size_t>(got->curve)]).t1))
+                << context << ", query " << q;
+        }
+    }
+}
+
 TEST(PointIndex, AgreesWithTheScanOnRandomDocuments) {
     Rng r(20240501);
     for (int doc = 0; doc < 60; ++doc) {
@@ -107,6 +138,7 @@ TEST(PointIndex, AgreesWithTheScanOnRandomDocuments) {
         PointIndex index;
         index.rebuild(curves);
         expectSameAsScan(index, curves, r, 300, "document " + std::to_string(doc));
+        expectSameCurvePick(index, curves, r, 40, "document " + std::to_string(doc));
     }
 }
 
@@ -214,6 +246,8 @@ TEST(PointIndex, StaysCurrentThroughRandomEdits) {
             ASSERT_EQ(s.pickIndex.curveCount(), s.doc.curves.size()) << what;
             expectSameAsScan(s.pickIndex, s.doc.curves, r, 25,
                              "run " + std::to_string(run) + ", step " + std::to_string(step) + " after " + what);
+            expectSameCurvePick(s.pickIndex, s.doc.curves, r, 5,
+                                "run " + std::to_string(run) + ", step " + std::to_string(step) + " after " + what);
             // And against an index built afresh, which must agree with the followed one point for point.
             PointIndex fresh;
             fresh.rebuild(s.doc.curves);
@@ -242,6 +276,30 @@ TEST(PointIndex, ALongHermiteSplineWhileDragging) {
         pointerMove(s, s.drag->startPixel + glm::dvec2(r.uniform(-300, 300), r.uniform(-300, 300)), Modifiers{});
         pointerUp(s);
         expectSameAsScan(s.pickIndex, s.doc.curves, r, 50, "drag " + std::to_string(k));
+        expectSameCurvePick(s.pickIndex, s.doc.curves, r, 3, "drag " + std::to_string(k));
+    }
+}
+
+// Long chains, where the curve pick searches chunks: the same hits as the whole search while drags move points
+// of both kinds (joints and handles of a spline, knots of a closed hermite) across chunk boundaries.
+TEST(PointIndex, CurvePickOnLongChainsWhileDragging) {
+    Rng r(11);
+    std::vector<Point> knots, spline;
+    for (int i = 0; i < 3000; ++i) knots.push_back(Point(i * 0.25, 300 + 200 * std::sin(i * 0.01), 0.0));
+    for (int i = 0; i < 3 * 2000 + 1; ++i) spline.push_back(Point(i * 0.12, 200 + 150 * std::cos(i * 0.013), 0.0));
+    Curve closed = makeCurve(CurveKind::Hermite, knots);
+    closed.closed = true;
+    EditorState s = test::stateWith({closed, makeCurve(CurveKind::BezierSpline, spline)});
+    for (int k = 0; k < 40; ++k) {
+        const int ci = r.integer(0, 1);
+        const Curve& c = s.doc.curves[static_cast<size_t>(ci)];
+        const int i = r.chance(0.3) ? (r.chance(0.5) ? 0 : static_cast<int>(c.points.size()) - 1)
+                                    : r.integer(0, static_cast<int>(c.points.size()) - 1);
+        pointerDown(s, s.view.worldToPixel(c.points[static_cast<size_t>(i)]), Modifiers{});
+        if (!s.drag) continue;
+        pointerMove(s, s.drag->startPixel + glm::dvec2(r.uniform(-300, 300), r.uniform(-300, 300)), Modifiers{});
+        pointerUp(s);
+        expectSameCurvePick(s.pickIndex, s.doc.curves, r, 20, "drag " + std::to_string(k));
     }
 }
 

@@ -325,3 +325,41 @@ TEST(FlattenPatches, AHighDegreePolynomialIsSampledKnotIntervalByKnotInterval) {
     ASSERT_EQ(whole.size(), joined.size());
     for (size_t i = 0; i < whole.size(); ++i) EXPECT_EQ(whole[i].t, joined[i].t);
 }
+
+// Which patches a moved point changes, found by moving it and comparing every patch's control points before and
+// after: every changed patch must be among patchesTouchedBy's (which may name a few more, never fewer).
+TEST(PatchesTouchedBy, NamesEveryPatchAMovedPointChanges) {
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<double> u(-100, 100);
+    for (int round = 0; round < 60; ++round) {
+        const bool spline = round % 3 == 0;
+        const size_t n = spline ? 3 * (1 + round % 5) + 1 : 2 + static_cast<size_t>(round % 9);
+        std::vector<Point> pts;
+        for (size_t i = 0; i < n; ++i) pts.push_back(Point(u(gen), u(gen), 0));
+        Curve c = makeCurve(spline ? CurveKind::BezierSpline : CurveKind::Hermite, pts);
+        c.closed = !spline && n >= 3 && round % 2 == 1;
+        const CurvePatches before(c);
+        for (size_t k = 0; k < n; ++k) {
+            Curve moved = c;
+            moved.points[k] += Point(7.5, -3.25, 0);
+            const CurvePatches after(moved);
+            const auto ranges = patchesTouchedBy(c, k, k);
+            auto named = [&](size_t j) {
+                for (const PatchRange& r : ranges)
+                    if (j >= r.first && j < r.last) return true;
+                return false;
+            };
+            ASSERT_EQ(before.count(), after.count());
+            for (size_t j = 0; j < before.count(); ++j) {
+                const auto a = before.patch(j).ctrl, b = after.patch(j).ctrl;
+                bool changed = false;
+                for (size_t q = 0; q < a.size(); ++q) changed = changed || !(a[q] == b[q]);
+                EXPECT_TRUE(!changed || named(j)) << "round " << round << " point " << k << " patch " << j;
+            }
+            // And no more than the rule: a hermite knot reaches four patches, a spline point at most two.
+            size_t total = 0;
+            for (const PatchRange& r : ranges) total += r.last - r.first;
+            EXPECT_LE(total, spline ? 2u : 4u);
+        }
+    }
+}

@@ -2,7 +2,9 @@
 // markers tell knots from control points, and the construction uses the patch holding mu * k.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 
 #include <glm/geometric.hpp>
 
@@ -107,6 +109,24 @@ TEST(OnCurvePoints, KnotsVersusControlPoints) {
     EXPECT_FALSE(isOnCurvePoint(s, 4));
     Curve q = bezier({{0, 0, 0}, {1, 1, 0}, {2, 0, 0}}, CurveKind::Quadratic);
     EXPECT_TRUE(isOnCurvePoint(q, 1));
+}
+
+TEST(OnCurvePoints, ABSplineTouchesOnlyItsClampedEnds) {
+    // A clamped B-spline interpolates its end control points (the basis N_0,p(t0) = 1 there); inner control
+    // points are off the curve, and a periodic (closed) one touches none of them.
+    Curve b = bezier({{0, 0, 0}, {1, 2, 0}, {3, 2, 0}, {4, 0, 0}, {6, 1, 0}}, CurveKind::BSpline);
+    b.degree = 3;
+    EXPECT_TRUE(isOnCurvePoint(b, 0));
+    for (int i = 1; i < 4; ++i) EXPECT_FALSE(isOnCurvePoint(b, i)) << i;
+    EXPECT_TRUE(isOnCurvePoint(b, 4));
+    const Point start = curveEval(b, curveDomain(b).t0), end = curveEval(b, curveDomain(b).t1);
+    EXPECT_NEAR(glm::length(glm::dvec3(start - b.points[0])), 0, 1e-12);
+    EXPECT_NEAR(glm::length(glm::dvec3(end - b.points[4])), 0, 1e-12);
+    b.knots = {0, 0, 0, 0.5, 1, 2, 3, 3, 3};  // start knot only three-fold: the curve does not start at P0
+    EXPECT_FALSE(isOnCurvePoint(b, 0));
+    b.knots.clear();
+    b.closed = true;
+    for (int i = 0; i < 5; ++i) EXPECT_FALSE(isOnCurvePoint(b, i)) << i;
 }
 
 TEST(ConstructionPatch, ChainUsesThePatchHoldingMuTimesK) {
@@ -224,6 +244,56 @@ TEST(PointPieces, AnyPieceSizeGivesTheSameBatch) {
                 EXPECT_EQ(oneGoMarkers[k].shape, (k - 37 + 3) % 3 == 0 ? MarkerShape::Disc : MarkerShape::Square) << k;
         }
     }
+}
+
+// A fitted view of many points draws one marker per pixel cell: exactly one for each cell that holds a point's
+// centre (counted here from the points themselves), each the first point of its cell, and none outside the image.
+TEST(PointPieces, ManyMarkersDrawOnePerPixelCell) {
+    Curve h;
+    h.kind = CurveKind::Hermite;
+    const int n = 60000;
+    for (int i = 0; i < n; ++i) {
+        const double x = 1000.0 * i / (n - 1);
+        h.points.push_back(Point(x, 300 + 250 * std::sin(x * 0.05), 0.0));
+    }
+    const std::vector<Curve> curves{h};
+    const ViewTransform v = ViewTransform::fit({{0, 0}, {500, 600}}, {320, 200});  // half the wave is off the image
+    PointBatch batch;
+    batch.part = PointPart::Points;
+    batch.spans = {{0, 0, n}};
+    PointPieces pieces(batch, curves, v);
+    ASSERT_TRUE(pieces.thinned());
+    std::vector<Marker> marks;
+    while (pieces.next(marks, 997) > 0) {}
+    // The cells, and the first point of each, from the points' own pixel positions.
+    const int margin = static_cast<int>(std::ceil(batch.pointRadiusPx)) + 1;
+    std::vector<int> firstOfCell;
+    std::set<std::pair<long, long>> seen;
+    for (int i = 0; i < n; ++i) {
+        const glm::dvec2 q = v.worldToPixel(h.points[static_cast<size_t>(i)]);
+        const long cx = static_cast<long>(std::floor(q.x)), cy = static_cast<long>(std::floor(q.y));
+        if (cx < -margin || cy < -margin || cx >= v.size.x + margin || cy >= v.size.y + margin) continue;
+        if (!seen.insert({cx, cy}).second) continue;
+        firstOfCell.push_back(i);
+    }
+    ASSERT_EQ(marks.size(), firstOfCell.size());
+    EXPECT_LT(marks.size(), static_cast<size_t>(n) / 10);
+    for (size_t k = 0; k < marks.size(); ++k) {
+        const glm::vec2 want(v.worldToPixel(h.points[static_cast<size_t>(firstOfCell[k])]));
+        EXPECT_EQ(marks[k].centre, want) << k;
+    }
+    // After a restart the same markers come again.
+    pieces.restart();
+    std::vector<Marker> again;
+    while (pieces.next(again, 5000) > 0) {}
+    EXPECT_EQ(again.size(), marks.size());
+    // At or below the limit, every marker is drawn, on top of each other or not.
+    batch.spans = {{0, 0, static_cast<int>(kMarkerDetailLimit)}};
+    PointPieces all(batch, curves, v);
+    EXPECT_FALSE(all.thinned());
+    std::vector<Marker> every;
+    while (all.next(every, 4096) > 0) {}
+    EXPECT_EQ(every.size(), kMarkerDetailLimit);
 }
 
 TEST(Palette, ThemesDifferAndCurvesAreDistinct) {

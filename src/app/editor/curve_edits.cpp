@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "curves/bezier.hpp"
+#include "curves/bspline.hpp"
 #include "curves/hermite.hpp"
 #include "curves/patches.hpp"
 
@@ -197,6 +198,36 @@ CurveEditResult insertPointAt(const Curve& c, double t, std::optional<Point> cli
         case CurveKind::Quadratic:
         case CurveKind::Parabola:
             return refuse(std::string(kindName(c.kind)) + " has exactly 3 points: switch its kind to add one");
+        case CurveKind::BSpline: {
+            if (c.closed)
+                return refuse("a closed bspline has uniform knots: open it to insert a knot (the same curve)");
+            const Domain d = curveDomain(c);
+            t = std::clamp(t, d.t0, d.t1);
+            auto r = bsplineInsertKnot(c, t);
+            if (!r) return refuse("a knot at t = " + std::to_string(t) + " is already there " +
+                                  std::to_string(c.degree) + " times");
+            return checked(std::move(*r), "knot inserted at t = " + std::to_string(t) +
+                                              " (Boehm): the same curve, one more control point",
+                           static_cast<int>(bsplineSpan(c, t)));
+        }
+        case CurveKind::NaturalCubic:
+        case CurveKind::CatmullRom: {
+            // Knot j is at t = j: the new knot goes between floor(t) and the next, where the click is.
+            const Domain d = curveDomain(c);
+            t = std::clamp(t, d.t0, d.t1);
+            const double nearest = std::round(t);
+            if (std::abs(t - nearest) < kJointEpsilon * std::max(1.0, d.t1)) return refuse("there is a knot here already");
+            const int at = static_cast<int>(std::floor(t)) + 1;
+            Curve r = c;
+            r.points.insert(r.points.begin() + at, flat(c, curveEval(c, t)));
+            return checked(std::move(r),
+                           c.kind == CurveKind::CatmullRom
+                               ? "new knot at the click: the curve still passes through every knot; the four segments "
+                                 "around it change"
+                               : "new knot at the click: the spline still passes through every knot; its shape "
+                                 "changes most near the new knot and less farther away",
+                           at);
+        }
     }
     return refuse("cannot insert here");
 }
@@ -237,6 +268,14 @@ CurveEditResult appendPoint(const Curve& c, const Point& point) {
         case CurveKind::Quadratic:
         case CurveKind::Parabola:
             return refuse(std::string(kindName(c.kind)) + " has exactly 3 points: switch its kind to add one");
+        case CurveKind::BSpline:
+            if (!c.knots.empty())
+                return refuse("this bspline has its own knot vector: double-click the curve to insert a knot");
+            r.points.push_back(p);
+            if (!r.weights.empty()) r.weights.push_back(1.0);
+            break;
+        case CurveKind::NaturalCubic:
+        case CurveKind::CatmullRom: r.points.push_back(p); break;
     }
     return checked(std::move(r), "point appended", static_cast<int>(r.points.size()) - 1);
 }
@@ -259,9 +298,12 @@ CurveEditResult deletePoints(const Curve& c, std::span<const int> points, std::s
     std::vector<std::optional<Point>> tangents = c.tangents;
     for (int i : handles)
         if (i >= 0 && static_cast<size_t>(i) < tangents.size()) tangents[static_cast<size_t>(i)] = std::nullopt;
+    if (c.kind == CurveKind::BSpline && !c.knots.empty() && !remove.empty())
+        return refuse("this bspline has its own knot vector: change its kind or its knots to remove a control point");
     for (auto it = remove.rbegin(); it != remove.rend(); ++it) {
         r.points.erase(r.points.begin() + *it);
         if (!tangents.empty()) tangents.erase(tangents.begin() + *it);
+        if (static_cast<size_t>(*it) < r.weights.size()) r.weights.erase(r.weights.begin() + *it);
     }
     if (std::all_of(tangents.begin(), tangents.end(), [](const auto& t) { return !t; })) tangents.clear();
     r.tangents = std::move(tangents);

@@ -333,7 +333,7 @@ void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
         if (isSelected(s, *ref)) s.drag = beginPointDrag(s, pixel, *ref);
         return;
     }
-    if (const auto hit = pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve)) {
+    if (const auto hit = s.pickIndex.pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve)) {
         if (!mods.shift || hit->curve != s.style.selection.curve) sel.clear();
         s.style.selection.curve = hit->curve;
         return;
@@ -435,7 +435,7 @@ void doubleClick(EditorState& s, glm::dvec2 pixel) {
     opt.points = s.style.layers.points;
     opt.handles = s.style.layers.tangents;
     if (s.pickIndex.pick(s.doc.curves, s.view, pixel, opt)) return;
-    if (const auto hit = pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve)) {
+    if (const auto hit = s.pickIndex.pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve)) {
         const glm::dvec2 w = s.view.pixelToWorld(pixel);
         insertAt(s, hit->curve, hit->t, Point(w.x, w.y, 0.0));
         return;

@@ -69,9 +69,11 @@ double segmentDistance2(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b, double& along)
     return glm::dot(d, d);
 }
 
+}  // namespace
+
 std::optional<CurveHit> nearestOnCurve(const Curve& c, int ci, const ViewTransform& view, glm::dvec2 pixel,
-                                       double radiusPx) {
-    if (c.hidden || curveProblem(c)) return std::nullopt;
+                                       double radiusPx, std::optional<std::span<const PatchRange>> patches) {
+    if (c.hidden || (!patches && curveProblem(c))) return std::nullopt;
     // Flattened in pixels, and only near the pixel: a piece whose control points all lie beyond one side of the pick
     // square (a clipped patch) is farther than the radius, as all of it is. The curve is streamed patch by patch, so
     // that a long curve costs a hull test per patch, not its whole flattening at the screen's tolerance.
@@ -92,9 +94,15 @@ std::optional<CurveHit> nearestOnCurve(const Curve& c, int ci, const ViewTransfo
             bestD2 = std::min(bestD2, d2);
         }
     };
-    flattenPatches(CurvePatches(c), PatchFlattening{kDefaultPixelTolerance, map, near}, [&](const FlatPatch& p) {
+    const CurvePatches chain(c);
+    const PatchFlattening how{kDefaultPixelTolerance, map, near};
+    auto add = [&](const FlatPatch& p) {
         if (!p.clipped) addPolyline(p.vertices);
-    });
+    };
+    if (patches)
+        for (const PatchRange& r : *patches) flattenPatches(chain, how, add, r.first, r.last);
+    else
+        flattenPatches(chain, how, add);
     // The curve is within 0.25 px of its polyline, so the nearest point of the curve lies on a piece whose segment
     // is within 0.5 px of the nearest segment: each such piece is searched on the true curve, by golden section
     // within its parameter interval (the distance is unimodal there at that tolerance), and the best wins.
@@ -134,8 +142,6 @@ std::optional<CurveHit> nearestOnCurve(const Curve& c, int ci, const ViewTransfo
     if (d > radiusPx) return std::nullopt;
     return CurveHit{ci, t, d, curveEval(c, t)};
 }
-
-}  // namespace
 
 std::optional<CurveHit> pickCurve(std::span<const Curve> curves, const ViewTransform& view, glm::dvec2 pixel,
                                   double radiusPx, int preferredCurve) {

@@ -8,6 +8,7 @@
 #include <glm/vec2.hpp>
 
 #include "curves/curve.hpp"
+#include "curves/patches.hpp"
 #include "render/scene_style.hpp"
 #include "render/view_transform.hpp"
 
@@ -36,5 +37,10 @@ struct CurveHit {
 // parameter is refined on the true curve (not just its polyline) to 1e-12 of the domain.
 std::optional<CurveHit> pickCurve(std::span<const Curve> curves, const ViewTransform& view, glm::dvec2 pixel,
                                   double radiusPx, int preferredCurve = -1);
+// pickCurve's search on curve ci alone (nullopt if it is hidden or invalid, or nothing is within radiusPx). With
+// patches, only those are searched, and the caller vouches that the curve is valid and that no other patch can
+// come within radiusPx + 1 px of the pixel (PointIndex::pickCurve: the patches of chunks whose bounds reach it).
+std::optional<CurveHit> nearestOnCurve(const Curve& c, int ci, const ViewTransform& view, glm::dvec2 pixel,
+                                       double radiusPx, std::optional<std::span<const PatchRange>> patches = std::nullopt);
 
 }  // namespace splinelab

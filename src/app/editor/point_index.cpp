@@ -191,6 +191,43 @@ void PointIndex::build(Grid& g, const Curve& c) {
     rehash(g, std::bit_ceil(std::max<std::size_t>(16, finite / 2 + 16)));
     for (std::uint32_t id = 0; id < count; ++id)
         if (finite2(g.pos[id])) link(g, id);
+    layChunks(g, c);
+}
+
+void PointIndex::layChunks(Grid& g, const Curve& c) {
+    g.chain = (c.kind == CurveKind::Hermite && g.handles) || (c.kind == CurveKind::BezierSpline && !curveProblem(c));
+    g.patches = g.chain ? patchCount(c) : 0;
+    const std::size_t chunks = (g.patches + kPickChunkPatches - 1) / kPickChunkPatches;
+    g.chunkLo.assign(chunks, glm::dvec2(0));
+    g.chunkHi.assign(chunks, glm::dvec2(0));
+    g.chunkStale.assign(chunks, 1);
+}
+
+bool PointIndex::patchesNear(const Grid& g, const Curve& c, glm::dvec2 lo, glm::dvec2 hi,
+                             std::vector<PatchRange>& out) {
+    if (!g.chain || g.kind != c.kind || g.closed != c.closed || g.points != c.points.size() ||
+        g.patches != patchCount(c))
+        return false;
+    const CurvePatches chain(c);
+    std::vector<Point> scratch;
+    for (std::size_t k = 0; k < g.chunkStale.size(); ++k) {
+        const std::size_t first = k * kPickChunkPatches, last = std::min(first + kPickChunkPatches, g.patches);
+        if (g.chunkStale[k]) {
+            glm::dvec2 a(std::numeric_limits<double>::infinity()), b(-std::numeric_limits<double>::infinity());
+            for (std::size_t j = first; j < last; ++j)
+                for (const Point& q : chain.controls(j, scratch)) {
+                    a = glm::min(a, glm::dvec2(q.x, q.y));
+                    b = glm::max(b, glm::dvec2(q.x, q.y));
+                }
+            g.chunkLo[k] = a;
+            g.chunkHi[k] = b;
+            g.chunkStale[k] = 0;
+        }
+        if (g.chunkLo[k].x > hi.x || g.chunkHi[k].x < lo.x || g.chunkLo[k].y > hi.y || g.chunkHi[k].y < lo.y) continue;
+        if (!out.empty() && out.back().last == first) out.back().last = last;
+        else out.push_back({first, last});
+    }
+    return true;
 }
 
 void PointIndex::updatePoints(Grid& g, const Curve& c, int first, int last) {
@@ -210,10 +247,16 @@ void PointIndex::updatePoints(Grid& g, const Curve& c, int first, int last) {
         }
         if (!c.tangents.empty() && c.tangents.size() != c.points.size()) return build(g, c);
     }
+    if (c.kind == CurveKind::BezierSpline)  // a point that is not finite makes the spline invalid: no chunks then
+        for (int i = first; i <= last; ++i)
+            if (!validPoint(c, c.points[static_cast<std::size_t>(i)])) return build(g, c);
     for (int i = first; i <= last; ++i) {
         const Point& p = c.points[static_cast<std::size_t>(i)];
         move(g, static_cast<std::uint32_t>(i), {p.x, p.y});
     }
+    if (g.chain)
+        for (const PatchRange& r : patchesTouchedBy(c, static_cast<std::size_t>(first), static_cast<std::size_t>(last)))
+            for (std::size_t k = r.first / kPickChunkPatches; k * kPickChunkPatches < r.last; ++k) g.chunkStale[k] = 1;
     if (!g.handles) return;
     // A knot's default gradient is the central difference of its neighbours: their handles move too.
     for (int j = first - 1; j <= last + 1; ++j) {
@@ -346,6 +389,32 @@ std::optional<PointRef> PointIndex::pick(std::span<const Curve> curves, const Vi
     for (int i = 0; i < n; ++i)
         if (!curves[static_cast<std::size_t>(i)].hidden) pickIn(curves, i, view, pixel, options, best);
     return best.ref;
+}
+
+std::optional<CurveHit> PointIndex::pickCurve(std::span<const Curve> curves, const ViewTransform& view, glm::dvec2 pixel,
+                                              double radiusPx, int preferredCurve) const {
+    if (grids_.size() != curves.size()) return splinelab::pickCurve(curves, view, pixel, radiusPx, preferredCurve);
+    // The pick square of pickCurve's search, in world units: no patch outside it can be within radiusPx + 1 px.
+    const double reach = view.pixelsToWorld(radiusPx + 1.0);
+    const glm::dvec2 at = view.pixelToWorld(pixel);
+    const glm::dvec2 lo = at - glm::dvec2(reach), hi = at + glm::dvec2(reach);
+    std::vector<PatchRange> near;
+    auto search = [&](int i) -> std::optional<CurveHit> {
+        const Curve& c = curves[static_cast<std::size_t>(i)];
+        if (c.hidden) return std::nullopt;
+        near.clear();
+        if (!patchesNear(grids_[static_cast<std::size_t>(i)], c, lo, hi, near)) return nearestOnCurve(c, i, view, pixel, radiusPx);
+        if (near.empty()) return std::nullopt;
+        return nearestOnCurve(c, i, view, pixel, radiusPx, std::span<const PatchRange>(near));
+    };
+    const int n = static_cast<int>(curves.size());
+    if (preferredCurve >= 0 && preferredCurve < n)
+        if (auto hit = search(preferredCurve)) return hit;
+    std::optional<CurveHit> best;
+    for (int i = 0; i < n; ++i)
+        if (auto hit = search(i))
+            if (!best || hit->distancePx <= best->distancePx) best = hit;
+    return best;
 }
 
 }  // namespace splinelab

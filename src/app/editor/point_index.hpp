@@ -29,6 +29,14 @@ public:
     std::optional<PointRef> pick(std::span<const Curve> curves, const ViewTransform& view, glm::dvec2 pixel,
                                  const PickOptions& options) const;
 
+    // The answer of pickCurve(curves, view, pixel, radiusPx, preferredCurve). A long hermite or bezier-spline is
+    // searched only in the chunks of kPickChunkPatches patches whose control points' bounds reach the pick square
+    // (a patch lies in the hull of its control points), so that a click costs about the same at 10^3 and 10^6
+    // points. Chunk bounds follow edits lazily: an edit marks the chunks it reaches, a pick refreshes those.
+    std::optional<CurveHit> pickCurve(std::span<const Curve> curves, const ViewTransform& view, glm::dvec2 pixel,
+                                      double radiusPx, int preferredCurve = -1) const;
+    static constexpr std::size_t kPickChunkPatches = 256;
+
     std::size_t curveCount() const { return grids_.size(); }
     std::size_t memoryBytes() const;  // what the index holds, for the benchmarks
 
@@ -51,9 +59,18 @@ private:
         std::vector<std::uint8_t> indexed;      // 0: not in any cell (a coordinate not finite)
         std::vector<Slot> slots;          // open addressing, power-of-two size
         std::size_t usedSlots = 0;
+        // A valid hermite or bezier-spline: its patches in chunks, each with the bounds of its control points
+        // (computed when a pick first needs them after an edit reached the chunk).
+        bool chain = false;
+        std::size_t patches = 0;
+        mutable std::vector<glm::dvec2> chunkLo, chunkHi;
+        mutable std::vector<std::uint8_t> chunkStale;
     };
     static void build(Grid& g, const Curve& c);
     static void updatePoints(Grid& g, const Curve& c, int first, int last);
+    static void layChunks(Grid& g, const Curve& c);
+    // The patches of chunks whose bounds reach the world box; false when curve c is not searched by chunks.
+    static bool patchesNear(const Grid& g, const Curve& c, glm::dvec2 lo, glm::dvec2 hi, std::vector<PatchRange>& out);
     static std::uint64_t cellKey(const Grid& g, glm::dvec2 p);
     static std::int64_t cellCoord(double v, double inverseCell);
     static void link(Grid& g, std::uint32_t id);
