@@ -16,6 +16,8 @@ add_library(splinelab_curves STATIC
   natural_cubic.cpp
   catmull_rom.cpp
   rational.cpp
+  joint_modes.cpp
+  curve_drag.cpp
 )
 splinelab_include_root(splinelab_curves curves)
 target_link_libraries(splinelab_curves PUBLIC glm::glm)

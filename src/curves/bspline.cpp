@@ -275,6 +275,30 @@ DeBoorLevels deBoorLevels(const Curve& c, double t) {
     return out;
 }
 
+BSplineBasis bsplineBasis(const Curve& c, double t) {
+    const Basis b(c);
+    BSplineBasis out;
+    out.span = b.span(t);
+    t = std::clamp(t, b.t0(), b.t1());
+    out.firstPoint = (out.span - static_cast<size_t>(b.p)) % b.m;
+    const size_t p = static_cast<size_t>(b.p), s = out.span;
+    double left[kMaxBSplineDegree + 1], right[kMaxBSplineDegree + 1];
+    out.values.assign(p + 1, 0.0);
+    out.values[0] = 1.0;
+    for (size_t j = 1; j <= p; ++j) {
+        left[j] = t - b.knot(s + 1 - j);
+        right[j] = b.knot(s + j) - t;
+        double saved = 0.0;
+        for (size_t r = 0; r < j; ++r) {  // the denominator is u_(s+r+1) - u_(s+r+1-j) >= u_(s+1) - u_s > 0
+            const double temp = out.values[r] / (right[r + 1] + left[j - r]);
+            out.values[r] = saved + right[r + 1] * temp;
+            saved = left[j - r] * temp;
+        }
+        out.values[j] = saved;
+    }
+    return out;
+}
+
 Point bsplineEval(const Curve& c, double t) {
     const Basis b(c);
     return project(pointInSpan(b, b.span(t), std::clamp(t, b.t0(), b.t1())));

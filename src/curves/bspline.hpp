@@ -41,6 +41,16 @@ struct DeBoorLevels {
     std::vector<std::vector<double>> weights;  // the homogeneous weight of every level's points (all 1 if non-rational)
 };
 DeBoorLevels deBoorLevels(const Curve& c, double t);
+// The p + 1 basis functions that can be non-zero at t (clamped to the domain): values[j] = N_(s-p+j),p(t) in the
+// span s = bsplineSpan(c, t), by the triangular Cox-de Boor scheme (The NURBS Book, algorithm A2.2), which takes the
+// end of the domain from inside; they sum to 1. firstPoint is the control point of values[0] (closed: the points
+// wrap, index mod m). Weights are not applied (see curveDragWeights for the rational basis).
+struct BSplineBasis {
+    size_t span = 0;
+    size_t firstPoint = 0;
+    std::vector<double> values;
+};
+BSplineBasis bsplineBasis(const Curve& c, double t);
 Point bsplineEval(const Curve& c, double t);
 Point bsplineDeriv(const Curve& c, double t);  // dC/dt (quotient rule on the homogeneous derivative for NURBS)
 

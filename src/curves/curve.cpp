@@ -149,6 +149,12 @@ std::optional<std::string> curveProblem(const Curve& c) {
             if (c.tangents[i] && (!finite(*c.tangents[i]) || (c.dim == 2 && c.tangents[i]->z != 0.0)))
                 return "tangents[" + std::to_string(i) + "]: not a finite " + std::to_string(c.dim) + "D vector";
     }
+    if (!c.jointModes.empty()) {
+        if (c.kind != CurveKind::BezierSpline) return "joints (handle modes) apply to bezier-spline curves only";
+        if (c.jointModes.size() != (n - 1) / 3 + 1)
+            return "joints: expected one mode per joint (" + std::to_string((n - 1) / 3 + 1) + "), got " +
+                   std::to_string(c.jointModes.size());
+    }
     if (auto i = familyIssue(c)) return joined(*i);
     return std::nullopt;
 }

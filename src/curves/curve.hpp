@@ -26,6 +26,11 @@ std::optional<CurveKind> kindFromName(std::string_view name);
 bool isInterpolating(CurveKind k);  // passes through its points (hermite, quadratic, parabola, polynomial,
                                     // natural-cubic, catmull-rom); bezier, bezier-spline and bspline approximate
 
+// How a bezier-spline joint's two handles follow each other when one is edited (joint_modes.hpp has the rules):
+// corner: independently; smooth: collinear through the joint; symmetric: mirrored; auto: set from the neighbouring
+// joints.
+enum class JointMode : unsigned char { Corner, Smooth, Symmetric, Auto };
+
 struct Curve {
     std::string name;
     CurveKind kind = CurveKind::Bezier;
@@ -40,6 +45,8 @@ struct Curve {
     double alpha = 0.5;                           // catmull-rom only: 0 uniform, 0.5 centripetal, 1 chordal
     std::array<std::optional<Point>, 2> endTangents;  // natural-cubic only: a first derivative replaces that end's
                                                       // natural condition (nullopt: natural end)
+    std::vector<JointMode> jointModes;            // bezier-spline only: empty (every joint a corner) or one per
+                                                  // joint, k + 1 for k patches
     bool operator==(const Curve&) const = default;
 };
 

@@ -17,6 +17,8 @@
 //   tangent that would be lost on saving is better reported than ignored). "closed": false is accepted
 //   on every kind.
 // - "tangents": [null, null, ...] is read as no tangents at all (the saved document then has none).
+// - "joints" (bezier-spline only): one handle mode per joint; all "corner" is read as none, and a curve whose joints
+//   are all corners is written without the key, so documents from before the modes stay byte-identical.
 // - Coordinates must be finite and at most 1e100 in magnitude, so that squared distances stay finite.
 // - Files larger than 256 MiB and nesting deeper than 64 levels are refused before they are parsed.
 #include "io/document.hpp"
@@ -33,6 +35,7 @@
 
 #include <glm/common.hpp>
 
+#include "curves/joint_modes.hpp"
 #include "io/atomic_file.hpp"
 #include "io/bounded_json.hpp"
 #include "io/number_format.hpp"
@@ -183,6 +186,45 @@ std::optional<std::string> countProblem(CurveKind kind, std::size_t n) {
     return std::nullopt;
 }
 
+std::string jointModeList() {
+    std::string s;
+    for (JointMode m : kAllJointModes) {
+        if (!s.empty()) s += ", ";
+        s += jointModeName(m);
+    }
+    return s;
+}
+
+// "joints": one handle mode per joint of a bezier-spline (k + 1 for k patches); all corners is the same as none.
+std::optional<Problem> readJointModes(const json& j, const std::string& base, const std::string& kindText, Curve& c) {
+    const auto it = j.find("joints");
+    if (it == j.end()) return std::nullopt;
+    const std::string place = member(base, "joints");
+    if (c.kind != CurveKind::BezierSpline)
+        return Problem{place, "only bezier-spline curves have joint modes (this one is " + kindText + ")"};
+    if (!it->is_array())
+        return Problem{place, "expected an array of joint modes (" + jointModeList() + "), got " + typeName(*it)};
+    const std::size_t joints = (c.points.size() - 1) / 3 + 1;
+    if (it->size() != joints)
+        return Problem{place, "expected " + std::to_string(joints) + " modes (one per joint: k + 1 for " +
+                                  std::to_string(joints - 1) + (joints == 2 ? " patch" : " patches") + "), got " +
+                                  std::to_string(it->size())};
+    c.jointModes.reserve(joints);
+    for (std::size_t i = 0; i < it->size(); ++i) {
+        const json& m = (*it)[i];
+        if (!m.is_string())
+            return Problem{at(place, i), "expected a joint mode (one of " + jointModeList() + "), got " + typeName(m)};
+        const auto mode = jointModeFromName(m.get<std::string>());
+        if (!mode)
+            return Problem{at(place, i), "unknown joint mode \"" + printableInMessage(m.get<std::string>()) +
+                                             "\" (expected one of " + jointModeList() + ")"};
+        c.jointModes.push_back(*mode);
+    }
+    if (std::all_of(c.jointModes.begin(), c.jointModes.end(), [](JointMode m) { return m == JointMode::Corner; }))
+        c.jointModes.clear();  // all corners: the same curve as no modes
+    return std::nullopt;
+}
+
 std::optional<Problem> readCurve(const json& j, const std::string& base, Curve& c) {
     if (!j.is_object()) return Problem{base, "expected a curve (an object), got " + typeName(j)};
 
@@ -242,6 +284,7 @@ std::optional<Problem> readCurve(const json& j, const std::string& base, Curve& 
     if (c.closed && c.kind != CurveKind::Hermite)
         return Problem{member(base, "closed"), "only hermite curves can be closed (this one is " + kindText + ")"};
     if (auto prob = readBool(j, "hidden", base, c.hidden)) return prob;
+    if (auto prob = readJointModes(j, base, kindText, c)) return prob;
 
     if (const auto it = j.find("tangents"); it != j.end()) {
         const std::string tPlace = member(base, "tangents");
@@ -496,6 +539,17 @@ std::string serializeDocument(const Document& doc) {
             appendPoint(out, c.points[k], dim);
         }
         out += "]";
+        // All corners (or none) is written as nothing: documents from before the modes stay byte-identical.
+        if (std::any_of(c.jointModes.begin(), c.jointModes.end(), [](JointMode m) { return m != JointMode::Corner; })) {
+            out += ",\n     \"joints\": [";
+            for (std::size_t k = 0; k < c.jointModes.size(); ++k) {
+                if (k) out += ", ";
+                out += '"';
+                out += jointModeName(c.jointModes[k]);
+                out += '"';
+            }
+            out += "]";
+        }
         const bool anyTangent = std::any_of(c.tangents.begin(), c.tangents.end(), [](const auto& t) { return t.has_value(); });
         if (anyTangent) {
             out += ",\n     \"tangents\": [";

@@ -136,6 +136,18 @@ std::vector<BadDocument> badDocuments() {
          "doc.json: curves[0].tangents[0][1]: expected a number, got a string"},
         {"TangentOverflows", oneCurve("\"kind\": \"hermite\", \"points\": [[0, 0], [1, 1]], \"tangents\": [null, [1e999, 0]]"),
          "doc.json: curves[0].tangents[1][0]: 1e999 is out of range for a number"},
+        // Joint modes (bezier-spline)
+        {"JointsOnHermite", oneCurve("\"kind\": \"hermite\", \"points\": [[0, 0], [1, 1]], \"joints\": [\"smooth\", \"smooth\"]"),
+         "doc.json: curves[0].joints: only bezier-spline curves have joint modes (this one is hermite)"},
+        {"JointsNotArray", oneCurve("\"kind\": \"bezier-spline\", \"points\": [[0, 0], [1, 1], [2, 1], [3, 0]], \"joints\": \"smooth\""),
+         "doc.json: curves[0].joints: expected an array of joint modes (corner, smooth, symmetric, auto), got a string"},
+        {"JointsCount", oneCurve("\"kind\": \"bezier-spline\", \"points\": [[0, 0], [1, 1], [2, 1], [3, 0], [4, 1], [5, 1], [6, 0]], "
+                                 "\"joints\": [\"corner\", \"smooth\"]"),
+         "doc.json: curves[0].joints: expected 3 modes (one per joint: k + 1 for 2 patches), got 2"},
+        {"JointModeUnknown", oneCurve("\"kind\": \"bezier-spline\", \"points\": [[0, 0], [1, 1], [2, 1], [3, 0]], \"joints\": [\"corner\", \"smoth\"]"),
+         "doc.json: curves[0].joints[1]: unknown joint mode \"smoth\" (expected one of corner, smooth, symmetric, auto)"},
+        {"JointModeNotString", oneCurve("\"kind\": \"bezier-spline\", \"points\": [[0, 0], [1, 1], [2, 1], [3, 0]], \"joints\": [1, null]"),
+         "doc.json: curves[0].joints[0]: expected a joint mode (one of corner, smooth, symmetric, auto), got a number"},
         // View
         {"ViewNotObject", "{\"splinelab\": 1, \"view\": [0, 0, 1, 1], \"curves\": []}",
          "doc.json: view: expected an object {\"min\": [x, y], \"max\": [x, y]}, got an array"},

@@ -110,6 +110,38 @@ TEST(SaveDocument, WrittenForm) {
     EXPECT_EQ(text.back(), '\n');
 }
 
+TEST(SaveDocument, JointModesRoundTripAndAllCornersAreNotWritten) {
+    Document d;
+    Curve s = curve(CurveKind::BezierSpline, {Point(0, 0, 0), Point(1, 1, 0), Point(2, 1, 0), Point(3, 0, 0), Point(4, -1, 0),
+                                              Point(5, -1, 0), Point(6, 0, 0)});
+    d.curves.push_back(s);  // no modes
+    s.jointModes = {JointMode::Corner, JointMode::Smooth, JointMode::Auto};
+    d.curves.push_back(s);
+    const std::string text = serializeDocument(d);
+    const nlohmann::json j = nlohmann::json::parse(text);
+    EXPECT_FALSE(j["curves"][0].contains("joints")) << "all corners: the key is not written";
+    EXPECT_EQ(j["curves"][1]["joints"], nlohmann::json::parse(R"(["corner", "smooth", "auto"])"));
+    const LoadResult r = parseDocument(text, "modes.json");
+    ASSERT_TRUE(r.document) << r.error;
+    EXPECT_EQ(*r.document, d);
+    // A document that spells out all corners is the same as one without the key, and saves without it.
+    const std::string spelled = R"({"splinelab": 1, "curves": [{"kind": "bezier-spline", "points": [[0, 0], [1, 1], [2, 1], [3, 0]],
+        "joints": ["corner", "corner"]}]})";
+    const LoadResult corners = parseDocument(spelled, "corners.json");
+    ASSERT_TRUE(corners.document) << corners.error;
+    EXPECT_TRUE(corners.document->curves[0].jointModes.empty());
+    Document plain;
+    plain.curves.push_back(curve(CurveKind::BezierSpline, {Point(0, 0, 0), Point(1, 1, 0), Point(2, 1, 0), Point(3, 0, 0)}));
+    EXPECT_EQ(serializeDocument(*corners.document), serializeDocument(plain));
+}
+
+// Documents from before the modes are saved byte for byte as before: the bundled lecture documents load and save to
+// text without a "joints" key.
+TEST(SaveDocument, DocumentsWithoutModesHaveNoJointsKey) {
+    const Document d = awkwardDocument();
+    EXPECT_EQ(serializeDocument(d).find("joints"), std::string::npos);
+}
+
 TEST(SaveDocument, NumbersAreShortest) {
     Document d;
     d.curves.push_back(curve(CurveKind::Bezier, {Point(0.1, 100, 0), Point(1e21, 1.0 / 3, 0)}));

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "curves/joint_modes.hpp"
+#include "io/document.hpp"
 #include "io_test_support.hpp"
 
 using namespace splinelab;
@@ -131,6 +133,47 @@ TEST_F(MeasureCli, BadUsageAndBadDocuments) {
     const RunResult empty = run("measure " + shellQuote(bad.string()) + " --format json");
     EXPECT_EQ(empty.status, 0);
     EXPECT_EQ(nlohmann::json::parse(empty.out)["curves"].size(), 0u);
+}
+
+}  // namespace
+
+namespace {
+
+// A document as the editor leaves it after the modes were set (joint_modes.hpp applies them): a smooth joint
+// measures at least G1, a symmetric and an auto joint at least C1, a corner with a kink C0 and G0.
+TEST(MeasureCliJointModes, SmoothIsAtLeastG1AndSymmetricAtLeastC1) {
+    Curve c;
+    c.kind = CurveKind::BezierSpline;
+    c.name = "modes";
+    c.points = {Point(0, 0, 0),    Point(10, 20, 0), Point(30, 25, 0), Point(40, 0, 0),   Point(55, -20, 0),
+                Point(70, -5, 0),  Point(80, 10, 0), Point(90, 30, 0), Point(105, 20, 0), Point(120, 0, 0),
+                Point(130, -9, 0), Point(140, 7, 0), Point(150, 0, 0)};
+    setJointMode(c, 1, JointMode::Smooth);
+    setJointMode(c, 2, JointMode::Symmetric);
+    setJointMode(c, 3, JointMode::Auto);
+    Document d;
+    d.curves.push_back(c);
+    ScratchDir dir;
+    const std::string path = (dir / "modes.json").string();
+    writeText(path, serializeDocument(d));
+    const RunResult r = runShell(shellQuote(SPLINELAB_EXE) + " measure " + shellQuote(path) + " --format json", dir.path());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json joints = nlohmann::json::parse(r.out)["curves"][0]["joints"];
+    ASSERT_EQ(joints.size(), 3u);
+    auto rank = [](const nlohmann::json& v) { return v.get<std::string>()[1] - '0'; };
+    EXPECT_GE(rank(joints[0]["geometric"]), 1) << joints[0];
+    EXPECT_EQ(joints[0]["continuity"], "C0") << "unequal handle lengths";
+    EXPECT_GE(rank(joints[1]["continuity"]), 1) << joints[1];
+    EXPECT_GE(rank(joints[2]["continuity"]), 1) << joints[2];
+    // The same curve with every joint a corner (as typed): the kinks are there, C0 and G0.
+    Document corners;
+    corners.curves.push_back(c);
+    corners.curves[0].jointModes.clear();
+    corners.curves[0].points[2] = Point(30, 45, 0);
+    writeText(path, serializeDocument(corners));
+    const RunResult k = runShell(shellQuote(SPLINELAB_EXE) + " measure " + shellQuote(path) + " --format json", dir.path());
+    ASSERT_EQ(k.status, 0) << k.err;
+    EXPECT_EQ(nlohmann::json::parse(k.out)["curves"][0]["joints"][0]["geometric"], "G0");
 }
 
 }  // namespace

@@ -38,6 +38,11 @@ void handleCanvasEvent(EditorState& s, EditorUi& ui, CanvasInput& in, const Inpu
                 }
                 return;
             }
+            if (e.button == MouseButton::Right) {
+                if (press && !overUi)
+                    if (const auto joint = jointUnder(s, pixel)) ui.jointMenu = *joint;
+                return;
+            }
             if (e.button != MouseButton::Left) return;
             if (!press) {
                 if (in.panning) in.panning = false;
@@ -120,6 +125,15 @@ void handleKey(EditorState& s, EditorUi& ui, CanvasInput& in, const InputEvent& 
         }
     }
     const double step = (shift ? 10.0 : 1.0) * scale.x;
+    if (shift && !repeat) {  // the handle modes of the selected bezier-spline joints
+        switch (e.key) {
+            case Key::C: setSelectedJointModes(s, JointMode::Corner); return;
+            case Key::S: setSelectedJointModes(s, JointMode::Smooth); return;
+            case Key::Y: setSelectedJointModes(s, JointMode::Symmetric); return;
+            case Key::A: setSelectedJointModes(s, JointMode::Auto); return;
+            default: break;
+        }
+    }
     switch (e.key) {
         case Key::Tab:
             if (!repeat) ui.panelsVisible = !ui.panelsVisible;

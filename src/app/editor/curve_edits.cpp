@@ -58,6 +58,8 @@ CurveEditResult splitChainPatch(const Curve& c, double t) {
     mid.back() = *(first + 3);
     r.points.erase(r.points.begin() + 3 * j, r.points.begin() + 3 * j + 4);
     r.points.insert(r.points.begin() + 3 * j, mid.begin(), mid.end());
+    // The new joint's handles are collinear (a point of one cubic): smooth, when the curve has modes at all.
+    if (!r.jointModes.empty()) r.jointModes.insert(r.jointModes.begin() + j + 1, JointMode::Smooth);
     return checked(std::move(r), "patch split at the click: the same curve, one more joint", 3 * j + 3);
 }
 
@@ -263,6 +265,7 @@ CurveEditResult appendPoint(const Curve& c, const Point& point) {
             const Point c1 = outLength > 0 ? last + out * (reach / outLength) : hermiteHandle(last, p - last);
             const Point c2 = hermiteHandle(p, last - p);
             r.points.insert(r.points.end(), {flat(c, c1), flat(c, c2), p});
+            if (!r.jointModes.empty()) r.jointModes.push_back(JointMode::Corner);
             break;
         }
         case CurveKind::Quadratic:
@@ -304,6 +307,8 @@ CurveEditResult deletePoints(const Curve& c, std::span<const int> points, std::s
         r.points.erase(r.points.begin() + *it);
         if (!tangents.empty()) tangents.erase(tangents.begin() + *it);
         if (static_cast<size_t>(*it) < r.weights.size()) r.weights.erase(r.weights.begin() + *it);
+        // A bezier-spline loses one joint (index multiple of 3) with its two handles: its mode goes too.
+        if (!r.jointModes.empty() && *it % 3 == 0) r.jointModes.erase(r.jointModes.begin() + *it / 3);
     }
     if (std::all_of(tangents.begin(), tangents.end(), [](const auto& t) { return !t; })) tangents.clear();
     r.tangents = std::move(tangents);

@@ -20,6 +20,7 @@
 
 #include "curves/bezier.hpp"
 #include "curves/hermite.hpp"
+#include "curves/joint_modes.hpp"
 #include "curves/patches.hpp"
 #include "editor/shortcuts.hpp"
 
@@ -240,6 +241,41 @@ void kindPanel(EditorState& s, EditorUi& ui, int ci) {
     }
 }
 
+// A bezier-spline joint's handle mode, in its row of the points table.
+void jointModeCombo(EditorState& s, int ci, size_t joint) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    const JointMode now = jointModeAt(s.doc.curves[static_cast<size_t>(ci)], joint);
+    if (!ImGui::BeginCombo("##mode", std::string(jointModeName(now)).c_str())) return;
+    for (JointMode m : kAllJointModes)
+        if (ImGui::Selectable(std::string(jointModeName(m)).c_str(), m == now) && m != now) setJointModes(s, ci, {joint}, m);
+    ImGui::EndCombo();
+}
+
+// The right-click menu of a bezier-spline joint (EditorUi::jointMenu): its handle mode.
+void jointMenu(EditorState& s, EditorUi& ui) {
+    if (ui.jointMenu) {
+        ImGui::OpenPopup("joint mode");
+        ui.jointMenuShown = *ui.jointMenu;
+        ui.jointMenu.reset();
+    }
+    if (!ImGui::BeginPopup("joint mode")) return;
+    const JointRef j = ui.jointMenuShown;
+    if (j.curve < 0 || j.curve >= static_cast<int>(s.doc.curves.size()) ||
+        s.doc.curves[static_cast<size_t>(j.curve)].kind != CurveKind::BezierSpline ||
+        3 * j.joint >= s.doc.curves[static_cast<size_t>(j.curve)].points.size()) {
+        ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+        return;
+    }
+    ImGui::TextDisabled("joint %zu", j.joint);
+    const JointMode now = jointModeAt(s.doc.curves[static_cast<size_t>(j.curve)], j.joint);
+    for (JointMode m : kAllJointModes)
+        if (ImGui::MenuItem(std::string(jointModeName(m)).c_str(), nullptr, m == now) && m != now)
+            setJointModes(s, j.curve, {j.joint}, m);
+    ImGui::EndPopup();
+}
+
 void pointsPanel(EditorState& s, int ci) {
     if (!ImGui::CollapsingHeader("Points and gradients", ImGuiTreeNodeFlags_DefaultOpen)) return;
     const Curve& c0 = s.doc.curves[static_cast<size_t>(ci)];
@@ -266,10 +302,12 @@ void pointsPanel(EditorState& s, int ci) {
             std::snprintf(label, sizeof label, handle ? "P'%d" : "P%d", i);
             if (ImGui::Selectable(label, selected, 0, ImVec2(44, 0))) s.style.selection.points = {ref};
             ImGui::SameLine();
-            ImGui::SetNextItemWidth(hermite && handle ? -80 : -1);
+            const bool joint = c.kind == CurveKind::BezierSpline && i % 3 == 0;
+            ImGui::SetNextItemWidth((hermite && handle) || joint ? -90 : -1);
             if (ImGui::InputScalarN("##v", ImGuiDataType_Double, v, c.dim, nullptr, nullptr, "%.6g",
                                     ImGuiInputTextFlags_EnterReturnsTrue))
                 setPoint(s, ref, Point(v[0], v[1], c.dim == 3 ? v[2] : 0.0));
+            if (joint) jointModeCombo(s, ci, static_cast<size_t>(i / 3));
             if (handle) {
                 ImGui::SameLine();
                 const bool explicitTangent =
@@ -652,6 +690,7 @@ void drawEditorPanels(EditorState& s, EditorUi& ui) {
     if (ui.panelsVisible || s.status.error) statusLine(s);  // an error (a failed save) shows with the panels hidden too
     if (ui.helpVisible) helpWindow(ui);
     if (!ui.headless) dialogs(s, ui);
+    if (!ui.headless) jointMenu(s, ui);
     if (const auto box = selectionBox(s)) {  // the rubber band, over everything
         const ImVec2 k = ImGui::GetIO().DisplayFramebufferScale;
         const ImVec2 a(float(box->first.x) / k.x, float(box->first.y) / k.y), b(float(box->second.x) / k.x, float(box->second.y) / k.y);

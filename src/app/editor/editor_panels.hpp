@@ -32,6 +32,8 @@ struct EditorUi {
     std::optional<RecoveryOffer> recovery;  // EditorDialog::Recover: the copy a crash left, offered back
     int saveStop = -1;            // the Save as dialog saves this tour stop (from the unsaved-changes list)
     std::string folderField;      // the unsaved-changes list's "save all into" folder
+    std::optional<JointRef> jointMenu;  // a right-click on a bezier-spline joint: its handle-mode menu opens
+    JointRef jointMenuShown;            // the joint whose menu is open
 };
 
 // Between ImGui::NewFrame() and ImGui::Render(): the panels (when visible), the help, the open dialog.

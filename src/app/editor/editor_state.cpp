@@ -18,6 +18,8 @@
 #include <map>
 #include <set>
 
+#include "curves/curve_drag.hpp"
+#include "curves/joint_modes.hpp"
 #include "editor/curve_edits.hpp"
 #include "editor/placement.hpp"
 #include "io/atomic_file.hpp"
@@ -125,15 +127,78 @@ void validateSelection(EditorState& s) {
 
 namespace {
 
-PointDrag beginPointDrag(const EditorState& s, glm::dvec2 pixel, const PointRef& primary) {
+// The bezier-spline points of a drag that move by the joint rules (PointDrag::followers), and the chains whose auto
+// joints a dragged handle makes smooth (a change of the curve, not of a point: whole).
+void addChainFollowers(const EditorState& s, PointDrag& d, std::set<int>& wholeCurves) {
+    std::map<int, std::set<size_t>> chains;  // a chain's dragged points
+    for (const PointDrag::Moved& m : d.moved)
+        if (s.doc.curves[static_cast<size_t>(m.ref.curve)].kind == CurveKind::BezierSpline)
+            chains[m.ref.curve].insert(static_cast<size_t>(m.ref.index));
+    for (const auto& [ci, dragged] : chains) {
+        const Curve& c = s.doc.curves[static_cast<size_t>(ci)];
+        const size_t n = c.points.size(), joints = (n - 1) / 3 + 1;
+        std::set<size_t> follow;
+        auto handlesOf = [&](size_t joint) {
+            if (joint > 0) follow.insert(3 * joint - 1);
+            if (3 * joint + 1 < n) follow.insert(3 * joint + 1);
+        };
+        for (size_t index : dragged) {
+            if (!isHandleIndex(index)) {
+                const size_t joint = index / 3;
+                handlesOf(joint);  // carried
+                for (size_t k = joint > 0 ? joint - 1 : 0; k <= std::min(joint + 1, joints - 1); ++k)
+                    if (jointModeAt(c, k) == JointMode::Auto) handlesOf(k);
+                continue;
+            }
+            const size_t joint = jointOfPoint(index);
+            if (dragged.count(3 * joint)) continue;  // it travels with its joint
+            if (const auto other = oppositeHandle(c, index)) follow.insert(*other);
+            if (jointModeAt(c, joint) == JointMode::Auto) wholeCurves.insert(ci);
+        }
+        for (size_t f : follow)
+            if (!dragged.count(f)) d.followers.push_back({PointRef{ci, static_cast<int>(f), false}, c.points[f], std::nullopt});
+    }
+}
+
+// The joint rules after the dragged points moved by delta (PointDrag::followers from where they started): a dragged
+// joint carries its handles, a dragged handle rules its joint's other one, auto joints beside a dragged joint follow.
+void applyChainRules(EditorState& s, const PointDrag& d, const Point& delta) {
+    if (d.followers.empty() && std::none_of(d.moved.begin(), d.moved.end(), [&](const PointDrag::Moved& m) {
+            return curveAt(s, m.ref.curve).kind == CurveKind::BezierSpline;
+        }))
+        return;
+    for (const PointDrag::Moved& f : d.followers) curveAt(s, f.ref.curve).points[static_cast<size_t>(f.ref.index)] = f.start;
+    std::map<int, std::set<size_t>> chains;
+    for (const PointDrag::Moved& m : d.moved)
+        if (curveAt(s, m.ref.curve).kind == CurveKind::BezierSpline) chains[m.ref.curve].insert(static_cast<size_t>(m.ref.index));
+    const Point step = Point(delta.x, delta.y, 0.0);
+    for (const auto& [ci, dragged] : chains) {
+        Curve& c = curveAt(s, ci);
+        const size_t n = c.points.size();
+        for (size_t index : dragged) {
+            if (isHandleIndex(index)) continue;
+            const size_t joint = index / 3;
+            if (joint > 0 && !dragged.count(3 * joint - 1)) c.points[3 * joint - 1] += step;
+            if (3 * joint + 1 < n && !dragged.count(3 * joint + 1)) c.points[3 * joint + 1] += step;
+        }
+        for (size_t index : dragged)
+            if (isHandleIndex(index) && !dragged.count(3 * jointOfPoint(index))) followHandle(c, index);
+        for (size_t index : dragged)
+            if (!isHandleIndex(index)) refreshAutoJoints(c, index / 3 > 0 ? index / 3 - 1 : 0, index / 3 + 1);
+    }
+    for (const PointDrag::Moved& f : d.followers) notePointsOf(s, f.ref);
+}
+
+PointDrag beginPointDrag(const EditorState& s, glm::dvec2 pixel, const PointRef& primary,
+                         const std::vector<PointRef>& refs) {
     PointDrag d;
     d.startPixel = pixel;
     d.primary = primary;
     std::set<std::pair<int, int>> movingKnots;
-    for (const PointRef& r : s.style.selection.points)
+    for (const PointRef& r : refs)
         if (!r.handle) movingKnots.insert({r.curve, r.index});
     std::set<int> wholeCurves;
-    for (const PointRef& r : s.style.selection.points) {
+    for (const PointRef& r : refs) {
         if (!refExists(s.doc, r)) continue;
         const Curve& c = s.doc.curves[static_cast<size_t>(r.curve)];
         // A handle whose knot moves too keeps its gradient: it travels with the knot.
@@ -147,6 +212,7 @@ PointDrag beginPointDrag(const EditorState& s, glm::dvec2 pixel, const PointRef&
         }
         d.moved.push_back(m);
     }
+    addChainFollowers(s, d, wholeCurves);
     for (int ci : wholeCurves) d.curvesBefore.emplace_back(ci, s.doc.curves[static_cast<size_t>(ci)]);
     return d;
 }
@@ -232,6 +298,7 @@ bool applyDragDelta(EditorState& s, PointDrag& d, const Point& requested) {
         for (const PointDrag::Moved& m : d.moved) notePointsOf(s, m.ref);
         return false;
     }
+    applyChainRules(s, d, requested);
     for (const PointDrag::Moved& m : d.moved) notePointsOf(s, m.ref);
     d.changed = true;
     return true;
@@ -261,6 +328,11 @@ std::vector<DocumentChange> dragChanges(const EditorState& s, const PointDrag& d
         } else if (c.points[i] != m.start) {
             changes.push_back(PointEdit{m.ref, m.start, c.points[i]});
         }
+    }
+    for (const PointDrag::Moved& f : d.followers) {
+        if (whole.count(f.ref.curve)) continue;
+        const Point now = s.doc.curves[static_cast<size_t>(f.ref.curve)].points[static_cast<size_t>(f.ref.index)];
+        if (now != f.start) changes.push_back(PointEdit{f.ref, f.start, now});
     }
     return changes;
 }
@@ -305,16 +377,75 @@ void selectInBox(EditorState& s) {
     }
 }
 
+// Grabs a curve where it was picked: an approximating kind by the curve itself at the picked t (CurveDrag), an
+// interpolating kind by its knot nearest to the press (a drag of that knot alone).
+void grabCurve(EditorState& s, glm::dvec2 pixel, const CurveHit& hit) {
+    const Curve& c = curveAt(s, hit.curve);
+    if (isInterpolating(c.kind)) {
+        const glm::dvec2 w = s.view.pixelToWorld(pixel);
+        size_t best = 0;
+        double bestDistance = std::numeric_limits<double>::infinity();
+        for (size_t i = 0; i < c.points.size(); ++i) {
+            const double dx = c.points[i].x - w.x, dy = c.points[i].y - w.y, d = dx * dx + dy * dy;
+            if (d < bestDistance) bestDistance = d, best = i;
+        }
+        const PointRef knot{hit.curve, static_cast<int>(best), false};
+        s.drag = beginPointDrag(s, pixel, knot, {knot});
+        return;
+    }
+    CurveDrag g;
+    g.curve = hit.curve;
+    g.t = hit.t;
+    g.startPixel = pixel;
+    g.grabbed = curveEval(c, hit.t);
+    g.before = c;
+    for (const ControlWeight& w : curveDragWeights(c, hit.t)) {
+        g.touched.push_back(w.index);
+        if (c.kind == CurveKind::BezierSpline)
+            if (const auto other = oppositeHandle(c, w.index)) g.touched.push_back(*other);
+    }
+    s.curveDrag = std::move(g);
+}
+
+// One step of a curve drag: the points back where they were at the press, then the least change that puts the
+// grabbed point on target. A step that would leave a point not finite is not taken.
+void stepCurveDrag(EditorState& s, CurveDrag& g, const Point& target) {
+    Curve& c = curveAt(s, g.curve);
+    auto restore = [&] {
+        for (size_t i : g.touched) c.points[i] = g.before.points[i];
+        if (c.jointModes != g.before.jointModes) c.jointModes = g.before.jointModes;
+    };
+    restore();
+    bool ok = finitePoint(target) && dragCurveTo(c, g.t, target);
+    for (size_t i : g.touched) ok = ok && finitePoint(c.points[i]);
+    if (!ok) restore();
+    for (size_t i : g.touched) notePointsOf(s, PointRef{g.curve, static_cast<int>(i), false});
+    if (ok) g.changed = true;
+}
+
 }  // namespace
 
 double gridSnapStep(const ViewTransform& view) { return gridSpacing(view).snapStep(); }
+
+std::optional<JointRef> jointUnder(EditorState& s, glm::dvec2 pixel) {
+    PickOptions opt = s.pick;
+    opt.preferredCurve = s.style.selection.curve;
+    opt.points = s.style.layers.points;
+    opt.handles = s.style.layers.tangents;
+    const auto ref = s.pickIndex.pick(s.doc.curves, s.view, pixel, opt);
+    if (!ref || ref->handle || curveAt(s, ref->curve).kind != CurveKind::BezierSpline) return std::nullopt;
+    const JointRef j{ref->curve, jointOfPoint(static_cast<size_t>(ref->index))};
+    s.style.selection.curve = j.curve;
+    s.style.selection.points = {PointRef{j.curve, static_cast<int>(3 * j.joint), false}};
+    return j;
+}
 
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] Pointer tools
 // ---------------------------------------------------------------------------------------------------------
 
 void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
-    if (s.drag) pointerUp(s);
+    if (s.drag || s.curveDrag) pointerUp(s);
     s.box.reset();
     PickOptions opt = s.pick;
     opt.preferredCurve = s.style.selection.curve;
@@ -330,12 +461,13 @@ void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
             sel = {*ref};
         }
         s.style.selection.curve = ref->curve;
-        if (isSelected(s, *ref)) s.drag = beginPointDrag(s, pixel, *ref);
+        if (isSelected(s, *ref)) s.drag = beginPointDrag(s, pixel, *ref, s.style.selection.points);
         return;
     }
     if (const auto hit = s.pickIndex.pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve)) {
         if (!mods.shift || hit->curve != s.style.selection.curve) sel.clear();
         s.style.selection.curve = hit->curve;
+        if (!mods.shift) grabCurve(s, pixel, *hit);
         return;
     }
     const Selection before = s.style.selection;
@@ -345,6 +477,14 @@ void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
 
 void pointerMove(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
     s.cursorPixel = pixel;
+    if (s.curveDrag) {
+        CurveDrag& g = *s.curveDrag;
+        const glm::dvec2 w0 = s.view.pixelToWorld(g.startPixel), w1 = s.view.pixelToWorld(pixel);
+        Point target = g.grabbed + Point(w1.x - w0.x, w1.y - w0.y, 0.0);
+        if (mods.ctrl) target = snapToGrid(target, gridSnapStep(s.view));
+        stepCurveDrag(s, g, target);
+        return;
+    }
     if (s.box) {
         s.box->currentPixel = pixel;
         selectInBox(s);
@@ -376,6 +516,23 @@ void pointerMove(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
 
 void pointerUp(EditorState& s) {
     s.box.reset();  // its selection was made as it moved
+    if (s.curveDrag) {
+        CurveDrag g = std::move(*s.curveDrag);
+        s.curveDrag.reset();
+        if (!g.changed) return;
+        const Curve& now = curveAt(s, g.curve);
+        if (now == g.before) return;
+        std::vector<DocumentChange> changes;
+        if (now.jointModes != g.before.jointModes) {
+            changes.push_back(CurveEdit{g.curve, std::move(g.before), now});
+        } else {
+            for (size_t i : g.touched)
+                if (now.points[i] != g.before.points[i])
+                    changes.push_back(PointEdit{PointRef{g.curve, static_cast<int>(i), false}, g.before.points[i], now.points[i]});
+        }
+        s.history.record("drag the curve", std::move(changes));
+        return;
+    }
     if (!s.drag) return;
     const PointDrag d = std::move(*s.drag);
     s.drag.reset();
@@ -392,6 +549,14 @@ void cancelDrag(EditorState& s) {
         s.box.reset();
         validateSelection(s);
     }
+    if (s.curveDrag) {
+        CurveDrag g = std::move(*s.curveDrag);
+        s.curveDrag.reset();
+        Curve& c = curveAt(s, g.curve);
+        for (size_t i : g.touched) c.points[i] = g.before.points[i];
+        c.jointModes = g.before.jointModes;
+        for (size_t i : g.touched) notePointsOf(s, PointRef{g.curve, static_cast<int>(i), false});
+    }
     if (!s.drag) return;
     PointDrag d = std::move(*s.drag);
     s.drag.reset();
@@ -405,10 +570,15 @@ void cancelDrag(EditorState& s) {
         else c.points[static_cast<size_t>(m.ref.index)] = m.start;
         notePointsOf(s, m.ref);
     }
+    for (const PointDrag::Moved& f : d.followers) {
+        if (whole.count(f.ref.curve)) continue;
+        curveAt(s, f.ref.curve).points[static_cast<size_t>(f.ref.index)] = f.start;
+        notePointsOf(s, f.ref);
+    }
     for (int ci : whole) noteCurve(s, ci);
 }
 
-bool gestureInProgress(const EditorState& s) { return s.drag.has_value() || s.box.has_value(); }
+bool gestureInProgress(const EditorState& s) { return s.drag.has_value() || s.box.has_value() || s.curveDrag.has_value(); }
 
 std::optional<std::pair<glm::dvec2, glm::dvec2>> selectionBox(const EditorState& s) {
     if (!s.box || !boxIsBigEnough(*s.box)) return std::nullopt;
@@ -416,7 +586,7 @@ std::optional<std::pair<glm::dvec2, glm::dvec2>> selectionBox(const EditorState&
 }
 
 void selectAll(EditorState& s) {
-    if (s.drag) cancelDrag(s);
+    if (s.drag || s.curveDrag) cancelDrag(s);
     auto& sel = s.style.selection.points;
     sel.clear();
     for (size_t ci = 0; ci < s.doc.curves.size(); ++ci) {
@@ -429,7 +599,7 @@ void selectAll(EditorState& s) {
 
 void doubleClick(EditorState& s, glm::dvec2 pixel) {
     s.box.reset();
-    if (s.drag) cancelDrag(s);
+    if (s.drag || s.curveDrag) cancelDrag(s);
     PickOptions opt = s.pick;
     opt.preferredCurve = s.style.selection.curve;
     opt.points = s.style.layers.points;
@@ -481,7 +651,7 @@ std::string curveLabel(const EditorState& s, int ci) {
 bool nudgeSelection(EditorState& s, glm::dvec2 pixelDelta) {
     if (s.drag || s.style.selection.points.empty()) return false;
     validateSelection(s);
-    PointDrag d = beginPointDrag(s, {0, 0}, s.style.selection.points.front());
+    PointDrag d = beginPointDrag(s, {0, 0}, s.style.selection.points.front(), s.style.selection.points);
     const Point delta(s.view.pixelsToWorld(pixelDelta.x), -s.view.pixelsToWorld(pixelDelta.y), 0.0);
     if (!applyDragDelta(s, d, delta)) {
         setStatus(s, "cannot move there: the curve would be invalid", true);
@@ -531,6 +701,8 @@ bool setPoint(EditorState& s, const PointRef& ref, const Point& value) {
     if (ref.handle) {
         if (c.tangents.empty()) c.tangents.assign(c.points.size(), std::nullopt);
         c.tangents[i] = c.dim == 2 ? Point(value.x, value.y, 0.0) : value;
+    } else if (c.kind == CurveKind::BezierSpline) {
+        moveChainPoint(c, i, value);
     } else {
         c.points[i] = c.dim == 2 ? Point(value.x, value.y, 0.0) : value;
     }
@@ -539,6 +711,52 @@ bool setPoint(EditorState& s, const PointRef& ref, const Point& value) {
         return false;
     }
     return recordCurveChange(s, ref.curve, std::move(c), ref.handle ? "edit a gradient" : "edit a point");
+}
+
+bool setJointModes(EditorState& s, int curve, const std::vector<size_t>& joints, JointMode mode) {
+    if (!validCurveIndex(s, curve)) return false;
+    Curve c = curveAt(s, curve);
+    if (c.kind != CurveKind::BezierSpline) {
+        setStatus(s, "handle modes belong to bezier-spline joints", true);
+        return false;
+    }
+    for (size_t j : joints) setJointMode(c, j, mode);
+    const size_t n = joints.size();
+    const std::string what = n == 1 ? "joint " + std::to_string(joints.front()) : std::to_string(n) + " joints";
+    if (!recordCurveChange(s, curve, std::move(c), "make " + what + " " + std::string(jointModeName(mode)))) {
+        setStatus(s, what + ": already " + std::string(jointModeName(mode)));
+        return false;
+    }
+    setStatus(s, what + " " + std::string(jointModeName(mode)));
+    return true;
+}
+
+bool setSelectedJointModes(EditorState& s, JointMode mode) {
+    validateSelection(s);
+    std::map<int, std::set<size_t>> perCurve;
+    for (const PointRef& r : s.style.selection.points)
+        if (curveAt(s, r.curve).kind == CurveKind::BezierSpline) perCurve[r.curve].insert(jointOfPoint(static_cast<size_t>(r.index)));
+    if (perCurve.empty()) {
+        setStatus(s, "select a joint or a handle of a bezier-spline to set its handle mode", true);
+        return false;
+    }
+    if (perCurve.size() == 1) {
+        const auto& [ci, joints] = *perCurve.begin();
+        return setJointModes(s, ci, std::vector<size_t>(joints.begin(), joints.end()), mode);
+    }
+    std::vector<DocumentChange> changes;
+    for (const auto& [ci, joints] : perCurve) {
+        Curve c = curveAt(s, ci);
+        for (size_t j : joints) setJointMode(c, j, mode);
+        if (c == curveAt(s, ci)) continue;
+        changes.push_back(CurveEdit{ci, curveAt(s, ci), c});
+        curveAt(s, ci) = std::move(c);
+        noteCurve(s, ci);
+    }
+    if (changes.empty()) return false;
+    s.history.record("make joints " + std::string(jointModeName(mode)), std::move(changes));
+    setStatus(s, "joints " + std::string(jointModeName(mode)));
+    return true;
 }
 
 bool setTangentDefault(EditorState& s, int curve, int knot) {
@@ -706,7 +924,7 @@ bool replaceCurve(EditorState& s, int curve, Curve replacement, const std::strin
 // ---------------------------------------------------------------------------------------------------------
 
 bool undo(EditorState& s) {
-    if (s.drag) cancelDrag(s);
+    if (s.drag || s.curveDrag) cancelDrag(s);
     const HistoryStep* step = s.history.undo(s.doc);
     if (!step) {
         setStatus(s, "nothing to undo");
@@ -719,7 +937,7 @@ bool undo(EditorState& s) {
 }
 
 bool redo(EditorState& s) {
-    if (s.drag) cancelDrag(s);
+    if (s.drag || s.curveDrag) cancelDrag(s);
     const HistoryStep* step = s.history.redo(s.doc);
     if (!step) {
         setStatus(s, "nothing to redo");
@@ -777,6 +995,7 @@ void advanceAnimation(EditorState& s, double seconds) {
 
 void adoptDocument(EditorState& s, Document doc, std::string path) {
     s.drag.reset();
+    s.curveDrag.reset();
     s.box.reset();
     s.doc = std::move(doc);
     noteEdit(s, {});
@@ -860,7 +1079,7 @@ namespace {
 void stashTourStop(EditorState& s) {
     if (s.tourIndex < 0 || s.tourIndex >= static_cast<int>(s.tour.size())) return;
     TourStop& t = s.tour[static_cast<size_t>(s.tourIndex)];
-    if (s.drag) cancelDrag(s);
+    if (s.drag || s.curveDrag) cancelDrag(s);
     t.document = std::move(s.doc);
     t.history = std::move(s.history);
     t.savedId = s.savedId;
@@ -887,6 +1106,7 @@ bool goToTourStop(EditorState& s, int index) {
     TourStop& t = s.tour[static_cast<size_t>(index)];
     s.tourIndex = index;
     s.drag.reset();
+    s.curveDrag.reset();
     s.box.reset();
     s.doc = std::move(t.document);
     t.document = {};

@@ -49,8 +49,24 @@ struct PointDrag {
         std::optional<Point> startTangent;  // handles: the explicit gradient before, if there was one
     };
     std::vector<Moved> moved;
+    // Bezier-spline points that move by the joint rules, not by the selection (joint_modes.hpp): the handles a
+    // dragged joint carries, the opposite handle of a dragged one, the handles of auto joints beside a dragged joint.
+    std::vector<Moved> followers;
     std::vector<std::pair<int, Curve>> curvesBefore;  // curves whose change is not a point edit (a default
-                                                      // gradient made explicit), as they were
+                                                      // gradient made explicit, an auto joint made smooth), as they were
+    bool changed = false;
+};
+
+// A drag of the curve itself (curve_drag.hpp), grabbed at parameter t away from its points: each step moves the
+// control points from where they were at the press by the least change that puts the curve's point at t under the
+// cursor. The whole drag is one undo step; Escape puts everything back.
+struct CurveDrag {
+    int curve = -1;
+    double t = 0;
+    glm::dvec2 startPixel{0, 0};
+    Point grabbed{0.0};           // the curve's point at t when pressed
+    Curve before;                 // the curve as it was
+    std::vector<size_t> touched;  // the points a step may move (restored before each step)
     bool changed = false;
 };
 
@@ -97,6 +113,7 @@ struct EditorState {
     bool playing = false;           // mu animates
     double playSpeed = 0.25;        // mu per second
     std::optional<PointDrag> drag;
+    std::optional<CurveDrag> curveDrag;  // the curve itself grabbed (an approximating kind)
     std::optional<BoxSelect> box;   // a rubber band in progress
     std::optional<glm::dvec2> cursorPixel;  // where the pointer last moved over the canvas (none: it left)
     std::vector<TourStop> tour;     // empty unless the bundled tour is open
@@ -128,11 +145,14 @@ void validateSelection(EditorState& s);         // drops references that no long
 // ---------------------------------------------------------------------------------------------------------
 
 // Left button down: picks a point (selects it, shift toggles it in the selection, and starts a drag of the
-// selection), else a curve (selects it), else clears the point selection (the selected curve stays, so a
-// double-click on empty canvas can append to it; Shift keeps it) and starts a rubber band.
+// selection), else a curve (selects it and grabs it: a bezier, bezier-spline or bspline is dragged by the curve
+// itself at the picked t, see CurveDrag; an interpolating kind by its knot nearest to the press), else clears the
+// point selection (the selected curve stays, so a double-click on empty canvas can append to it; Shift keeps it)
+// and starts a rubber band.
 void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods);
-// Mouse moved: drags the selection (Ctrl snaps the point under the mouse to the grid), moves the rubber band
-// (selecting the points inside it), or updates the hover.
+// Mouse moved: drags the selection (Ctrl snaps the point under the mouse to the grid) or the grabbed curve (Ctrl
+// snaps the grabbed point), moves the rubber band (selecting the points inside it), or updates the hover. A
+// bezier-spline's joints carry their handles, and its handles follow their joints' modes (joint_modes.hpp).
 void pointerMove(EditorState& s, glm::dvec2 pixel, Modifiers mods);
 // Left button up: ends the drag (a drag that moved something is one undo step) or the rubber band.
 void pointerUp(EditorState& s);
@@ -148,6 +168,16 @@ void selectAll(EditorState& s);
 // selected curve. On a point it does nothing more than the click did.
 void doubleClick(EditorState& s, glm::dvec2 pixel);
 
+// A bezier-spline joint: curve, and joint index (points[3 joint]).
+struct JointRef {
+    int curve = -1;
+    size_t joint = 0;
+    bool operator==(const JointRef&) const = default;
+};
+// The bezier-spline joint whose point or handle is under the pixel (as a click would pick it), for the right-click
+// menu of handle modes; it becomes the selection (the joint's point).
+std::optional<JointRef> jointUnder(EditorState& s, glm::dvec2 pixel);
+
 // The grid spacing the renderer draws at this zoom: the minor lines when they are drawn, else the major ones.
 double gridSnapStep(const ViewTransform& view);
 
@@ -160,6 +190,12 @@ bool deleteSelection(EditorState& s);                         // points; selecte
 bool setPoint(EditorState& s, const PointRef& ref, const Point& value);  // numeric field: position or, for a
                                                                          // handle, the gradient itself
 bool setTangentDefault(EditorState& s, int curve, int knot);  // back to the central difference
+// The handle mode of bezier-spline joints (joint indices: joint i is points[3i]), applied at once (setJointMode in
+// joint_modes.hpp): one undo step. Refused for other kinds and when nothing would change.
+bool setJointModes(EditorState& s, int curve, const std::vector<size_t>& joints, JointMode mode);
+// The same for the joints of the selected points of bezier-splines (a selected handle stands for its joint): the
+// keys Shift+C, Shift+S, Shift+Y, Shift+A.
+bool setSelectedJointModes(EditorState& s, JointMode mode);
 // Inserts a point at parameter t (see insertPointAt; clicked: where the user clicked, world units). The status
 // says whether the shape was kept, and for a hermite curve by how many pixels the split patch moved.
 bool insertAt(EditorState& s, int curve, double t, std::optional<Point> clicked = std::nullopt);

@@ -9,6 +9,9 @@ namespace {
 
 const Shortcut kShortcuts[] = {
     {"Mouse", "Left-drag a knot, control point or gradient handle", "move it (the selection moves together)"},
+    {"Mouse", "Left-drag a bezier-spline joint or handle", "a joint carries its handles; a handle follows its joint's mode (smooth: the other stays collinear, its length kept; symmetric: mirrored; an auto joint becomes smooth)"},
+    {"Mouse", "Left-drag a curve away from its points", "drag the curve itself: a bezier, bezier-spline (the patch's handles) or bspline by the least change of its control points; other kinds move the nearest knot"},
+    {"Mouse", "Right-click a bezier-spline joint or handle", "choose the joint's handle mode: corner, smooth, symmetric, auto"},
     {"Mouse", "Click", "select a point, or a curve by its line"},
     {"Mouse", "Shift+click", "add a point to the selection (again: remove)"},
     {"Mouse", "Ctrl while dragging", "snap to the grid"},
@@ -21,6 +24,7 @@ const Shortcut kShortcuts[] = {
     {"Keys", "Delete / Backspace", "delete the selected points (a selected handle: default gradient)"},
     {"Keys", "Arrows (Shift: x10)", "nudge the selection by a pixel"},
     {"Keys", "Ctrl+A", "select every point of every visible curve"},
+    {"Keys", "Shift+C / Shift+S / Shift+Y / Shift+A", "make the selected bezier-spline joints corner / smooth / symmetric / auto"},
     {"Keys", "Escape", "cancel a drag or a box, clear the selection"},
     {"Keys", "F or Home", "fit the view to the document"},
     {"Keys", "Tab", "hide or show the panels"},
