@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -403,6 +404,33 @@ std::vector<CurvatureSample> curvatureCombSamples(const PiecedCurve& pc, int per
         add(muOf(p, t), 0);
     }
     return out;
+}
+
+CurvePointFacts curveFactsAt(const PiecedCurve& pc, const ArcLength& length, double t) {
+    CurvePointFacts f;
+    if (pc.count == 0) return f;
+    MeasurePiece first, last;
+    pc.piece(0, first);
+    pc.piece(pc.count - 1, last);
+    t = std::clamp(t, first.t0, last.t1);
+    // The piece that starts at t (pieceHolding gives the one that ends there): the readout of a joint looks ahead.
+    size_t i = pieceHolding(pc, t);
+    MeasurePiece p;
+    pc.piece(i, p);
+    if (t >= p.t1 && i + 1 < pc.count) pc.piece(++i, p);
+    const Jet j = pieceJet(p, muOf(p, t));  // derivatives in t
+    const Point d1 = pc.derivOverride ? pc.derivOverride(t) : j.d1, d2 = j.d2;
+    f.t = t;
+    f.point = pc.evalOverride ? pc.evalOverride(t) : j.p;
+    const double speed = norm(d1);
+    if (speed > 0) {
+        f.tangent = d1 / speed;
+        f.curvature = pc.dim == 2 ? signedPlanarCurvature(Jet{f.point, d1, d2}) : curvatureOf(Jet{f.point, d1, d2});
+    } else {
+        f.curvature = std::numeric_limits<double>::quiet_NaN();
+    }
+    f.arcLength = length.at(t);
+    return f;
 }
 
 CurveMeasurements measureCurve(const Curve& c) {

@@ -80,6 +80,20 @@ struct CurvatureSample {
 };
 std::vector<CurvatureSample> curvatureCombSamples(const PiecedCurve& pc, int perPiece, size_t maxSamples);
 
+// The curve at one parameter t (clamped to the domain), as the editor's readout shows it: the point, the unit
+// tangent (zero where the speed vanishes), the curvature (2D: signed, positive where the curve turns left; 3D:
+// |C' x C''| / |C'|^3; NaN where the speed vanishes) and the arc length from the start of the domain (`length`'s
+// accuracy, kArcLengthRelTol). At a joint the values are those of the piece that starts there (the domain's end:
+// of the last piece).
+struct CurvePointFacts {
+    double t = 0;
+    Point point{0.0};
+    Point tangent{0.0};
+    double curvature = 0;
+    double arcLength = 0;
+};
+CurvePointFacts curveFactsAt(const PiecedCurve& pc, const ArcLength& length, double t);
+
 // Everything at once, as `splinelab measure` reports it.
 struct CurveMeasurements {
     Domain domain;

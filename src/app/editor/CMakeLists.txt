@@ -44,6 +44,7 @@ add_library(splinelab_editor STATIC
   bundled.cpp
   recovery.cpp
   shortcuts.cpp
+  cursor_readout.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/bundled_index.cpp
 )

@@ -1,0 +1,52 @@
+// The readout of the curve under the cursor: a pick, then the measurements at the picked parameter.
+#include "editor/cursor_readout.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "curves/arc_length.hpp"
+#include "curves/pieced_curve.hpp"
+#include "editor/picking.hpp"
+
+namespace splinelab {
+
+namespace {
+
+CursorReadout readoutOf(const Curve& c, int index, double t) {
+    const PiecedCurve pc = piecedCurve(c);
+    return CursorReadout{index, curveFactsAt(pc, ArcLength(pc), t)};
+}
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
+std::string vector(const Point& p, int dim) {
+    return "(" + number(p.x) + ", " + number(p.y) + (dim == 3 ? ", " + number(p.z) : std::string()) + ")";
+}
+
+}  // namespace
+
+std::optional<CursorReadout> curveReadoutAt(const EditorState& s, glm::dvec2 pixel) {
+    const auto hit = pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve);
+    if (!hit) return std::nullopt;
+    return readoutOf(s.doc.curves[static_cast<size_t>(hit->curve)], hit->curve, hit->t);
+}
+
+std::optional<CursorReadout> cursorReadout(const EditorState& s) {
+    if (s.curveDrag && s.curveDrag->curve >= 0 && s.curveDrag->curve < static_cast<int>(s.doc.curves.size()))
+        return readoutOf(s.doc.curves[static_cast<size_t>(s.curveDrag->curve)], s.curveDrag->curve, s.curveDrag->t);
+    if (!s.cursorPixel) return std::nullopt;
+    return curveReadoutAt(s, *s.cursorPixel);
+}
+
+std::string readoutText(const CursorReadout& r, int dim) {
+    const CurvePointFacts& f = r.facts;
+    return "curve " + std::to_string(r.curve) + "  t " + number(f.t) + "  " + vector(f.point, dim) + "  tangent " +
+           vector(f.tangent, dim) + "  curvature " + (std::isnan(f.curvature) ? std::string("-") : number(f.curvature)) +
+           "  length " + number(f.arcLength);
+}
+
+}  // namespace splinelab
