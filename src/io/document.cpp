@@ -13,9 +13,13 @@
 // - Unknown keys are ignored (a later minor addition can be read by this program); a "splinelab" version
 //   newer than kDocumentVersion is refused, so nothing is silently dropped from a newer format.
 // - Duplicate keys are refused (JSON leaves their meaning open).
-// - "tangents" and "closed": true belong to hermite curves; on another kind they are refused (a
-//   tangent that would be lost on saving is better reported than ignored). "closed": false is accepted
-//   on every kind.
+// - "tangents" belongs to hermite curves, "degree", "knots" and "weights" to bspline, "alpha" to catmull-rom,
+//   "end_tangents" to natural-cubic, and "closed": true to those four; on another kind each is refused (a
+//   value that would be lost on saving is better reported than ignored). "closed": false is accepted on
+//   every kind.
+// - "knots": [] and "weights": [] are refused rather than read as the default (leave the key out for that).
+// - Knots and weights are limited to 1e100 in magnitude like coordinates (weights also to at least 1e-100),
+//   so that homogeneous points w P and knot differences stay finite.
 // - "tangents": [null, null, ...] is read as no tangents at all (the saved document then has none).
 // - "joints" (bezier-spline only): one handle mode per joint; all "corner" is read as none, and a curve whose joints
 //   are all corners is written without the key, so documents from before the modes stay byte-identical.
@@ -182,6 +186,15 @@ std::optional<std::string> countProblem(CurveKind kind, std::size_t n) {
         case CurveKind::Polynomial:
             if (n < 2) return "a polynomial needs at least 2 knots" + got;
             break;
+        case CurveKind::BSpline:  // degree + 1 and more: the degree is read later, the curve layer checks it
+            if (n < 2) return "a bspline needs at least 2 control points (degree + 1)" + got;
+            break;
+        case CurveKind::NaturalCubic:
+            if (n < 2) return "a natural-cubic needs at least 2 knots" + got;
+            break;
+        case CurveKind::CatmullRom:
+            if (n < 2) return "a catmull-rom needs at least 2 knots" + got;
+            break;
     }
     return std::nullopt;
 }
@@ -223,6 +236,97 @@ std::optional<Problem> readJointModes(const json& j, const std::string& base, co
     if (std::all_of(c.jointModes.begin(), c.jointModes.end(), [](JointMode m) { return m == JointMode::Corner; }))
         c.jointModes.clear();  // all corners: the same curve as no modes
     return std::nullopt;
+}
+
+bool closable(CurveKind k) {
+    return k == CurveKind::Hermite || k == CurveKind::BSpline || k == CurveKind::NaturalCubic || k == CurveKind::CatmullRom;
+}
+
+// A key that only some kinds take, present on another kind.
+std::optional<Problem> refusedKey(const json& j, const char* key, const std::string& base, bool allowed, const char* owner,
+                                  const std::string& kindText) {
+    if (allowed || !j.contains(key)) return std::nullopt;
+    return Problem{member(base, key), std::string("only ") + owner + " (this one is " + kindText + ")"};
+}
+
+// An array of numbers (knots, weights), each finite and within the limits of the format.
+std::optional<Problem> readNumbers(const json& j, const std::string& place, const char* what, const std::string& leaveOut,
+                                   double minPositive, std::vector<double>& out) {
+    if (!j.is_array()) return Problem{place, std::string("expected an array of ") + what + ", got " + typeName(j)};
+    if (j.empty()) return Problem{place, "an empty array; " + leaveOut};
+    out.resize(j.size());
+    for (std::size_t i = 0; i < j.size(); ++i) {
+        const json& v = j[i];
+        if (!v.is_number()) return Problem{at(place, i), "expected a number, got " + typeName(v)};
+        out[i] = v.get<double>();
+        const double a = std::abs(out[i]);
+        if (!std::isfinite(out[i])) return Problem{at(place, i), "expected a finite number"};
+        if (a > kMaxCoordinate || (a > 0 && a < minPositive))
+            return Problem{at(place, i), formatShortest(out[i]) + " is out of range (" + what + " are limited to " +
+                                             (minPositive > 0 ? "1e-100 .. " : "") + "1e100 in magnitude)"};
+    }
+    return std::nullopt;
+}
+
+// The keys of the spline families: "degree", "knots", "weights" (bspline), "alpha" (catmull-rom), "end_tangents"
+// (natural-cubic). Their rules are the curve layer's (curveIssue); here only the types and the limits.
+std::optional<Problem> readFamilyKeys(const json& j, const std::string& base, const std::string& kindText, Curve& c) {
+    const bool bspline = c.kind == CurveKind::BSpline;
+    if (auto p = refusedKey(j, "degree", base, bspline, "bspline curves have a degree", kindText)) return p;
+    if (auto p = refusedKey(j, "knots", base, bspline, "bspline curves have knots", kindText)) return p;
+    if (auto p = refusedKey(j, "weights", base, bspline, "bspline curves have weights", kindText)) return p;
+    if (auto p = refusedKey(j, "alpha", base, c.kind == CurveKind::CatmullRom, "catmull-rom curves have alpha", kindText)) return p;
+    if (auto p = refusedKey(j, "end_tangents", base, c.kind == CurveKind::NaturalCubic, "natural-cubic curves have end tangents",
+                            kindText))
+        return p;
+
+    if (const auto it = j.find("degree"); it != j.end()) {
+        const std::string place = member(base, "degree");
+        const std::string expected = "expected an integer from 1 to " + std::to_string(kMaxBSplineDegree) + ", got ";
+        if (!it->is_number()) return Problem{place, expected + typeName(*it)};
+        const double d = it->get<double>();
+        if (!(d == std::floor(d)) || d < 1 || d > kMaxBSplineDegree) return Problem{place, expected + formatShortest(d)};
+        c.degree = static_cast<int>(d);
+    }
+    if (const auto it = j.find("knots"); it != j.end())
+        if (auto p = readNumbers(*it, member(base, "knots"), "knots", "leave \"knots\" out for the clamped uniform default", 0,
+                                 c.knots))
+            return p;
+    if (const auto it = j.find("weights"); it != j.end())
+        if (auto p = readNumbers(*it, member(base, "weights"), "weights", "leave \"weights\" out for a non-rational bspline",
+                                 1e-100, c.weights))
+            return p;
+    if (const auto it = j.find("alpha"); it != j.end()) {
+        if (!it->is_number())
+            return Problem{member(base, "alpha"), "expected a number in [0, 1] (0 uniform, 0.5 centripetal, 1 chordal), got " +
+                                                      typeName(*it)};
+        c.alpha = it->get<double>();
+    }
+    if (const auto it = j.find("end_tangents"); it != j.end()) {
+        const std::string place = member(base, "end_tangents");
+        if (!it->is_array() || it->size() != 2)
+            return Problem{place, "expected a pair [start, end], each [x, y(, z)] or null, got " +
+                                      (it->is_array() ? std::to_string(it->size()) + (it->size() == 1 ? " entry" : " entries") : typeName(*it))};
+        for (std::size_t e = 0; e < 2; ++e) {
+            const json& t = (*it)[e];
+            if (t.is_null()) continue;
+            Point v;
+            int dim = 0;
+            if (auto prob = readPoint(t, at(place, e), v, dim)) return prob;
+            if (dim != c.dim)
+                return Problem{at(place, e), "expected " + std::to_string(c.dim) + " numbers (the curve is " +
+                                                 std::to_string(c.dim) + "D), got " + std::to_string(dim)};
+            c.endTangents[e] = v;
+        }
+    }
+    return std::nullopt;
+}
+
+// The curve layer's verdict on the whole curve, its place (e.g. "knots[3]") inside the curve's.
+std::optional<Problem> curveCheck(const Curve& c, const std::string& base) {
+    const auto issue = curveIssue(c);
+    if (!issue) return std::nullopt;
+    return Problem{issue->place.empty() ? base : member(base, issue->place.c_str()), issue->message};
 }
 
 std::optional<Problem> readCurve(const json& j, const std::string& base, Curve& c) {
@@ -281,10 +385,12 @@ std::optional<Problem> readCurve(const json& j, const std::string& base, Curve& 
     }
 
     if (auto prob = readBool(j, "closed", base, c.closed)) return prob;
-    if (c.closed && c.kind != CurveKind::Hermite)
-        return Problem{member(base, "closed"), "only hermite curves can be closed (this one is " + kindText + ")"};
+    if (c.closed && !closable(c.kind))
+        return Problem{member(base, "closed"),
+                       "only hermite, bspline, natural-cubic and catmull-rom curves can be closed (this one is " + kindText + ")"};
     if (auto prob = readBool(j, "hidden", base, c.hidden)) return prob;
     if (auto prob = readJointModes(j, base, kindText, c)) return prob;
+    if (auto prob = readFamilyKeys(j, base, kindText, c)) return prob;
 
     if (const auto it = j.find("tangents"); it != j.end()) {
         const std::string tPlace = member(base, "tangents");
@@ -307,8 +413,7 @@ std::optional<Problem> readCurve(const json& j, const std::string& base, Curve& 
                 anyGiven = true;
             }
             if (!anyGiven) c.tangents.clear();
-            if (auto prob = curveProblem(c)) return Problem{base, *prob};
-            return std::nullopt;
+            return curveCheck(c, base);
         }
         if (!it->is_array())
             return Problem{tPlace, "expected an array with one tangent (or null) per knot, got " + typeName(*it)};
@@ -332,8 +437,7 @@ std::optional<Problem> readCurve(const json& j, const std::string& base, Curve& 
         if (!anyGiven) c.tangents.clear();  // all default: the same curve as no tangents
     }
 
-    if (auto prob = curveProblem(c)) return Problem{base, *prob};
-    return std::nullopt;
+    return curveCheck(c, base);
 }
 
 //-----------------------------------------------------------------------------
@@ -420,6 +524,19 @@ void appendPoint(std::string& out, const Point& p, int dim) {
     out += ']';
 }
 
+// ",\n     \"key\": [v, ...]" when there are values (knots, weights).
+void appendNumbers(std::string& out, const char* key, const std::vector<double>& values) {
+    if (values.empty()) return;
+    out += ",\n     \"";
+    out += key;
+    out += "\": [";
+    for (std::size_t k = 0; k < values.size(); ++k) {
+        if (k) out += ", ";
+        appendNumber(out, values[k]);
+    }
+    out += "]";
+}
+
 void appendString(std::string& out, const std::string& s) {
     // nlohmann escapes quotes, backslashes and control characters; invalid UTF-8 becomes U+FFFD.
     out += json(s).dump(-1, ' ', false, json::error_handler_t::replace);
@@ -436,6 +553,13 @@ std::optional<std::string> unsaveableProblem(const Document& doc) {
             if (!finite(p)) return "curve " + std::to_string(i) + " has a point that is not finite";
         for (const auto& t : c.tangents)
             if (t && !finite(*t)) return "curve " + std::to_string(i) + " has a tangent that is not finite";
+        for (const auto& t : c.endTangents)
+            if (t && !finite(*t)) return "curve " + std::to_string(i) + " has an end tangent that is not finite";
+        for (const double u : c.knots)
+            if (!std::isfinite(u)) return "curve " + std::to_string(i) + " has a knot that is not finite";
+        for (const double w : c.weights)
+            if (!std::isfinite(w)) return "curve " + std::to_string(i) + " has a weight that is not finite";
+        if (!std::isfinite(c.alpha)) return "curve " + std::to_string(i) + " has an alpha that is not finite";
     }
     return std::nullopt;
 }
@@ -531,7 +655,12 @@ std::string serializeDocument(const Document& doc) {
         out += "\"kind\": \"";
         out += kindName(c.kind);
         out += "\"";
-        if (c.kind == CurveKind::Hermite) out += c.closed ? ", \"closed\": true" : ", \"closed\": false";
+        if (c.kind == CurveKind::BSpline) out += ", \"degree\": " + std::to_string(c.degree);
+        if (c.kind == CurveKind::CatmullRom) {
+            out += ", \"alpha\": ";
+            appendNumber(out, c.alpha);
+        }
+        if (closable(c.kind)) out += c.closed ? ", \"closed\": true" : ", \"closed\": false";
         if (c.hidden) out += ", \"hidden\": true";
         out += ",\n     \"points\": [";
         for (std::size_t k = 0; k < c.points.size(); ++k) {
@@ -556,6 +685,17 @@ std::string serializeDocument(const Document& doc) {
             for (std::size_t k = 0; k < c.tangents.size(); ++k) {
                 if (k) out += ", ";
                 if (c.tangents[k]) appendPoint(out, *c.tangents[k], dim);
+                else out += "null";
+            }
+            out += "]";
+        }
+        appendNumbers(out, "knots", c.knots);
+        appendNumbers(out, "weights", c.weights);
+        if (c.endTangents[0] || c.endTangents[1]) {
+            out += ",\n     \"end_tangents\": [";
+            for (std::size_t e = 0; e < 2; ++e) {
+                if (e) out += ", ";
+                if (c.endTangents[e]) appendPoint(out, *c.endTangents[e], dim);
                 else out += "null";
             }
             out += "]";

@@ -23,6 +23,8 @@ struct BadDocument {
 };
 
 std::vector<BadDocument> badDocuments() {
+    const std::string bspline = "\"kind\": \"bspline\", \"points\": [[0, 0], [1, 1], [2, 0], [3, 1], [4, 0]]";
+    const std::string natural = "\"kind\": \"natural-cubic\", \"points\": [[0, 0], [1, 1], [2, 0]]";
     const std::string kinds = "bezier, bezier-spline, hermite, quadratic, parabola, polynomial, bspline, natural-cubic, catmull-rom";
     return {
         // The file and the JSON
@@ -116,7 +118,7 @@ std::vector<BadDocument> badDocuments() {
         {"ClosedNotBool", oneCurve("\"kind\": \"hermite\", \"points\": [[0, 0], [1, 1]], \"closed\": \"yes\""),
          "doc.json: curves[0].closed: expected true or false, got a string"},
         {"ClosedBezier", oneCurve("\"kind\": \"bezier\", \"points\": [[0, 0], [1, 1]], \"closed\": true"),
-         "doc.json: curves[0].closed: only hermite curves can be closed (this one is bezier)"},
+         "doc.json: curves[0].closed: only hermite, bspline, natural-cubic and catmull-rom curves can be closed (this one is bezier)"},
         {"HiddenNotBool", oneCurve("\"kind\": \"bezier\", \"points\": [[0, 0], [1, 1]], \"hidden\": 1"),
          "doc.json: curves[0].hidden: expected true or false, got a number"},
         // Tangents
@@ -165,6 +167,91 @@ std::vector<BadDocument> badDocuments() {
          "doc.json: view: min must be below and left of max (y up), got min [0, 5] and max [10, 5]"},
         {"ViewOverflow", "{\"splinelab\": 1, \"view\": {\"min\": [0, 0], \"max\": [1e999, 1]}, \"curves\": []}",
          "doc.json: view.max[0]: 1e999 is out of range for a number"},
+        // The spline families (issue 12): bspline's degree, knots and weights
+        {"DegreeFraction", oneCurve(bspline + ", \"degree\": 2.5"), "doc.json: curves[0].degree: expected an integer from 1 to 20, got 2.5"},
+        {"DegreeZero", oneCurve(bspline + ", \"degree\": 0"), "doc.json: curves[0].degree: expected an integer from 1 to 20, got 0"},
+        {"DegreeNegative", oneCurve(bspline + ", \"degree\": -3"), "doc.json: curves[0].degree: expected an integer from 1 to 20, got -3"},
+        {"DegreeTooHigh", oneCurve(bspline + ", \"degree\": 21"), "doc.json: curves[0].degree: expected an integer from 1 to 20, got 21"},
+        {"DegreeHuge", oneCurve(bspline + ", \"degree\": 1e300"), "doc.json: curves[0].degree: expected an integer from 1 to 20, got 1e+300"},
+        {"DegreeString", oneCurve(bspline + ", \"degree\": \"3\""), "doc.json: curves[0].degree: expected an integer from 1 to 20, got a string"},
+        {"BSplineOnePoint", oneCurve("\"kind\": \"bspline\", \"points\": [[0, 0]]"),
+         "doc.json: curves[0].points: a bspline needs at least 2 control points (degree + 1), got 1"},
+        {"BSplineTooFewForDegree", oneCurve("\"kind\": \"bspline\", \"points\": [[0, 0], [1, 1], [2, 0]]"),
+         "doc.json: curves[0].points: a bspline of degree 3 needs at least 4 control points (degree + 1), got 3"},
+        {"BSplineTooFewForDegree5", oneCurve(bspline + ", \"degree\": 5"),
+         "doc.json: curves[0].points: a bspline of degree 5 needs at least 6 control points (degree + 1), got 5"},
+        {"KnotsWrongLength", oneCurve(bspline + ", \"knots\": [0, 0, 0, 0, 1, 2, 2, 2]"),
+         "doc.json: curves[0].knots: expected 9 values (points + degree + 1), got 8"},
+        {"KnotsDecrease", oneCurve(bspline + ", \"knots\": [0, 0, 0, 1, 0.5, 2, 2, 2, 2]"),
+         "doc.json: curves[0].knots[4]: decreases: 0.5 after 1 (knots are non-decreasing)"},
+        {"KnotOverflows", oneCurve(bspline + ", \"knots\": [0, 0, 0, 0, 1e999, 2, 2, 2, 2]"),
+         "doc.json: curves[0].knots[4]: 1e999 is out of range for a number"},
+        {"KnotTooLarge", oneCurve(bspline + ", \"knots\": [0, 0, 0, 0, 1, 2, 2, 2, 1e101]"),
+         "doc.json: curves[0].knots[8]: 1e+101 is out of range (knots are limited to 1e100 in magnitude)"},
+        {"KnotString", oneCurve(bspline + ", \"knots\": [0, 0, 0, 0, \"1\", 2, 2, 2, 2]"),
+         "doc.json: curves[0].knots[4]: expected a number, got a string"},
+        {"KnotsNotArray", oneCurve(bspline + ", \"knots\": 3"), "doc.json: curves[0].knots: expected an array of knots, got a number"},
+        {"KnotsEmpty", oneCurve(bspline + ", \"knots\": []"),
+         "doc.json: curves[0].knots: an empty array; leave \"knots\" out for the clamped uniform default"},
+        {"KnotsEndRepeatedFiveTimes", oneCurve(bspline + ", \"knots\": [0, 0, 0, 0, 1, 1, 1, 1, 1]"),
+         "doc.json: curves[0].knots[4]: the end value 1 is repeated 5 times; at most degree + 1 (4)"},
+        {"KnotsInteriorTooRepeated", oneCurve(bspline + ", \"degree\": 2, \"knots\": [0, 0, 0, 1, 1, 1, 3, 3]"),
+         "doc.json: curves[0].knots[3]: the interior knot 1 is repeated 3 times; at most the degree (2)"},
+        {"KnotsEndTooRepeated", oneCurve(bspline + ", \"degree\": 1, \"knots\": [0, 0, 0, 1, 2, 3, 3]"),
+         "doc.json: curves[0].knots[0]: the end value 0 is repeated 3 times; at most degree + 1 (2)"},
+        {"KnotsEmptyDomain", oneCurve(bspline + ", \"degree\": 1, \"knots\": [0, 1, 1, 1, 1, 1, 2]"),
+         "doc.json: curves[0].knots: the domain [knots[1], knots[5]] is empty: both are 1"},
+        {"KnotsOnClosed", oneCurve(bspline + ", \"closed\": true, \"knots\": [0, 0, 0, 0, 1, 2, 2, 2, 2]"),
+         "doc.json: curves[0].knots: a closed bspline is periodic uniform: knots are not allowed"},
+        {"WeightZero", oneCurve(bspline + ", \"weights\": [1, 1, 0, 1, 1]"), "doc.json: curves[0].weights[2]: expected a positive weight, got 0"},
+        {"WeightNegative", oneCurve(bspline + ", \"weights\": [1, -0.5, 1, 1, 1]"),
+         "doc.json: curves[0].weights[1]: expected a positive weight, got -0.5"},
+        {"WeightsCount", oneCurve(bspline + ", \"weights\": [1, 1, 1]"),
+         "doc.json: curves[0].weights: expected one per control point (5), got 3"},
+        {"WeightTooSmall", oneCurve(bspline + ", \"weights\": [1, 1, 1e-200, 1, 1]"),
+         "doc.json: curves[0].weights[2]: 1e-200 is out of range (weights are limited to 1e-100 .. 1e100 in magnitude)"},
+        {"WeightNull", oneCurve(bspline + ", \"weights\": [1, 1, null, 1, 1]"), "doc.json: curves[0].weights[2]: expected a number, got null"},
+        {"WeightsEmpty", oneCurve(bspline + ", \"weights\": []"),
+         "doc.json: curves[0].weights: an empty array; leave \"weights\" out for a non-rational bspline"},
+        // catmull-rom's alpha, natural-cubic's end tangents, closed families
+        {"AlphaAboveOne", oneCurve("\"kind\": \"catmull-rom\", \"points\": [[0, 0], [1, 1]], \"alpha\": 1.5"),
+         "doc.json: curves[0].alpha: expected a number in [0, 1] (0 uniform, 0.5 centripetal, 1 chordal), got 1.5"},
+        {"AlphaNegative", oneCurve("\"kind\": \"catmull-rom\", \"points\": [[0, 0], [1, 1]], \"alpha\": -0.25"),
+         "doc.json: curves[0].alpha: expected a number in [0, 1] (0 uniform, 0.5 centripetal, 1 chordal), got -0.25"},
+        {"AlphaString", oneCurve("\"kind\": \"catmull-rom\", \"points\": [[0, 0], [1, 1]], \"alpha\": \"centripetal\""),
+         "doc.json: curves[0].alpha: expected a number in [0, 1] (0 uniform, 0.5 centripetal, 1 chordal), got a string"},
+        {"CatmullRomOneKnot", oneCurve("\"kind\": \"catmull-rom\", \"points\": [[0, 0]]"),
+         "doc.json: curves[0].points: a catmull-rom needs at least 2 knots, got 1"},
+        {"CatmullRomClosedTwo", oneCurve("\"kind\": \"catmull-rom\", \"points\": [[0, 0], [1, 1]], \"closed\": true"),
+         "doc.json: curves[0].points: a closed catmull-rom needs at least 3 knots, got 2"},
+        {"NaturalCubicOneKnot", oneCurve("\"kind\": \"natural-cubic\", \"points\": [[0, 0]]"),
+         "doc.json: curves[0].points: a natural-cubic needs at least 2 knots, got 1"},
+        {"NaturalCubicClosedTwo", oneCurve("\"kind\": \"natural-cubic\", \"points\": [[0, 0], [1, 1]], \"closed\": true"),
+         "doc.json: curves[0].points: a closed natural-cubic needs at least 3 knots, got 2"},
+        {"EndTangentsNotPair", oneCurve(natural + ", \"end_tangents\": [[1, 0]]"),
+         "doc.json: curves[0].end_tangents: expected a pair [start, end], each [x, y(, z)] or null, got 1 entry"},
+        {"EndTangentsObject", oneCurve(natural + ", \"end_tangents\": {}"),
+         "doc.json: curves[0].end_tangents: expected a pair [start, end], each [x, y(, z)] or null, got an object"},
+        {"EndTangentDimension", oneCurve(natural + ", \"end_tangents\": [null, [1, 0, 0]]"),
+         "doc.json: curves[0].end_tangents[1]: expected 2 numbers (the curve is 2D), got 3"},
+        {"EndTangentMalformed", oneCurve(natural + ", \"end_tangents\": [[1, \"0\"], null]"),
+         "doc.json: curves[0].end_tangents[0][1]: expected a number, got a string"},
+        {"EndTangentsOnClosed", oneCurve(natural + ", \"closed\": true, \"end_tangents\": [[1, 0], null]"),
+         "doc.json: curves[0].end_tangents: a closed natural-cubic has no ends"},
+        // Keys on a kind that does not take them
+        {"DegreeOnHermite", oneCurve("\"kind\": \"hermite\", \"points\": [[0, 0], [1, 1]], \"degree\": 3"),
+         "doc.json: curves[0].degree: only bspline curves have a degree (this one is hermite)"},
+        {"KnotsOnBezier", oneCurve("\"kind\": \"bezier\", \"points\": [[0, 0], [1, 1]], \"knots\": [0, 0, 1, 1]"),
+         "doc.json: curves[0].knots: only bspline curves have knots (this one is bezier)"},
+        {"WeightsOnNaturalCubic", oneCurve(natural + ", \"weights\": [1, 1, 1]"),
+         "doc.json: curves[0].weights: only bspline curves have weights (this one is natural-cubic)"},
+        {"AlphaOnBSpline", oneCurve(bspline + ", \"alpha\": 0.5"), "doc.json: curves[0].alpha: only catmull-rom curves have alpha (this one is bspline)"},
+        {"EndTangentsOnCatmullRom", oneCurve("\"kind\": \"catmull-rom\", \"points\": [[0, 0], [1, 1]], \"end_tangents\": [null, null]"),
+         "doc.json: curves[0].end_tangents: only natural-cubic curves have end tangents (this one is catmull-rom)"},
+        {"TangentsOnCatmullRom", oneCurve("\"kind\": \"catmull-rom\", \"points\": [[0, 0], [1, 1]], \"tangents\": [null, null]"),
+         "doc.json: curves[0].tangents: only hermite curves have tangents (this one is catmull-rom)"},
+        {"ClosedQuadratic", oneCurve("\"kind\": \"quadratic\", \"points\": [[0, 0], [1, 1], [2, 0]], \"closed\": true"),
+         "doc.json: curves[0].closed: only hermite, bspline, natural-cubic and catmull-rom curves can be closed (this one is quadratic)"},
         // The first problem is the one reported: a later curve's problem does not hide an earlier one.
         {"FirstProblemWins", docWith("{\"kind\": \"quadratic\", \"points\": [[0, 0], [1, 1]]}, {\"kind\": \"nope\", \"points\": []}"),
          "doc.json: curves[0].points: a quadratic needs exactly 3 points, got 2"},
@@ -289,6 +376,52 @@ TEST(LoadDocument, NestingUpTo64LevelsIsFine) {
     // 64 levels in all: the document object, then 63 nested arrays under an unknown key.
     const std::string text = "{\"splinelab\": 1, \"curves\": [], \"x\": " + std::string(63, '[') + std::string(63, ']') + "}";
     EXPECT_TRUE(parseDocument(text, "x").document);
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 12's keys, read into the curve as written (defaults where a key is left out).
+TEST(LoadDocument, ReadsTheSplineFamiliesKeys) {
+    const std::string text = R"({"splinelab": 1, "curves": [
+      {"kind": "bspline", "points": [[0, 0], [1, 2], [3, 2], [4, 0]]},
+      {"name": "nurbs", "kind": "bspline", "degree": 2.0, "points": [[1, 0], [1, 1], [0, 1], [-1, 1], [-1, 0]],
+       "knots": [0, 0, 0, 0.5, 0.5, 1, 1, 1], "weights": [1, 0.7071067811865476, 1, 0.7071067811865476, 1]},
+      {"kind": "bspline", "degree": 1, "closed": true, "points": [[0, 0, 1], [1, 0, 2], [1, 1, 3]], "weights": [1, 2, 3]},
+      {"kind": "natural-cubic", "points": [[0, 0], [1, 1], [2, 0]], "end_tangents": [[1, 0], null]},
+      {"kind": "natural-cubic", "points": [[0, 0], [1, 1], [2, 0]], "end_tangents": [null, null], "closed": false},
+      {"kind": "natural-cubic", "points": [[0, 0, 0], [1, 1, 1], [2, 0, 2]], "closed": true},
+      {"kind": "catmull-rom", "points": [[0, 0], [1, 1], [2, 0]]},
+      {"kind": "catmull-rom", "points": [[0, 0], [1, 1], [2, 0]], "alpha": 0, "closed": true},
+      {"kind": "catmull-rom", "points": [[0, 0], [0, 0], [2, 0]], "alpha": 1}
+    ]})";
+    const LoadResult r = parseDocument(text, "doc.json");
+    ASSERT_TRUE(r.document) << r.error;
+    const std::vector<Curve>& c = r.document->curves;
+    ASSERT_EQ(c.size(), 9u);
+    EXPECT_EQ(c[0].kind, CurveKind::BSpline);
+    EXPECT_EQ(c[0].degree, 3) << "the default degree";
+    EXPECT_TRUE(c[0].knots.empty());
+    EXPECT_TRUE(c[0].weights.empty());
+    EXPECT_FALSE(c[0].closed);
+    EXPECT_EQ(c[1].degree, 2);
+    EXPECT_EQ(c[1].knots, (std::vector<double>{0, 0, 0, 0.5, 0.5, 1, 1, 1}));
+    EXPECT_EQ(c[1].weights, (std::vector<double>{1, 0.7071067811865476, 1, 0.7071067811865476, 1}));
+    EXPECT_EQ(c[2].degree, 1);
+    EXPECT_TRUE(c[2].closed);
+    EXPECT_EQ(c[2].dim, 3);
+    EXPECT_EQ(c[2].weights, (std::vector<double>{1, 2, 3}));
+    EXPECT_EQ(c[3].kind, CurveKind::NaturalCubic);
+    EXPECT_EQ(c[3].endTangents[0], Point(1, 0, 0));
+    EXPECT_FALSE(c[3].endTangents[1]);
+    EXPECT_FALSE(c[4].endTangents[0] || c[4].endTangents[1]) << "[null, null] is the natural spline";
+    EXPECT_TRUE(c[5].closed);
+    EXPECT_EQ(c[6].kind, CurveKind::CatmullRom);
+    EXPECT_EQ(c[6].alpha, 0.5) << "centripetal by default";
+    EXPECT_EQ(c[7].alpha, 0.0);
+    EXPECT_TRUE(c[7].closed);
+    EXPECT_EQ(c[8].alpha, 1.0) << "coincident knots are a defined curve, not an error";
 }
 
 }  // namespace

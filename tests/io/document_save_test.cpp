@@ -276,3 +276,88 @@ TEST(EffectiveView, NoPointsAtAll) {
 }
 
 }  // namespace
+
+namespace {
+
+// Every key of issue 12 with awkward numbers, 2D and 3D.
+Document familiesDocument() {
+    Document d;
+    Curve b = curve(CurveKind::BSpline, {Point(0, 0, 0), Point(1, 2, 0), Point(3, 2, 0), Point(4, 0, 0), Point(5, 1.0 / 3, 0)});
+    b.name = "clamped";
+    d.curves.push_back(b);
+    Curve n = curve(CurveKind::BSpline, {Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0), Point(-1, 1, 0), Point(-1, 0, 0)});
+    n.degree = 2;
+    n.knots = {0, 0, 0, 0.1, 0.1, 1.0 / 3, 1.0 / 3, 1.0 / 3};
+    n.weights = {1, std::sqrt(0.5), 1, std::sqrt(0.5), 5e-100};
+    d.curves.push_back(n);
+    Curve p = curve(CurveKind::BSpline, {Point(0, 0, 1), Point(1, 0, 2), Point(1, 1, 3)}, 3);
+    p.degree = 2;
+    p.closed = true;
+    p.hidden = true;
+    p.weights = {1, 2, 3};
+    d.curves.push_back(p);
+    Curve nc = curve(CurveKind::NaturalCubic, {Point(0, 0, 0), Point(1, 1, 0), Point(2, 0, 0)});
+    nc.endTangents = {std::nullopt, Point(0.1, -0.30000000000000004, 0)};
+    d.curves.push_back(nc);
+    Curve nc3 = curve(CurveKind::NaturalCubic, {Point(0, 0, 0), Point(1, 1, 1), Point(2, 0, 2)}, 3);
+    nc3.endTangents = {Point(1, 2, 3), Point(-1, -2, -3)};
+    d.curves.push_back(nc3);
+    Curve ncClosed = curve(CurveKind::NaturalCubic, {Point(0, 0, 0), Point(1, 1, 0), Point(2, 0, 0)});
+    ncClosed.closed = true;
+    d.curves.push_back(ncClosed);
+    Curve cr = curve(CurveKind::CatmullRom, {Point(0, 0, 0), Point(1, 1, 0), Point(2, 0, 0), Point(3, 1, 0)});
+    cr.alpha = 1.0 / 3;
+    cr.closed = true;
+    d.curves.push_back(cr);
+    d.curves.push_back(curve(CurveKind::CatmullRom, {Point(0, 0, 0), Point(1, 1, 0)}));
+    return d;
+}
+
+TEST(SaveDocument, TheSplineFamiliesLoadBackEqual) {
+    const Document d = familiesDocument();
+    for (const Curve& c : d.curves) ASSERT_FALSE(curveProblem(c)) << *curveProblem(c);
+    const std::string text = serializeDocument(d);
+    const LoadResult r = parseDocument(text, "saved.json");
+    ASSERT_TRUE(r.document) << r.error << "\n" << text;
+    EXPECT_EQ(*r.document, d) << text;
+    EXPECT_EQ(serializeDocument(*r.document), text) << "saving is stable";
+}
+
+TEST(SaveDocument, TheSplineFamiliesWrittenForm) {
+    const Document d = familiesDocument();
+    const nlohmann::json j = nlohmann::json::parse(serializeDocument(d));
+    const nlohmann::json& c = j["curves"];
+    EXPECT_EQ(c[0]["degree"], 3) << "a bspline's degree is always written";
+    EXPECT_EQ(c[0]["closed"], false);
+    EXPECT_FALSE(c[0].contains("knots")) << "the default knot vector stays implicit";
+    EXPECT_FALSE(c[0].contains("weights"));
+    EXPECT_FALSE(c[0].contains("alpha"));
+    EXPECT_FALSE(c[0].contains("end_tangents"));
+    EXPECT_EQ(c[1]["knots"].size(), 8u);
+    EXPECT_EQ(c[1]["weights"][1].get<double>(), std::sqrt(0.5));
+    EXPECT_EQ(c[2]["closed"], true);
+    EXPECT_EQ(c[3]["end_tangents"], nlohmann::json::parse("[null, [0.1, -0.30000000000000004]]"));
+    EXPECT_EQ(c[4]["end_tangents"], nlohmann::json::parse("[[1, 2, 3], [-1, -2, -3]]"));
+    EXPECT_FALSE(c[5].contains("end_tangents"));
+    EXPECT_FALSE(c[5].contains("degree"));
+    EXPECT_EQ(c[6]["alpha"].get<double>(), 1.0 / 3);
+    EXPECT_EQ(c[7]["alpha"], 0.5) << "alpha is always written on a catmull-rom";
+    EXPECT_FALSE(c[7].contains("degree"));
+}
+
+TEST(SaveDocumentAtomic, AKnotOrWeightThatIsNotFiniteIsRefused) {
+    ScratchDir dir;
+    for (int which = 0; which < 4; ++which) {
+        Document d = familiesDocument();
+        if (which == 0) d.curves[1].knots[4] = std::numeric_limits<double>::infinity();
+        if (which == 1) d.curves[1].weights[0] = std::numeric_limits<double>::quiet_NaN();
+        if (which == 2) d.curves[6].alpha = std::numeric_limits<double>::quiet_NaN();
+        if (which == 3) d.curves[3].endTangents[1] = Point(std::numeric_limits<double>::infinity(), 0, 0);
+        const SaveResult r = saveDocumentAtomic(d, (dir / "x.json").string());
+        EXPECT_FALSE(r.ok) << which;
+        EXPECT_NE(r.error.find("not finite"), std::string::npos) << r.error;
+    }
+    EXPECT_TRUE(dir.entries().empty());
+}
+
+}  // namespace

@@ -48,6 +48,12 @@ TEST(QuickJson, AnswersWellFormedDocumentsWithTheFullReadersValues) {
         R"({"splinelab": -0, "a": [-0, 0, -0.0, 18446744073709551615, 18446744073709551616, -9223372036854775808,
             -9223372036854775809, 1e308, 1.7976931348623157e308, 2.2250738585072014e-308, 1E2, 1e+2, 0.1, 123456789012345678901234567890],
             "curves": [{"points": [[-0, 18446744073709551616], [-9223372036854775809, 0.30000000000000004]]}]})",
+        // The spline families' keys (issue 12): plain arrays and numbers, none packed but points.
+        R"({"splinelab": 1, "curves": [{"kind": "bspline", "degree": 2, "closed": false, "points": [[1, 0], [1, 1], [0, 1]],
+            "knots": [0, 0, 0, 1, 1, 1], "weights": [1, 0.7071067811865476, 1]},
+            {"kind": "natural-cubic", "points": [[0, 0, 0], [1, 1, 1]], "end_tangents": [[1, 0, 0], null]},
+            {"kind": "natural-cubic", "points": [[0, 0], [1, 1]], "end_tangents": [null, null]},
+            {"kind": "catmull-rom", "alpha": 0, "closed": true, "points": [[0, 0], [1, 1], [2, 0]]}]})",
         // Only root.curves[i].points and .tangents are packed.
         R"({"points": [[0, 0], [1, 1]], "curves": [[[1, 2]], {"x": {"points": [[1, 2]]}, "points": {"a": [1, 2]}}]})",
         R"({"curves": {"points": [[1, 2]]}})",
