@@ -56,8 +56,9 @@ std::string exportObj(const Document& doc, const std::vector<std::vector<FlatVer
 
 // One <path> per curve over viewBox effectiveView(doc), y flipped: svg_y = view.max.y - y, so the view's top
 // edge is svg y = 0 and the viewBox is "min.x 0 width height". Pieces of degree 1, 2, 3 of curveBezierPieces
-// become exact L, Q, C commands; a curve with a piece of higher degree becomes a polyline: sampleCurve's
-// points when sampling.samples >= 2, else flattenCurve within sampling.tolerance (the default when 0).
+// become exact L, Q, C commands (a bspline's pieces of degree 1 and 2 elevated to C); a curve with a piece of
+// higher degree, or a rational one (NURBS), becomes a polyline: sampleCurve's points when sampling.samples >= 2,
+// else flattenCurve within sampling.tolerance (the default when 0). A closed curve's path ends with Z.
 // 3D curves are projected on x, y. The picture's longer side is 1000 px.
 std::string exportSvg(const Document& doc, const ExportSampling& sampling);
 

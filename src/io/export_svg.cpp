@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "curves/bezier.hpp"
 #include "io/export.hpp"
 #include "io/number_format.hpp"
 
@@ -44,10 +45,20 @@ struct SvgCoords {
     }
 };
 
+// The pieces as SVG can draw them exactly: polynomial ones of degree 1 to 3, a bspline's elevated to cubics (issue
+// 12: its path is C commands only, whatever its degree up to 3). A rational piece (NURBS) has no such form.
+std::vector<BezierPiece> svgPieces(const Curve& c) {
+    std::vector<BezierPiece> pieces = curveBezierPieces(c);
+    if (c.kind == CurveKind::BSpline)
+        for (BezierPiece& b : pieces)
+            while (b.weights.empty() && b.ctrl.size() >= 2 && b.ctrl.size() < 4) b.ctrl = bezierElevate(b.ctrl);
+    return pieces;
+}
+
 std::string pathData(const Curve& c, const ExportSampling& sampling, double tolerance, const SvgCoords& xy) {
-    const std::vector<BezierPiece> pieces = curveBezierPieces(c);
+    const std::vector<BezierPiece> pieces = svgPieces(c);
     const bool exact = !pieces.empty() && std::all_of(pieces.begin(), pieces.end(), [](const BezierPiece& b) {
-        return b.ctrl.size() >= 2 && b.ctrl.size() <= 4;
+        return b.weights.empty() && b.ctrl.size() >= 2 && b.ctrl.size() <= 4;
     });
     std::string d;
     if (exact) {
@@ -72,7 +83,7 @@ std::string pathData(const Curve& c, const ExportSampling& sampling, double tole
             xy.append(d, poly[k].p);
         }
     }
-    if (c.kind == CurveKind::Hermite && c.closed && !d.empty()) d += " Z";
+    if (c.closed && !d.empty()) d += " Z";  // only the kinds that can be closed are (curveProblem)
     return d;
 }
 

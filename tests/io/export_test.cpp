@@ -507,3 +507,135 @@ TEST(ExportExamples, BundledExamplesLoadAndExport) {
 }
 
 }  // namespace
+
+// ---- The spline families (issue 12) in every format ----
+
+namespace {
+
+const char* kFamilies = R"({"splinelab": 1, "view": {"min": [-100, -200], "max": [600, 400]},
+  "curves": [
+    {"name": "cubic", "kind": "bspline", "points": [[0, 0], [50, 120], [150, 130], [200, 0], [260, -60], [320, 40]],
+     "knots": [0, 0, 0, 0, 1, 1.5, 3, 3, 3, 3]},
+    {"name": "quadratic", "kind": "bspline", "degree": 2, "points": [[0, 0], [50, 120], [150, 130], [200, 0], [260, -60]]},
+    {"name": "polygon", "kind": "bspline", "degree": 1, "points": [[0, 0], [50, 120], [150, 130], [200, 0]]},
+    {"name": "periodic", "kind": "bspline", "closed": true, "points": [[0, 0], [200, 0], [200, 200], [0, 200], [-50, 100]]},
+    {"name": "circle", "kind": "bspline", "degree": 2,
+     "points": [[300, 0], [300, 100], [200, 100], [100, 100], [100, 0], [100, -100], [200, -100], [300, -100], [300, 0]],
+     "knots": [0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4],
+     "weights": [1, 0.7071067811865476, 1, 0.7071067811865476, 1, 0.7071067811865476, 1, 0.7071067811865476, 1]},
+    {"name": "quintic", "kind": "bspline", "degree": 5, "points": [[0, 0], [50, 120], [150, 130], [200, 0], [260, -60], [320, 40]]},
+    {"name": "natural", "kind": "natural-cubic", "points": [[0, 0], [100, 150], [250, 100], [300, 0]], "end_tangents": [null, [0, -50]]},
+    {"name": "natural-closed", "kind": "natural-cubic", "closed": true, "points": [[0, 0], [200, 0], [200, 200], [0, 200]]},
+    {"name": "centripetal", "kind": "catmull-rom", "points": [[0, 0], [100, 150], [110, 150], [300, 0]]},
+    {"name": "uniform-closed", "kind": "catmull-rom", "alpha": 0, "closed": true, "points": [[0, 0], [200, 0], [200, 200], [0, 200]]}
+  ]})";
+
+// C(t) of a non-rational bspline by the Cox-de Boor sum over its knot vector (in long double, from the definition).
+Point bsplineBySum(const Curve& c, double t) {
+    const size_t m = c.points.size();
+    const int p = c.degree;
+    std::vector<double> u = c.knots;
+    size_t count = m;
+    if (c.closed) {  // periodic uniform: u_i = i - p, P_(i mod m), i = 0 .. m + p - 1
+        count = m + static_cast<size_t>(p);
+        u.clear();
+        for (size_t i = 0; i < count + static_cast<size_t>(p) + 1; ++i) u.push_back(static_cast<double>(i) - p);
+    } else if (u.empty()) {
+        for (size_t i = 0; i < m + static_cast<size_t>(p) + 1; ++i) u.push_back(std::clamp(static_cast<double>(i) - p, 0.0, double(m) - p));
+    }
+    t = std::min(t, std::nextafter(u[count], -1e300));  // the end: the limit from inside
+    std::vector<long double> N(u.size() - 1);
+    for (size_t k = 0; k + 1 < u.size(); ++k) N[k] = (u[k] <= t && t < u[k + 1]) ? 1.0L : 0.0L;
+    for (int q = 1; q <= p; ++q)
+        for (size_t k = 0; k + q + 1 < u.size(); ++k) {
+            long double r = 0;
+            const long double dl = static_cast<long double>(u[k + q]) - u[k], dr = static_cast<long double>(u[k + q + 1]) - u[k + 1];
+            if (dl > 0) r += (t - u[k]) / dl * N[k];
+            if (dr > 0) r += (u[k + q + 1] - t) / dr * N[k + 1];
+            N[k] = r;
+        }
+    long double x = 0, y = 0;
+    for (size_t i = 0; i < count; ++i) {
+        x += N[i] * c.points[i % m].x;
+        y += N[i] * c.points[i % m].y;
+    }
+    return Point(double(x), double(y), 0);
+}
+
+TEST(ExportSvg, TheFamiliesAreExactCubicsOrFlattenedWithinTheTolerance) {
+    const Document doc = load(kFamilies);
+    const double tol = 0.5;
+    const auto paths = parseSvgPaths(exportDocument(doc, ExportFormat::Svg, ExportSampling{0, tol}), 400);
+    ASSERT_EQ(paths.size(), doc.curves.size());
+    for (std::size_t i = 0; i < doc.curves.size(); ++i) {
+        const Curve& c = doc.curves[i];
+        SCOPED_TRACE(c.name);
+        const SvgPath& path = paths[i];
+        EXPECT_EQ(path.closed, c.closed) << "a closed curve's path ends with Z";
+        const double scale = scaleOf(c);
+        const bool flattened = c.name == "circle" || c.name == "quintic";
+        if (flattened) {
+            // A polyline: every vertex on the curve, and the curve between two vertices within tol of their chord.
+            for (const auto& piece : path.pieces) ASSERT_EQ(piece.size(), 2u) << "rational and degree 5: a polyline";
+            if (c.name == "circle") {
+                for (const auto& piece : path.pieces) {
+                    EXPECT_NEAR(dist(piece[0], Point(200, 0, 0)), 100, 1e-9 * scale) << "on the circle";
+                    const Point a = piece[0] - Point(200, 0, 0), b = piece[1] - Point(200, 0, 0);
+                    const double angle = std::acos(std::clamp((a.x * b.x + a.y * b.y) / (100.0 * 100.0), -1.0, 1.0));
+                    EXPECT_LE(100 * (1 - std::cos(angle / 2)), tol * (1 + 1e-9)) << "the arc's sagitta over the chord";
+                }
+                EXPECT_GE(path.pieces.size(), 16u);
+            }
+            continue;
+        }
+        // Exact: one C per Bezier piece of the curve, each the curve on that piece's parameter interval.
+        const std::vector<BezierPiece> pieces = curveBezierPieces(c);
+        ASSERT_EQ(path.pieces.size(), pieces.size());
+        for (std::size_t j = 0; j < pieces.size(); ++j) {
+            const auto& piece = path.pieces[j];
+            ASSERT_EQ(piece.size(), 4u) << "C commands only, degree 1 and 2 elevated";
+            if (pieces[j].ctrl.size() == 4) {
+                for (std::size_t k = 0; k < 4; ++k) EXPECT_LE(dist(piece[k], pieces[j].ctrl[k]), 1e-12 * scale) << "piece " << j;
+            }
+            for (int s = 0; s <= 16; ++s) {
+                const double mu = s / 16.0, t = pieces[j].t0 + mu * (pieces[j].t1 - pieces[j].t0);
+                const Point expected = c.kind == CurveKind::BSpline ? bsplineBySum(c, t) : curveEval(c, t);
+                EXPECT_LE(dist(bezierAt(piece, mu), expected), 1e-9 * scale) << "piece " << j << " at mu = " << mu;
+            }
+        }
+    }
+}
+
+TEST(ExportFamilies, EveryPointFormatStatesTheCurveAtItsT) {
+    const Document doc = load(kFamilies);
+    const auto rows = parseCsv(exportDocument(doc, ExportFormat::Csv, ExportSampling{0, 0.5}), false, doc.curves.size());
+    const auto samples = parseCsv(exportDocument(doc, ExportFormat::Csv, ExportSampling{33, 0}), false, doc.curves.size());
+    for (std::size_t i = 0; i < doc.curves.size(); ++i) {
+        const Curve& c = doc.curves[i];
+        SCOPED_TRACE(c.name);
+        ASSERT_GE(rows[i].size(), 2u);
+        const Domain d = curveDomain(c);
+        EXPECT_EQ(rows[i].front().t, d.t0);
+        EXPECT_EQ(rows[i].back().t, d.t1);
+        for (const Row& r : rows[i]) {
+            EXPECT_EQ(r.p, curveEval(c, r.t));
+            if (c.kind == CurveKind::BSpline && c.weights.empty()) {
+                EXPECT_LE(dist(r.p, bsplineBySum(c, r.t)), 1e-9 * scaleOf(c)) << "t = " << r.t;
+            }
+        }
+        ASSERT_EQ(samples[i].size(), 33u);
+        for (const Row& r : samples[i]) EXPECT_EQ(r.p, curveEval(c, r.t));
+    }
+    const nlohmann::json j = nlohmann::json::parse(exportDocument(doc, ExportFormat::Json, ExportSampling{5, 0}));
+    ASSERT_EQ(j["curves"].size(), doc.curves.size());
+    for (std::size_t i = 0; i < doc.curves.size(); ++i) {
+        EXPECT_EQ(j["curves"][i]["kind"], std::string(kindName(doc.curves[i].kind)));
+        EXPECT_EQ(j["curves"][i]["points"].size(), 5u);
+    }
+    const std::string obj = exportDocument(doc, ExportFormat::Obj, ExportSampling{5, 0});
+    std::size_t vertices = 0;
+    for (const std::string& line : split(obj, '\n')) vertices += line.rfind("v ", 0) == 0;
+    EXPECT_EQ(vertices, 5 * doc.curves.size());
+}
+
+}  // namespace

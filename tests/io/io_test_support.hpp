@@ -190,6 +190,9 @@ inline Point closedForm(const Curve& c, double t) {
             for (size_t i = 0; i < n; ++i) nodes.push_back((long double)i / (n - 1));
             return lagrange(nodes, c.points, t);
         }
+        case CurveKind::BSpline:
+        case CurveKind::NaturalCubic:
+        case CurveKind::CatmullRom: break;  // the families' tests carry their own independent forms
     }
     return Point(0);
 }
