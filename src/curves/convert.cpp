@@ -1,12 +1,18 @@
 // Conversions between kinds: the same shape in another kind where an exact one exists (degree reduction and
-// elevation, the Hermite and Bezier-chain forms), or the same points read as another kind.
+// elevation, the Hermite and Bezier-chain forms, Bezier knots and knots of multiplicity 3, the natural and
+// Catmull-Rom forms of a chain checked piece by piece), with the reason where none exists; or the same points
+// read as another kind.
 #include <algorithm>
 #include <cmath>
+
+#include <string>
 
 #include "curves/bezier.hpp"
 #include "curves/curve.hpp"
 #include "curves/hermite.hpp"
 #include "curves/interpolate.hpp"
+#include "curves/natural_cubic.hpp"
+#include "curves/patches.hpp"
 
 namespace splinelab {
 
@@ -22,30 +28,68 @@ bool nearZero(const Point& v, double scale, double rel = 1e-10) {
     return std::abs(v.x) <= rel * scale && std::abs(v.y) <= rel * scale && std::abs(v.z) <= rel * scale;
 }
 
+// A value, or the reason a user is shown for not having it (one line, no trailing period).
+template <class T>
+struct OrWhy {
+    std::optional<T> value;
+    std::string why;
+};
+template <class T>
+OrWhy<T> because(std::string why) {
+    return {std::nullopt, std::move(why)};
+}
+
+std::string article(CurveKind k) { return k == CurveKind::Hermite ? "a hermite curve" : "a " + std::string(kindName(k)); }
+std::string thisOne(const Curve& c) { return "this " + std::string(kindName(c.kind)); }
+
+bool rational(const Curve& c) {
+    return c.kind == CurveKind::BSpline && !c.weights.empty() &&
+           std::any_of(c.weights.begin(), c.weights.end(), [&](double w) { return w != c.weights.front(); });
+}
+
+// The curve's polynomial Bezier pieces. Weights that are all equal cancel (sum N w P / sum N w = sum N P): such a
+// bspline is the same curve without them. A truly rational one has none.
+OrWhy<std::vector<BezierPiece>> polynomialPieces(const Curve& c) {
+    if (rational(c))
+        return because<std::vector<BezierPiece>>("a rational bspline (NURBS: weights that differ) is not a polynomial curve, "
+                                                 "and the target's pieces are polynomials");
+    if (c.kind == CurveKind::BSpline && !c.weights.empty()) {
+        Curve plain = c;
+        plain.weights.clear();
+        return {curveBezierPieces(plain), {}};
+    }
+    return {curveBezierPieces(c), {}};
+}
+
 // The single Bezier that the whole curve is, where it is one polynomial.
-std::optional<std::vector<Point>> asSingleBezier(const Curve& c) {
-    if (curveProblem(c)) return std::nullopt;
+// target names the kind wanted in the reason ("a quadratic is one polynomial piece, and this hermite has 4 pieces").
+OrWhy<std::vector<Point>> asSingleBezier(const Curve& c, CurveKind target = CurveKind::Bezier) {
     switch (c.kind) {
-        case CurveKind::Bezier: return c.points;
+        case CurveKind::Bezier: return {c.points, {}};
         case CurveKind::Quadratic: {
             const auto b = quadraticToBezier(c.points[0], c.points[1], c.points[2]);
-            return std::vector<Point>(b.begin(), b.end());
+            return {std::vector<Point>(b.begin(), b.end()), {}};
         }
         case CurveKind::Parabola: {
             const auto p = parabolaThrough(c.points[0], c.points[1], c.points[2]);
             const Domain d = curveDomain(c);
             const auto b = parabolaToBezier(*p, d.t0, d.t1);
-            return std::vector<Point>(b.begin(), b.end());
+            return {std::vector<Point>(b.begin(), b.end()), {}};
         }
-        case CurveKind::Polynomial: return polynomialToBezier(c.points);
+        case CurveKind::Polynomial: return {polynomialToBezier(c.points), {}};
         case CurveKind::BezierSpline:
-            if (c.points.size() == 4) return c.points;
-            return std::nullopt;
         case CurveKind::Hermite:
-            if (c.points.size() == 2 && !c.closed) return hermiteToBezierChain(c.points, curveTangents(c), false);
-            return std::nullopt;
+        case CurveKind::BSpline:
+        case CurveKind::NaturalCubic:
+        case CurveKind::CatmullRom: break;
     }
-    return std::nullopt;
+    const size_t count = patchCount(c);
+    if (count != 1)
+        return because<std::vector<Point>>(article(target) + " is one polynomial piece, and " + thisOne(c) + " has " +
+                                           std::to_string(count) + " pieces");
+    auto pieces = polynomialPieces(c);
+    if (!pieces.value) return {std::nullopt, pieces.why};
+    return {pieces.value->front().ctrl, {}};
 }
 
 // Lowers the degree while the top forward difference vanishes (the curve is then exactly of lower degree).
@@ -77,15 +121,41 @@ std::vector<Point> elevateTo(std::vector<Point> P, size_t points) {
     return P;
 }
 
-std::optional<std::vector<Point>> asCubicChain(const Curve& c) {
-    if (curveProblem(c)) return std::nullopt;
-    if (c.kind == CurveKind::BezierSpline) return c.points;
-    if (c.kind == CurveKind::Hermite) return hermiteToBezierChain(c.points, curveTangents(c), c.closed);
-    auto single = asSingleBezier(c);
-    if (!single) return std::nullopt;
-    std::vector<Point> P = reduceDegreeWhileExact(*single, 2);
-    if (P.size() > 4) return std::nullopt;
-    return elevateTo(std::move(P), 4);
+// A cubic piece from Bezier control points: exactly reduced while above cubic, elevated below (the ends are kept
+// bit for bit by both, so consecutive pieces still share their joint).
+OrWhy<std::vector<Point>> asCubic(std::vector<Point> P, const Curve& c) {
+    if (P.size() > 4) P = reduceDegreeWhileExact(std::move(P), 4);
+    if (P.size() > 4)
+        return because<std::vector<Point>>(thisOne(c) + " has a piece of degree " + std::to_string(P.size() - 1) +
+                                           ", which cubic patches cannot hold");
+    return {elevateTo(std::move(P), 4), {}};
+}
+
+// The curve as a chain of cubic Bezier patches (3k + 1 points, patch j on its j-th piece).
+OrWhy<std::vector<Point>> asCubicChain(const Curve& c) {
+    switch (c.kind) {
+        case CurveKind::BezierSpline: return {c.points, {}};
+        case CurveKind::Hermite: return {hermiteToBezierChain(c.points, curveTangents(c), c.closed), {}};
+        case CurveKind::Bezier:
+        case CurveKind::Quadratic:
+        case CurveKind::Parabola:
+        case CurveKind::Polynomial: {
+            auto single = asSingleBezier(c);
+            return asCubic(reduceDegreeWhileExact(std::move(*single.value), 2), c);
+        }
+        case CurveKind::BSpline:
+        case CurveKind::NaturalCubic:
+        case CurveKind::CatmullRom: break;
+    }
+    auto pieces = polynomialPieces(c);
+    if (!pieces.value) return {std::nullopt, pieces.why};
+    std::vector<Point> chain;
+    for (const BezierPiece& piece : *pieces.value) {
+        auto cubic = asCubic(piece.ctrl, c);
+        if (!cubic.value) return cubic;
+        chain.insert(chain.end(), cubic.value->begin() + (chain.empty() ? 0 : 1), cubic.value->end());
+    }
+    return {std::move(chain), {}};
 }
 
 Curve withPoints(const Curve& c, CurveKind kind, std::vector<Point> pts) {
@@ -115,73 +185,192 @@ void setHermiteTangents(Curve& h, const std::vector<Point>& tangents) {
     if (!any) h.tangents.clear();
 }
 
-}  // namespace
+// The knots of a chain (its joints) and whether it closes on itself with at least minClosed patches.
+struct ChainKnots {
+    std::vector<Point> knots;
+    bool closed = false;
+};
+ChainKnots chainKnots(const std::vector<Point>& chain, size_t minClosed) {
+    const size_t k = (chain.size() - 1) / 3;
+    ChainKnots r;
+    r.closed = k >= minClosed && chain.front() == chain.back();
+    for (size_t i = 0; i < (r.closed ? k : k + 1); ++i) r.knots.push_back(chain[3 * i]);
+    return r;
+}
 
-std::optional<Curve> convertKeepShape(const Curve& c, CurveKind target) {
-    if (curveProblem(c)) return std::nullopt;
-    if (target == c.kind) return c;
+// Whether a candidate curve's cubic pieces are the chain's patches, to rounding (1e-11 of the chain's size: a
+// candidate rebuilt from the chain's knots, such as a natural cubic's solve, reproduces it only to rounding).
+bool reproducesChain(const std::vector<BezierPiece>& pieces, const std::vector<Point>& chain) {
+    if (pieces.size() * 3 + 1 != chain.size()) return false;
+    const double scale = pointScale(chain);
+    for (size_t j = 0; j < pieces.size(); ++j) {
+        if (pieces[j].ctrl.size() != 4) return false;
+        for (size_t i = 0; i < 4; ++i)
+            if (!nearZero(pieces[j].ctrl[i] - chain[3 * j + i], scale, 1e-11)) return false;
+    }
+    return true;
+}
+
+OrWhy<Curve> toHermite(const Curve& c) {
+    const CurveKind target = CurveKind::Hermite;
+    if (c.kind == CurveKind::Quadratic || c.kind == CurveKind::Parabola) {
+        // Keep all three knots: two patches on mu in [0, 1/2] and [1/2, 1]; per patch the gradient is half of
+        // dP/dmu. Cubic Hermite reproduces a quadratic exactly.
+        const std::vector<Point> B = *asSingleBezier(c).value;
+        const Point m = bezierEval(B, 0.5);
+        const std::vector<Point> d = bezierDerivative(B);
+        Curve r = withPoints(c, target, {B[0], m, B[2]});
+        setHermiteTangents(r, {0.5 * bezierEval(d, 0.0), 0.5 * bezierEval(d, 0.5), 0.5 * bezierEval(d, 1.0)});
+        return {r, {}};
+    }
+    if (c.kind == CurveKind::NaturalCubic) {  // the same knots, the spline's derivatives as explicit gradients
+        Curve r = withPoints(c, target, c.points);
+        r.closed = c.closed;
+        setHermiteTangents(r, naturalCubicDerivatives(c.points, c.endTangents, c.closed));
+        return {r, {}};
+    }
+    if (c.kind == CurveKind::CatmullRom && c.alpha == 0.0) {  // uniform: hermite's central differences exactly
+        Curve r = withPoints(c, target, c.points);
+        r.closed = c.closed;
+        return {r, {}};
+    }
+    auto chain = asCubicChain(c);
+    if (!chain.value) return {std::nullopt, chain.why};
+    auto h = bezierChainToHermite(*chain.value, c.kind == CurveKind::CatmullRom ? 1e-12 : 1e-9);
+    if (!h) {
+        if (c.kind == CurveKind::CatmullRom)
+            return because<Curve>("a catmull-rom with alpha > 0 has a derivative in t that jumps at its knots, which one "
+                                  "gradient per knot cannot hold (alpha 0 converts exactly)");
+        return because<Curve>(thisOne(c) + "'s derivative jumps at a joint, which one gradient per knot cannot hold");
+    }
+    Curve r = withPoints(c, target, std::move(h->knots));
+    r.closed = h->closed;
+    setHermiteTangents(r, h->tangents);
+    return {r, {}};
+}
+
+OrWhy<Curve> toBSpline(const Curve& c) {
+    const CurveKind target = CurveKind::BSpline;
+    // One polynomial: one segment with Bezier knots, on the curve's own domain so that t is kept too.
+    const bool onePolynomial = c.kind == CurveKind::Bezier || c.kind == CurveKind::Quadratic ||
+                               c.kind == CurveKind::Parabola || c.kind == CurveKind::Polynomial;
+    if (onePolynomial || patchCount(c) == 1) {
+        auto single = asSingleBezier(c, target);
+        if (!single.value) return {std::nullopt, single.why};
+        std::vector<Point> P = std::move(*single.value);
+        if (P.size() > static_cast<size_t>(kMaxBSplineDegree) + 1) P = reduceDegreeWhileExact(std::move(P), kMaxBSplineDegree + 1);
+        if (P.size() > static_cast<size_t>(kMaxBSplineDegree) + 1)
+            return because<Curve>(thisOne(c) + " is of degree " + std::to_string(P.size() - 1) +
+                                  ", above a bspline's highest (" + std::to_string(kMaxBSplineDegree) + ")");
+        Curve r = withPoints(c, target, std::move(P));
+        r.degree = static_cast<int>(r.points.size()) - 1;
+        const Domain d = curveDomain(c);
+        if (d.t0 != 0.0 || d.t1 != 1.0) {
+            r.knots.assign(r.points.size(), d.t0);
+            r.knots.resize(2 * r.points.size(), d.t1);
+        }
+        return {r, {}};
+    }
+    // A chain of k cubics: degree 3, every joint a knot of multiplicity 3 (the curve is then only C0 there, as a
+    // chain may be), so that each span's Bezier points are the chain's own.
+    auto chain = asCubicChain(c);
+    if (!chain.value) return {std::nullopt, chain.why};
+    const size_t k = (chain.value->size() - 1) / 3;
+    Curve r = withPoints(c, target, std::move(*chain.value));
+    r.degree = 3;
+    r.knots.assign(4, 0.0);
+    for (size_t j = 1; j < k; ++j) r.knots.insert(r.knots.end(), 3, static_cast<double>(j));
+    r.knots.insert(r.knots.end(), 4, static_cast<double>(k));
+    return {r, {}};
+}
+
+OrWhy<Curve> toNaturalCubic(const Curve& c) {
+    auto chain = asCubicChain(c);
+    if (!chain.value) return {std::nullopt, chain.why};
+    const std::vector<Point>& B = *chain.value;
+    const ChainKnots ck = chainKnots(B, 3);
+    Curve r = withPoints(c, CurveKind::NaturalCubic, ck.knots);
+    r.closed = ck.closed;
+    if (!ck.closed) {
+        // Natural where the second derivative vanishes, else clamped to the chain's end derivative.
+        const size_t e = B.size() - 1;
+        const double scale = pointScale(B);
+        if (!nearZero(B[0] - 2.0 * B[1] + B[2], scale, 1e-12)) r.endTangents[0] = 3.0 * (B[1] - B[0]);
+        if (!nearZero(B[e] - 2.0 * B[e - 1] + B[e - 2], scale, 1e-12)) r.endTangents[1] = 3.0 * (B[e] - B[e - 1]);
+    }
+    if (!curveProblem(r) && reproducesChain(curveBezierPieces(r), B)) return {r, {}};
+    return because<Curve>(thisOne(c) + " is not C2 at every joint with unit steps in t, as a natural-cubic is");
+}
+
+OrWhy<Curve> toCatmullRom(const Curve& c) {
+    auto chain = asCubicChain(c);
+    if (!chain.value) return {std::nullopt, chain.why};
+    const ChainKnots ck = chainKnots(*chain.value, 3);
+    for (const double alpha : {0.0, 0.5, 1.0}) {
+        Curve r = withPoints(c, CurveKind::CatmullRom, ck.knots);
+        r.closed = ck.closed;
+        r.alpha = alpha;
+        if (!curveProblem(r) && reproducesChain(curveBezierPieces(r), *chain.value)) return {r, {}};
+    }
+    return because<Curve>(thisOne(c) + "'s handles are not a uniform, centripetal or chordal Catmull-Rom's through its joints");
+}
+
+OrWhy<Curve> convert(const Curve& c, CurveKind target) {
     switch (target) {
         case CurveKind::Bezier: {
             auto single = asSingleBezier(c);
-            if (!single) return std::nullopt;
-            return withPoints(c, target, reduceDegreeWhileExact(*single, 2));
+            if (!single.value) return {std::nullopt, single.why};
+            return {withPoints(c, target, reduceDegreeWhileExact(std::move(*single.value), 2)), {}};
         }
         case CurveKind::Polynomial: {
-            auto single = asSingleBezier(c);
-            if (!single) return std::nullopt;
-            return withPoints(c, target, bezierToPolynomialKnots(reduceDegreeWhileExact(*single, 2)));
+            auto single = asSingleBezier(c, target);
+            if (!single.value) return {std::nullopt, single.why};
+            return {withPoints(c, target, bezierToPolynomialKnots(reduceDegreeWhileExact(std::move(*single.value), 2))), {}};
         }
-        case CurveKind::Quadratic: {
-            auto single = asSingleBezier(c);
-            if (!single) return std::nullopt;
-            std::vector<Point> P = elevateTo(reduceDegreeWhileExact(*single, 3), 3);
-            if (P.size() != 3) return std::nullopt;
-            const auto q = bezierToQuadratic({P[0], P[1], P[2]});
-            return withPoints(c, target, {q[0], q[1], q[2]});
-        }
+        case CurveKind::Quadratic:
         case CurveKind::Parabola: {
-            if (c.dim != 2) return std::nullopt;
-            auto single = asSingleBezier(c);
-            if (!single) return std::nullopt;
-            std::vector<Point> P = elevateTo(reduceDegreeWhileExact(*single, 3), 3);
-            if (P.size() != 3) return std::nullopt;
-            // y must be a function of x: x linear in mu and not constant.
-            const double scale = pointScale(P);
-            if (std::abs(P[1].x - 0.5 * (P[0].x + P[2].x)) > 1e-12 * scale || P[0].x == P[2].x) return std::nullopt;
+            auto single = asSingleBezier(c, target);
+            if (!single.value) return {std::nullopt, single.why};
+            std::vector<Point> P = elevateTo(reduceDegreeWhileExact(std::move(*single.value), 3), 3);
+            if (P.size() != 3)
+                return because<Curve>(article(target) + " is of degree 2, and " + thisOne(c) + " is of degree " +
+                                      std::to_string(P.size() - 1));
+            if (target == CurveKind::Parabola) {
+                // y must be a function of x: x linear in mu and not constant.
+                const double scale = pointScale(P);
+                if (c.dim != 2) return because<Curve>("a parabola y = f(x) is 2D, and " + thisOne(c) + " is 3D");
+                if (std::abs(P[1].x - 0.5 * (P[0].x + P[2].x)) > 1e-12 * scale || P[0].x == P[2].x)
+                    return because<Curve>("a parabola is y = f(x) with x moving evenly, and " + thisOne(c) + "'s x does not");
+            }
             const auto q = bezierToQuadratic({P[0], P[1], P[2]});
-            Curve r = withPoints(c, target, {q[0], q[1], q[2]});
-            if (curveProblem(r)) return std::nullopt;
-            return r;
+            return {withPoints(c, target, {q[0], q[1], q[2]}), {}};
         }
         case CurveKind::BezierSpline: {
             auto chain = asCubicChain(c);
-            if (!chain) return std::nullopt;
-            return withPoints(c, target, std::move(*chain));
+            if (!chain.value) return {std::nullopt, chain.why};
+            return {withPoints(c, target, std::move(*chain.value)), {}};
         }
-        case CurveKind::Hermite: {
-            if (c.kind == CurveKind::Quadratic || c.kind == CurveKind::Parabola) {
-                // Keep all three knots: two patches on mu in [0, 1/2] and [1/2, 1]; per patch the gradient is
-                // half of dP/dmu. Cubic Hermite reproduces a quadratic exactly.
-                auto single = asSingleBezier(c);
-                const std::vector<Point>& B = *single;
-                const Point m = bezierEval(B, 0.5);
-                const std::vector<Point> d = bezierDerivative(B);
-                Curve r = withPoints(c, target, {B[0], m, B[2]});
-                setHermiteTangents(r, {0.5 * bezierEval(d, 0.0), 0.5 * bezierEval(d, 0.5), 0.5 * bezierEval(d, 1.0)});
-                return r;
-            }
-            auto chain = asCubicChain(c);
-            if (!chain) return std::nullopt;
-            auto h = bezierChainToHermite(*chain);
-            if (!h) return std::nullopt;
-            Curve r = withPoints(c, target, std::move(h->knots));
-            r.closed = h->closed;
-            setHermiteTangents(r, h->tangents);
-            return r;
-        }
+        case CurveKind::Hermite: return toHermite(c);
+        case CurveKind::BSpline: return toBSpline(c);
+        case CurveKind::NaturalCubic: return toNaturalCubic(c);
+        case CurveKind::CatmullRom: return toCatmullRom(c);
     }
-    return std::nullopt;
+    return because<Curve>("unknown kind");
 }
+
+}  // namespace
+
+ShapeConversion convertKeepingShape(const Curve& c, CurveKind target) {
+    if (auto problem = curveProblem(c)) return {std::nullopt, "the curve is not valid: " + *problem};
+    if (target == c.kind) return {c, {}};
+    OrWhy<Curve> r = convert(c, target);
+    if (!r.value) return {std::nullopt, "cannot keep the shape as " + article(target) + ": " + r.why};
+    if (auto problem = curveProblem(*r.value))
+        return {std::nullopt, "cannot keep the shape as " + article(target) + ": the result would not be valid (" + *problem + ")"};
+    return {std::move(r.value), {}};
+}
+
+std::optional<Curve> convertKeepShape(const Curve& c, CurveKind target) { return convertKeepingShape(c, target).curve; }
 
 Curve reinterpretKeepPoints(const Curve& c, CurveKind target) {
     std::vector<Point> pts = c.points;

@@ -103,8 +103,21 @@ std::vector<FlatVertex> flattenCurveMapped(const Curve& c, double tol, const Axi
 inline constexpr size_t kMaxSampledFlattenVertices = size_t(1) << 18;  // per curve, the sampled polynomial path
 
 // In convert.cpp:
-// The same shape as another kind, where an exact conversion exists (nullopt otherwise, with no change).
-std::optional<Curve> convertKeepShape(const Curve& c, CurveKind target);
+// The same shape as another kind, where an exact conversion exists; otherwise no curve and the reason, one line
+// for a user ("cannot keep the shape as a hermite curve: a catmull-rom with alpha > 0 has ..."). Exact (to
+// rounding) for: any kind to itself; bezier-spline <-> bspline of degree 3 (knots of multiplicity 3 one way, the
+// Bezier pieces of the knot spans the other); a non-rational bspline of degree <= 3 (elevated pieces), a
+// natural-cubic, a catmull-rom (any alpha) or a hermite -> bezier-spline; natural-cubic -> hermite (explicit
+// gradients); catmull-rom alpha 0 -> hermite; any one-piece curve (a bezier) -> bspline of its degree with Bezier
+// knots on its own domain; any cubic chain -> bspline (multiplicity 3), natural-cubic or catmull-rom where its
+// pieces are exactly those of one; and the lecture's kinds among themselves as before. A closed curve stays closed
+// where the target has a closed form that holds it, and becomes a chain whose last joint is its first otherwise.
+struct ShapeConversion {
+    std::optional<Curve> curve;
+    std::string reason;  // why not, when curve is empty
+};
+ShapeConversion convertKeepingShape(const Curve& c, CurveKind target);
+std::optional<Curve> convertKeepShape(const Curve& c, CurveKind target);  // convertKeepingShape(c, target).curve
 // The same points read as another kind (counts adjusted minimally so the result is valid).
 Curve reinterpretKeepPoints(const Curve& c, CurveKind target);
 

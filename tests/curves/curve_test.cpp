@@ -193,11 +193,21 @@ TEST(Conversions, KeepTheShapeToOneInATrillion) {
             ++converted;
             ASSERT_FALSE(curveProblem(*r).has_value()) << kindName(c.kind) << "->" << kindName(target);
             EXPECT_EQ(r->kind, target);
+            // The same fraction of the domain, or of the same piece where both have as many joints (the pieces are
+            // kept, their lengths in t may not be: a bspline's knot spans become unit patches).
             const Domain a = curveDomain(c), b = curveDomain(*r);
+            const std::vector<double> ja = curveJoints(c), jb = curveJoints(*r);
+            const bool byPiece = ja.size() == jb.size();
             for (int k = 0; k <= 40; ++k) {
                 const double f = k / 40.0;
-                const Point pa = curveEval(c, a.t0 + f * (a.t1 - a.t0));
-                const Point pb = curveEval(*r, b.t0 + f * (b.t1 - b.t0));
+                double ta = a.t0 + f * (a.t1 - a.t0), tb = b.t0 + f * (b.t1 - b.t0);
+                if (byPiece) {
+                    size_t j = 0;
+                    while (j + 2 < ja.size() && ta > ja[j + 1]) ++j;
+                    tb = jb[j] + (ta - ja[j]) / (ja[j + 1] - ja[j]) * (jb[j + 1] - jb[j]);
+                }
+                const Point pa = curveEval(c, ta);
+                const Point pb = curveEval(*r, tb);
                 EXPECT_LT(dist(pa, pb), 1e-12 * scaleOf(c) * (target == CurveKind::Polynomial || c.kind == CurveKind::Polynomial ? 1e3 : 1))
                     << kindName(c.kind) << " -> " << kindName(target) << " f=" << f;
             }
