@@ -1,4 +1,4 @@
-// splinelab's command line: `splinelab [DOC]` opens the editor; `export`, `render` and `measure` work headless.
+// splinelab's command line: `splinelab [DOC]` opens the editor; `export`, `render`, `measure` and `convert` work headless.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -32,6 +32,10 @@ int main(int argc, char** argv) {
     CLI::App* measureCmd = app.add_subcommand("measure", "Report each curve's length, bounds, extrema, inflections, joints and curvature");
     addMeasureOptions(*measureCmd, measureArgs);
 
+    ConvertArgs convertArgs;
+    CLI::App* convertCmd = app.add_subcommand("convert", "Convert a document's curves to another kind, keeping their shape exactly (or their points)");
+    addConvertOptions(*convertCmd, convertArgs);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -49,6 +53,7 @@ int main(int argc, char** argv) {
         if (exportCmd->parsed()) return runExport(exportArgs);
         if (renderCmd->parsed()) return runRender(renderArgs);
         if (measureCmd->parsed()) return runMeasure(measureArgs);
+        if (convertCmd->parsed()) return runConvert(convertArgs);
         return runEditor(editorArgs);
     } catch (const std::exception& e) {
         reportError(std::string("internal error: ") + e.what());

@@ -177,6 +177,28 @@ TEST_F(CommandLine, OptionsAreCheckedBeforeTheDocumentIsRead) {
     expectRefused("missing.json --window 1", "--window: expected WxH with W and H in 1..16384, got '1'" + kHelpHint);
 }
 
+// ---- convert --to, --keep, --curve ----
+
+TEST_F(CommandLine, ConvertOptionsAreChecked) {
+    const std::string kinds = "bezier,bezier-spline,hermite,quadratic,parabola,polynomial,bspline,natural-cubic,catmull-rom";
+    for (const std::string kind : {"spline", "nurbs", "BSpline", ""})
+        expectRefused("convert doc.json --to " + shellQuote(kind), "--to: " + kind + " not in {" + kinds + "}" + kHelpHint);
+    expectRefused("convert doc.json", "--to is required" + kHelpHint);
+    expectRefused("convert --to bspline", "DOC is required" + kHelpHint);
+    for (const std::string keep : {"both", "Shape", ""})
+        expectRefused("convert doc.json --to bspline --keep " + shellQuote(keep), "--keep: " + keep + " not in {shape,points}" + kHelpHint);
+    expectRefused("convert doc.json --to bspline --curve", "--curve: 1 required NAME|INDEX missing" + kHelpHint);
+    expectRefused("convert doc.json --to bspline --curve 1", "--curve 1: no curve has that name, and it is not an index from 0 to 0");
+    expectRefused("convert doc.json --to bspline --bogus", "The following argument was not expected: --bogus" + kHelpHint);
+    expectRefused("convert doc.json --to bspline -o out.json --keep nothing", "--keep: nothing not in {shape,points}" + kHelpHint);
+    // The edges accepted: every kind, both keeps, the curve by index.
+    for (const std::string kind : {"bezier", "bspline", "hermite", "bezier-spline"}) {
+        const RunResult r = run("convert doc.json --to " + kind + " --keep shape --curve 0");
+        EXPECT_EQ(r.status, 0) << kind << ": " << r.err;
+    }
+    EXPECT_EQ(run("convert doc.json --to catmull-rom --keep points").status, 0);
+}
+
 // ---- --help ----
 
 // The commands the README's "Command line" block shows: "splinelab NAME ..." lines whose NAME is a word.

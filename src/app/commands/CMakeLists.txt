@@ -1,4 +1,4 @@
-# The command line's commands: the editor (`splinelab [DOC]`), export, render and measure. Each declares its options on a
+# The command line's commands: the editor (`splinelab [DOC]`), export, render, measure and convert. Each declares its options on a
 # CLI11 app and runs from the parsed values; main only dispatches.
 add_library(splinelab_commands STATIC
   commands.cpp
@@ -7,6 +7,7 @@ add_library(splinelab_commands STATIC
   export_command.cpp
   render_command.cpp
   measure_command.cpp
+  convert_command.cpp
 )
 splinelab_include_root(splinelab_commands commands)
 target_link_libraries(splinelab_commands

@@ -55,6 +55,16 @@ struct MeasureArgs {
 void addMeasureOptions(CLI::App& cmd, MeasureArgs& args);
 int runMeasure(const MeasureArgs& args);
 
+struct ConvertArgs {
+    std::string doc;
+    CurveKind target = CurveKind::Bezier;  // --to, required
+    bool keepPoints = false;               // --keep points; the default keeps the shape
+    std::optional<std::string> curve;      // a name or an index; nullopt: every curve
+    std::string output;                    // empty: stdout
+};
+void addConvertOptions(CLI::App& cmd, ConvertArgs& args);
+int runConvert(const ConvertArgs& args);
+
 struct EditorArgs {
     std::string doc;     // empty: the bundled default document
     glm::ivec2 window{1280, 720};
@@ -62,6 +72,14 @@ struct EditorArgs {
 };
 void addEditorOptions(CLI::App& app, EditorArgs& args);
 int runEditor(const EditorArgs& args);
+
+// The curve a --curve value names: a name first (a curve may be called "2"), then an index from 0; or the message
+// ("--curve x: no curve has that name, and it is not an index from 0 to 3").
+struct CurvePick {
+    std::optional<size_t> index;
+    std::string error;
+};
+CurvePick pickCurve(const Document& doc, const std::string& which);
 
 // Prints "splinelab: <message>" on stderr as one line.
 void reportError(const std::string& message);

@@ -1,7 +1,6 @@
 // `splinelab measure DOC [--curve NAME|INDEX] [--format text|json] [-o FILE]`.
 #include <CLI/CLI.hpp>
 
-#include <charconv>
 #include <cstdio>
 #include <vector>
 
@@ -9,7 +8,6 @@
 #include "io/atomic_file.hpp"
 #include "io/document.hpp"
 #include "io/measure_report.hpp"
-#include "io/message_text.hpp"
 
 namespace splinelab {
 
@@ -26,20 +24,6 @@ void addMeasureOptions(CLI::App& cmd, MeasureArgs& args) {
         ->type_name("FILE");
 }
 
-namespace {
-
-// The curve a --curve value names: a name first (a curve may be called "2"), then an index.
-std::optional<size_t> pickCurve(const Document& doc, const std::string& which) {
-    for (size_t i = 0; i < doc.curves.size(); ++i)
-        if (doc.curves[i].name == which) return i;
-    size_t index = 0;
-    const auto [end, ec] = std::from_chars(which.data(), which.data() + which.size(), index);
-    if (ec == std::errc() && end == which.data() + which.size() && index < doc.curves.size()) return index;
-    return std::nullopt;
-}
-
-}  // namespace
-
 int runMeasure(const MeasureArgs& args) {
     const LoadResult loaded = loadDocument(args.doc);
     if (!loaded.document) {
@@ -49,15 +33,12 @@ int runMeasure(const MeasureArgs& args) {
     const Document& doc = *loaded.document;
     std::vector<size_t> which;
     if (args.curve) {
-        const auto i = pickCurve(doc, *args.curve);
-        if (!i) {
-            const size_t n = doc.curves.size();
-            reportError("--curve " + printableInMessage(*args.curve) + ": no curve has that name" +
-                        (n == 0 ? std::string(", and the document has no curves")
-                                : ", and it is not an index from 0 to " + std::to_string(n - 1)));
+        const CurvePick pick = pickCurve(doc, *args.curve);
+        if (!pick.index) {
+            reportError(pick.error);
             return kExitBadInput;
         }
-        which.push_back(*i);
+        which.push_back(*pick.index);
     } else {
         for (size_t i = 0; i < doc.curves.size(); ++i) which.push_back(i);
     }
