@@ -271,11 +271,21 @@ OrWhy<Curve> toBSpline(const Curve& c) {
         }
         return {r, {}};
     }
-    // A chain of k cubics: degree 3, every joint a knot of multiplicity 3 (the curve is then only C0 there, as a
-    // chain may be), so that each span's Bezier points are the chain's own.
     auto chain = asCubicChain(c);
     if (!chain.value) return {std::nullopt, chain.why};
     const size_t k = (chain.value->size() - 1) / 3;
+    // A closed chain that is C2 with unit steps (a closed natural cubic, a periodic B-spline's own chain) is the
+    // periodic uniform cubic B-spline: segment j's inner Bezier points are 1/3 and 2/3 along the leg P_(j+1) P_(j+2),
+    // so P_(j+1) = 2 b1 - b2. Kept only when its pieces are the chain's.
+    if (k >= 4 && chain.value->front() == chain.value->back()) {
+        std::vector<Point> P(k);
+        for (size_t j = 0; j < k; ++j) P[(j + 1) % k] = 2.0 * (*chain.value)[3 * j + 1] - (*chain.value)[3 * j + 2];
+        Curve periodic = withPoints(c, target, std::move(P));
+        periodic.closed = true;
+        if (!curveProblem(periodic) && reproducesChain(curveBezierPieces(periodic), *chain.value)) return {periodic, {}};
+    }
+    // A chain of k cubics: degree 3, every joint a knot of multiplicity 3 (the curve is then only C0 there, as a
+    // chain may be), so that each span's Bezier points are the chain's own.
     Curve r = withPoints(c, target, std::move(*chain.value));
     r.degree = 3;
     r.knots.assign(4, 0.0);

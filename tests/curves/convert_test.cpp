@@ -250,6 +250,35 @@ TEST(ConvertKeepShape, ChainsThatAreNaturalOrCatmullRomBecomeThem) {
     EXPECT_TRUE(c2.curve->endTangents[0] && c2.curve->endTangents[1]);
 }
 
+TEST(ConvertKeepShape, ClosedC2CurvesBecomeThePeriodicBSpline) {
+    Curve natural = makeCurve(CurveKind::NaturalCubic, kKnots3D, 3);
+    natural.closed = true;
+    const ShapeConversion b = expectExact(natural, CurveKind::BSpline, "closed natural-cubic -> bspline");
+    ASSERT_TRUE(b.curve);
+    EXPECT_TRUE(b.curve->closed) << "the closed form of the target holds it";
+    EXPECT_EQ(b.curve->degree, 3);
+    EXPECT_EQ(b.curve->points.size(), kKnots3D.size());
+    // The periodic uniform B-spline through the knots: C(j) = (P_j + 4 P_(j+1) + P_(j+2)) / 6 = knot j, by its
+    // definition (the uniform cubic basis at a knot is 1/6, 4/6, 1/6).
+    const size_t m = kKnots3D.size();
+    for (size_t j = 0; j < m; ++j) {
+        const std::vector<Point>& P = b.curve->points;
+        const Point atKnot = (P[(j + m - 1) % m] + 4.0 * P[j] + P[(j + 1) % m]) / 6.0;
+        EXPECT_LT(dist(atKnot, kKnots3D[(j + m - 1) % m]), 1e-12 * sizeOf(natural)) << j;
+    }
+    // And back: the same knots, closed.
+    const ShapeConversion back = expectExact(*b.curve, CurveKind::NaturalCubic, "periodic bspline -> natural-cubic");
+    ASSERT_TRUE(back.curve);
+    EXPECT_TRUE(back.curve->closed);
+    // A closed chain that is not C2 stays an open bspline whose last point is its first.
+    Curve hermite = makeCurve(CurveKind::Hermite, kKnots);
+    hermite.closed = true;
+    const ShapeConversion open = expectExact(hermite, CurveKind::BSpline, "closed hermite -> bspline");
+    ASSERT_TRUE(open.curve);
+    EXPECT_FALSE(open.curve->closed);
+    EXPECT_EQ(open.curve->points.front(), open.curve->points.back());
+}
+
 // The refusals the issue names, and that nothing was approximated: each says why, in one line.
 TEST(ConvertKeepShape, RefusesWhereTheTargetCannotHoldTheShapeAndSaysWhy) {
     struct Case {
