@@ -438,6 +438,12 @@ void Renderer::draw(std::span<const Curve> curves, const ViewTransform& view, co
     glClearDepth(1);
     glClearStencil(0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    // The canvas of an editor's window: what reaches past it would lie under the panels.
+    const bool canvasOnly = view.origin != glm::ivec2(0) || view.size != glm::ivec2(w, h);
+    if (canvasOnly) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(view.origin.x, h - view.origin.y - view.size.y, view.size.x, view.size.y);  // GL's rows go up
+    }
     glEnable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
     // Premultiplied colour; the destination alpha stays 1 over the opaque background.
@@ -511,6 +517,7 @@ void Renderer::draw(std::span<const Curve> curves, const ViewTransform& view, co
         }
     }
     glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
     glBindVertexArray(0);
     glUseProgram(0);
 

@@ -61,8 +61,8 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // Draws the whole scene (clears to the theme's background) into target. view.size should equal the
-    // target's size. Curves' strokes are cached per patch (see StrokeCache): only the chunks of patches in view
+    // Draws the whole scene (clears to the theme's background) into target, inside the view's canvas (the
+    // whole target when view.origin is 0 and view.size the target's size; nothing is drawn outside it). Curves' strokes are cached per patch (see StrokeCache): only the chunks of patches in view
     // are flattened, and when a curve changes only the patches its edit reaches are flattened and uploaded
     // again (with keepStrokes; without, every draw flattens what is in view and keeps none of it). Whatever
     // grows with the points (markers, handles, polygons) is made and sent a piece at a time. edits: what changed since the last draw (the editor keeps them); nullptr: each curve is compared

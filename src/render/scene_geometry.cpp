@@ -99,9 +99,10 @@ PixelPolyline flattenToPixels(const Curve& c, const ViewTransform& view, double 
     PixelPolyline out;
     if (curveProblem(c)) return out;
     const AxisMap map = view.toPixels();
-    // What lies beyond the image (with a margin wider than any stroke) is not refined.
+    // What lies beyond the canvas (with a margin wider than any stroke) is not refined.
     const double margin = 64.0;
-    const Box2 clip{{-margin, -margin}, {view.size.x + margin, view.size.y + margin}};
+    const glm::dvec2 lo = glm::dvec2(view.origin), hi = lo + glm::dvec2(view.size);
+    const Box2 clip{lo - margin, hi + margin};
     const std::vector<FlatVertex> flat = flattenCurveMapped(c, tolPx, map, clip);
     out.points.reserve(flat.size());
     for (const FlatVertex& v : flat) out.points.push_back({v.p.x, v.p.y});
@@ -489,7 +490,8 @@ void buildGrid(const ViewTransform& view, const Palette& pal, std::vector<DrawIt
     const double step = grid.major, minor = grid.minor;
     const int minorDiv = grid.minorDiv;
     const int decimals = step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
-    const double W = view.size.x, H = view.size.y;
+    // The canvas's edges in the image: lines span it, labels stay inside it.
+    const double X0 = view.origin.x, Y0 = view.origin.y, X1 = X0 + view.size.x, Y1 = Y0 + view.size.y;
 
     StrokeBatch minorLines{{pal.gridMinor, 1}, {}}, majorLines{{pal.gridMajor, 1}, {}}, axes{{pal.axis, 1}, {}};
     StrokeBatch labels{{pal.label, 1.1f}, {}};
@@ -498,28 +500,28 @@ void buildGrid(const ViewTransform& view, const Palette& pal, std::vector<DrawIt
         for (long long i = static_cast<long long>(std::ceil(vis.min.x / minor)); i * minor <= vis.max.x; ++i)
             if (i % minorDiv != 0) {
                 const double x = crisp(view.worldToPixel(glm::dvec2(i * minor, 0)).x);
-                addLine(minorLines, {x, 0}, {x, H});
+                addLine(minorLines, {x, Y0}, {x, Y1});
             }
         for (long long i = static_cast<long long>(std::ceil(vis.min.y / minor)); i * minor <= vis.max.y; ++i)
             if (i % minorDiv != 0) {
                 const double y = crisp(view.worldToPixel(glm::dvec2(0, i * minor)).y);
-                addLine(minorLines, {0, y}, {W, y});
+                addLine(minorLines, {X0, y}, {X1, y});
             }
     }
     const glm::dvec2 origin = view.worldToPixel(glm::dvec2(0, 0));
-    const double labelRow = std::clamp(origin.y + 4, 2.0, H - 2 - kLabelHeightPx);
+    const double labelRow = std::clamp(origin.y + 4, Y0 + 2, Y1 - 2 - kLabelHeightPx);
     for (long long i = static_cast<long long>(std::ceil(vis.min.x / step)); i * step <= vis.max.x; ++i) {
         const double x = crisp(view.worldToPixel(glm::dvec2(i * step, 0)).x);
-        addLine(i == 0 ? axes : majorLines, {x, 0}, {x, H});
+        addLine(i == 0 ? axes : majorLines, {x, Y0}, {x, Y1});
         const std::string text = formatGridValue(i * step, decimals);
         for (const auto& line : strokeText(text, {x + 3, labelRow}, kLabelHeightPx)) addPolyline(labels, line);
     }
     for (long long i = static_cast<long long>(std::ceil(vis.min.y / step)); i * step <= vis.max.y; ++i) {
         const double y = crisp(view.worldToPixel(glm::dvec2(0, i * step)).y);
-        addLine(i == 0 ? axes : majorLines, {0, y}, {W, y});
+        addLine(i == 0 ? axes : majorLines, {X0, y}, {X1, y});
         if (i == 0) continue;  // the x labels already show 0 at the origin
         const std::string text = formatGridValue(i * step, decimals);
-        const double col = std::clamp(origin.x + 4, 2.0, W - 2 - strokeTextWidth(text, kLabelHeightPx));
+        const double col = std::clamp(origin.x + 4, X0 + 2, X1 - 2 - strokeTextWidth(text, kLabelHeightPx));
         for (const auto& line : strokeText(text, {col, y - 3 - kLabelHeightPx}, kLabelHeightPx)) addPolyline(labels, line);
     }
     for (StrokeBatch* b : {&minorLines, &majorLines, &axes, &labels})

@@ -34,8 +34,8 @@ bool boundsInView(glm::dvec2 lo, glm::dvec2 hi, const ViewTransform& view, doubl
     if (!(lo.x <= hi.x && lo.y <= hi.y)) return false;
     const glm::dvec2 a = view.worldToPixel(lo), b = view.worldToPixel(hi);
     const glm::dvec2 pmin = glm::min(a, b), pmax = glm::max(a, b);
-    return pmax.x >= -marginPx && pmin.x <= view.size.x + marginPx && pmax.y >= -marginPx &&
-           pmin.y <= view.size.y + marginPx;
+    const glm::dvec2 c0 = glm::dvec2(view.origin), c1 = c0 + glm::dvec2(view.size);  // the canvas
+    return pmax.x >= c0.x - marginPx && pmin.x <= c1.x + marginPx && pmax.y >= c0.y - marginPx && pmin.y <= c1.y + marginPx;
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -366,9 +366,10 @@ void StrokeCache::update(std::span<const Curve> curves, const ViewTransform& vie
     if (!(view == view_) || tolPx != tolPx_) {
         view_ = view;
         tolPx_ = tolPx;
-        // world -> pixel is per-axis affine (flattenToPixels' map): x * s + (W/2 - cx s), y * (-s) + (H/2 + cy s).
+        // world -> pixel is per-axis affine (flattenToPixels' map, ViewTransform::toPixels).
         map_ = view.toPixels();
-        clip_ = Box2{{-kCullMarginPx, -kCullMarginPx}, {view.size.x + kCullMarginPx, view.size.y + kCullMarginPx}};
+        const glm::dvec2 lo = glm::dvec2(view.origin), hi = lo + glm::dvec2(view.size);
+        clip_ = Box2{lo - kCullMarginPx, hi + kCullMarginPx};
         for (CurveStrokes& cs : curves_) {
             cs.scanAll = true;
             for (StrokeChunk& k : cs.chunks) {

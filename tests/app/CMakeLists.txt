@@ -1,11 +1,12 @@
 # Editor tests: the logic without a window (picking, tools, selection, history, conversions, files).
 splinelab_test(editor_tests
-  SOURCES history_test.cpp curve_edits_test.cpp picking_test.cpp point_index_test.cpp editor_tools_test.cpp editor_files_test.cpp tour_test.cpp shortcuts_test.cpp shaping_tools_test.cpp cursor_readout_test.cpp
+  SOURCES history_test.cpp curve_edits_test.cpp picking_test.cpp point_index_test.cpp editor_tools_test.cpp editor_files_test.cpp tour_test.cpp shortcuts_test.cpp shaping_tools_test.cpp cursor_readout_test.cpp layout_test.cpp
   LIBS splinelab_editor)
 
-# The editor in a real window under Xvfb, driven by xdotool (skipped, exit 77, when DISPLAY is unset).
+# The editor in a real window under Xvfb, driven by xdotool (skipped, exit 77, when DISPLAY is unset). The
+# window tests run splinelab-test, whose layout report (SPLINELAB_TEST_REPORT) says where the canvas is.
 add_test(NAME editor_e2e
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.sh $<TARGET_FILE:splinelab> ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.sh $<TARGET_FILE:splinelab-test> ${CMAKE_CURRENT_BINARY_DIR}/e2e)
 set_tests_properties(editor_e2e PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 180)
 
 # Issue 6, no lost work and hostile input: hostile documents through every command (the real executable and
@@ -19,14 +20,11 @@ target_compile_definitions(editor_robustness_tests PRIVATE SPLINELAB_EXE="$<TARG
 
 # The recovery copy after a SIGKILL, and the window under abuse (1 x 1, minimise, fast drags, bad drops),
 # in real windows under Xvfb (skipped, exit 77, when DISPLAY is unset).
-# The window test drops files through splinelab-test's seam (SPLINELAB_TEST_DROP).
-foreach(e2e recovery window selection)
-  set(exe splinelab)
-  if(e2e STREQUAL "window")
-    set(exe splinelab-test)
-  endif()
+# The window test drops files through splinelab-test's seam (SPLINELAB_TEST_DROP). The layout test opens every
+# tour stop and bundled example at 900x600 and 1600x1000 and checks that every marker is on the canvas.
+foreach(e2e recovery window selection layout)
   add_test(NAME ${e2e}_e2e
-           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${e2e}_e2e_test.sh $<TARGET_FILE:${exe}> ${CMAKE_CURRENT_BINARY_DIR}/${e2e}-e2e)
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${e2e}_e2e_test.sh $<TARGET_FILE:splinelab-test> ${CMAKE_CURRENT_BINARY_DIR}/${e2e}-e2e)
   set_tests_properties(${e2e}_e2e PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 240)
 endforeach()
 

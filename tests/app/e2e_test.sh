@@ -1,9 +1,11 @@
 #!/bin/sh
 # End-to-end test of the editor in a real window (run by ctest under the Xvfb of scripts/test.sh): open a copy
 # of a document, drag a knot, insert and delete a point, undo, save with Ctrl+S after each step, and check
-# the saved numbers against the view mapping; then compare a screenshot of the window with `splinelab render`
-# of the saved document at the same size.
-# Usage: e2e_test.sh SPLINELAB_EXECUTABLE WORK_DIR. Exit 77 (skipped) when there is no display.
+# the saved numbers against the view mapping; then compare the window's canvas in a screenshot with
+# `splinelab render` of the saved document at the canvas's size (the same mapping rule).
+# The canvas is where splinelab-test's layout report says (e2e_canvas.sh); the window is sized so that it is
+# 800 x 500 with the sidebar hidden.
+# Usage: e2e_test.sh SPLINELAB_TEST_EXECUTABLE WORK_DIR. Exit 77 (skipped) when there is no display.
 set -eu
 EXE=$1
 WORK=$2
@@ -11,7 +13,7 @@ if [ -z "${DISPLAY:-}" ]; then
   echo "SKIPPED: DISPLAY is not set; scripts/test.sh runs the tests under Xvfb (or run: xvfb-run ctest -R editor_e2e)"
   exit 77
 fi
-for tool in xdotool import compare python3; do
+for tool in xdotool import compare convert python3; do
   command -v $tool >/dev/null || { echo "SKIPPED: $tool is missing (run scripts/setup-debian.sh)"; exit 77; }
 done
 
@@ -19,9 +21,11 @@ rm -rf "$WORK"
 mkdir -p "$WORK"
 # The editor keeps recovery copies of unsaved edits in the XDG state folder: here, not in the user's.
 export XDG_STATE_HOME="$WORK/state"
+export SPLINELAB_TEST_REPORT="$WORK/layout-report.json"
+. "$(dirname "$0")/e2e_canvas.sh"
 DOC="$WORK/e2e-doc.json"
-# The view [0, 16] x [0, 10] in an 800 x 500 window: 50 px per unit, so world (x, y) is at window pixel
-# (column, row) = ((x - 0) / 16 * 800, (10 - y) / 10 * 500) = (50 x, 50 (10 - y)), and a drag by
+# The view [0, 16] x [0, 10] in an 800 x 500 canvas at (OX, OY): 50 px per unit, so world (x, y) is at canvas
+# pixel (column, row) = ((x - 0) / 16 * 800, (10 - y) / 10 * 500) = (50 x, 50 (10 - y)), and a drag by
 # (dx, dy) pixels moves a point by (dx / 50, -dy / 50).
 cat > "$DOC" <<'JSON'
 {"splinelab": 1, "view": {"min": [0, 0], "max": [16, 10]},
@@ -43,7 +47,7 @@ eval "$(xdotool getwindowgeometry --shell "$WID")"
 [ "$WIDTH" = 800 ] && [ "$HEIGHT" = 500 ] || { echo "FAIL: window is ${WIDTH}x${HEIGHT}, expected 800x500"; exit 1; }
 
 pause() { sleep "${1:-0.4}"; }
-at() { xdotool mousemove --window "$WID" "$1" "$2"; pause 0.25; }
+at() { xdotool mousemove --window "$WID" $(($1 + OX)) $(($2 + OY)); pause 0.25; }  # canvas pixels
 save() { xdotool key ctrl+s; pause 0.6; }
 check() {  # python3 assertions on the saved document
   python3 - "$DOC" "$1" <<'PY'
@@ -82,8 +86,11 @@ print("ok:", step)
 PY
 }
 
-xdotool key Tab   # hide the panels: the whole window is canvas
+xdotool mousemove --window "$WID" 400 250
+xdotool key Tab   # hide the sidebar: the canvas is the window's width
 pause
+canvas_fit 800 500
+echo "canvas 800x500 at ($OX, $OY) in a ${WIN_W}x${WIN_H} window"
 
 # 1. Drag the hermite knot (8, 8), at pixel (400, 100), by (+20, +10) pixels.
 at 400 100
@@ -122,8 +129,9 @@ xdotool key Escape
 at 790 490
 pause 0.8
 import -window "$WID" "$WORK/window.png"
+convert "$WORK/window.png" -crop "800x500+$OX+$OY" +repage "$WORK/canvas.png"
 "$EXE" render "$DOC" -o "$WORK/render.png" --size 800x500
-DIFF=$(compare -metric AE -fuzz 12% "$WORK/window.png" "$WORK/render.png" "$WORK/diff.png" 2>&1 || true)
+DIFF=$(compare -metric AE -fuzz 12% "$WORK/canvas.png" "$WORK/render.png" "$WORK/diff.png" 2>&1 || true)
 echo "pixels differing by more than 12%: $DIFF of 400000 (images in $WORK)"
 python3 -c "import sys; d = float(sys.argv[1]); sys.exit(0 if d <= 2000 else 1)" "$DIFF" ||
   { echo "FAIL: the window differs from the headless render (see $WORK/diff.png)"; exit 1; }
@@ -131,7 +139,7 @@ python3 -c "import sys; d = float(sys.argv[1]); sys.exit(0 if d <= 2000 else 1)"
 # 6. Resizing to 1 x 1 and back must not crash (issue 6: the window).
 xdotool windowsize "$WID" 1 1
 pause 0.6
-xdotool windowsize "$WID" 800 500
+xdotool windowsize "$WID" "$WIN_W" "$WIN_H"
 pause 0.6
 kill -0 $PID || { echo "FAIL: the editor died on a 1 x 1 resize"; cat "$WORK/editor.log"; exit 1; }
 

@@ -273,7 +273,8 @@ TEST(EditorDoubleClick, OnABezierSplineSplitsAtTheClickKeepingTheShape) {
 }
 
 TEST(EditorDoubleClick, OnAHermiteCurveReportsThePixelsTheShapeMoved) {
-    // The view [0, 400] x [0, 300] in 800 x 600: 2 px per unit, so the report is twice the world deviation.
+    // The report is the world deviation times the view's pixels per unit (about 2 here: the view [0, 400] x [0, 300]
+    // in 800 x 600, grown a little to hold the end knots' handle diamonds).
     Document doc;
     doc.view = Box2{{0, 0}, {400, 300}};
     doc.curves = {makeCurve(CurveKind::Hermite, {Point(20, 20, 0), Point(200, 250, 0), Point(380, 40, 0)})};
@@ -282,7 +283,7 @@ TEST(EditorDoubleClick, OnAHermiteCurveReportsThePixelsTheShapeMoved) {
     const Point on = curveEval(c, 0.4);
     doubleClick(s, s.view.worldToPixel(glm::dvec2(on.x, on.y)));
     ASSERT_EQ(s.doc.curves[0].points.size(), 4u) << s.status.text;
-    const double truth = 2 * test::curveDeviation(c, Domain{0, 1}, s.doc.curves[0], Domain{0, 2});
+    const double truth = s.view.scale * test::curveDeviation(c, Domain{0, 1}, s.doc.curves[0], Domain{0, 2});
     const size_t at = s.status.text.find("moved by up to ");
     ASSERT_NE(at, std::string::npos) << s.status.text;
     const double reported = std::stod(s.status.text.substr(at + 15));
@@ -489,9 +490,9 @@ TEST(EditorHistory, RandomEditsUndoAndRedoExactly) {
 
 TEST(EditorView, ResizeToNothingAndZoomAboutTheCursor) {
     EditorState s = stateWith({hermite3()});
-    resizeView(s, {0, 0});
+    setCanvas(s, PixelRect{{0, 0}, {0, 0}});
     EXPECT_EQ(s.view.size, glm::ivec2(1, 1));
-    resizeView(s, {800, 600});
+    setCanvas(s, PixelRect{{0, 0}, {800, 600}});
     EXPECT_EQ(s.view, ViewTransform::fit(Box2{{0, 0}, {800, 600}}, {800, 600}));  // still as render maps it
     const glm::dvec2 cursor{123, 456};
     const glm::dvec2 before = s.view.pixelToWorld(cursor);

@@ -4,7 +4,7 @@
 # by pressing Enter in the "Recover unsaved changes" dialog, once with --recover), save with Ctrl+S, and check
 # that the saved document holds the edits and the recovery copy is gone. HOME and XDG_STATE_HOME point into
 # WORK_DIR, so the user's own state is never touched.
-# Usage: recovery_e2e_test.sh SPLINELAB_EXECUTABLE WORK_DIR. Exit 77 (skipped) when there is no display.
+# Usage: recovery_e2e_test.sh SPLINELAB_TEST_EXECUTABLE WORK_DIR. Exit 77 (skipped) when there is no display.
 set -eu
 EXE=$1
 WORK=$2
@@ -28,9 +28,11 @@ if [ -n "$asan_runtime" ] && [ -n "$gl_driver" ]; then GL_PRELOAD="LD_PRELOAD=$a
 rm -rf "$WORK"
 mkdir -p "$WORK/state" "$WORK/home"
 export XDG_STATE_HOME="$WORK/state" HOME="$WORK/home"
+export SPLINELAB_TEST_REPORT="$WORK/layout-report.json"
+. "$(dirname "$0")/e2e_canvas.sh"
 RECOVERY="$WORK/state/splinelab/recovery"
 DOC="$WORK/recovery-doc.json"
-# The view [0, 16] x [0, 10] in an 800 x 500 window: world (x, y) is at window pixel (50 x, 50 (10 - y)).
+# The view [0, 16] x [0, 10] in an 800 x 500 canvas: world (x, y) is at canvas pixel (50 x, 50 (10 - y)).
 cat > "$DOC" <<'JSON'
 {"splinelab": 1, "view": {"min": [0, 0], "max": [16, 10]},
  "curves": [{"name": "knots", "kind": "hermite", "points": [[3, 2], [8, 8], [13, 2]]}]}
@@ -42,15 +44,22 @@ cleanup() { if [ -n "$PID" ]; then kill -9 "$PID" 2>/dev/null || true; fi; }
 trap cleanup EXIT INT TERM
 fail() { echo "FAIL: $*"; echo "--- editor log"; cat "$WORK/editor.log" 2>/dev/null || true; exit 1; }
 pause() { sleep "${1:-0.4}"; }
-at() { xdotool mousemove --window "$WID" "$1" "$2"; pause 0.25; }
+at() { xdotool mousemove --window "$WID" $(($1 + OX)) $(($2 + OY)); pause 0.25; }  # canvas pixels
 title() { xdotool getwindowname "$WID"; }
 
 start() {  # start [--recover]: the editor on DOC; sets PID and WID
+  rm -f "$SPLINELAB_TEST_REPORT"  # a new window, a new layout
   env ${GL_PRELOAD:+"$GL_PRELOAD"} "$EXE" "$DOC" --window 800x500 "$@" >>"$WORK/editor.log" 2>&1 &
   PID=$!
   WID=$(xdotool search --sync --name 'recovery-doc.json' | head -1)
   pause 1
-  at 790 490  # the pointer in the window: without a window manager, keys go to the window under it
+  OX=0 OY=0
+  at 400 250  # the pointer in the window: without a window manager, keys go to the window under it
+}
+hideSidebar() {  # Tab, and the window sized so that the canvas is 800 x 500 (OX, OY: its corner)
+  xdotool key Tab
+  pause
+  canvas_fit 800 500
 }
 crash() {  # SIGKILL: no clean-up code runs, exactly like a crash
   kill -9 "$PID"
@@ -86,8 +95,7 @@ PY
 
 # 1. Edit, wait past the throttle (1 s), crash.
 start
-xdotool key Tab  # hide the panels: the whole window is canvas
-pause
+hideSidebar  # the canvas is the window's width
 drag 400 100 420 110  # knot (8, 8) -> (8.4, 7.8)
 case "$(title)" in *'*'*) ;; *) fail "the drag did not make the document dirty: $(title)";; esac
 pause 1.6
@@ -111,8 +119,7 @@ case "$(title)" in *'*'*) fail "still dirty after saving: $(title)";; esac
 [ "$(copies)" = 0 ] || fail "the recovery copy stays after saving"
 
 # 3. Again, taking the copy back with --recover.
-xdotool key Tab
-pause
+hideSidebar
 drag 650 400 620 380  # knot (13, 2) -> (12.4, 2.4)
 pause 1.6
 [ "$(copies)" = 1 ] || fail "no recovery copy of the second edit"

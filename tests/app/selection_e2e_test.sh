@@ -2,7 +2,7 @@
 # End-to-end test of selection in a real window under Xvfb: box-select every point by dragging on empty
 # canvas, nudge them all with an arrow key, start a drag and cancel it with Escape, insert a joint by
 # double-click, saving with Ctrl+S after each step and checking the saved numbers against the view mapping.
-# Usage: selection_e2e_test.sh SPLINELAB_EXECUTABLE WORK_DIR. Exit 77 (skipped) when there is no display.
+# Usage: selection_e2e_test.sh SPLINELAB_TEST_EXECUTABLE WORK_DIR. Exit 77 (skipped) when there is no display.
 set -eu
 EXE=$1
 WORK=$2
@@ -17,8 +17,10 @@ done
 rm -rf "$WORK"
 mkdir -p "$WORK"
 export XDG_STATE_HOME="$WORK/state"
+export SPLINELAB_TEST_REPORT="$WORK/layout-report.json"
+. "$(dirname "$0")/e2e_canvas.sh"
 DOC="$WORK/selection-doc.json"
-# The view [0, 16] x [0, 10] in an 800 x 500 window: 50 px per unit, world (x, y) at pixel (50 x, 50 (10 - y)).
+# The view [0, 16] x [0, 10] in an 800 x 500 canvas: 50 px per unit, world (x, y) at canvas pixel (50 x, 50 (10 - y)).
 cat > "$DOC" <<'JSON'
 {"splinelab": 1, "view": {"min": [0, 0], "max": [16, 10]},
  "curves": [
@@ -35,7 +37,7 @@ trap cleanup EXIT INT TERM
 WID=$(xdotool search --sync --name 'selection-doc.json' | head -1)
 sleep 1
 pause() { sleep "${1:-0.4}"; }
-at() { xdotool mousemove --window "$WID" "$1" "$2"; pause 0.25; }
+at() { xdotool mousemove --window "$WID" $(($1 + OX)) $(($2 + OY)); pause 0.25; }  # canvas pixels
 save() { xdotool key ctrl+s; pause 0.6; }
 check() {
   python3 - "$DOC" "$1" <<'PY'
@@ -70,7 +72,9 @@ print("ok:", step)
 PY
 }
 
-xdotool key Tab   # hide the panels: the whole window is canvas
+xdotool mousemove --window "$WID" 400 250
+xdotool key Tab   # hide the sidebar: the canvas is the window's width
+canvas_fit 800 500
 pause
 
 # 1. A box from the empty corner (20, 20) to (780, 480) takes all seven points; Right nudges them by 1 px.

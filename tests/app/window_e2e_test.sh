@@ -30,9 +30,12 @@ if [ -n "$asan_runtime" ] && [ -n "$gl_driver" ]; then GL_PRELOAD="LD_PRELOAD=$a
 rm -rf "$WORK"
 mkdir -p "$WORK/state"
 export XDG_STATE_HOME="$WORK/state" HOME="$WORK"
+export SPLINELAB_TEST_REPORT="$WORK/layout-report.json"
+. "$(dirname "$0")/e2e_canvas.sh"
 DOC="$WORK/window-doc.json"
 DROP="$WORK/dropped.json"
-# The view [0, 16] x [0, 10] in an 800 x 500 window: world (x, y) is at window pixel (50 x, 50 (10 - y)).
+# The view [0, 16] x [0, 10] in an 800 x 500 canvas at (OX, OY): world (x, y) is at window pixel
+# (OX + 50 x, OY + 50 (10 - y)).
 cat > "$DOC" <<'JSON'
 {"splinelab": 1, "view": {"min": [0, 0], "max": [16, 10]},
  "curves": [{"name": "knots", "kind": "hermite", "points": [[3, 2], [8, 8], [13, 2]]}]}
@@ -49,9 +52,10 @@ title() { xdotool getwindowname "$WID"; }
 
 WID=$(xdotool search --sync --name 'window-doc.json' | head -1)
 pause 1
-xdotool mousemove --window "$WID" 790 490
-xdotool key Tab  # hide the panels: the whole window is canvas
+xdotool mousemove --window "$WID" 400 250
+xdotool key Tab  # hide the sidebar: the canvas is the window's width
 pause
+canvas_fit 800 500
 
 # 1. Files dropped on the window (while the document is clean, so a drop opens at once). First a good one,
 #    which shows the drop reaches the open path; then bad ones: each is refused, the open document stays
@@ -78,13 +82,13 @@ DOC="$DROP"  # the open document's file from here on (Ctrl+S writes it again)
 # 2. 1 x 1 and back, twice; minimise (without a window manager Xvfb keeps the window mapped) and unmap.
 for i in 1 2; do
   xdotool windowsize "$WID" 1 1; pause 0.5; alive "resized to 1 x 1"
-  xdotool windowsize "$WID" 800 500; pause 0.5; alive "resized back"
+  xdotool windowsize "$WID" "$WIN_W" "$WIN_H"; pause 0.5; alive "resized back"
 done
 xdotool windowminimize "$WID"; pause 0.5; alive "minimised"
 xdotool windowunmap "$WID"; pause 0.5; alive "unmapped"
 xdotool windowmap "$WID"; pause 0.8; alive "mapped again"
 eval "$(xdotool getwindowgeometry --shell "$WID")"
-[ "$WIDTH" = 800 ] && [ "$HEIGHT" = 500 ] || fail "the window is ${WIDTH}x${HEIGHT} after resizing back"
+[ "$WIDTH" = "$WIN_W" ] && [ "$HEIGHT" = "$WIN_H" ] || fail "the window is ${WIDTH}x${HEIGHT} after resizing back"
 
 # 3. Very fast hovering: 3000 motion events across the whole screen (the window and far beyond it) in one
 #    xdotool process, no pauses.
@@ -96,15 +100,15 @@ print(" ".join("mousemove %d %d" % ((i * 37) % w, (i * 53) % h) for i in range(3
 PY
 xdotool $(cat "$WORK/hover.xdo"); pause 0.5; alive "a burst of 3000 motion events"
 
-# 4. A very fast drag of knot (8, 8) at pixel (400, 100): 3000 moves with no pause, across the window and the
-#    screen beyond it, ending at window pixel (430, 150), which is world (8.6, 7).
-xdotool mousemove --window "$WID" 400 100; pause 0.3
+# 4. A very fast drag of knot (8, 8) at canvas pixel (400, 100): 3000 moves with no pause, across the window
+#    and the screen beyond it, ending at canvas pixel (430, 150), which is world (8.6, 7).
+xdotool mousemove --window "$WID" $((OX + 400)) $((OY + 100)); pause 0.3
 xdotool mousedown 1
-python3 - "$WID" "$WIDTH" "$HEIGHT" > "$WORK/drag.xdo" <<'PY'
+python3 - "$WID" "$WIDTH" "$HEIGHT" "$OX" "$OY" > "$WORK/drag.xdo" <<'PY'
 import sys
-wid, w, h = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+wid, w, h, ox, oy = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
 out = ["mousemove %d %d" % ((i * 41) % w, (i * 29) % h) for i in range(3000)]
-out.append("mousemove --window %s 430 150" % wid)
+out.append("mousemove --window %s %d %d" % (wid, ox + 430, oy + 150))
 print(" ".join(out))
 PY
 xdotool $(cat "$WORK/drag.xdo")
@@ -115,7 +119,7 @@ alive "a very fast drag"
 case "$(title)" in *'*'*) ;; *) fail "the fast drag moved nothing: $(title)";; esac
 
 # 5. Still working: Ctrl+S saves, and the knot is where the drag's last motion left it.
-xdotool mousemove --window "$WID" 790 490; pause 0.3
+xdotool mousemove --window "$WID" $((OX + 790)) $((OY + 490)); pause 0.3
 xdotool key ctrl+s
 pause 0.8
 python3 - "$DOC" <<'PY' || fail "the saved document"

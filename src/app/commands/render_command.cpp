@@ -104,8 +104,8 @@ int runRender(const RenderArgs& args) {
     const ViewTransform view = ViewTransform::fit(effectiveView(doc), args.size);
     SceneEdits firstDraw;  // "everything is new", so the renderer keeps no copy of the curves either
     firstDraw.all();
-    renderer->draw(doc.curves, view, style, image.target(), &firstDraw);
-    if (ui) drawHeadlessPanels(doc, style, image.target());  // the editor's panels over the picture
+    if (ui) drawHeadlessEditor(*renderer, doc, style, image.target(), &firstDraw);  // the editor's window, headless
+    else renderer->draw(doc.curves, view, style, image.target(), &firstDraw);
     const std::vector<std::uint8_t> rgba = readPixelsRgba(image.target());
     const WriteResult written = writePngAtomic(args.output, rgba, args.size.x, args.size.y);
     if (!written.ok) {

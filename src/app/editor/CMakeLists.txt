@@ -45,6 +45,7 @@ add_library(splinelab_editor STATIC
   recovery.cpp
   shortcuts.cpp
   cursor_readout.cpp
+  layout.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/bundled_index.cpp
 )
@@ -64,5 +65,6 @@ add_library(splinelab_editor_window STATIC
 target_link_libraries(splinelab_editor_window
   PUBLIC splinelab_editor splinelab_render splinelab_io
   PRIVATE splinelab_platform splinelab_imgui splinelab_curves glm::glm)
-# For the tests: SPLINELAB_TEST_DROP, a file dropped on the window on SIGUSR1 (editor_window.cpp).
+# For the tests: SPLINELAB_TEST_DROP, a file dropped on the window on SIGUSR1, and SPLINELAB_TEST_REPORT, the
+# layout and the markers' places in a file (editor_window.cpp).
 splinelab_test_seams(splinelab_editor_window editor_window.cpp)

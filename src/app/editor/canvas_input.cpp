@@ -136,7 +136,7 @@ void handleKey(EditorState& s, EditorUi& ui, CanvasInput& in, const InputEvent& 
     }
     switch (e.key) {
         case Key::Tab:
-            if (!repeat) ui.panelsVisible = !ui.panelsVisible;
+            if (!repeat) ui.layout.sidebarVisible = !ui.layout.sidebarVisible;
             return;
         case Key::F1:
             if (!repeat) ui.helpVisible = !ui.helpVisible;

@@ -7,6 +7,7 @@
 // [SECTION] mu, the patch's coefficients and the Bernstein weights
 // [SECTION] View settings
 // [SECTION] Dialogs
+// [SECTION] Layout: menu bar, sidebar, status bar
 // [SECTION] Entry point
 #include "editor/editor_panels.hpp"
 
@@ -138,13 +139,9 @@ void filePanel(EditorState& s, EditorUi& ui) {
     if (ImGui::SmallButton("?")) ui.helpVisible = !ui.helpVisible;
 }
 
-void tourPanel(EditorState& s) {
-    const ImGuiIO& io = ImGui::GetIO();
-    const float width = std::min(380.0f, io.DisplaySize.x * 0.4f);
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width - 10, 10), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(width, 0), ImGuiCond_Always);
-    ImGui::Begin("Lecture tour", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoResize);
-    const TourStop& t = s.tour[static_cast<size_t>(s.tourIndex)];
+// The tour's stop and its text, at the top of the sidebar (never over the curve).
+void tourSection(EditorState& s) {
+    if (!ImGui::CollapsingHeader("Lecture tour", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::BeginDisabled(s.tourIndex == 0);
     if (ImGui::Button("< Previous")) goToTourStop(s, s.tourIndex - 1);
     ImGui::EndDisabled();
@@ -155,13 +152,11 @@ void tourPanel(EditorState& s) {
     if (ImGui::Button("Next >")) goToTourStop(s, s.tourIndex + 1);
     ImGui::EndDisabled();
     const TourStop& shown = s.tour[static_cast<size_t>(s.tourIndex)];
-    (void)t;
-    ImGui::Separator();
     ImGui::TextWrapped("%s", shown.title.c_str());
     ImGui::Spacing();
     ImGui::TextWrapped("%s", shown.text.c_str());
     ImGui::TextDisabled("PageUp / PageDown: previous / next");
-    ImGui::End();
+    ImGui::Spacing();
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -647,14 +642,110 @@ void helpWindow(EditorUi& ui) {
     ImGui::End();
 }
 
-void statusLine(const EditorState& s) {
-    if (s.status.text.empty()) return;
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] Layout: menu bar, sidebar, status bar
+// ---------------------------------------------------------------------------------------------------------
+
+ImVec2 imvec(glm::dvec2 v) { return ImVec2(static_cast<float>(v.x), static_cast<float>(v.y)); }
+
+// A window that is a fixed rectangle of the layout: no title, never moved, resized or brought to the front
+// (the sidebar's edge and the dialogs stay above it).
+bool beginFixedWindow(const char* name, const ScreenRect& r, ImGuiWindowFlags flags, ImVec2 padding, float border) {
+    ImGui::SetNextWindowPos(imvec(r.min), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(imvec(r.size()), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(1.0f);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, border);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, padding);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));
+    const bool open = ImGui::Begin(name, nullptr,
+                                   flags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                                       ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                       ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoFocusOnAppearing);
+    ImGui::PopStyleVar(4);
+    return open;
+}
+
+void menuBar(EditorState& s, EditorUi& ui) {
+    if (!ImGui::BeginMainMenuBar()) return;
+    if (ImGui::BeginMenu("File")) {
+        if (ImGui::MenuItem("Open...", "Ctrl+O")) requestOpen(s, ui, "");
+        if (ImGui::MenuItem("Save", "Ctrl+S")) requestSave(s, ui);
+        if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) requestSaveAs(s, ui);
+        if (ImGui::MenuItem("Export...", "Ctrl+E")) requestExport(s, ui);
+        ImGui::Separator();
+        if (ImGui::MenuItem("Quit")) requestQuit(s, ui);
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Edit")) {
+        if (ImGui::MenuItem("Undo", "Ctrl+Z", false, s.history.canUndo())) undo(s);
+        if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, s.history.canRedo())) redo(s);
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+        if (ImGui::MenuItem("Fit", "F")) fitView(s);
+        ImGui::MenuItem("Sidebar", "Tab", &ui.layout.sidebarVisible);
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Help")) {
+        ImGui::MenuItem("Shortcuts", "F1", &ui.helpVisible);
+        ImGui::EndMenu();
+    }
+    ImGui::EndMainMenuBar();
+}
+
+// The sidebar's left edge: dragging it sets the sidebar's width. A window of its own above the sidebar.
+void sidebarEdge(EditorUi& ui) {
+    const ScreenRect& r = ui.rects.sidebarEdge;
+    if (!(r.size().x > 0 && r.size().y > 0)) return;
+    ImGui::SetNextWindowPos(imvec(r.min), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(imvec(r.size()), ImGuiCond_Always);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));
+    ImGui::Begin("##sidebar-edge", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoFocusOnAppearing);
+    ImGui::PopStyleVar(3);
+    ImGui::InvisibleButton("##edge", imvec(r.size()));
     const ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(10, io.DisplaySize.y - 10), ImGuiCond_Always, ImVec2(0, 1));
-    ImGui::SetNextWindowBgAlpha(0.85f);
-    ImGui::Begin("##status", nullptr,
-                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
-                     ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
+    if (ImGui::IsItemActivated()) ui.edgeGrab = io.MousePos.x - r.min.x;
+    if (ImGui::IsItemActive()) {
+        dragSidebarEdge(ui.layout, io.MousePos.x - ui.edgeGrab, io.DisplaySize.x);
+        ui.rects = layoutWindow(ui.layout, {ui.rects.menuBar.size().y, ui.rects.statusBar.size().y},
+                                {io.DisplaySize.x, io.DisplaySize.y});
+    }
+    if (ImGui::IsItemHovered() || ImGui::IsItemActive()) {
+        ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        ImGui::GetWindowDrawList()->AddRectFilled(a, ImVec2(a.x + 2, b.y), ImGui::GetColorU32(ImGuiCol_SeparatorHovered));
+    }
+    ImGui::End();
+}
+
+void sidebar(EditorState& s, EditorUi& ui) {
+    const ScreenRect r = ui.rects.sidebar;
+    if (!(r.size().x > 0 && r.size().y > 0)) return;
+    beginFixedWindow("##sidebar", r, 0, ImGui::GetStyle().WindowPadding, 1.0f);
+    if (s.tourIndex >= 0 && s.tourIndex < static_cast<int>(s.tour.size())) tourSection(s);
+    filePanel(s, ui);
+    curvesPanel(s, ui);
+    const int ci = s.style.selection.curve;
+    if (ci >= 0 && ci < static_cast<int>(s.doc.curves.size())) {
+        if (ImGui::CollapsingHeader("Kind", ImGuiTreeNodeFlags_DefaultOpen)) kindPanel(s, ui, ci);
+        if (s.style.selection.curve == ci && ci < static_cast<int>(s.doc.curves.size())) pointsPanel(s, ci);
+    }
+    muPanel(s);
+    viewPanel(s);
+    ImGui::End();
+    sidebarEdge(ui);
+}
+
+void statusBar(const EditorState& s, const EditorUi& ui) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    beginFixedWindow("##statusbar", ui.rects.statusBar,
+                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoNav,
+                     ImVec2(style.FramePadding.x * 2, style.FramePadding.y), 0.0f);
     if (s.status.error) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.84f, 0.19f, 0.15f, 1));
     ImGui::TextUnformatted(s.status.text.c_str());
     if (s.status.error) ImGui::PopStyleColor();
@@ -667,27 +758,19 @@ void statusLine(const EditorState& s) {
 // [SECTION] Entry point
 // ---------------------------------------------------------------------------------------------------------
 
+void layoutEditorWindow(EditorUi& ui) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const double bar = ImGui::GetFrameHeight();  // Dear ImGui's main menu bar is one frame high; so is the status bar
+    ui.rects = layoutWindow(ui.layout, {bar, bar}, {io.DisplaySize.x, io.DisplaySize.y});
+}
+
+PixelRect editorCanvas(const EditorUi& ui, glm::dvec2 framebufferScale) { return canvasPixels(ui.rects.canvas, framebufferScale); }
+
 void drawEditorPanels(EditorState& s, EditorUi& ui) {
-    if (ui.panelsVisible) {
-        const ImGuiIO& io = ImGui::GetIO();
-        ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-        // As tall as its contents, never taller than the window (then it scrolls).
-        ImGui::SetNextWindowSizeConstraints(ImVec2(420, 0), ImVec2(420, std::max(100.0f, io.DisplaySize.y - 60)));
-        ImGui::SetNextWindowBgAlpha(0.92f);
-        ImGui::Begin("splinelab", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize);
-        filePanel(s, ui);
-        curvesPanel(s, ui);
-        const int ci = s.style.selection.curve;
-        if (ci >= 0 && ci < static_cast<int>(s.doc.curves.size())) {
-            if (ImGui::CollapsingHeader("Kind", ImGuiTreeNodeFlags_DefaultOpen)) kindPanel(s, ui, ci);
-            if (s.style.selection.curve == ci && ci < static_cast<int>(s.doc.curves.size())) pointsPanel(s, ci);
-        }
-        muPanel(s);
-        viewPanel(s);
-        ImGui::End();
-        if (s.tourIndex >= 0 && s.tourIndex < static_cast<int>(s.tour.size())) tourPanel(s);
-    }
-    if (ui.panelsVisible || s.status.error) statusLine(s);  // an error (a failed save) shows with the panels hidden too
+    layoutEditorWindow(ui);  // Tab may have changed it since the frame began
+    menuBar(s, ui);
+    sidebar(s, ui);
+    statusBar(s, ui);
     if (ui.helpVisible) helpWindow(ui);
     if (!ui.headless) dialogs(s, ui);
     if (!ui.headless) jointMenu(s, ui);
@@ -698,6 +781,7 @@ void drawEditorPanels(EditorState& s, EditorUi& ui) {
         draw->AddRectFilled(a, b, IM_COL32(60, 120, 220, 40));
         draw->AddRect(a, b, IM_COL32(60, 120, 220, 220));
     }
+    layoutEditorWindow(ui);  // what a drag of the sidebar's edge or the View menu changed, for this frame's canvas
 }
 
 }  // namespace splinelab

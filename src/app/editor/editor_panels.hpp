@@ -6,6 +6,7 @@
 #include <string>
 
 #include "editor/editor_state.hpp"
+#include "editor/layout.hpp"
 #include "editor/recovery.hpp"
 
 namespace splinelab {
@@ -15,7 +16,9 @@ enum class PendingAction { None, Quit, Open, OpenPath };  // what waits for the 
 
 // What the panels show and ask, beside the editor's state.
 struct EditorUi {
-    bool panelsVisible = true;    // Tab
+    EditorLayout layout;          // the sidebar's width and visibility (Tab)
+    LayoutRects rects;            // this frame's layout (layoutEditorWindow), in screen coordinates
+    double edgeGrab = 0;          // where on the sidebar's edge a drag took hold of it
     bool helpVisible = false;     // F1 or ?
     bool headless = false;        // render --show ui: a picture, nothing is acted on
     EditorDialog dialog = EditorDialog::None;
@@ -36,7 +39,12 @@ struct EditorUi {
     JointRef jointMenuShown;            // the joint whose menu is open
 };
 
-// Between ImGui::NewFrame() and ImGui::Render(): the panels (when visible), the help, the open dialog.
+// Between ImGui::NewFrame() and ImGui::Render(), before the input is applied: lays the window out for this
+// frame (ui.rects) from the display size and the font. The canvas is then editorCanvas(ui, scale).
+void layoutEditorWindow(EditorUi& ui);
+PixelRect editorCanvas(const EditorUi& ui, glm::dvec2 framebufferScale);  // ui.rects.canvas in framebuffer pixels
+// Between ImGui::NewFrame() and ImGui::Render(): the menu bar, the sidebar and its panels, the status bar, the
+// help, the open dialog. A drag of the sidebar's edge or Tab changes ui.layout; ui.rects follows at once.
 void drawEditorPanels(EditorState& s, EditorUi& ui);
 
 // Requests from the window's shortcuts; each asks about unsaved changes first where it would lose them.

@@ -20,6 +20,7 @@
 
 #include "curves/curve_drag.hpp"
 #include "curves/joint_modes.hpp"
+#include "curves/patches.hpp"
 #include "editor/curve_edits.hpp"
 #include "editor/placement.hpp"
 #include "io/atomic_file.hpp"
@@ -78,8 +79,12 @@ bool validCurveIndex(const EditorState& s, int i) { return i >= 0 && i < static_
 }  // namespace
 
 EditorState makeEditorState(Document doc, std::string path, glm::ivec2 size) {
+    return makeEditorState(std::move(doc), std::move(path), PixelRect{{0, 0}, size});
+}
+
+EditorState makeEditorState(Document doc, std::string path, PixelRect canvas) {
     EditorState s;
-    s.view.size = glm::max(size, glm::ivec2(1));
+    s.view = s.view.movedTo(canvas);
     adoptDocument(s, std::move(doc), std::move(path));
     s.status = {};
     return s;
@@ -953,20 +958,39 @@ bool redo(EditorState& s) {
 // [SECTION] View
 // ---------------------------------------------------------------------------------------------------------
 
+Box2 viewToFit(const EditorState& s) {
+    const Box2 view = effectiveView(s.doc);
+    glm::dvec2 lo = view.min, hi = view.max;
+    bool grown = false;
+    auto hold = [&](const Point& p) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+        if (p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y) return;
+        lo = glm::min(lo, glm::dvec2(p.x, p.y));
+        hi = glm::max(hi, glm::dvec2(p.x, p.y));
+        grown = true;
+    };
+    for (const Curve& c : s.doc.curves) {
+        if (c.hidden) continue;
+        if (s.style.layers.points)
+            for (const Point& p : c.points) hold(p);
+        if (s.style.layers.tangents && c.kind == CurveKind::Hermite && !curveProblem(c))
+            for (const Point& h : knotHandles(c)) hold(h);
+    }
+    if (!grown) return view;
+    const double margin = 0.05 * std::max(hi.x - lo.x, hi.y - lo.y);
+    return Box2{lo - margin, hi + margin};
+}
+
 void fitView(EditorState& s) {
-    s.view = ViewTransform::fit(effectiveView(s.doc), s.view.size);
+    s.view = ViewTransform::fitInto(viewToFit(s), s.view.canvas());
     s.viewFollowsDocument = true;
 }
 
-void resizeView(EditorState& s, glm::ivec2 framebufferSize) {
-    const glm::ivec2 size = glm::max(framebufferSize, glm::ivec2(1));
-    if (size == s.view.size) return;
-    if (s.viewFollowsDocument) {
-        s.view.size = size;
-        fitView(s);
-    } else {
-        s.view = s.view.resized(size);
-    }
+void setCanvas(EditorState& s, PixelRect canvas) {
+    canvas.size = glm::max(canvas.size, glm::ivec2(1));
+    if (canvas == s.view.canvas()) return;
+    s.view = s.view.movedTo(canvas);
+    if (s.viewFollowsDocument) fitView(s);
 }
 
 void zoomAt(EditorState& s, glm::dvec2 pixel, double factor) {

@@ -106,7 +106,7 @@ struct EditorState {
     History history;
     std::uint64_t savedId = 0;      // history id of the state last saved or loaded
     SceneStyle style;               // theme, layers, widths, tolerance, mu, selection, hover: what the renderer reads
-    ViewTransform view;             // framebuffer pixels
+    ViewTransform view;             // framebuffer pixels; its canvas is the window's canvas (see setCanvas)
     bool viewFollowsDocument = true;  // no zoom or pan yet: a resize refits the document's view, as render does
     PickOptions pick;               // radius in framebuffer pixels (the window scales it by the DPI factor)
     StatusLine status;
@@ -126,8 +126,10 @@ struct EditorState {
     bool dirty() const { return history.currentId() != savedId; }
 };
 
-// A fresh editor on a document (as opened from path, or untitled when path is empty), its view fitted to size.
+// A fresh editor on a document (as opened from path, or untitled when path is empty), its view fitted to a
+// canvas of that size (the whole image; the window then sets its canvas with setCanvas).
 EditorState makeEditorState(Document doc, std::string path, glm::ivec2 size);
+EditorState makeEditorState(Document doc, std::string path, PixelRect canvas);
 
 // Tells the pick index and the pending render edits that doc changed as e says (after the change was made).
 void noteEdit(EditorState& s, const SceneEdit& e);
@@ -223,8 +225,17 @@ bool redo(EditorState& s);
 // [SECTION] View
 // ---------------------------------------------------------------------------------------------------------
 
-void fitView(EditorState& s);                                 // the document's view, as render maps it
-void resizeView(EditorState& s, glm::ivec2 framebufferSize);  // sizes below 1x1 become 1x1 (minimised windows)
+// The box that fitView fits into the canvas: the document's view (effectiveView, what render fits into its
+// picture), grown when a marker the editor draws (a point, a gradient handle's diamond) lies outside it, to
+// hold them all with a margin of 5% of its larger side: a marker is on the canvas, never under a panel.
+Box2 viewToFit(const EditorState& s);
+// viewToFit(s) fitted into the canvas by render's rule (aspect kept, centred): for a document whose markers are
+// all in its view, the canvas shows what render draws in a picture of the canvas's size.
+void fitView(EditorState& s);
+// The canvas moved or changed size (a window resize, the sidebar dragged, shown or hidden): a view that follows
+// the document is fitted again; a zoomed or panned one keeps its scale and the world point at the canvas's
+// centre. Sizes below 1x1 become 1x1 (minimised windows).
+void setCanvas(EditorState& s, PixelRect canvas);
 void zoomAt(EditorState& s, glm::dvec2 pixel, double factor);
 void panBy(EditorState& s, glm::dvec2 pixelDelta);
 void advanceAnimation(EditorState& s, double seconds);        // mu while playing, wrapping over [0, 1]

@@ -1,7 +1,7 @@
 // The editor's main loop (`splinelab [DOC]`; the command line is commands/editor_command.cpp). Each frame takes
 // the window's events, applies them to the EditorState (canvas_input.cpp), and draws the canvas (the same
-// Renderer and ViewTransform as `render`) with the panels over it, so a drag is redrawn in the frame of its
-// event. Idle, it sleeps in the window until an event comes or half a second has passed.
+// Renderer and ViewTransform as `render`, fitted into the rectangle the menu bar, sidebar and status bar leave)
+// and the panels around it, so a drag is redrawn in the frame of its event. Idle, it sleeps in the window until an event comes or half a second has passed.
 #include "editor/editor_window.hpp"
 
 #include <algorithm>
@@ -10,6 +10,13 @@
 #include <csignal>
 #include <cstdlib>
 #include <memory>
+#ifdef SPLINELAB_TEST_SEAMS
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "curves/patches.hpp"
+#endif
 
 #include "editor/canvas_input.hpp"
 #include "editor/editor_panels.hpp"
@@ -28,6 +35,59 @@ namespace {
 // window system would (xdotool cannot drag files), so tests/app/window_e2e_test.sh exercises the drop's path.
 std::atomic<bool> testDropRequested{false};
 void onTestDropSignal(int) { testDropRequested = true; }
+
+// With SPLINELAB_TEST_REPORT=FILE, FILE holds (rewritten atomically whenever it changes) the window's layout
+// and where the editor draws every point marker, in window (screen) coordinates, so the end-to-end tests can
+// aim at the canvas and check that no marker lies under a panel (tests/app/layout_e2e_test.sh).
+std::string layoutReport(const EditorState& s, const EditorUi& ui, glm::dvec2 scale) {
+    std::ostringstream out;
+    out.precision(17);
+    auto rect = [&](const ScreenRect& r) {
+        out << "[" << r.min.x << ", " << r.min.y << ", " << r.max.x << ", " << r.max.y << "]";
+    };
+    out << "{\"window\": [" << ui.rects.statusBar.max.x << ", " << ui.rects.statusBar.max.y << "], \"scale\": [" << scale.x
+        << ", " << scale.y << "],\n \"canvas\": ";
+    rect(ui.rects.canvas);
+    out << ", \"menu\": ";
+    rect(ui.rects.menuBar);
+    out << ", \"sidebar\": ";
+    rect(ui.rects.sidebar);
+    out << ", \"status\": ";
+    rect(ui.rects.statusBar);
+    const Box2 fit = viewToFit(s);
+    out << ",\n \"fit\": [" << fit.min.x << ", " << fit.min.y << ", " << fit.max.x << ", " << fit.max.y << "]";
+    out << ",\n \"view\": {\"center\": [" << s.view.center.x << ", " << s.view.center.y << "], \"scale\": " << s.view.scale
+        << "}, \"follows\": " << (s.viewFollowsDocument ? "true" : "false") << ", \"tourStop\": " << s.tourIndex << ", \"tourStops\": " << s.tour.size()
+        << ", \"dialog\": " << static_cast<int>(ui.dialog) << ",\n \"markers\": [";
+    bool first = true;
+    auto marker = [&](int curve, const char* what, int index, const Point& world) {
+        const glm::dvec2 p = s.view.worldToPixel(world) / scale;
+        out << (first ? "" : ",\n  ") << "[" << curve << ", \"" << what << "\", " << index << ", " << p.x << ", " << p.y << ", "
+            << world.x << ", " << world.y << "]";
+        first = false;
+    };
+    for (size_t c = 0; c < s.doc.curves.size(); ++c) {
+        const Curve& curve = s.doc.curves[c];
+        if (curve.hidden) continue;
+        if (s.style.layers.points)
+            for (size_t i = 0; i < curve.points.size(); ++i) marker(int(c), "point", int(i), curve.points[i]);
+        if (s.style.layers.tangents && curve.kind == CurveKind::Hermite && !curveProblem(curve)) {
+            const std::vector<Point> handles = knotHandles(curve);
+            for (size_t i = 0; i < handles.size(); ++i) marker(int(c), "handle", int(i), handles[i]);  // the diamonds
+        }
+    }
+    out << "]}\n";
+    return out.str();
+}
+
+void writeReport(const std::string& path, const std::string& text) {
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+        f << text;
+    }
+    std::rename(tmp.c_str(), path.c_str());
+}
 #endif
 
 double now() {
@@ -67,13 +127,13 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
 #ifdef SPLINELAB_TEST_SEAMS
     const char* testDrop = std::getenv("SPLINELAB_TEST_DROP");
     if (testDrop && *testDrop) std::signal(SIGUSR1, onTestDropSignal);
+    const char* testReport = std::getenv("SPLINELAB_TEST_REPORT");
+    std::string lastReport;
 #endif
 
     CanvasInput input;
     std::string title = windowTitle(s);
     window->setTitle(title);
-    resizeView(s, window->framebufferSize());
-    if (s.viewFollowsDocument) fitView(s);
     double last = now();
     int busyFrames = 2;  // frames to draw before sleeping: ImGui settles hover and layout in a frame or two
 
@@ -99,10 +159,11 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
             continue;
         }
         if (!frame.events.empty()) busyFrames = 3;
-        resizeView(s, fb);
         s.pick.radiusPx = kPickRadius * frame.scale.x;
 
         imgui->beginFrame();
+        layoutEditorWindow(ui);
+        setCanvas(s, editorCanvas(ui, frame.scale));  // the input below lands in this frame's canvas
         const UiCapture capture{imgui->wantsMouse(), imgui->wantsText()};
         for (const InputEvent& e : frame.events) handleInputEvent(s, ui, input, e, frame.scale, capture, now());
         const double t = now();
@@ -110,7 +171,16 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
         last = t;
         if (s.style.theme != uiTheme) imgui->setTheme(uiThemeOf(uiTheme = s.style.theme));
         drawEditorPanels(s, ui);
+        setCanvas(s, editorCanvas(ui, frame.scale));  // the sidebar may have moved: draw what the next input sees
         imgui->endFrame();
+#ifdef SPLINELAB_TEST_SEAMS
+        if (testReport && *testReport) {
+            if (std::string report = layoutReport(s, ui, frame.scale); report != lastReport) {
+                writeReport(testReport, report);
+                lastReport = std::move(report);
+            }
+        }
+#endif
         keeper.update(s, t);  // after the panels: a save from a dialog removes the copy in the same frame
 
         renderer->draw(s.doc.curves, s.view, s.style, RenderTarget{0, fb.x, fb.y}, &s.edits);  // only what changed

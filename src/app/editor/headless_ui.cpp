@@ -1,5 +1,5 @@
-// The editor's real panels in headless renders: an editor state built from the document and style, drawn by
-// the same code as the window through an offscreen Dear ImGui (src/platform), with no interaction.
+// The editor's real window in headless renders: an editor state built from the document and style, laid out and
+// drawn by the same code as the window through an offscreen Dear ImGui (src/platform), with no interaction.
 #include "editor/headless_ui.hpp"
 
 #include "editor/editor_panels.hpp"
@@ -7,20 +7,24 @@
 
 namespace splinelab {
 
-void drawHeadlessPanels(const Document& doc, const SceneStyle& style, RenderTarget target) {
+void drawHeadlessEditor(Renderer& renderer, const Document& doc, const SceneStyle& style, RenderTarget target,
+                        const SceneEdits* edits) {
     const glm::ivec2 size{target.width, target.height};
     const std::unique_ptr<UiContext> imgui =
         UiContext::offscreen(size, style.theme == Theme::Dark ? UiTheme::Dark : UiTheme::Light);
+    EditorState s = makeEditorState(doc, "", size);
+    s.style = style;
+    EditorUi ui;
+    ui.headless = true;
     constexpr int kSettleFrames = 3;  // auto-sized windows take a couple of frames to measure themselves
     for (int frame = 0; frame < kSettleFrames; ++frame) {
         imgui->beginFrame();
-        EditorState s = makeEditorState(doc, "", size);
-        s.style = style;
-        EditorUi ui;
-        ui.headless = true;
+        layoutEditorWindow(ui);
+        setCanvas(s, editorCanvas(ui, {1, 1}));  // offscreen: one pixel per screen coordinate
         drawEditorPanels(s, ui);
         imgui->endFrame();
     }
+    renderer.draw(doc.curves, s.view, s.style, target, edits);
     imgui->draw(target.framebuffer, size);
 }
 

@@ -1,4 +1,4 @@
-// The editor's panels in headless renders (`splinelab render --show ui`), drawn by the same code as the window.
+// The editor's window in headless renders (`splinelab render --show ui`), drawn by the same code as the window.
 #pragma once
 
 #include "io/document.hpp"
@@ -7,8 +7,11 @@
 
 namespace splinelab {
 
-// Draws the editor's panels, as a user would see them on this document and style in a window of the target's
-// size, over what target already holds. Needs the current GL context that drew target (an offscreen one).
-void drawHeadlessPanels(const Document& doc, const SceneStyle& style, RenderTarget target);
+// Draws the editor's window as a user would see it on this document and style in a window of the target's
+// size: the menu bar, sidebar and status bar of the editor's layout, and the scene fitted into the canvas they
+// leave (the same rule as the window's). Needs the current GL context that renderer and target belong to (an
+// offscreen one). edits as for Renderer::draw.
+void drawHeadlessEditor(Renderer& renderer, const Document& doc, const SceneStyle& style, RenderTarget target,
+                        const SceneEdits* edits);
 
 }  // namespace splinelab

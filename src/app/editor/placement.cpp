@@ -14,12 +14,16 @@ namespace {
 struct Occupancy {
     int cols = 0, rows = 0;
     std::vector<unsigned char> cell;
-    void mark(glm::dvec2 p) {
+    glm::dvec2 origin{0, 0};  // the canvas's corner in the image: cells count from it
+    void mark(glm::dvec2 p) { markLocal(p - origin); }
+    void markLocal(glm::dvec2 p) {
         const int x = static_cast<int>(std::floor(p.x / kPlacementCellPx)), y = static_cast<int>(std::floor(p.y / kPlacementCellPx));
         if (x >= 0 && y >= 0 && x < cols && y < rows) cell[static_cast<size_t>(y) * cols + x] = 1;
     }
-    // The part of a -> b inside the image (Liang-Barsky), marked at half-cell steps.
+    // The part of a -> b inside the canvas (Liang-Barsky), marked at half-cell steps.
     void markSegment(glm::dvec2 a, glm::dvec2 b) {
+        a -= origin;
+        b -= origin;
         const glm::dvec2 d = b - a;
         double t0 = 0, t1 = 1;
         const double W = cols * kPlacementCellPx, H = rows * kPlacementCellPx;
@@ -37,7 +41,7 @@ struct Occupancy {
         const glm::dvec2 from = a + t0 * d, to = a + t1 * d;
         const double length = std::hypot(to.x - from.x, to.y - from.y);
         const int steps = static_cast<int>(std::ceil(length / (kPlacementCellPx / 2)));
-        for (int i = 0; i <= steps; ++i) mark(from + (to - from) * (steps ? double(i) / steps : 0.0));
+        for (int i = 0; i <= steps; ++i) markLocal(from + (to - from) * (steps ? double(i) / steps : 0.0));
     }
 };
 
@@ -50,7 +54,8 @@ std::optional<glm::dvec2> emptyPlaceInView(std::span<const Curve> curves, const 
     o.cols = static_cast<int>(std::ceil(view.size.x / kPlacementCellPx));
     o.rows = static_cast<int>(std::ceil(view.size.y / kPlacementCellPx));
     o.cell.assign(static_cast<size_t>(o.cols) * o.rows, 0);
-    const Box2 image{{0, 0}, {double(view.size.x), double(view.size.y)}};
+    o.origin = glm::dvec2(view.origin);
+    const Box2 image{glm::dvec2(view.origin), glm::dvec2(view.origin + view.size)};  // the canvas, in the image
     const AxisMap toPixels = view.toPixels();
     for (const Curve& c : curves) {
         if (c.hidden || curveProblem(c)) continue;
@@ -71,13 +76,13 @@ std::optional<glm::dvec2> emptyPlaceInView(std::span<const Curve> curves, const 
         for (int x = 0; x < o.cols; ++x) at(x + 1, y + 1) = o.cell[static_cast<size_t>(y) * o.cols + x] + at(x, y + 1) + at(x + 1, y) - at(x, y);
     const int w = static_cast<int>(std::ceil(footprint.x / kPlacementCellPx)), h = static_cast<int>(std::ceil(footprint.y / kPlacementCellPx));
     if (w > o.cols || h > o.rows) return std::nullopt;
-    const glm::dvec2 centre = image.max * 0.5;
+    const glm::dvec2 centre = view.canvasCentre();
     std::optional<glm::dvec2> best;
     double bestDistance = std::numeric_limits<double>::infinity();
     for (int y = 0; y + h <= o.rows; ++y)
         for (int x = 0; x + w <= o.cols; ++x) {
             if (at(x + w, y + h) - at(x, y + h) - at(x + w, y) + at(x, y) != 0) continue;
-            glm::dvec2 p{(x + w * 0.5) * kPlacementCellPx, (y + h * 0.5) * kPlacementCellPx};
+            glm::dvec2 p = image.min + glm::dvec2((x + w * 0.5) * kPlacementCellPx, (y + h * 0.5) * kPlacementCellPx);
             p = glm::min(p, image.max - footprint * 0.5);  // the last cells may reach past the image's edge
             const double d = std::hypot(p.x - centre.x, p.y - centre.y);
             if (d < bestDistance) bestDistance = d, best = p;

@@ -27,7 +27,7 @@ const Shortcut kShortcuts[] = {
     {"Keys", "Shift+C / Shift+S / Shift+Y / Shift+A", "make the selected bezier-spline joints corner / smooth / symmetric / auto"},
     {"Keys", "Escape", "cancel a drag or a box, clear the selection"},
     {"Keys", "F or Home", "fit the view to the document"},
-    {"Keys", "Tab", "hide or show the panels"},
+    {"Keys", "Tab", "hide or show the sidebar (the canvas takes its place)"},
     {"Keys", "P", "play or pause mu"},
     {"Keys", "PageUp / PageDown", "previous / next stop of the lecture tour"},
     {"Keys", "Ctrl+Z", "undo"},
