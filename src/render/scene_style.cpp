@@ -1,22 +1,31 @@
 // Layer names as the command line and the editor's toggles spell them.
 #include "render/scene_style.hpp"
 
+#include <iterator>
+
 namespace splinelab {
 
+namespace {
+
+const LayerField kLayerFields[] = {
+    {"curve", &Layers::curve},   {"points", &Layers::points}, {"polygon", &Layers::polygon},
+    {"construction", &Layers::construction}, {"tangents", &Layers::tangents}, {"grid", &Layers::grid},
+    {"labels", &Layers::labels}, {"comb", &Layers::comb},     {"badges", &Layers::badges},
+};
+// A layer added to Layers and not listed here would be missing from the command line and the View menu.
+static_assert(sizeof(Layers) == std::size(kLayerFields) * sizeof(bool), "every layer of Layers is in kLayerFields");
+
+}  // namespace
+
+std::span<const LayerField> layerFields() { return kLayerFields; }
+
 bool setLayerByName(Layers& layers, std::string_view name, bool on) {
-    bool* layer = name == "curve"          ? &layers.curve
-                  : name == "points"       ? &layers.points
-                  : name == "polygon"      ? &layers.polygon
-                  : name == "construction" ? &layers.construction
-                  : name == "tangents"     ? &layers.tangents
-                  : name == "grid"         ? &layers.grid
-                  : name == "labels"       ? &layers.labels
-                  : name == "comb"         ? &layers.comb
-                  : name == "badges"       ? &layers.badges
-                                           : nullptr;
-    if (!layer) return false;
-    *layer = on;
-    return true;
+    for (const LayerField& f : kLayerFields)
+        if (f.name == name) {
+            layers.*f.member = on;
+            return true;
+        }
+    return false;
 }
 
 }  // namespace splinelab

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -30,6 +31,13 @@ struct Layers {
 // "comb", "badges");
 // sets the layer and returns true, or returns false for an unknown name.
 bool setLayerByName(Layers& layers, std::string_view name, bool on);
+
+// Every layer with its name, in the order above: the editor's View menu lists them from here.
+struct LayerField {
+    std::string_view name;
+    bool Layers::*member;
+};
+std::span<const LayerField> layerFields();
 
 struct SceneStyle {
     Theme theme = Theme::Light;

@@ -130,7 +130,8 @@ at 790 490
 pause 0.8
 import -window "$WID" "$WORK/window.png"
 convert "$WORK/window.png" -crop "800x500+$OX+$OY" +repage "$WORK/canvas.png"
-"$EXE" render "$DOC" -o "$WORK/render.png" --size 800x500
+# The editor's layers: render's default ones and the point labels (on in the editor for a small document).
+"$EXE" render "$DOC" -o "$WORK/render.png" --size 800x500 --show curve,points,polygon,tangents,grid,labels
 DIFF=$(compare -metric AE -fuzz 12% "$WORK/canvas.png" "$WORK/render.png" "$WORK/diff.png" 2>&1 || true)
 echo "pixels differing by more than 12%: $DIFF of 400000 (images in $WORK)"
 python3 -c "import sys; d = float(sys.argv[1]); sys.exit(0 if d <= 2000 else 1)" "$DIFF" ||

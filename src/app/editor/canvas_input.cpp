@@ -92,7 +92,7 @@ void handleCanvasEvent(EditorState& s, EditorUi& ui, CanvasInput& in, const Inpu
 
 void handleKey(EditorState& s, EditorUi& ui, CanvasInput& in, const InputEvent& e, glm::dvec2 scale, UiCapture capture) {
     if (e.type == InputEvent::Type::Char) {
-        if (e.codepoint == '?' && !capture.text) ui.helpVisible = !ui.helpVisible;
+        if (e.codepoint == '?' && !capture.text) runCommand(s, ui, EditorCommand::Help);
         return;
     }
     if (e.key == Key::Space) in.spaceDown = e.action != KeyAction::Release;
@@ -102,24 +102,25 @@ void handleKey(EditorState& s, EditorUi& ui, CanvasInput& in, const InputEvent& 
     const bool repeat = e.action == KeyAction::Repeat;
     if (ctrl) {
         switch (e.key) {
-            case Key::Z:
-                if (shift) redo(s);
-                else undo(s);
-                return;
-            case Key::Y: redo(s); return;
+            case Key::Z: runCommand(s, ui, shift ? EditorCommand::Redo : EditorCommand::Undo); return;
+            case Key::Y: runCommand(s, ui, EditorCommand::Redo); return;
             case Key::S:
-                if (repeat) return;
-                if (shift) requestSaveAs(s, ui);
-                else requestSave(s, ui);
+                if (!repeat) runCommand(s, ui, shift ? EditorCommand::SaveAs : EditorCommand::Save);
+                return;
+            case Key::N:
+                if (!repeat) runCommand(s, ui, EditorCommand::New);
                 return;
             case Key::O:
-                if (!repeat) requestOpen(s, ui, "");
+                if (!repeat) runCommand(s, ui, EditorCommand::Open);
                 return;
             case Key::E:
-                if (!repeat) requestExport(s, ui);
+                if (!repeat) runCommand(s, ui, EditorCommand::Export);
+                return;
+            case Key::Q:
+                if (!repeat) runCommand(s, ui, EditorCommand::Quit);
                 return;
             case Key::A:
-                if (!repeat) selectAll(s);
+                if (!repeat) runCommand(s, ui, EditorCommand::SelectAll);
                 return;
             default: return;
         }
@@ -136,23 +137,24 @@ void handleKey(EditorState& s, EditorUi& ui, CanvasInput& in, const InputEvent& 
     }
     switch (e.key) {
         case Key::Tab:
-            if (!repeat) ui.layout.sidebarVisible = !ui.layout.sidebarVisible;
+            if (!repeat) runCommand(s, ui, EditorCommand::ToggleSidebar);
             return;
         case Key::F1:
-            if (!repeat) ui.helpVisible = !ui.helpVisible;
+            if (!repeat) runCommand(s, ui, EditorCommand::Help);
             return;
         case Key::Delete:
-        case Key::Backspace: deleteSelection(s); return;
+        case Key::Backspace: runCommand(s, ui, EditorCommand::Delete); return;
+        case Key::Equal:  // "+" on a US keyboard, with or without Shift
+        case Key::KeypadAdd: runCommand(s, ui, EditorCommand::ZoomIn); return;
+        case Key::Minus:
+        case Key::KeypadSubtract: runCommand(s, ui, EditorCommand::ZoomOut); return;
         case Key::Left: nudgeSelection(s, {-step, 0}); return;
         case Key::Right: nudgeSelection(s, {step, 0}); return;
         case Key::Up: nudgeSelection(s, {0, -step}); return;
         case Key::Down: nudgeSelection(s, {0, step}); return;
         case Key::F:
-        case Key::Home: fitView(s); return;
-        case Key::P:
-            s.playing = !s.playing;
-            if (s.playing) s.style.layers.construction = true;
-            return;
+        case Key::Home: runCommand(s, ui, EditorCommand::Fit); return;
+        case Key::P: runCommand(s, ui, EditorCommand::Play); return;
         case Key::PageUp: goToTourStop(s, s.tourIndex - 1); return;
         case Key::PageDown: goToTourStop(s, s.tourIndex + 1); return;
         case Key::Escape:

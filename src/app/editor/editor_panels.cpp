@@ -74,6 +74,7 @@ void runPending(EditorState& s, EditorUi& ui) {
             openDialog(ui, EditorDialog::Open);
             break;
         case PendingAction::OpenPath: openDocument(s, ui.pendingPath); break;
+        case PendingAction::New: newDocument(s); break;
         case PendingAction::None: break;
     }
 }
@@ -109,6 +110,38 @@ bool requestSave(EditorState& s, EditorUi& ui) {
         return false;
     }
     return saveDocument(s);
+}
+
+void requestNew(EditorState& s, EditorUi& ui) {
+    ui.pending = PendingAction::New;
+    if (anyTourStopDirty(s)) openDialog(ui, EditorDialog::Unsaved);
+    else runPending(s, ui);
+}
+
+void runCommand(EditorState& s, EditorUi& ui, EditorCommand command) {
+    constexpr double kZoomStep = 1.25;
+    switch (command) {
+        case EditorCommand::None: return;
+        case EditorCommand::New: requestNew(s, ui); return;
+        case EditorCommand::Open: requestOpen(s, ui, ""); return;
+        case EditorCommand::Save: requestSave(s, ui); return;
+        case EditorCommand::SaveAs: requestSaveAs(s, ui); return;
+        case EditorCommand::Export: requestExport(s, ui); return;
+        case EditorCommand::Quit: requestQuit(s, ui); return;
+        case EditorCommand::Undo: undo(s); return;
+        case EditorCommand::Redo: redo(s); return;
+        case EditorCommand::SelectAll: selectAll(s); return;
+        case EditorCommand::Delete: deleteSelection(s); return;
+        case EditorCommand::Fit: fitView(s); return;
+        case EditorCommand::ZoomIn: zoomAt(s, s.view.canvasCentre(), kZoomStep); return;
+        case EditorCommand::ZoomOut: zoomAt(s, s.view.canvasCentre(), 1 / kZoomStep); return;
+        case EditorCommand::ToggleSidebar: ui.layout.sidebarVisible = !ui.layout.sidebarVisible; return;
+        case EditorCommand::Play:
+            s.playing = !s.playing;
+            if (s.playing) s.style.layers.construction = true;
+            return;
+        case EditorCommand::Help: ui.helpVisible = !ui.helpVisible; return;
+    }
 }
 
 namespace {
@@ -666,32 +699,103 @@ bool beginFixedWindow(const char* name, const ScreenRect& r, ImGuiWindowFlags fl
     return open;
 }
 
+// A menu item that runs a command and shows its key from the shortcuts table.
+bool commandItem(EditorState& s, EditorUi& ui, const char* label, EditorCommand command, bool enabled = true) {
+    const std::string key(shortcutFor(command));
+    if (!ImGui::MenuItem(label, key.empty() ? nullptr : key.c_str(), false, enabled)) return false;
+    runCommand(s, ui, command);
+    return true;
+}
+
+void curveMenu(EditorState& s) {
+    if (ImGui::BeginMenu("Add")) {
+        for (CurveKind k : kAllKinds)
+            if (ImGui::MenuItem(std::string(kindName(k)).c_str())) addCurve(s, k);
+        ImGui::EndMenu();
+    }
+    const int ci = s.style.selection.curve;
+    const bool selected = ci >= 0 && ci < static_cast<int>(s.doc.curves.size());
+    if (ImGui::BeginMenu("Convert to", selected)) {
+        const CurveKind current = s.doc.curves[static_cast<size_t>(ci)].kind;
+        for (const bool keepShape : {true, false}) {
+            if (!ImGui::BeginMenu(keepShape ? "keep the shape (exact where possible)" : "keep the points (read them anew)")) continue;
+            for (CurveKind k : kAllKinds)
+                if (k != current && ImGui::MenuItem(std::string(kindName(k)).c_str())) changeKind(s, ci, k, keepShape);
+            ImGui::EndMenu();
+        }
+        ImGui::EndMenu();
+    }
+    const bool hermite = selected && s.doc.curves[static_cast<size_t>(ci)].kind == CurveKind::Hermite;
+    const bool closed = hermite && s.doc.curves[static_cast<size_t>(ci)].closed;
+    if (ImGui::MenuItem(closed ? "Open the curve" : "Close the curve", nullptr, false, hermite)) setCurveClosed(s, ci, !closed);
+    if (ImGui::MenuItem("Insert point at mu", nullptr, false, selected)) {
+        const Domain d = curveDomain(s.doc.curves[static_cast<size_t>(ci)]);
+        insertAt(s, ci, d.t0 + s.style.mu * (d.t1 - d.t0));
+    }
+    const bool bezier = selected && s.doc.curves[static_cast<size_t>(ci)].kind == CurveKind::Bezier;
+    if (ImGui::MenuItem("Raise degree (degree elevation, the same shape)", nullptr, false, bezier)) raiseCurveDegree(s, ci);
+    if (ImGui::MenuItem("Delete curve", nullptr, false, selected)) removeCurve(s, ci);
+}
+
 void menuBar(EditorState& s, EditorUi& ui) {
     if (!ImGui::BeginMainMenuBar()) return;
     if (ImGui::BeginMenu("File")) {
-        if (ImGui::MenuItem("Open...", "Ctrl+O")) requestOpen(s, ui, "");
-        if (ImGui::MenuItem("Save", "Ctrl+S")) requestSave(s, ui);
-        if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) requestSaveAs(s, ui);
-        if (ImGui::MenuItem("Export...", "Ctrl+E")) requestExport(s, ui);
+        commandItem(s, ui, "New", EditorCommand::New);
+        commandItem(s, ui, "Open...", EditorCommand::Open);
+        if (ImGui::BeginMenu("Open Recent", !ui.recentFiles.empty())) {
+            for (const std::string& path : ui.recentFiles)
+                if (ImGui::MenuItem(path.c_str())) requestOpen(s, ui, path);
+            ImGui::EndMenu();
+        }
+        commandItem(s, ui, "Save", EditorCommand::Save);
+        commandItem(s, ui, "Save As...", EditorCommand::SaveAs);
+        commandItem(s, ui, "Export...", EditorCommand::Export);
         ImGui::Separator();
-        if (ImGui::MenuItem("Quit")) requestQuit(s, ui);
+        commandItem(s, ui, "Quit", EditorCommand::Quit);
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {
-        if (ImGui::MenuItem("Undo", "Ctrl+Z", false, s.history.canUndo())) undo(s);
-        if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, s.history.canRedo())) redo(s);
+        commandItem(s, ui, "Undo", EditorCommand::Undo, s.history.canUndo());
+        commandItem(s, ui, "Redo", EditorCommand::Redo, s.history.canRedo());
+        ImGui::Separator();
+        commandItem(s, ui, "Select All", EditorCommand::SelectAll);
+        commandItem(s, ui, "Delete", EditorCommand::Delete, !s.style.selection.points.empty());
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
-        if (ImGui::MenuItem("Fit", "F")) fitView(s);
-        ImGui::MenuItem("Sidebar", "Tab", &ui.layout.sidebarVisible);
+        commandItem(s, ui, "Fit", EditorCommand::Fit);
+        commandItem(s, ui, "Zoom in", EditorCommand::ZoomIn);
+        commandItem(s, ui, "Zoom out", EditorCommand::ZoomOut);
+        ImGui::Separator();
+        for (const LayerField& f : layerFields()) ImGui::MenuItem(std::string(f.name).c_str(), nullptr, &(s.style.layers.*f.member));
+        ImGui::Separator();
+        if (ImGui::MenuItem("Light theme", nullptr, s.style.theme == Theme::Light)) s.style.theme = Theme::Light;
+        if (ImGui::MenuItem("Dark theme", nullptr, s.style.theme == Theme::Dark)) s.style.theme = Theme::Dark;
+        ImGui::Separator();
+        const std::string sidebarKey(shortcutFor(EditorCommand::ToggleSidebar));
+        ImGui::MenuItem("Sidebar", sidebarKey.c_str(), &ui.layout.sidebarVisible);
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Curve")) {
+        curveMenu(s);
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Help")) {
-        ImGui::MenuItem("Shortcuts", "F1", &ui.helpVisible);
+        const std::string helpKey(shortcutFor(EditorCommand::Help));
+        ImGui::MenuItem("Shortcuts", helpKey.c_str(), &ui.helpVisible);
+        if (ImGui::MenuItem("About splinelab")) ui.aboutVisible = true;
         ImGui::EndMenu();
     }
     ImGui::EndMainMenuBar();
+}
+
+void aboutWindow(EditorUi& ui) {
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.4f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    ImGui::Begin("About splinelab", &ui.aboutVisible, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextUnformatted("splinelab: an editor for interpolating and approximating spline curves,");
+    ImGui::TextUnformatted("drawn live and exact to the number. `splinelab --help` lists the commands.");
+    ImGui::End();
 }
 
 // The sidebar's left edge: dragging it sets the sidebar's width. A window of its own above the sidebar.
@@ -746,9 +850,23 @@ void statusBar(const EditorState& s, const EditorUi& ui) {
     beginFixedWindow("##statusbar", ui.rects.statusBar,
                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoNav,
                      ImVec2(style.FramePadding.x * 2, style.FramePadding.y), 0.0f);
+    // Right-aligned: the point under the cursor (or dragged) and the cursor's world coordinates; the message
+    // takes the rest, from the left.
+    std::string readout = pointReadout(s);
+    const std::string cursor = cursorReadout(s);
+    if (!cursor.empty()) readout += (readout.empty() ? "" : "    ") + cursor;
+    const float right = ImGui::GetWindowContentRegionMax().x;
+    const float readoutWidth = readout.empty() ? 0 : ImGui::CalcTextSize(readout.c_str()).x;
     if (s.status.error) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.84f, 0.19f, 0.15f, 1));
+    ImGui::PushClipRect(ImGui::GetCursorScreenPos(),
+                        ImVec2(ImGui::GetWindowPos().x + right - readoutWidth - 16, ImGui::GetWindowPos().y + ImGui::GetWindowHeight()), true);
     ImGui::TextUnformatted(s.status.text.c_str());
+    ImGui::PopClipRect();
     if (s.status.error) ImGui::PopStyleColor();
+    if (!readout.empty()) {
+        ImGui::SameLine(std::max(0.0f, right - readoutWidth));
+        ImGui::TextUnformatted(readout.c_str());
+    }
     ImGui::End();
 }
 
@@ -772,6 +890,7 @@ void drawEditorPanels(EditorState& s, EditorUi& ui) {
     sidebar(s, ui);
     statusBar(s, ui);
     if (ui.helpVisible) helpWindow(ui);
+    if (ui.aboutVisible) aboutWindow(ui);
     if (!ui.headless) dialogs(s, ui);
     if (!ui.headless) jointMenu(s, ui);
     if (const auto box = selectionBox(s)) {  // the rubber band, over everything

@@ -4,15 +4,17 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "editor/editor_state.hpp"
 #include "editor/layout.hpp"
 #include "editor/recovery.hpp"
+#include "editor/shortcuts.hpp"
 
 namespace splinelab {
 
 enum class EditorDialog { None, SaveAs, Open, Export, Unsaved, Recover };
-enum class PendingAction { None, Quit, Open, OpenPath };  // what waits for the unsaved-changes answer
+enum class PendingAction { None, Quit, Open, OpenPath, New };  // what waits for the unsaved-changes answer
 
 // What the panels show and ask, beside the editor's state.
 struct EditorUi {
@@ -20,6 +22,8 @@ struct EditorUi {
     LayoutRects rects;            // this frame's layout (layoutEditorWindow), in screen coordinates
     double edgeGrab = 0;          // where on the sidebar's edge a drag took hold of it
     bool helpVisible = false;     // F1 or ?
+    bool aboutVisible = false;    // Help > About
+    std::vector<std::string> recentFiles;  // File > Open Recent, newest first (empty: the item is disabled)
     bool headless = false;        // render --show ui: a picture, nothing is acted on
     EditorDialog dialog = EditorDialog::None;
     PendingAction pending = PendingAction::None;
@@ -53,5 +57,8 @@ void requestOpen(EditorState& s, EditorUi& ui, const std::string& path);  // emp
 void requestSaveAs(EditorState& s, EditorUi& ui);
 void requestExport(EditorState& s, EditorUi& ui);
 bool requestSave(EditorState& s, EditorUi& ui);  // Save, or Save as when the document has no file yet
+void requestNew(EditorState& s, EditorUi& ui);
+// What a key or a menu item does (shortcuts.cpp names them): one function, so the two cannot differ.
+void runCommand(EditorState& s, EditorUi& ui, EditorCommand command);
 
 }  // namespace splinelab

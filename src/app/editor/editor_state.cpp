@@ -1008,6 +1008,56 @@ void panBy(EditorState& s, glm::dvec2 pixelDelta) {
     s.viewFollowsDocument = false;
 }
 
+void ageStatus(EditorState& s, double seconds) {
+    if (s.status.text.empty() || !(seconds > 0)) return;
+    s.status.age += seconds;
+    if (s.status.age > (s.status.error ? kStatusErrorStaleSeconds : kStatusStaleSeconds)) s.status = {};
+}
+
+std::string pointName(const Document& doc, const PointRef& ref) {
+    if (ref.curve < 0 || ref.curve >= static_cast<int>(doc.curves.size())) return "";
+    const Curve& c = doc.curves[static_cast<size_t>(ref.curve)];
+    if (ref.index < 0 || ref.index >= static_cast<int>(c.points.size())) return "";
+    const std::string curve = c.name.empty() ? "curve " + std::to_string(ref.curve) : "curve \"" + c.name + "\"";
+    const std::string k = std::to_string(ref.index);
+    if (ref.handle) return "gradient of knot " + k + " of " + curve;
+    return (isInterpolating(c.kind) ? "knot " : "P") + k + " of " + curve;
+}
+
+std::string formatCoordinate(double v, double pixelsPerUnit) {
+    if (!std::isfinite(v)) return v != v ? "nan" : (v > 0 ? "inf" : "-inf");
+    const double perPixel = pixelsPerUnit > 0 && std::isfinite(pixelsPerUnit) ? 1 / pixelsPerUnit : 1;
+    const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(perPixel) - 1e-9)), 0, 12);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, std::abs(v) < 1e15 ? "%.*f" : "%.*g", std::abs(v) < 1e15 ? decimals : 6, v);
+    std::string out = buf;
+    if (out.find_first_not_of("-0.") == std::string::npos) return "0";  // no "-0", no "-0.00"
+    return out;
+}
+
+std::string cursorReadout(const EditorState& s) {
+    if (!s.cursorPixel || !s.view.canvas().contains(*s.cursorPixel)) return "";
+    const glm::dvec2 w = s.view.pixelToWorld(*s.cursorPixel);
+    return "x " + formatCoordinate(w.x, s.view.scale) + ", y " + formatCoordinate(w.y, s.view.scale);
+}
+
+std::string pointReadout(const EditorState& s) {
+    const std::optional<PointRef> ref = s.drag ? std::optional<PointRef>(s.drag->primary) : s.style.selection.hovered;
+    if (!ref) return "";
+    const std::string name = pointName(s.doc, *ref);
+    if (name.empty()) return "";
+    const Curve& c = s.doc.curves[static_cast<size_t>(ref->curve)];
+    Point p = c.points[static_cast<size_t>(ref->index)];
+    if (ref->handle) {
+        if (curveProblem(c)) return name;
+        const size_t k = static_cast<size_t>(ref->index);  // the gradient itself, as the points table shows it (O(1))
+        p = 3.0 * (knotHandle(c, k) - c.points[k]);
+    }
+    std::string out = name + ": (" + formatCoordinate(p.x, s.view.scale) + ", " + formatCoordinate(p.y, s.view.scale);
+    if (c.dim == 3) out += ", " + formatCoordinate(p.z, s.view.scale);
+    return out + ")";
+}
+
 void advanceAnimation(EditorState& s, double seconds) {
     if (!s.playing || !(seconds > 0)) return;
     s.style.mu = std::fmod(s.style.mu + seconds * s.playSpeed, 1.0);
@@ -1052,6 +1102,15 @@ bool openDocument(EditorState& s, const std::string& path) {
     adoptDocument(s, std::move(*r.document), path);
     setStatus(s, "opened " + path);
     return true;
+}
+
+void newDocument(EditorState& s) {
+    s.tour.clear();
+    s.tourIndex = -1;
+    Document doc;
+    doc.view = Box2{{0, 0}, {16, 10}};
+    adoptDocument(s, std::move(doc), "");
+    setStatus(s, "a new document: add a curve from the Curve menu");
 }
 
 bool saveDocument(EditorState& s) {

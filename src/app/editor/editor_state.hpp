@@ -97,7 +97,12 @@ struct TourStop {
 struct StatusLine {
     std::string text;
     bool error = false;
+    double age = 0;  // seconds since it was set (ageStatus): a stale message is cleared
 };
+
+// A message is stale, and the status bar clears it, this long after it was set (an error stays longer).
+inline constexpr double kStatusStaleSeconds = 8;
+inline constexpr double kStatusErrorStaleSeconds = 20;
 
 struct EditorState {
     Document doc;
@@ -241,11 +246,33 @@ void panBy(EditorState& s, glm::dvec2 pixelDelta);
 void advanceAnimation(EditorState& s, double seconds);        // mu while playing, wrapping over [0, 1]
 
 // ---------------------------------------------------------------------------------------------------------
+// [SECTION] The status bar: the last message, the cursor's world coordinates, the point under it
+// ---------------------------------------------------------------------------------------------------------
+
+// Time passes for the message: once older than kStatusStaleSeconds (errors: kStatusErrorStaleSeconds) it is cleared.
+void ageStatus(EditorState& s, double seconds);
+// A point's name as the user reads it: "P3 of curve "arch"" (control points of the approximating kinds, as the
+// labels layer and the points table spell them), "knot 3 of curve "arch"" (the interpolating kinds), "gradient
+// of knot 3 of curve "arch"" (a hermite handle); unnamed curves are "curve 2". Empty for a reference that is not
+// in the document.
+std::string pointName(const Document& doc, const PointRef& ref);
+// A world coordinate to the digits a pixel resolves at this scale (pixels per world unit): 0.01 at 50 px per
+// unit, whole numbers at 0.5; never "-0", never an exponent for |v| below 1e15.
+std::string formatCoordinate(double v, double pixelsPerUnit);
+// "x 3.25, y -1.50": the world point under the cursor on the canvas; empty when the cursor is not on it.
+std::string cursorReadout(const EditorState& s);
+// The point being dragged, else the one hovered: its name and coordinates ("knot 1 of curve "h": (400, 400)";
+// a handle shows its gradient). Empty when there is none.
+std::string pointReadout(const EditorState& s);
+
+// ---------------------------------------------------------------------------------------------------------
 // [SECTION] Files
 // ---------------------------------------------------------------------------------------------------------
 
 // Loads path; on failure the open document is untouched and the status shows the loader's message.
 bool openDocument(EditorState& s, const std::string& path);
+// File > New: an empty untitled document (view [0, 16] x [0, 10]) in place of the open one, leaving the tour.
+void newDocument(EditorState& s);
 // Replaces the open document by an already loaded one (a new history). The labels layer is set by
 // labelsShownByDefault, the comb's scale to defaultCombScale of its curves
 // in its view.

@@ -168,6 +168,7 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
         for (const InputEvent& e : frame.events) handleInputEvent(s, ui, input, e, frame.scale, capture, now());
         const double t = now();
         advanceAnimation(s, std::min(t - last, 0.1));
+        ageStatus(s, t - last);  // the idle loop wakes at least every 0.5 s, so a stale message goes in time
         last = t;
         if (s.style.theme != uiTheme) imgui->setTheme(uiThemeOf(uiTheme = s.style.theme));
         drawEditorPanels(s, ui);

@@ -21,27 +21,37 @@ const Shortcut kShortcuts[] = {
     {"Mouse", "Wheel", "zoom about the cursor"},
     {"Mouse", "Middle-drag, or Space+left-drag", "pan"},
     {"Mouse", "Drop a file on the window", "open it"},
-    {"Keys", "Delete / Backspace", "delete the selected points (a selected handle: default gradient)"},
+    {"Keys", "Delete / Backspace", "delete the selected points (a selected handle: default gradient)", EditorCommand::Delete},
     {"Keys", "Arrows (Shift: x10)", "nudge the selection by a pixel"},
-    {"Keys", "Ctrl+A", "select every point of every visible curve"},
+    {"Keys", "Ctrl+A", "select every point of every visible curve", EditorCommand::SelectAll},
     {"Keys", "Shift+C / Shift+S / Shift+Y / Shift+A", "make the selected bezier-spline joints corner / smooth / symmetric / auto"},
     {"Keys", "Escape", "cancel a drag or a box, clear the selection"},
-    {"Keys", "F or Home", "fit the view to the document"},
-    {"Keys", "Tab", "hide or show the sidebar (the canvas takes its place)"},
-    {"Keys", "P", "play or pause mu"},
+    {"Keys", "F or Home", "fit the view to the document", EditorCommand::Fit},
+    {"Keys", "+", "zoom in about the canvas's centre", EditorCommand::ZoomIn},
+    {"Keys", "-", "zoom out about the canvas's centre", EditorCommand::ZoomOut},
+    {"Keys", "Tab", "hide or show the sidebar (the canvas takes its place)", EditorCommand::ToggleSidebar},
+    {"Keys", "P", "play or pause mu", EditorCommand::Play},
     {"Keys", "PageUp / PageDown", "previous / next stop of the lecture tour"},
-    {"Keys", "Ctrl+Z", "undo"},
-    {"Keys", "Ctrl+Shift+Z, Ctrl+Y", "redo"},
-    {"Keys", "Ctrl+S", "save (atomically)"},
-    {"Keys", "Ctrl+Shift+S", "save as"},
-    {"Keys", "Ctrl+O", "open"},
-    {"Keys", "Ctrl+E", "export (CSV, JSON, SVG, OBJ)"},
-    {"Keys", "F1 or ?", "this help"},
+    {"Keys", "Ctrl+Z", "undo", EditorCommand::Undo},
+    {"Keys", "Ctrl+Shift+Z, Ctrl+Y", "redo", EditorCommand::Redo},
+    {"Keys", "Ctrl+N", "new document", EditorCommand::New},
+    {"Keys", "Ctrl+S", "save (atomically)", EditorCommand::Save},
+    {"Keys", "Ctrl+Shift+S", "save as", EditorCommand::SaveAs},
+    {"Keys", "Ctrl+O", "open", EditorCommand::Open},
+    {"Keys", "Ctrl+E", "export (CSV, JSON, SVG, OBJ)", EditorCommand::Export},
+    {"Keys", "Ctrl+Q", "quit (asks about unsaved changes)", EditorCommand::Quit},
+    {"Keys", "F1 or ?", "this help", EditorCommand::Help},
 };
 
 }  // namespace
 
 std::span<const Shortcut> editorShortcuts() { return kShortcuts; }
+
+std::string_view shortcutFor(EditorCommand command) {
+    for (const Shortcut& s : kShortcuts)
+        if (s.command == command && command != EditorCommand::None) return s.input;
+    return {};
+}
 
 std::string shortcutsHelpText() {
     std::string out;
