@@ -53,27 +53,27 @@ TEST(StatusBar, CoordinatesHaveTheDigitsAPixelResolves) {
 TEST(StatusBar, TheCursorsWorldCoordinatesOnTheCanvasOnly) {
     // The view [0, 800] x [0, 600] in an 800 x 600 canvas: one pixel per unit, y up.
     EditorState s = test::stateWith({});
-    EXPECT_EQ(cursorReadout(s), "");  // no cursor yet
+    EXPECT_EQ(cursorWorldText(s), "");  // no cursor yet
     pointerMove(s, px(100.4, 250.2), {});
-    EXPECT_EQ(cursorReadout(s), "x 100, y 250");
+    EXPECT_EQ(cursorWorldText(s), "x 100, y 250");
     setCanvas(s, PixelRect{{0, 19}, {400, 300}});  // a smaller canvas below a menu bar, fitted again: 0.5 px/unit
     pointerMove(s, {200, 19 + 150}, {});           // its centre
-    EXPECT_EQ(cursorReadout(s), "x 400, y 300");
+    EXPECT_EQ(cursorWorldText(s), "x 400, y 300");
     pointerMove(s, {500, 100}, {});                // right of the canvas: under the sidebar
-    EXPECT_EQ(cursorReadout(s), "");
+    EXPECT_EQ(cursorWorldText(s), "");
 }
 
 TEST(StatusBar, TheHoveredOrDraggedPointWithItsCoordinates) {
     EditorState s = test::stateWith({makeCurve(CurveKind::Hermite, {Point(100, 100, 0), Point(400, 400, 0), Point(700, 150, 0)}, "h")});
-    EXPECT_EQ(pointReadout(s), "");
+    EXPECT_EQ(pointUnderCursorText(s), "");
     pointerMove(s, px(401, 399), {});  // within the pick radius of knot 1
-    EXPECT_EQ(pointReadout(s), "knot 1 of curve \"h\": (400, 400)");
+    EXPECT_EQ(pointUnderCursorText(s), "knot 1 of curve \"h\": (400, 400)");
     pointerDown(s, px(401, 399), {});
     pointerMove(s, px(431, 389), {});  // dragged by (30, -10) pixels: 1 unit per pixel
-    EXPECT_EQ(pointReadout(s), "knot 1 of curve \"h\": (430, 390)");
+    EXPECT_EQ(pointUnderCursorText(s), "knot 1 of curve \"h\": (430, 390)");
     pointerUp(s);
     pointerMove(s, px(10, 590), {});  // far from every point
-    EXPECT_EQ(pointReadout(s), "");
+    EXPECT_EQ(pointUnderCursorText(s), "");
 }
 
 }  // namespace

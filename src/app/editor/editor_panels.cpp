@@ -23,6 +23,7 @@
 #include "curves/hermite.hpp"
 #include "curves/joint_modes.hpp"
 #include "curves/patches.hpp"
+#include "editor/cursor_readout.hpp"
 #include "editor/shortcuts.hpp"
 
 namespace splinelab {
@@ -845,15 +846,25 @@ void sidebar(EditorState& s, EditorUi& ui) {
     sidebarEdge(ui);
 }
 
-void statusBar(const EditorState& s, const EditorUi& ui) {
+void statusBar(const EditorState& s, EditorUi& ui) {
     const ImGuiStyle& style = ImGui::GetStyle();
     beginFixedWindow("##statusbar", ui.rects.statusBar,
                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoNav,
                      ImVec2(style.FramePadding.x * 2, style.FramePadding.y), 0.0f);
     // Right-aligned: the point under the cursor (or dragged) and the cursor's world coordinates; the message
     // takes the rest, from the left.
-    std::string readout = pointReadout(s);
-    const std::string cursor = cursorReadout(s);
+    std::string readout = pointUnderCursorText(s);
+    if (readout.empty()) {  // no point: the curve under the cursor, if any
+        if (ui.readoutPixel != s.cursorPixel || !(ui.readoutView == s.view) || ui.readoutHistory != s.history.currentId() || s.drag) {
+            const std::optional<CursorReadout> r = cursorReadout(s);
+            ui.curveReadout = r ? readoutText(*r, s.doc.curves[static_cast<size_t>(r->curve)].dim) : "";
+            ui.readoutPixel = s.cursorPixel;
+            ui.readoutView = s.view;
+            ui.readoutHistory = s.history.currentId();
+        }
+        readout = ui.curveReadout;
+    }
+    const std::string cursor = cursorWorldText(s);
     if (!cursor.empty()) readout += (readout.empty() ? "" : "    ") + cursor;
     const float right = ImGui::GetWindowContentRegionMax().x;
     const float readoutWidth = readout.empty() ? 0 : ImGui::CalcTextSize(readout.c_str()).x;

@@ -2,6 +2,7 @@
 // weights, files, tour, help, and the dialogs. Drawn by the window and, headless, by `render --show ui`.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +22,12 @@ struct EditorUi {
     EditorLayout layout;          // the sidebar's width and visibility (Tab)
     LayoutRects rects;            // this frame's layout (layoutEditorWindow), in screen coordinates
     double edgeGrab = 0;          // where on the sidebar's edge a drag took hold of it
+    // The status bar's readout of the curve under the cursor (cursor_readout.hpp), made again only when the cursor,
+    // the view or the document changed: it integrates the curve's length.
+    std::optional<glm::dvec2> readoutPixel;
+    ViewTransform readoutView;
+    std::uint64_t readoutHistory = 0;
+    std::string curveReadout;
     bool helpVisible = false;     // F1 or ?
     bool aboutVisible = false;    // Help > About
     std::vector<std::string> recentFiles;  // File > Open Recent, newest first (empty: the item is disabled)

@@ -971,8 +971,6 @@ Box2 viewToFit(const EditorState& s) {
     };
     for (const Curve& c : s.doc.curves) {
         if (c.hidden) continue;
-        if (s.style.layers.points)
-            for (const Point& p : c.points) hold(p);
         if (s.style.layers.tangents && c.kind == CurveKind::Hermite && !curveProblem(c))
             for (const Point& h : knotHandles(c)) hold(h);
     }
@@ -1035,13 +1033,13 @@ std::string formatCoordinate(double v, double pixelsPerUnit) {
     return out;
 }
 
-std::string cursorReadout(const EditorState& s) {
+std::string cursorWorldText(const EditorState& s) {
     if (!s.cursorPixel || !s.view.canvas().contains(*s.cursorPixel)) return "";
     const glm::dvec2 w = s.view.pixelToWorld(*s.cursorPixel);
     return "x " + formatCoordinate(w.x, s.view.scale) + ", y " + formatCoordinate(w.y, s.view.scale);
 }
 
-std::string pointReadout(const EditorState& s) {
+std::string pointUnderCursorText(const EditorState& s) {
     const std::optional<PointRef> ref = s.drag ? std::optional<PointRef>(s.drag->primary) : s.style.selection.hovered;
     if (!ref) return "";
     const std::string name = pointName(s.doc, *ref);

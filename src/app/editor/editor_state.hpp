@@ -231,8 +231,9 @@ bool redo(EditorState& s);
 // ---------------------------------------------------------------------------------------------------------
 
 // The box that fitView fits into the canvas: the document's view (effectiveView, what render fits into its
-// picture), grown when a marker the editor draws (a point, a gradient handle's diamond) lies outside it, to
-// hold them all with a margin of 5% of its larger side: a marker is on the canvas, never under a panel.
+// picture, and which holds every point unless the document chose otherwise), grown when a gradient handle's
+// diamond lies outside it, to hold them all with a margin of 5% of its larger side: a handle that the view
+// leaves out would otherwise land under a panel (lecture stop 9's last knot).
 Box2 viewToFit(const EditorState& s);
 // viewToFit(s) fitted into the canvas by render's rule (aspect kept, centred): for a document whose markers are
 // all in its view, the canvas shows what render draws in a picture of the canvas's size.
@@ -260,10 +261,10 @@ std::string pointName(const Document& doc, const PointRef& ref);
 // unit, whole numbers at 0.5; never "-0", never an exponent for |v| below 1e15.
 std::string formatCoordinate(double v, double pixelsPerUnit);
 // "x 3.25, y -1.50": the world point under the cursor on the canvas; empty when the cursor is not on it.
-std::string cursorReadout(const EditorState& s);
+std::string cursorWorldText(const EditorState& s);
 // The point being dragged, else the one hovered: its name and coordinates ("knot 1 of curve "h": (400, 400)";
 // a handle shows its gradient). Empty when there is none.
-std::string pointReadout(const EditorState& s);
+std::string pointUnderCursorText(const EditorState& s);
 
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] Files
