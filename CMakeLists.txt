@@ -14,13 +14,17 @@ endif()
 option(SPLINELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPLINELAB_BENCH "Build the benchmarks in bench/" ON)
 option(SPLINELAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(SPLINELAB_WERROR "Fail the build on any compiler warning (CI builds with it)" OFF)
 
 if(SPLINELAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-add_compile_options(-Wall -Wextra)
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(SPLINELAB_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 if(SPLINELAB_FUZZ)
   # libFuzzer instruments the code it explores; the fuzz targets link the fuzzer's main.

@@ -50,6 +50,9 @@ CurveKind switchTarget(CurveKind k) {
         case CurveKind::Polynomial:
         case CurveKind::Quadratic:
         case CurveKind::Parabola: return CurveKind::Bezier;
+        case CurveKind::BSpline: return CurveKind::NaturalCubic;  // the C2 cubic families
+        case CurveKind::NaturalCubic: return CurveKind::BSpline;
+        case CurveKind::CatmullRom: return CurveKind::BezierSpline;  // exact, as a hermite to its spline
     }
     return CurveKind::Bezier;
 }
