@@ -27,7 +27,7 @@ if [ -z "${DISPLAY:-}" ]; then
 fi
 
 echo "== build and test ($BUILD)"
-cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPLINELAB_WERROR=ON
 cmake --build "$BUILD" -j "$JOBS"
 ctest --test-dir "$BUILD" --output-on-failure -j 2 --timeout 600
 
@@ -39,7 +39,7 @@ echo "   its vertices depend on the caller's stack)"
 valgrind --error-exitcode=9 --quiet "$BUILD/tests/curves/curves_tests" --gtest_filter='-Robustness.*'
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and test ($BUILD-asan)"
-cmake -S . -B "$BUILD-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSPLINELAB_SANITIZE=ON -DSPLINELAB_BENCH=OFF
+cmake -S . -B "$BUILD-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSPLINELAB_SANITIZE=ON -DSPLINELAB_BENCH=OFF -DSPLINELAB_WERROR=ON
 cmake --build "$BUILD-asan" -j "$JOBS"
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1" \
 LSAN_OPTIONS="suppressions=$(pwd)/tests/sanitizer/lsan.supp:print_suppressions=0" \
