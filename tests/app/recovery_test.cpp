@@ -364,4 +364,138 @@ TEST(ApplyRecovery, AnUntitledCopyLeavesTheTour) {
     EXPECT_EQ(s.path, "");
 }
 
+// ---- The tour: one copy per edited stop ----
+
+class TourKeeper : public ::testing::Test {
+protected:
+    void SetUp() override {
+        s_ = makeEditorState(Document{}, "", {640, 480});
+        std::vector<TourStop> stops;
+        for (const char* name : {"lecture/a.json", "lecture/b.json", "lecture/c.json"}) {
+            TourStop t;
+            t.title = name;
+            t.sourceName = name;
+            t.document = sample();
+            stops.push_back(std::move(t));
+        }
+        startTour(s_, std::move(stops));
+    }
+    // Moves P1 of the first curve of stop `stop` to x (the stop is shown first).
+    void editStop(int stop, double x) {
+        goToTourStop(s_, stop);
+        ASSERT_TRUE(setPoint(s_, PointRef{0, 1}, Point(x, 1, 0)));
+    }
+    std::filesystem::path stopFile(const char* name) const {
+        return dir_ / "recovery" / recoveryFileName(std::string(kTourKeyPrefix) + name);
+    }
+    // P1's x in the copy at file, or -1 when there is none.
+    double copiedX(const std::filesystem::path& file) const {
+        if (!std::filesystem::exists(file)) return -1;
+        const RecoveryReadResult r = readRecovery(file);
+        return r.copy ? r.copy->document.curves[0].points[1].x : -2;
+    }
+
+    ScratchDir dir_;
+    EditorState s_;
+    RecoveryKeeper keeper_{dir_ / "recovery", 1.0};
+};
+
+TEST_F(TourKeeper, EachEditedStopHasItsOwnCopy) {
+    editStop(0, 2);
+    keeper_.update(s_, 100);
+    editStop(1, 3);
+    keeper_.update(s_, 200);
+    editStop(2, 4);
+    keeper_.update(s_, 300);
+    EXPECT_EQ(copiedX(stopFile("lecture/a.json")), 2);
+    EXPECT_EQ(copiedX(stopFile("lecture/b.json")), 3);
+    EXPECT_EQ(copiedX(stopFile("lecture/c.json")), 4);
+    EXPECT_EQ(keeper_.files().size(), 3u);
+    EXPECT_EQ(dir_.entries().size(), 1u) << "only the recovery folder";
+}
+
+TEST_F(TourKeeper, AStopLeftWithinTheThrottleIsWrittenWhenStashed) {
+    editStop(0, 2);
+    keeper_.update(s_, 100);
+    editStop(0, 5);  // within the throttle: not written yet
+    keeper_.update(s_, 100.2);
+    EXPECT_EQ(copiedX(stopFile("lecture/a.json")), 2);
+    goToTourStop(s_, 1);  // stop 0 is stashed with its last edit
+    keeper_.update(s_, 100.3);
+    EXPECT_EQ(copiedX(stopFile("lecture/a.json")), 5);
+}
+
+TEST_F(TourKeeper, SavingOneStopRemovesOnlyItsCopy) {
+    editStop(0, 2);
+    keeper_.update(s_, 100);
+    editStop(1, 3);
+    keeper_.update(s_, 200);
+    const std::string saved = (dir_ / "a-saved.json").string();
+    ASSERT_TRUE(saveTourStopAs(s_, 0, saved));  // a stashed stop
+    keeper_.update(s_, 300);
+    EXPECT_FALSE(std::filesystem::exists(stopFile("lecture/a.json")));
+    EXPECT_EQ(copiedX(stopFile("lecture/b.json")), 3);
+    EXPECT_EQ(loadDocument(saved).document->curves[0].points[1].x, 2);
+}
+
+TEST_F(TourKeeper, UndoingAStopToItsStateRemovesItsCopy) {
+    editStop(0, 2);
+    keeper_.update(s_, 100);
+    editStop(1, 3);
+    keeper_.update(s_, 200);
+    goToTourStop(s_, 0);
+    ASSERT_TRUE(undo(s_));
+    keeper_.update(s_, 300);
+    EXPECT_FALSE(std::filesystem::exists(stopFile("lecture/a.json")));
+    EXPECT_EQ(copiedX(stopFile("lecture/b.json")), 3);
+}
+
+TEST_F(TourKeeper, LeavingTheTourRemovesEveryStopsCopy) {
+    editStop(0, 2);
+    keeper_.update(s_, 100);
+    editStop(2, 4);
+    keeper_.update(s_, 200);
+    newDocument(s_);  // the user chose to discard the edited stops
+    keeper_.update(s_, 300);
+    EXPECT_TRUE(keeper_.files().empty());
+    EXPECT_TRUE(std::filesystem::is_empty(dir_ / "recovery"));
+}
+
+TEST_F(TourKeeper, ACrashedTourOffersEveryStopBackIntoItsOwnStop) {
+    editStop(0, 2);
+    keeper_.update(s_, 100);
+    editStop(2, 4);
+    keeper_.update(s_, 200);
+    // A new editor on the bundled tour, as after a crash (the copies name this process, which is not a
+    // running editor other than us).
+    TourKeeper::SetUp();
+    goToTourStop(s_, 1);
+    const RecoveryOffers found = findRecoveries(dir_ / "recovery", s_, "");
+    ASSERT_EQ(found.offers.size(), 2u) << found.warning;
+    EXPECT_EQ(found.offers[0].tourStop, 0);
+    EXPECT_EQ(found.offers[1].tourStop, 2);
+    const std::string q = recoveryQuestion(found.offers);
+    EXPECT_TRUE(std::regex_match(q, std::regex("Recover unsaved changes to stops 1 and 3 of the tour \\(the latest from .*\\)\\?"))) << q;
+    EXPECT_EQ(recoveryQuestion(found.offers[1]).rfind("Recover unsaved changes to stop 3 of the tour (lecture/c.json) from ", 0), 0u);
+
+    applyRecoveries(s_, found.offers);
+    EXPECT_EQ(s_.tourIndex, 1) << "the stop shown stays shown";
+    EXPECT_FALSE(s_.dirty());
+    EXPECT_EQ(editedTourStops(s_), (std::vector<int>{0, 2}));
+    EXPECT_EQ(s_.tour[0].document.curves[0].points[1].x, 2);
+    EXPECT_EQ(s_.tour[2].document.curves[0].points[1].x, 4);
+    goToTourStop(s_, 2);
+    ASSERT_TRUE(undo(s_)) << "the recovery is one undo step in its stop";
+    EXPECT_EQ(s_.doc, sample());
+}
+
+TEST_F(TourKeeper, AnUntitledCopyIsStillOfferedWhenNoStopHasOne) {
+    Document untitled = sample();
+    untitled.curves.pop_back();
+    ASSERT_TRUE(writeRecovery(dir_ / "recovery", copyOf(untitled, "")).ok);
+    const RecoveryOffers found = findRecoveries(dir_ / "recovery", s_, "");
+    ASSERT_EQ(found.offers.size(), 1u);
+    EXPECT_EQ(found.offers[0].tourStop, -1);
+}
+
 }  // namespace

@@ -646,7 +646,7 @@ void dialogs(EditorState& s, EditorUi& ui) {
         case EditorDialog::Recover:
             // No Cancel: editing on would overwrite the copy, so the user decides now. Enter recovers.
             if (ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-                if (ui.recovery) ImGui::TextUnformatted(recoveryQuestion(*ui.recovery).c_str());
+                ImGui::TextUnformatted(recoveryQuestion(ui.recovery).c_str());
                 ImGui::TextUnformatted("The file itself is unchanged until you save.");
                 const bool enter = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
                                    ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter));
@@ -654,12 +654,12 @@ void dialogs(EditorState& s, EditorUi& ui) {
                 ImGui::SameLine();
                 const bool discard = !recover && ImGui::Button("Discard");
                 if (recover || discard) {
-                    if (ui.recovery && recover) applyRecovery(s, ui.recovery->copy);
-                    if (ui.recovery && discard) {
-                        removeRecovery(ui.recovery->file);
-                        setStatus(s, "discarded the recovery copy");
+                    if (recover) applyRecoveries(s, ui.recovery);
+                    if (discard) {
+                        removeRecoveries(ui.recovery);
+                        setStatus(s, ui.recovery.size() == 1 ? "discarded the recovery copy" : "discarded the recovery copies");
                     }
-                    ui.recovery.reset();
+                    ui.recovery.clear();
                     ImGui::CloseCurrentPopup();
                     ui.dialog = EditorDialog::None;
                 }

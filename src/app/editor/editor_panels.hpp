@@ -43,7 +43,7 @@ struct EditorUi {
     std::string renameField;
     int renameFieldCurve = -1;
     bool dialogJustOpened = false;
-    std::optional<RecoveryOffer> recovery;  // EditorDialog::Recover: the copy a crash left, offered back
+    std::vector<RecoveryOffer> recovery;  // EditorDialog::Recover: the copies a crash left, offered back
     int saveStop = -1;            // the Save as dialog saves this tour stop (from the unsaved-changes list)
     std::string folderField;      // the unsaved-changes list's "save all into" folder
     std::optional<JointRef> jointMenu;  // a right-click on a bezier-spline joint: its handle-mode menu opens

@@ -103,12 +103,12 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
     // A copy of unsaved changes that a crash left behind: offered back before anything else.
     RecoveryKeeper keeper(recoveryFolder());
     EditorUi ui;
-    const RecoveryLookup recovery = findRecovery(keeper.folder(), docPath, s.doc);
+    RecoveryOffers recovery = findRecoveries(keeper.folder(), s, docPath);  // with the tour, one per edited stop
     if (!recovery.warning.empty()) setStatus(s, recovery.warning, true);
-    if (recovery.offer && acceptRecovery) {
-        applyRecovery(s, recovery.offer->copy);
-    } else if (recovery.offer) {
-        ui.recovery = recovery.offer;
+    if (!recovery.offers.empty() && acceptRecovery) {
+        applyRecoveries(s, recovery.offers);
+    } else if (!recovery.offers.empty()) {
+        ui.recovery = std::move(recovery.offers);
         ui.dialog = EditorDialog::Recover;
         ui.dialogJustOpened = true;
     }

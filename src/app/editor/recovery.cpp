@@ -31,8 +31,16 @@ std::filesystem::path recoveryFolder() {
     return {};
 }
 
+bool isTourKey(const std::string& key) { return key.rfind(kTourKeyPrefix, 0) == 0; }
+
+std::string recoveryKey(const std::string& path, const TourStop* stop) {
+    if (!path.empty()) return absoluteDocumentPath(path);
+    if (stop) return std::string(kTourKeyPrefix) + stop->sourceName;
+    return {};
+}
+
 std::string absoluteDocumentPath(const std::string& path) {
-    if (path.empty()) return {};
+    if (path.empty() || isTourKey(path)) return path;
     std::error_code ec;
     std::filesystem::path p = std::filesystem::absolute(path, ec);
     if (ec) p = path;
@@ -127,42 +135,73 @@ void removeRecovery(const std::filesystem::path& file) {
 // [SECTION] Keeping a copy while the user edits
 // ---------------------------------------------------------------------------------------------------------
 
-void RecoveryKeeper::update(EditorState& s, double nowSeconds) {
-    if (folder_.empty()) return;
-    const std::filesystem::path file = folder_ / recoveryFileName(s.path);
-    if (written_ && *written_ != file) {  // the document's file changed: its old copy has no owner any more
-        removeRecovery(*written_);
-        written_.reset();
-    }
-    if (!s.dirty()) {
-        if (written_) removeRecovery(*written_);
-        written_.reset();
-        return;
-    }
-    const std::uint64_t id = s.history.currentId();
-    if (written_ && writtenId_ == id && writtenTourIndex_ == s.tourIndex) return;  // the copy holds this state
-    if (nowSeconds - lastWrite_ < throttle_) return;
-    lastWrite_ = nowSeconds;
+bool RecoveryKeeper::write(EditorState& s, const std::string& key, const Document& doc, std::uint64_t id) {
     RecoveryCopy copy;
-    copy.documentPath = absoluteDocumentPath(s.path);
+    copy.documentPath = key;
     copy.savedAt = static_cast<std::int64_t>(std::time(nullptr));
     copy.pid = static_cast<std::int64_t>(::getpid());
-    copy.document = s.doc;
+    copy.document = doc;
     const WriteResult w = writeRecovery(folder_, copy);
     if (!w.ok) {
         if (!reportedFailure_) setStatus(s, "cannot keep a recovery copy of the unsaved changes: " + w.error, true);
         reportedFailure_ = true;
-        return;
+        return false;
     }
     reportedFailure_ = false;
-    written_ = file;
-    writtenId_ = id;
-    writtenTourIndex_ = s.tourIndex;
+    written_[folder_ / recoveryFileName(key)] = Written{key, id};
+    return true;
+}
+
+void RecoveryKeeper::update(EditorState& s, double nowSeconds) {
+    if (folder_.empty()) return;
+    const bool inTour = s.tourIndex >= 0 && s.tourIndex < static_cast<int>(s.tour.size());
+    const std::string key = recoveryKey(s.path, inTour ? &s.tour[static_cast<size_t>(s.tourIndex)] : nullptr);
+    const std::filesystem::path file = folder_ / recoveryFileName(key);
+    current_ = file;
+
+    // Every copy this editor should hold now: the shown document's, and each edited stop's not shown.
+    std::map<std::filesystem::path, std::uint64_t> wanted;
+    if (s.dirty()) wanted[file] = s.history.currentId();
+    for (size_t i = 0; i < s.tour.size(); ++i) {
+        const TourStop& t = s.tour[i];
+        if (static_cast<int>(i) == s.tourIndex || t.history.currentId() == t.savedId) continue;
+        const std::string stopKey = recoveryKey(t.path, &t);
+        const std::filesystem::path stopFile = folder_ / recoveryFileName(stopKey);
+        wanted[stopFile] = t.history.currentId();
+        const auto w = written_.find(stopFile);
+        if (w == written_.end() || w->second.id != t.history.currentId() || w->second.key != stopKey)
+            write(s, stopKey, t.document, t.history.currentId());  // its last edits, before it was stashed
+    }
+    for (auto it = written_.begin(); it != written_.end();) {  // saved, undone, or no longer open
+        if (wanted.count(it->first)) {
+            ++it;
+            continue;
+        }
+        removeRecovery(it->first);
+        it = written_.erase(it);
+    }
+    if (!s.dirty()) return;
+    const auto w = written_.find(file);
+    if (w != written_.end() && w->second.id == s.history.currentId() && w->second.key == key) return;  // up to date
+    if (nowSeconds - lastWrite_ < throttle_) return;
+    lastWrite_ = nowSeconds;
+    write(s, key, s.doc, s.history.currentId());
+}
+
+std::optional<std::filesystem::path> RecoveryKeeper::currentFile() const {
+    if (current_ && written_.count(*current_)) return current_;
+    return std::nullopt;
+}
+
+std::vector<std::filesystem::path> RecoveryKeeper::files() const {
+    std::vector<std::filesystem::path> out;
+    for (const auto& [file, what] : written_) out.push_back(file);
+    return out;
 }
 
 void RecoveryKeeper::discard() {
-    if (written_) removeRecovery(*written_);
-    written_.reset();
+    for (const auto& [file, what] : written_) removeRecovery(file);
+    written_.clear();
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -204,14 +243,74 @@ RecoveryLookup findRecovery(const std::filesystem::path& folder, const std::stri
     return r;
 }
 
-std::string recoveryQuestion(const RecoveryOffer& offer) {
-    const std::string name =
-        offer.copy.documentPath.empty() ? "an untitled document" : std::filesystem::path(offer.copy.documentPath).filename().string();
+RecoveryOffers findRecoveries(const std::filesystem::path& folder, const EditorState& s, const std::string& documentPath) {
+    RecoveryOffers r;
+    auto add = [&](const std::string& key, const Document& open, int stop) {
+        RecoveryLookup one = findRecovery(folder, key, open);
+        if (!one.warning.empty()) r.warning += (r.warning.empty() ? "" : "; ") + one.warning;
+        if (one.offer) {
+            one.offer->tourStop = stop;
+            r.offers.push_back(std::move(*one.offer));
+        }
+    };
+    if (s.tour.empty()) {
+        add(documentPath, s.doc, -1);
+        return r;
+    }
+    for (size_t i = 0; i < s.tour.size(); ++i) {
+        const TourStop& t = s.tour[i];
+        const bool shown = static_cast<int>(i) == s.tourIndex;
+        add(recoveryKey(shown ? s.path : t.path, &t), shown ? s.doc : t.document, static_cast<int>(i));
+    }
+    if (r.offers.empty()) add("", s.doc, -1);  // a crash in an untitled document (File > New) while touring
+    return r;
+}
+
+namespace {
+
+std::string localTime(std::int64_t seconds) {
     char when[64] = "an unknown time";
-    const std::time_t t = static_cast<std::time_t>(offer.copy.savedAt);
+    const std::time_t t = static_cast<std::time_t>(seconds);
     std::tm local{};
     if (localtime_r(&t, &local)) std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", &local);
-    return "Recover unsaved changes to " + name + " from " + when + "?";
+    return when;
+}
+
+std::string stopList(const std::vector<RecoveryOffer>& offers) {
+    std::string out;
+    for (size_t i = 0; i < offers.size(); ++i) {
+        if (i > 0) out += i + 1 == offers.size() ? " and " : ", ";
+        out += std::to_string(offers[i].tourStop + 1);
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string recoveryQuestion(const RecoveryOffer& offer) {
+    const std::string& key = offer.copy.documentPath;
+    std::string name;
+    if (key.empty())
+        name = "an untitled document";
+    else if (isTourKey(key))
+        name = (offer.tourStop >= 0 ? "stop " + std::to_string(offer.tourStop + 1) + " of the tour (" : "the tour's (") +
+               key.substr(kTourKeyPrefix.size()) + ")";
+    else
+        name = std::filesystem::path(key).filename().string();
+    return "Recover unsaved changes to " + name + " from " + localTime(offer.copy.savedAt) + "?";
+}
+
+std::string recoveryQuestion(const std::vector<RecoveryOffer>& offers) {
+    if (offers.empty()) return {};
+    if (offers.size() == 1) return recoveryQuestion(offers.front());
+    std::int64_t latest = 0;
+    bool allStops = true;
+    for (const RecoveryOffer& o : offers) {
+        latest = std::max(latest, o.copy.savedAt);
+        allStops = allStops && o.tourStop >= 0;
+    }
+    const std::string what = allStops ? "stops " + stopList(offers) + " of the tour" : std::to_string(offers.size()) + " documents";
+    return "Recover unsaved changes to " + what + " (the latest from " + localTime(latest) + ")?";
 }
 
 void applyRecovery(EditorState& s, const RecoveryCopy& copy) {
@@ -237,6 +336,26 @@ void applyRecovery(EditorState& s, const RecoveryCopy& copy) {
     validateSelection(s);
     if (s.viewFollowsDocument) fitView(s);
     setStatus(s, "recovered the unsaved changes: save to keep them (Ctrl+S)");
+}
+
+void applyRecoveries(EditorState& s, const std::vector<RecoveryOffer>& offers) {
+    const int shown = s.tourIndex;
+    std::vector<RecoveryOffer> stops;
+    for (const RecoveryOffer& o : offers) {
+        if (o.tourStop >= 0 && o.tourStop < static_cast<int>(s.tour.size())) {
+            stops.push_back(o);
+            goToTourStop(s, o.tourStop);
+        }
+        applyRecovery(s, o.copy);
+    }
+    if (stops.empty()) return;
+    goToTourStop(s, shown);
+    setStatus(s, std::string(stops.size() == 1 ? "recovered the unsaved changes to stop " : "recovered the unsaved changes to stops ") +
+                     stopList(stops) + ": save to keep them (File > Save As, or save the stops on closing the tour)");
+}
+
+void removeRecoveries(const std::vector<RecoveryOffer>& offers) {
+    for (const RecoveryOffer& o : offers) removeRecovery(o.file);
 }
 
 }  // namespace splinelab

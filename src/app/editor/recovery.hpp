@@ -8,9 +8,11 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "editor/editor_state.hpp"
 #include "io/atomic_file.hpp"
@@ -39,6 +41,12 @@ std::filesystem::path recoveryFolder();
 std::string recoveryFileName(const std::string& documentPath);
 std::string absoluteDocumentPath(const std::string& path);  // what recoveryFileName hashes; empty stays empty
 
+// What a copy belongs to: the document's file (made absolute), or "tour:<source name>" for a stop of the
+// bundled tour that has no file of its own yet (each stop its own copy), or "" for an untitled document.
+inline constexpr std::string_view kTourKeyPrefix = "tour:";
+std::string recoveryKey(const std::string& path, const TourStop* stop);
+bool isTourKey(const std::string& key);
+
 // Line 1: {"splinelab-recovery": 1, "document": "<path>", "saved": <seconds>, "pid": <pid>}; then the
 // document exactly as saveDocumentAtomic writes it (so a copy is checked by the document loader).
 std::string serializeRecovery(const RecoveryCopy& copy);
@@ -63,7 +71,9 @@ inline constexpr double kRecoveryThrottleSeconds = 1.0;
 // Called every frame (the editor's loop wakes at least twice a second, so a throttled write also happens
 // when the user stops editing). Writes a copy when the document has changes that no copy holds yet and
 // the last write is at least throttle seconds ago; removes the copy when the document is clean (saved, or
-// undone to the saved state) or when the document's file changed (Save as, Open).
+// undone to the saved state) or when the document's file changed (Save as, Open). With the tour open,
+// every edited stop keeps its own copy (a stop not shown is written at once if its copy is behind), and a
+// stop's copy goes when the stop is saved, undone to its saved state, or the tour is left.
 class RecoveryKeeper {
 public:
     explicit RecoveryKeeper(std::filesystem::path folder, double throttleSeconds = kRecoveryThrottleSeconds)
@@ -72,14 +82,19 @@ public:
     void update(EditorState& s, double nowSeconds);  // a failed write sets the status once (error), is retried
     void discard();                                  // a clean quit, or the user discarded the changes
     const std::filesystem::path& folder() const { return folder_; }
-    std::optional<std::filesystem::path> currentFile() const { return written_; }  // the copy on disk, if any
+    std::optional<std::filesystem::path> currentFile() const;  // the shown document's copy on disk, if any
+    std::vector<std::filesystem::path> files() const;          // every copy this editor keeps, sorted
 
 private:
+    struct Written {
+        std::string key;
+        std::uint64_t id = 0;
+    };
+    bool write(EditorState& s, const std::string& key, const Document& doc, std::uint64_t id);
     std::filesystem::path folder_;
     double throttle_;
-    std::optional<std::filesystem::path> written_;
-    std::uint64_t writtenId_ = 0;
-    int writtenTourIndex_ = -1;
+    std::map<std::filesystem::path, Written> written_;  // file -> what it holds
+    std::optional<std::filesystem::path> current_;      // the shown document's file
     double lastWrite_ = -1e300;
     bool reportedFailure_ = false;
 };
@@ -91,10 +106,17 @@ private:
 struct RecoveryOffer {
     std::filesystem::path file;
     RecoveryCopy copy;
+    int tourStop = -1;  // the stop of the open tour the copy belongs to; -1: the open document
 };
 struct RecoveryLookup {
     std::optional<RecoveryOffer> offer;
     std::string warning;  // a damaged copy: "ignored the damaged recovery copy <file>: <reason>"
+};
+// Everything to offer when the editor starts: with the tour open, the copy of each stop that has one (in
+// tour order), else the untitled copy; otherwise the open document's copy. Warnings joined by "; ".
+struct RecoveryOffers {
+    std::vector<RecoveryOffer> offers;
+    std::string warning;
 };
 
 // The copy for documentPath (empty: untitled), if there is one to offer: not when it is damaged (then a
@@ -102,12 +124,19 @@ struct RecoveryLookup {
 // equal to what is open (nothing to recover; such a copy is removed).
 RecoveryLookup findRecovery(const std::filesystem::path& folder, const std::string& documentPath, const Document& open);
 
-// "Recover unsaved changes to doc.json from 2024-05-01 14:03:12?"
+RecoveryOffers findRecoveries(const std::filesystem::path& folder, const EditorState& s, const std::string& documentPath);
+
+// "Recover unsaved changes to doc.json from 2024-05-01 14:03:12?"; for several tour stops
+// "Recover unsaved changes to stops 1, 5 and 7 of the tour (the latest from ...)?"
 std::string recoveryQuestion(const RecoveryOffer& offer);
+std::string recoveryQuestion(const std::vector<RecoveryOffer>& offers);
 
 // The copy's curves and view become the open document as one undo step ("recover unsaved changes"), so the
 // document is dirty (the file on disk is not touched until the user saves) and undo shows the file again.
 // An untitled copy leaves the tour.
 void applyRecovery(EditorState& s, const RecoveryCopy& copy);
+// Each offer into its own stop (or the open document); the stop shown before stays shown.
+void applyRecoveries(EditorState& s, const std::vector<RecoveryOffer>& offers);
+void removeRecoveries(const std::vector<RecoveryOffer>& offers);
 
 }  // namespace splinelab
