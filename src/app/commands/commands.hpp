@@ -4,6 +4,8 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <glm/vec2.hpp>
 
@@ -83,5 +85,14 @@ CurvePick pickCurve(const Document& doc, const std::string& which);
 
 // Prints "splinelab: <message>" on stderr as one line.
 void reportError(const std::string& message);
+
+// What the commands that read a document share; each reports its failure (the caller then exits with
+// kExitBadInput). The document at path, or nullopt after the loader's located message:
+std::optional<Document> loadOrReport(const std::string& path);
+// The curves --curve names (every curve without it), or nullopt after pickCurve's message:
+std::optional<std::vector<size_t>> curvesOrReport(const Document& doc, const std::optional<std::string>& which);
+// text on standard output (output empty), or atomically into the file output; false after the message
+// ("cannot write <what> to standard output", or the file's error).
+bool writeOutputOrReport(const std::string& output, std::string_view text, const char* what);
 
 }  // namespace splinelab

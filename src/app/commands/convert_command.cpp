@@ -38,25 +38,13 @@ void addConvertOptions(CLI::App& cmd, ConvertArgs& args) {
 }
 
 int runConvert(const ConvertArgs& args) {
-    const LoadResult loaded = loadDocument(args.doc);
-    if (!loaded.document) {
-        reportError(loaded.error);
-        return kExitBadInput;
-    }
-    Document doc = *loaded.document;
-    std::vector<size_t> which;
-    if (args.curve) {
-        const CurvePick pick = pickCurve(doc, *args.curve);
-        if (!pick.index) {
-            reportError(pick.error);
-            return kExitBadInput;
-        }
-        which.push_back(*pick.index);
-    } else {
-        for (size_t i = 0; i < doc.curves.size(); ++i) which.push_back(i);
-    }
+    std::optional<Document> loaded = loadOrReport(args.doc);
+    if (!loaded) return kExitBadInput;
+    Document doc = std::move(*loaded);
+    const std::optional<std::vector<size_t>> which = curvesOrReport(doc, args.curve);
+    if (!which) return kExitBadInput;
     // Every curve converts, or nothing is written: the first refusal is the message.
-    for (const size_t i : which) {
+    for (const size_t i : *which) {
         const Curve& c = doc.curves[i];
         const std::string place = args.doc + ": curves[" + std::to_string(i) + "]: ";
         if (args.keepPoints) {
@@ -76,14 +64,7 @@ int runConvert(const ConvertArgs& args) {
         }
         doc.curves[i] = std::move(*r.curve);
     }
-    const std::string text = serializeDocument(doc);
-    if (args.output.empty()) {
-        if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0) {
-            reportError("cannot write the document to standard output");
-            return kExitBadInput;
-        }
-        return kExitOk;
-    }
+    if (args.output.empty()) return writeOutputOrReport("", serializeDocument(doc), "the document") ? kExitOk : kExitBadInput;
     const SaveResult w = saveDocumentAtomic(doc, args.output);
     if (!w.ok) {
         reportError(w.error);

@@ -26,12 +26,9 @@ void addEditorOptions(CLI::App& app, EditorArgs& args) {
 int runEditor(const EditorArgs& args) {
     EditorState s;
     if (!args.doc.empty()) {
-        LoadResult loaded = loadDocument(args.doc);
-        if (!loaded.document) {
-            reportError(loaded.error);
-            return kExitBadInput;
-        }
-        s = makeEditorState(std::move(*loaded.document), args.doc, args.window);
+        std::optional<Document> loaded = loadOrReport(args.doc);
+        if (!loaded) return kExitBadInput;
+        s = makeEditorState(std::move(*loaded), args.doc, args.window);
     } else {
         TourResult tour = bundledTour();
         if (!tour.error.empty()) {

@@ -65,11 +65,8 @@ void addExportOptions(CLI::App& cmd, ExportArgs& args) {
 }
 
 int runExport(const ExportArgs& args) {
-    const LoadResult loaded = loadDocument(args.doc);
-    if (!loaded.document) {
-        reportError(loaded.error);
-        return kExitBadInput;
-    }
+    const std::optional<Document> loaded = loadOrReport(args.doc);
+    if (!loaded) return kExitBadInput;
     // Every option was checked while parsing; what is left needs the format and the document together.
     const ExportSampling& sampling = args.sampling;
     if ((sampling.spacing != 0 || sampling.arcLength) && args.format == ExportFormat::Svg) {
@@ -78,8 +75,8 @@ int runExport(const ExportArgs& args) {
         return kExitBadInput;
     }
     if (sampling.spacing != 0)
-        for (std::size_t i = 0; i < loaded.document->curves.size(); ++i)
-            if (arcLengthRows(curveLength(loaded.document->curves[i]), sampling.spacing) > kMaxSamples) {
+        for (std::size_t i = 0; i < loaded->curves.size(); ++i)
+            if (arcLengthRows(curveLength(loaded->curves[i]), sampling.spacing) > kMaxSamples) {
                 reportError("--spacing " + formatShortest(sampling.spacing) + " gives curve " + std::to_string(i) +
                             " more than " + std::to_string(kMaxSamples) + " points; use a larger spacing");
                 return kExitBadInput;
@@ -87,7 +84,7 @@ int runExport(const ExportArgs& args) {
 
     // Streamed: a million-point export never holds all of its text (docs/editing-at-scale.md).
     if (args.output.empty()) {
-        const bool ok = streamExport(*loaded.document, args.format, sampling, [](std::string_view piece) {
+        const bool ok = streamExport(*loaded, args.format, sampling, [](std::string_view piece) {
             return std::fwrite(piece.data(), 1, piece.size(), stdout) == piece.size();
         });
         if (!ok || std::fflush(stdout) != 0) {
@@ -97,7 +94,7 @@ int runExport(const ExportArgs& args) {
         return kExitOk;
     }
     const WriteResult w = writeFileAtomicStreamed(
-        args.output, [&](const ByteSink& write) { return streamExport(*loaded.document, args.format, sampling, write); });
+        args.output, [&](const ByteSink& write) { return streamExport(*loaded, args.format, sampling, write); });
     if (!w.ok) {
         reportError(w.error);
         return kExitBadInput;

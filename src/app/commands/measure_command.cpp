@@ -25,36 +25,12 @@ void addMeasureOptions(CLI::App& cmd, MeasureArgs& args) {
 }
 
 int runMeasure(const MeasureArgs& args) {
-    const LoadResult loaded = loadDocument(args.doc);
-    if (!loaded.document) {
-        reportError(loaded.error);
-        return kExitBadInput;
-    }
-    const Document& doc = *loaded.document;
-    std::vector<size_t> which;
-    if (args.curve) {
-        const CurvePick pick = pickCurve(doc, *args.curve);
-        if (!pick.index) {
-            reportError(pick.error);
-            return kExitBadInput;
-        }
-        which.push_back(*pick.index);
-    } else {
-        for (size_t i = 0; i < doc.curves.size(); ++i) which.push_back(i);
-    }
-    const std::string report = args.format == "json" ? measureReportJson(doc, which) : measureReportText(doc, which);
-    if (args.output.empty()) {
-        if (std::fwrite(report.data(), 1, report.size(), stdout) != report.size() || std::fflush(stdout) != 0) {
-            reportError("cannot write the measurements to standard output");
-            return kExitBadInput;
-        }
-        return kExitOk;
-    }
-    const WriteResult w = writeFileAtomic(args.output, report);
-    if (!w.ok) {
-        reportError(w.error);
-        return kExitBadInput;
-    }
+    const std::optional<Document> doc = loadOrReport(args.doc);
+    if (!doc) return kExitBadInput;
+    const std::optional<std::vector<size_t>> which = curvesOrReport(*doc, args.curve);
+    if (!which) return kExitBadInput;
+    const std::string report = args.format == "json" ? measureReportJson(*doc, *which) : measureReportText(*doc, *which);
+    if (!writeOutputOrReport(args.output, report, "the measurements")) return kExitBadInput;
     return kExitOk;
 }
 

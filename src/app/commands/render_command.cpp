@@ -78,12 +78,9 @@ int runRender(const RenderArgs& args) {
         reportError("-o: the output file name is empty");
         return kExitBadInput;
     }
-    const LoadResult loaded = loadDocument(args.doc);
-    if (!loaded.document) {
-        reportError(loaded.error);
-        return kExitBadInput;
-    }
-    const Document& doc = *loaded.document;
+    const std::optional<Document> loaded = loadOrReport(args.doc);
+    if (!loaded) return kExitBadInput;
+    const Document& doc = *loaded;
     style.combScale = args.combScale ? *args.combScale : defaultCombScale(doc.curves, effectiveView(doc));
 
     std::string error;
