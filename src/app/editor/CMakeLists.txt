@@ -60,6 +60,7 @@ add_library(splinelab_editor_window STATIC
   editor_window.cpp
   canvas_input.cpp
   editor_panels.cpp
+  mu_panel.cpp
   headless_ui.cpp
 )
 target_link_libraries(splinelab_editor_window
