@@ -15,25 +15,11 @@
 #include "test_support.hpp"
 
 using namespace splinelab;
+using splinelab::test::basisLD;
 using splinelab::test::dist;
 
 namespace {
 
-// N_i,p(t) written here from the definition in long double (0/0 = 0), independently of the library: the recursion's
-// table, degree by degree (all N_i,0, then all N_i,1, ...), so that degree 20 costs p m, not 2^p.
-long double basisLD(const std::vector<double>& u, size_t i, int p, long double t) {
-    std::vector<long double> N(u.size() - 1);
-    for (size_t k = 0; k + 1 < u.size(); ++k) N[k] = (u[k] <= t && t < u[k + 1]) ? 1.0L : 0.0L;
-    for (int q = 1; q <= p; ++q)
-        for (size_t k = 0; k + q + 1 < u.size(); ++k) {
-            long double r = 0;
-            const long double dl = static_cast<long double>(u[k + q]) - u[k], dr = static_cast<long double>(u[k + q + 1]) - u[k + 1];
-            if (dl > 0) r += (t - u[k]) / dl * N[k];
-            if (dr > 0) r += (u[k + q + 1] - t) / dr * N[k + 1];
-            N[k] = r;
-        }
-    return N[i];
-}
 
 // sum N_i,p w_i P_i / sum N_i,p w_i (w = 1 when empty).
 Point sumLD(const std::vector<double>& u, int p, const std::vector<Point>& P, const std::vector<double>& w, double t) {

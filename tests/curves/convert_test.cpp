@@ -13,6 +13,7 @@
 #include "test_support.hpp"
 
 using namespace splinelab;
+using splinelab::test::basisLD;
 using splinelab::test::dist;
 using splinelab::test::makeCurve;
 
@@ -55,20 +56,6 @@ double shapeError(const Curve& from, const Curve& to) {
     return worst / sizeOf(from);
 }
 
-// N_i,p from the definition, in long double (0/0 = 0), degree by degree.
-long double basisLD(const std::vector<double>& u, size_t i, int p, long double t) {
-    std::vector<long double> N(u.size() - 1);
-    for (size_t k = 0; k + 1 < u.size(); ++k) N[k] = (u[k] <= t && t < u[k + 1]) ? 1.0L : 0.0L;
-    for (int q = 1; q <= p; ++q)
-        for (size_t k = 0; k + q + 1 < u.size(); ++k) {
-            long double r = 0;
-            const long double dl = static_cast<long double>(u[k + q]) - u[k], dr = static_cast<long double>(u[k + q + 1]) - u[k + 1];
-            if (dl > 0) r += (t - u[k]) / dl * N[k];
-            if (dr > 0) r += (u[k + q + 1] - t) / dr * N[k + 1];
-            N[k] = r;
-        }
-    return N[i];
-}
 Point coxDeBoorSum(const std::vector<double>& u, int p, const std::vector<Point>& P, double t) {
     t = std::min(t, std::nextafter(u[P.size()], -1e300));  // the end of the domain: the limit from inside
     long double x = 0, y = 0, z = 0;

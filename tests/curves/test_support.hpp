@@ -1,4 +1,4 @@
-// Helpers for curve tests: distances and an independent Bernstein evaluation in extended precision.
+// Helpers for curve tests: distances, and independent Bernstein and Cox-de Boor evaluations in extended precision.
 #pragma once
 
 #include <cmath>
@@ -49,5 +49,22 @@ inline double segmentDistance(const Point& p, const Point& a, const Point& b) {
     s = s < 0 ? 0 : (s > 1 ? 1 : s);
     return dist(p, a + s * ab);
 }
+
+// Every N_k,p(t) of the knot vector u, written here from the definition in long double (0/0 = 0), independently of
+// the library: the recursion's table degree by degree (all N_k,0, then all N_k,1, ...), so degree 20 costs p m, not 2^p.
+inline std::vector<long double> basisTableLD(const std::vector<double>& u, int p, long double t) {
+    std::vector<long double> N(u.size() - 1);
+    for (size_t k = 0; k + 1 < u.size(); ++k) N[k] = (u[k] <= t && t < u[k + 1]) ? 1.0L : 0.0L;
+    for (int q = 1; q <= p; ++q)
+        for (size_t k = 0; k + q + 1 < u.size(); ++k) {
+            long double r = 0;
+            const long double dl = static_cast<long double>(u[k + q]) - u[k], dr = static_cast<long double>(u[k + q + 1]) - u[k + 1];
+            if (dl > 0) r += (t - u[k]) / dl * N[k];
+            if (dr > 0) r += (u[k + q + 1] - t) / dr * N[k + 1];
+            N[k] = r;
+        }
+    return N;
+}
+inline long double basisLD(const std::vector<double>& u, size_t i, int p, long double t) { return basisTableLD(u, p, t)[i]; }
 
 }  // namespace splinelab::test

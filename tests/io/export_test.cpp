@@ -11,6 +11,7 @@
 
 #include "io/document.hpp"
 #include "io/export.hpp"
+#include "curves/test_support.hpp"
 #include "io_test_support.hpp"
 
 using namespace splinelab;
@@ -544,16 +545,7 @@ Point bsplineBySum(const Curve& c, double t) {
         for (size_t i = 0; i < m + static_cast<size_t>(p) + 1; ++i) u.push_back(std::clamp(static_cast<double>(i) - p, 0.0, double(m) - p));
     }
     t = std::min(t, std::nextafter(u[count], -1e300));  // the end: the limit from inside
-    std::vector<long double> N(u.size() - 1);
-    for (size_t k = 0; k + 1 < u.size(); ++k) N[k] = (u[k] <= t && t < u[k + 1]) ? 1.0L : 0.0L;
-    for (int q = 1; q <= p; ++q)
-        for (size_t k = 0; k + q + 1 < u.size(); ++k) {
-            long double r = 0;
-            const long double dl = static_cast<long double>(u[k + q]) - u[k], dr = static_cast<long double>(u[k + q + 1]) - u[k + 1];
-            if (dl > 0) r += (t - u[k]) / dl * N[k];
-            if (dr > 0) r += (u[k + q + 1] - t) / dr * N[k + 1];
-            N[k] = r;
-        }
+    const std::vector<long double> N = test::basisTableLD(u, p, t);
     long double x = 0, y = 0;
     for (size_t i = 0; i < count; ++i) {
         x += N[i] * c.points[i % m].x;
