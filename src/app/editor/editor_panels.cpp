@@ -363,21 +363,14 @@ void pointsPanel(EditorState& s, int ci) {
 void viewPanel(EditorState& s) {
     if (!ImGui::CollapsingHeader("Layers and drawing")) return;
     Layers& L = s.style.layers;
-    ImGui::Checkbox("curve", &L.curve);
-    ImGui::SameLine();
-    ImGui::Checkbox("points", &L.points);
-    ImGui::SameLine();
-    ImGui::Checkbox("polygon", &L.polygon);
-    ImGui::Checkbox("construction", &L.construction);
-    ImGui::SameLine();
-    ImGui::Checkbox("tangents", &L.tangents);
-    ImGui::SameLine();
-    ImGui::Checkbox("grid", &L.grid);
-    ImGui::Checkbox("labels", &L.labels);
-    ImGui::SameLine();
-    ImGui::Checkbox("comb", &L.comb);
-    ImGui::SameLine();
-    ImGui::Checkbox("badges", &L.badges);
+    // Every layer render's --show knows, in its order (the View menu lists the same), three to a row.
+    if (ImGui::BeginTable("##layers", 3)) {
+        for (const LayerField& f : layerFields()) {
+            ImGui::TableNextColumn();
+            ImGui::Checkbox(std::string(f.name).c_str(), &(L.*f.member));
+        }
+        ImGui::EndTable();
+    }
     if (L.comb) {  // a tooth is scale x |curvature| long: from a radius of curvature of 10^-5 to 10 views, a tenth of it
         const Box2 v = effectiveView(s.doc);
         const double side2 = std::pow(std::min(v.max.x - v.min.x, v.max.y - v.min.y), 2), lo = side2 * 1e-6, hi = side2 * 10;
