@@ -61,6 +61,7 @@ add_library(splinelab_editor_window STATIC
   canvas_input.cpp
   editor_panels.cpp
   mu_panel.cpp
+  file_dialogs.cpp
   headless_ui.cpp
 )
 target_link_libraries(splinelab_editor_window

@@ -9,6 +9,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "editor/file_dialogs.hpp"
+
 namespace splinelab {
 
 namespace {

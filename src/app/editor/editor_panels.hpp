@@ -58,13 +58,7 @@ PixelRect editorCanvas(const EditorUi& ui, glm::dvec2 framebufferScale);  // ui.
 // help, the open dialog. A drag of the sidebar's edge or Tab changes ui.layout; ui.rects follows at once.
 void drawEditorPanels(EditorState& s, EditorUi& ui);
 
-// Requests from the window's shortcuts; each asks about unsaved changes first where it would lose them.
-void requestQuit(EditorState& s, EditorUi& ui);
-void requestOpen(EditorState& s, EditorUi& ui, const std::string& path);  // empty path: the Open dialog
-void requestSaveAs(EditorState& s, EditorUi& ui);
-void requestExport(EditorState& s, EditorUi& ui);
-bool requestSave(EditorState& s, EditorUi& ui);  // Save, or Save as when the document has no file yet
-void requestNew(EditorState& s, EditorUi& ui);
+// The requests that open the file dialogs (requestOpen, requestSave, ...) are in file_dialogs.hpp.
 // What a key or a menu item does (shortcuts.cpp names them): one function, so the two cannot differ.
 void runCommand(EditorState& s, EditorUi& ui, EditorCommand command);
 

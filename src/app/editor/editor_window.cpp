@@ -20,6 +20,7 @@
 
 #include "editor/canvas_input.hpp"
 #include "editor/editor_panels.hpp"
+#include "editor/file_dialogs.hpp"
 #include "editor/editor_state.hpp"
 #include "editor/recovery.hpp"
 #include "platform/ui_context.hpp"
