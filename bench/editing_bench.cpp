@@ -9,6 +9,8 @@
 //                 and glFinish. Zoomed view only: a fitted view of 10^6 points rasterises 10^6 markers.
 //   Pick          PointIndex::pick at pixels on and near points, and PickScan, pickPoint's linear scan, for scale.
 //   PickCurve     pickCurve at the same pixels: a click off the points.
+//   InsertPoint, DeletePoint  an insertion or deletion in the middle and its undo, with the stroke cache's
+//                 updates (see BM_Edit); InsertPointFullCopy the same insertion done as before splices.
 // Run: see docs/editing-at-scale.md (the table there comes from one run of this program).
 #include <benchmark/benchmark.h>
 
@@ -18,6 +20,8 @@
 #include <memory>
 #include <random>
 
+#include "curves/patches.hpp"
+#include "editor/curve_edits.hpp"
 #include "editor/editor_state.hpp"
 #include "editor/picking.hpp"
 #include "platform/offscreen_context.hpp"
@@ -241,6 +245,65 @@ void BM_PickCurve(benchmark::State& st) {
     st.counters["points"] = f.points;
 }
 
+// An insertion (double-click on the curve) or deletion (Delete on a knot or joint) in the middle of the curve, in
+// the zoomed view, then its undo, each followed by the stroke cache's update: the editor's whole cost of the edit
+// and of taking it back. kFullCopy: the same insertion the way it was done before splices (insertPointAt on a
+// copy, the curve replaced, both copies in the undo step, the index and chunks of the curve rebuilt).
+// kDefaultGradients (hermite): the curve keeps no gradient array yet, so each insertion stores one (n entries) and
+// its undo drops it; otherwise an earlier insertion (elsewhere, kept during the run) has stored it.
+enum EditKind : int { kInsert = 0, kDelete = 1, kFullCopy = 2, kDefaultGradients = 3 };
+
+void BM_Edit(benchmark::State& st) {
+    Fixture& f = fixture(static_cast<Kind>(st.range(0)), static_cast<int>(st.range(1)));
+    const auto edit = static_cast<EditKind>(st.range(2));
+    setView(f, kZoomed);
+    EditorState& s = f.state;
+    if (s.drag) pointerUp(s);
+    f.cache.update(s.doc.curves, s.view, s.style.tolerancePx, &s.edits);
+    s.edits.clear();
+    const double patches = static_cast<double>(patchCount(s.doc.curves[0]));
+    const bool setup = f.kind == kHermite && edit != kDefaultGradients;
+    if (setup) insertAt(s, 0, 0.5);  // the first knots' gradients frozen: the curve now stores its gradient array
+    const double t = std::floor(patches / 2) + 0.37;
+    const int joint = f.kind == kHermite ? f.points / 2 : 3 * (f.points / 6);
+    long steps = 0;
+    double flattened = 0;
+    const std::size_t base = s.history.bytes();  // no redo step yet: what the edit's own step adds
+    std::size_t stepBytes = 0;
+    for (auto _ : st) {
+        bool ok = false;
+        if (edit == kDelete) {
+            s.style.selection.points = {PointRef{0, joint, false}};
+            ok = deleteSelection(s);
+        } else if (edit == kFullCopy) {
+            CurveEditResult r = insertPointAt(s.doc.curves[0], t);
+            ok = r.curve && replaceCurve(s, 0, std::move(*r.curve), "insert a point");
+        } else {
+            ok = insertAt(s, 0, t);
+        }
+        if (!ok) {
+            st.SkipWithError("the edit was refused");
+            break;
+        }
+        stepBytes = s.history.bytes() - base;  // the redo step of the last round is gone: this step alone
+        f.cache.update(s.doc.curves, s.view, s.style.tolerancePx, &s.edits);
+        s.edits.clear();
+        flattened += f.cache.lastStats().patchesFlattened;
+        undo(s);
+        f.cache.update(s.doc.curves, s.view, s.style.tolerancePx, &s.edits);
+        s.edits.clear();
+        flattened += f.cache.lastStats().patchesFlattened;
+        ++steps;
+    }
+    if (setup) undo(s);
+    s.history.clear();
+    f.cache.update(s.doc.curves, s.view, s.style.tolerancePx, &s.edits);
+    s.edits.clear();
+    st.counters["undo step B"] = static_cast<double>(stepBytes);
+    st.counters["patches/edit+undo"] = flattened / std::max<long>(steps, 1);
+    st.counters["points"] = f.points;
+}
+
 // Registered document by document, so each document is built once.
 void registerAll() {
     struct Doc {
@@ -267,6 +330,13 @@ void registerAll() {
         }
         benchmark::RegisterBenchmark(("PickScan/" + std::string(name) + "/zoomed").c_str(), BM_PickScan)
             ->Args({d.kind, d.points})->Unit(benchmark::kMicrosecond)->MinTime(0.2);
+        if (d.points != 1000 && d.points != 1000000) continue;
+        for (int e : {kInsert, kDelete, kFullCopy, kDefaultGradients}) {
+            if (e == kDefaultGradients && d.kind != kHermite) continue;
+            const char* what[] = {"InsertPoint", "DeletePoint", "InsertPointFullCopy", "InsertPointDefaultGradients"};
+            benchmark::RegisterBenchmark((std::string(what[e]) + "/" + name + "/zoomed").c_str(), BM_Edit)
+                ->Args({d.kind, d.points, e})->Unit(benchmark::kMicrosecond);
+        }
     }
 }
 

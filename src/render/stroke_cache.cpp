@@ -116,11 +116,119 @@ void StrokeCache::markPoints(CurveStrokes& cs, const Curve& c, int first, int la
     for (const PatchRange& r : patchesTouchedBy(c, static_cast<size_t>(first), static_cast<size_t>(last)))
         for (size_t p = r.first; p < r.last; ++p) patches.push_back(static_cast<int>(p));
     for (int p : patches) {
-        StrokeChunk& k = cs.chunks[static_cast<std::size_t>(p / kPatchesPerChunk)];
+        const std::size_t ki = chunkOfPatch(cs, p);
+        StrokeChunk& k = cs.chunks[ki];
         k.boundsStale = true;
         if (k.built) k.stale.push_back(p);
-        if (cs.touched.empty() || cs.touched.back() != p / kPatchesPerChunk) cs.touched.push_back(p / kPatchesPerChunk);
+        if (cs.touched.empty() || cs.touched.back() != static_cast<int>(ki)) cs.touched.push_back(static_cast<int>(ki));
     }
+}
+
+std::size_t StrokeCache::chunkOfPatch(const CurveStrokes& cs, int patch) {
+    const auto it = std::upper_bound(cs.chunks.begin(), cs.chunks.end(), patch,
+                                     [](int p, const StrokeChunk& k) { return p < k.firstPatch; });
+    return it == cs.chunks.begin() ? 0 : static_cast<std::size_t>(it - cs.chunks.begin()) - 1;
+}
+
+namespace {
+// Removes patches [a, b) (local) of a chunk and inserts `count` new ones at a with no segments yet.
+void replacePatches(StrokeChunk& k, std::size_t a, std::size_t b, std::size_t count) {
+    k.patchCount = k.patchCount - static_cast<int>(b - a) + static_cast<int>(count);
+    if (!k.built) return;
+    const std::size_t from = a ? k.patchEnd[a - 1] : 0, to = b ? k.patchEnd[b - 1] : 0;
+    k.segments.erase(k.segments.begin() + static_cast<std::ptrdiff_t>(from), k.segments.begin() + static_cast<std::ptrdiff_t>(to));
+    k.patchEnd.erase(k.patchEnd.begin() + static_cast<std::ptrdiff_t>(a), k.patchEnd.begin() + static_cast<std::ptrdiff_t>(b));
+    for (std::size_t q = a; q < k.patchEnd.size(); ++q) k.patchEnd[q] -= static_cast<std::uint32_t>(to - from);
+    k.patchEnd.insert(k.patchEnd.begin() + static_cast<std::ptrdiff_t>(a), count, static_cast<std::uint32_t>(from));
+    if (k.dirtyFrom >= k.dirtyTo) k.dirtyFrom = from, k.dirtyTo = k.segments.size();
+    else k.dirtyFrom = std::min(k.dirtyFrom, from), k.dirtyTo = std::max(k.dirtyTo, k.segments.size());
+}
+}  // namespace
+
+void StrokeCache::splicePoints(CurveStrokes& cs, const Curve& c, int first, int removed, int inserted) {
+    const std::size_t n = c.points.size();
+    if (!cs.valid || !cs.piecewise || cs.kind != c.kind || cs.closed != c.closed || first < 0 || removed < 0 ||
+        inserted < 0 || cs.points + static_cast<std::size_t>(inserted) != n + static_cast<std::size_t>(removed) ||
+        cs.chunks.empty())
+        return reset(cs, c);
+    // A valid chain spliced with finite points stays valid when its counts fit the kind.
+    for (std::size_t i = static_cast<std::size_t>(first); i < static_cast<std::size_t>(first + inserted); ++i) {
+        if (!finitePoint(c, c.points[i])) return reset(cs, c);
+        if (i < c.tangents.size() && c.tangents[i] && !finitePoint(c, *c.tangents[i])) return reset(cs, c);
+    }
+    if (!c.tangents.empty() && c.tangents.size() != n) return reset(cs, c);
+    if (c.kind == CurveKind::BezierSpline && (n < 4 || (n - 1) % 3 != 0)) return reset(cs, c);
+    const int patches = static_cast<int>(patchCount(c));
+    if (patches < 1) return reset(cs, c);
+    const std::size_t lo = first == 0 ? 0 : static_cast<std::size_t>(first) - 1;
+    const std::size_t hi = std::min(static_cast<std::size_t>(first + inserted), n - 1);
+    const std::vector<PatchRange> touched = patchesTouchedBy(c, lo, hi);
+    const int delta = patches - cs.patches;
+    if (touched.size() != 1) return reset(cs, c);  // round the seam of a closed curve
+    const int na = static_cast<int>(touched[0].first), nb = static_cast<int>(touched[0].last), ob = nb - delta;
+    if (ob < na || ob > cs.patches) return reset(cs, c);
+    // The host: the chunk holding old patch na (or, when no old patch is replaced, the one ending there).
+    const std::size_t host = chunkOfPatch(cs, na < ob ? na : std::max(na - 1, 0));
+    bool relayout = false;
+    for (std::size_t ki = host; ki < cs.chunks.size(); ++ki) {
+        StrokeChunk& k = cs.chunks[ki];
+        const int s = k.firstPatch, e = k.firstPatch + k.patchCount;
+        if (ki != host && s >= ob) break;
+        const int a = std::max(na, s), b = std::min(ob, e);
+        const std::size_t la = static_cast<std::size_t>(std::max(a - s, 0)), lb = static_cast<std::size_t>(std::max(b - s, 0));
+        replacePatches(k, la, std::max(la, lb), ki == host ? static_cast<std::size_t>(nb - na) : 0);
+        k.boundsStale = true;
+    }
+    // Stale patches named in the old numbering, and the chunks' places, follow; emptied chunks go.
+    std::vector<StrokeChunk> kept;
+    int at = 0;
+    for (std::size_t ki = 0; ki < cs.chunks.size(); ++ki) {
+        StrokeChunk& k = cs.chunks[ki];
+        if (ki >= host) {
+            std::vector<int> stale;
+            for (int p : k.stale)
+                if (p < na) stale.push_back(p);
+                else if (p >= ob) stale.push_back(p + delta);
+            if (ki == host && k.built)
+                for (int p = na; p < nb; ++p) stale.push_back(p);
+            k.stale = std::move(stale);
+        }
+        if (k.patchCount == 0) {
+            relayout = true;
+            continue;
+        }
+        k.firstPatch = at;
+        at += k.patchCount;
+        if (k.patchCount > 2 * kPatchesPerChunk) {  // grown past twice the size: cut again, flattened afresh
+            for (int p0 = k.firstPatch; p0 < at; p0 += kPatchesPerChunk) {
+                StrokeChunk piece;
+                piece.firstPatch = p0;
+                piece.patchCount = std::min(kPatchesPerChunk, at - p0);
+                piece.boundsStale = true;
+                kept.push_back(std::move(piece));
+            }
+            relayout = true;
+            continue;
+        }
+        kept.push_back(std::move(k));
+    }
+    cs.chunks = std::move(kept);
+    const bool spline = c.kind == CurveKind::BezierSpline;
+    const bool wraps = c.kind == CurveKind::Hermite && c.closed;
+    for (StrokeChunk& k : cs.chunks) {
+        const int p1 = k.firstPatch + k.patchCount;
+        k.firstPoint = spline ? 3 * k.firstPatch : k.firstPatch;
+        k.pointCount = (spline ? 3 * p1 : p1) + (p1 == patches && !wraps ? 1 : 0) - k.firstPoint;
+    }
+    cs.points = n;
+    cs.patches = patches;
+    if (relayout) {
+        cs.relayout = true;
+        cs.scanAll = true;
+    }
+    for (std::size_t ki = 0; ki < cs.chunks.size(); ++ki)
+        if (cs.chunks[ki].boundsStale) cs.touched.push_back(static_cast<int>(ki));
+    markPoints(cs, c, static_cast<int>(lo), static_cast<int>(hi));
 }
 
 void StrokeCache::release(CurveStrokes& cs) {
@@ -161,6 +269,14 @@ void StrokeCache::applyEdits(std::span<const Curve> curves, const SceneEdits& ed
                     else cs.pending.push_back({e.first, e.last});
                 }
                 break;
+            case SceneEdit::Kind::Spliced:
+                if (e.curve >= 0 && e.curve < count) {
+                    CurveStrokes& cs = curves_[static_cast<std::size_t>(e.curve)];
+                    // Point edits named before the splice are in the old numbering: start again then.
+                    if (cs.splice || !cs.pending.empty()) cs.needsReset = true;
+                    else cs.splice = e;
+                }
+                break;
         }
     }
     if (curves_.size() != curves.size()) {  // edits that do not add up: start again
@@ -169,10 +285,14 @@ void StrokeCache::applyEdits(std::span<const Curve> curves, const SceneEdits& ed
     }
     for (std::size_t i = 0; i < curves.size(); ++i) {
         CurveStrokes& cs = curves_[i];
-        if (cs.needsReset || !cs.seen) reset(cs, curves[i]);
-        else
+        if (cs.needsReset || !cs.seen) {
+            reset(cs, curves[i]);
+        } else {
+            if (cs.splice) splicePoints(cs, curves[i], cs.splice->first, cs.splice->last - cs.splice->first + 1, cs.splice->inserted);
             for (const auto& [first, last] : cs.pending) markPoints(cs, curves[i], first, last);
+        }
         cs.pending.clear();
+        cs.splice.reset();
         cs.copy.reset();
     }
 }

@@ -21,7 +21,8 @@ namespace splinelab {
 inline constexpr int kPatchesPerChunk = 256;
 inline constexpr double kCullMarginPx = 64;  // wider than any stroke or marker: beyond it nothing shows
 
-// A run of patches of one curve (a hermite or bezier-spline), or the whole of a curve of another kind.
+// A run of patches of one curve (a hermite or bezier-spline), or the whole of a curve of another kind. Chunks hold
+// kPatchesPerChunk patches when cut, fewer or up to twice as many where splices have since added or removed some.
 struct StrokeChunk {
     int firstPatch = 0, patchCount = 0;
     int firstPoint = 0, pointCount = 0;  // the points it draws markers for (each point belongs to one chunk)
@@ -56,6 +57,7 @@ struct CurveStrokes {
     std::vector<int> touched;    // otherwise only these chunks (an edit reached them)
     bool needsReset = false;     // while edits are applied
     std::vector<std::pair<int, int>> pending;
+    std::optional<SceneEdit> splice;  // a Spliced edit to apply (one per update, else the curve is reset)
 };
 
 struct StrokeCacheStats {
@@ -94,6 +96,11 @@ private:
     void reset(CurveStrokes& cs, const Curve& c);
     void release(CurveStrokes& cs);
     void markPoints(CurveStrokes& cs, const Curve& c, int first, int last);
+    // Points [first, first + removed) replaced by `inserted` (c is the curve after): the chunk holding the splice
+    // loses the patches it replaced and gains the new ones, stale (flattened at the next build if in view); the
+    // chunks behind shift; nothing else is flattened again.
+    void splicePoints(CurveStrokes& cs, const Curve& c, int first, int removed, int inserted);
+    static std::size_t chunkOfPatch(const CurveStrokes& cs, int patch);
     void applyEdits(std::span<const Curve> curves, const SceneEdits& edits);
     void compareWithCopies(std::span<const Curve> curves);
     void build(CurveStrokes& cs, const Curve& c, bool hidden);

@@ -11,6 +11,8 @@ namespace splinelab {
 struct SceneEdit {
     enum class Kind {
         Points,    // curve's points[first..last] moved, or (Hermite) their gradients changed; counts unchanged
+        Spliced,   // curve's points[first..last] (old numbering; none when last < first) replaced by `inserted`
+                   // points, with their per-point data; the later points shift by inserted - (last - first + 1)
         Curve,     // curve replaced (its kind, count, tangents or flags may differ)
         Inserted,  // a curve inserted at index curve (the later ones shift up)
         Removed,   // the curve at index curve removed (the later ones shift down)
@@ -18,7 +20,8 @@ struct SceneEdit {
     };
     Kind kind = Kind::All;
     int curve = -1;
-    int first = 0, last = -1;  // Points only, inclusive
+    int first = 0, last = -1;  // Points and Spliced only, inclusive
+    int inserted = 0;          // Spliced only
 };
 
 // The edits in the order they were made; consumers apply them in that order to the state they last saw.
@@ -35,11 +38,14 @@ public:
                 return;
             }
         }
-        push({SceneEdit::Kind::Points, curve, first, last});
+        push({SceneEdit::Kind::Points, curve, first, last, 0});
     }
-    void curve(int curve) { push({SceneEdit::Kind::Curve, curve, 0, -1}); }
-    void inserted(int curve) { push({SceneEdit::Kind::Inserted, curve, 0, -1}); }
-    void removed(int curve) { push({SceneEdit::Kind::Removed, curve, 0, -1}); }
+    void curve(int curve) { push({SceneEdit::Kind::Curve, curve, 0, -1, 0}); }
+    void spliced(int curve, int first, int removed, int inserted) {
+        push({SceneEdit::Kind::Spliced, curve, first, first + removed - 1, inserted});
+    }
+    void inserted(int curve) { push({SceneEdit::Kind::Inserted, curve, 0, -1, 0}); }
+    void removed(int curve) { push({SceneEdit::Kind::Removed, curve, 0, -1, 0}); }
     void all() {
         entries_.clear();
         entries_.push_back({});

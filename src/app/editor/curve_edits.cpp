@@ -2,6 +2,7 @@
 #include "editor/curve_edits.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -41,27 +42,37 @@ HermiteBasis hermiteBasis(double v) {
     return {2 * v3 - 3 * v2 + 1, v3 - 2 * v2 + v, -2 * v3 + 3 * v2, v3 - v2};
 }
 
-// A bezier-spline's patch holding t, split there by de Casteljau: 7 points replace its 4, the same curve.
-CurveEditResult splitChainPatch(const Curve& c, double t) {
+// A bezier-spline's patch holding t, split there by de Casteljau: 7 points replace its 4, the same curve. As a
+// splice: the patch's two handles replaced by five points (the split's handles and the new joint between them).
+CurveSpliceResult splitChainSplice(const Curve& c, double t) {
     const int patches = static_cast<int>(c.points.size() - 1) / 3;
     t = std::clamp(t, 0.0, static_cast<double>(patches));
     const int j = std::min(static_cast<int>(std::floor(t)), patches - 1);
     const double mu = t - j;
-    if (mu < kJointEpsilon || mu > 1 - kJointEpsilon) return refuse("there is a joint here already");
+    if (mu < kJointEpsilon || mu > 1 - kJointEpsilon) return {std::nullopt, std::nullopt, "there is a joint here already", -1, std::nullopt};
     const auto first = c.points.begin() + 3 * j;
     const BezierHalves h = bezierSplit(std::span<const Point>(&*first, 4), mu);
-    Curve r = c;
     std::vector<Point> mid = h.left;
     mid.insert(mid.end(), h.right.begin() + 1, h.right.end());  // 7 points replace 4
     for (Point& p : mid) p = flat(c, p);
-    mid.front() = *first;  // the old joints exactly: the split's arithmetic may round them
-    mid.back() = *(first + 3);
-    r.points.erase(r.points.begin() + 3 * j, r.points.begin() + 3 * j + 4);
-    r.points.insert(r.points.begin() + 3 * j, mid.begin(), mid.end());
+    PointSplice sp;
+    // The old joints stay exactly (the split's arithmetic may round them): only the handles between them change.
+    sp.points = {static_cast<size_t>(3 * j + 1), {*(first + 1), *(first + 2)}, {mid.begin() + 1, mid.end() - 1}};
     // The new joint's handles are collinear (a point of one cubic): smooth, when the curve has modes at all.
-    if (!r.jointModes.empty()) r.jointModes.insert(r.jointModes.begin() + j + 1, JointMode::Smooth);
-    return checked(std::move(r), "patch split at the click: the same curve, one more joint", 3 * j + 3);
+    if (!c.jointModes.empty()) sp.jointModes = {static_cast<size_t>(j + 1), {}, {JointMode::Smooth}};
+    return {std::move(sp), std::nullopt, "patch split at the click: the same curve, one more joint", 3 * j + 3, std::nullopt};
 }
+
+CurveEditResult appliedToCopy(const Curve& c, CurveSpliceResult r) {
+    if (!r.splice) return refuse(std::move(r.message));
+    Curve copy = c;
+    applySplice(copy, *r.splice, true);
+    CurveEditResult out = checked(std::move(copy), std::move(r.message), r.newIndex);
+    if (out.curve) out.shapeChange = r.shapeChange;
+    return out;
+}
+
+CurveEditResult splitChainPatch(const Curve& c, double t) { return appliedToCopy(c, splitChainSplice(c, t)); }
 
 double distanceToSegment(const Point& p, const Point& a, const Point& b) {
     const Point ab = b - a;
@@ -111,40 +122,171 @@ double polylineDeviation(std::span<const Point> a, std::span<const Point> b) {
 // / 8, far below a pixel on any patch that fits on a screen.
 constexpr int kDeviationSamples = 256;
 
-CurveEditResult insertIntoHermite(const Curve& c, double t) {
+// A new knot in hermite patch j at s: the neighbours' gradients frozen (explicit), the new knot's the best split
+// gradient. As a splice of knots j, j + 1 by j, the new knot, j + 1 with their gradients; a closed curve's last
+// patch (the new knot after the last, the first knot's gradient frozen) wraps round, and is the diff of the copy.
+CurveSpliceResult hermiteSplitSplice(const Curve& c, double t) {
     const int n = static_cast<int>(c.points.size());
     const int patches = hermitePatchCount(n, c.closed);
     t = std::clamp(t, 0.0, static_cast<double>(patches));
     int j = std::min(static_cast<int>(std::floor(t)), patches - 1);
     const double s = t - j;
-    if (s < kJointEpsilon || s > 1 - kJointEpsilon) return refuse("there is a knot here already");
-    const std::vector<Point> T = curveTangents(c);
+    if (s < kJointEpsilon || s > 1 - kJointEpsilon) return {std::nullopt, std::nullopt, "there is a knot here already", -1, std::nullopt};
     const size_t a = static_cast<size_t>(j), b = static_cast<size_t>((j + 1) % n);
-    const CubicCoeffs patch = hermitePatchCoeffs(c.points[a], T[a], c.points[b], T[b]);
+    const Point Ta = curveTangentAt(c, a), Tb = curveTangentAt(c, b);
+    const CubicCoeffs patch = hermitePatchCoeffs(c.points[a], Ta, c.points[b], Tb);
     const Point m = flat(c, patch.eval(s));
-    const Point g = flat(c, bestSplitGradient(c.points[a], T[a], c.points[b], T[b], s));
-
-    Curve r = c;
-    std::vector<std::optional<Point>> tangents = c.tangents;
-    if (tangents.empty()) tangents.assign(static_cast<size_t>(n), std::nullopt);
-    // Freeze the two neighbours: their default (central-difference) gradients would change with the new knot.
-    tangents[a] = flat(c, T[a]);
-    tangents[b] = flat(c, T[b]);
-    const size_t at = a + 1;
-    r.points.insert(r.points.begin() + static_cast<std::ptrdiff_t>(at), m);
-    tangents.insert(tangents.begin() + static_cast<std::ptrdiff_t>(at), g);
-    r.tangents = std::move(tangents);
-    CurveEditResult result = checked(std::move(r), "new knot; the other patches are unchanged", static_cast<int>(at));
-    if (!result.curve) return result;
-    // Old patch j on [j, j + 1] against the new patches j, j + 1 on [j, j + 2].
+    const Point g = flat(c, bestSplitGradient(c.points[a], Ta, c.points[b], Tb, s));
+    const Point fa = flat(c, Ta), fb = flat(c, Tb);
+    auto tangentAt = [&](size_t i) { return i < c.tangents.size() ? c.tangents[i] : std::optional<Point>(); };
+    CurveSpliceResult r{PointSplice{}, std::nullopt, "new knot; the other patches are unchanged", static_cast<int>(a + 1), std::nullopt};
+    if (b == a + 1) {
+        r.splice->points = {a, {c.points[a], c.points[b]}, {c.points[a], m, c.points[b]}};
+        r.splice->tangents = {a, {tangentAt(a), tangentAt(b)}, {fa, g, fb}};
+        r.splice->tangentsStoredBefore = !c.tangents.empty();
+        r.splice->tangentsStoredAfter = true;
+    } else {
+        Curve copy = c;
+        copy.points.push_back(m);
+        if (copy.tangents.empty()) copy.tangents.assign(static_cast<size_t>(n), std::nullopt);
+        copy.tangents[a] = fa;
+        copy.tangents[b] = fb;
+        copy.tangents.push_back(g);
+        r.splice = spliceBetween(c, copy);
+    }
+    // How far the split patch moved: old patch j on [j, j + 1] against the new patches j, j + 1 on [j, j + 2],
+    // evaluated as curveEval evaluates the new curve (its patches j, j + 1 and the knot after them).
+    const CubicCoeffs left = hermitePatchCoeffs(c.points[a], fa, m, g), right = hermitePatchCoeffs(m, g, c.points[b], fb);
     std::vector<Point> before, after;
     for (int i = 0; i <= kDeviationSamples; ++i) before.push_back(curveEval(c, j + double(i) / kDeviationSamples));
-    for (int i = 0; i <= 2 * kDeviationSamples; ++i) after.push_back(curveEval(*result.curve, j + double(i) / kDeviationSamples));
-    result.shapeChange = polylineDeviation(before, after);
-    return result;
+    for (int i = 0; i <= 2 * kDeviationSamples; ++i) {
+        const PatchAt at = unitPatchAt(j + double(i) / kDeviationSamples, static_cast<size_t>(patches + 1));
+        const auto k = static_cast<int>(at.index);
+        after.push_back(k == j ? left.eval(at.mu) : k == j + 1 ? right.eval(at.mu) : c.points[b]);
+    }
+    r.shapeChange = polylineDeviation(before, after);
+    return r;
+}
+
+CurveEditResult insertIntoHermite(const Curve& c, double t) { return appliedToCopy(c, hermiteSplitSplice(c, t)); }
+
+bool anyTangentBut(const std::vector<std::optional<Point>>& tangents, size_t skip) {
+    // Outwards from the skipped entry: an explicit gradient is usually near an edit, and the search stops there.
+    const size_t n = tangents.size();
+    for (size_t d = 1; d <= n; ++d) {
+        if (skip >= d && tangents[skip - d]) return true;
+        if (skip + d < n && tangents[skip + d]) return true;
+        if (skip < d && skip + d >= n) break;
+    }
+    return false;
 }
 
 }  // namespace
+
+namespace {
+template <class T>
+void applyRun(std::vector<T>& v, const SpliceRun<T>& r, bool forward) {
+    const std::vector<T>& from = forward ? r.removed : r.inserted;
+    const std::vector<T>& to = forward ? r.inserted : r.removed;
+    if (from.empty() && to.empty()) return;
+    assert(r.at + from.size() <= v.size());
+    const auto at = v.begin() + static_cast<std::ptrdiff_t>(r.at);
+    const size_t common = std::min(from.size(), to.size());
+    std::copy(to.begin(), to.begin() + static_cast<std::ptrdiff_t>(common), at);
+    const auto rest = at + static_cast<std::ptrdiff_t>(common);
+    if (to.size() > common) v.insert(rest, to.begin() + static_cast<std::ptrdiff_t>(common), to.end());
+    else if (from.size() > common) v.erase(rest, at + static_cast<std::ptrdiff_t>(from.size()));
+}
+
+template <class T>
+SpliceRun<T> diffRun(const std::vector<T>& x, const std::vector<T>& y) {
+    size_t p = 0;
+    while (p < x.size() && p < y.size() && x[p] == y[p]) ++p;
+    size_t q = 0;
+    while (q < x.size() - p && q < y.size() - p && x[x.size() - 1 - q] == y[y.size() - 1 - q]) ++q;
+    const auto px = static_cast<std::ptrdiff_t>(p), qx = static_cast<std::ptrdiff_t>(q);
+    return {p, std::vector<T>(x.begin() + px, x.end() - qx), std::vector<T>(y.begin() + px, y.end() - qx)};
+}
+
+std::vector<std::optional<Point>> perPointTangents(const Curve& c) {
+    return c.tangents.empty() ? std::vector<std::optional<Point>>(c.points.size()) : c.tangents;
+}
+}  // namespace
+
+void applySplice(Curve& c, const PointSplice& s, bool forward) {
+    const size_t before = c.points.size();
+    applyRun(c.points, s.points, forward);
+    const bool storedFrom = forward ? s.tangentsStoredBefore : s.tangentsStoredAfter;
+    const bool storedTo = forward ? s.tangentsStoredAfter : s.tangentsStoredBefore;
+    if (storedFrom || storedTo) {
+        if (!storedFrom) c.tangents.assign(before, std::nullopt);
+        applyRun(c.tangents, s.tangents, forward);
+        if (!storedTo) c.tangents.clear();
+    }
+    applyRun(c.weights, s.weights, forward);
+    applyRun(c.knots, s.knots, forward);
+    applyRun(c.jointModes, s.jointModes, forward);
+}
+
+std::optional<PointSplice> spliceBetween(const Curve& a, const Curve& b) {
+    if (a.name != b.name || a.kind != b.kind || a.dim != b.dim || a.closed != b.closed || a.hidden != b.hidden ||
+        a.degree != b.degree || a.alpha != b.alpha || a.endTangents != b.endTangents)
+        return std::nullopt;
+    PointSplice s;
+    s.points = diffRun(a.points, b.points);
+    s.tangentsStoredBefore = !a.tangents.empty();
+    s.tangentsStoredAfter = !b.tangents.empty();
+    if (s.tangentsStoredBefore || s.tangentsStoredAfter) s.tangents = diffRun(perPointTangents(a), perPointTangents(b));
+    s.weights = diffRun(a.weights, b.weights);
+    s.knots = diffRun(a.knots, b.knots);
+    s.jointModes = diffRun(a.jointModes, b.jointModes);
+    return s;
+}
+
+namespace {
+CurveSpliceResult asSplice(const Curve& c, CurveEditResult r) {
+    CurveSpliceResult out{std::nullopt, std::nullopt, std::move(r.message), r.newIndex, r.shapeChange};
+    if (!r.curve) return out;
+    out.splice = spliceBetween(c, *r.curve);
+    if (!out.splice) out.curve = std::move(r.curve);
+    return out;
+}
+}  // namespace
+
+CurveSpliceResult insertSpliceAt(const Curve& c, double t, std::optional<Point> clicked) {
+    if (c.points.size() > kSpliceDirectMinPoints) {
+        if (c.kind == CurveKind::BezierSpline) return splitChainSplice(c, t);
+        if (c.kind == CurveKind::Hermite) return hermiteSplitSplice(c, t);
+    }
+    return asSplice(c, insertPointAt(c, t, clicked));
+}
+
+CurveSpliceResult deleteSplice(const Curve& c, std::span<const int> points, std::span<const int> handles) {
+    const size_t n = c.points.size();
+    const bool chain = c.kind == CurveKind::BezierSpline || c.kind == CurveKind::Hermite;
+    if (chain && n > kSpliceDirectMinPoints && handles.empty() && points.size() == 1 && points[0] >= 0 &&
+        static_cast<size_t>(points[0]) < n) {
+        const size_t i = static_cast<size_t>(points[0]);
+        PointSplice sp;
+        if (c.kind == CurveKind::Hermite) {
+            sp.points = {i, {c.points[i]}, {}};
+            if (!c.tangents.empty()) {
+                sp.tangents = {i, {c.tangents[i]}, {}};
+                sp.tangentsStoredBefore = true;
+                sp.tangentsStoredAfter = anyTangentBut(c.tangents, i);  // all default: the array goes, as deletePoints does
+            }
+        } else {
+            if (i % 3 != 0)
+                return {std::nullopt, std::nullopt,
+                        "a bezier-spline handle cannot go alone: delete a joint to merge its two patches", -1, std::nullopt};
+            const size_t lo = i == n - 1 ? i - 2 : (i == 0 ? 0 : i - 1);
+            sp.points = {lo, {c.points.begin() + static_cast<std::ptrdiff_t>(lo), c.points.begin() + static_cast<std::ptrdiff_t>(lo + 3)}, {}};
+            if (!c.jointModes.empty()) sp.jointModes = {i / 3, {c.jointModes[i / 3]}, {}};
+        }
+        return {std::move(sp), std::nullopt, "1 point deleted", -1, std::nullopt};
+    }
+    return asSplice(c, deletePoints(c, points, handles));
+}
 
 Point bestSplitGradient(const Point& p0, const Point& t0, const Point& p1, const Point& t1, double s, int samples) {
     const CubicCoeffs patch = hermitePatchCoeffs(p0, t0, p1, t1);

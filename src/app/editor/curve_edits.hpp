@@ -2,6 +2,7 @@
 // Each returns a valid curve or a message saying why it refuses; none changes its argument.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string>
@@ -21,6 +22,50 @@ struct CurveEditResult {
     // measured on dense samples). nullopt when the shape is kept exactly or the change is not measured.
     std::optional<double> shapeChange;
 };
+
+// One place of a curve's arrays replaced: points[at, at + removed) by inserted, and the same for the data that
+// goes with them. What an undo step keeps of an insertion or deletion instead of two copies of the curve.
+template <class T>
+struct SpliceRun {
+    std::size_t at = 0;
+    std::vector<T> removed, inserted;
+    bool operator==(const SpliceRun&) const = default;
+};
+struct PointSplice {
+    SpliceRun<Point> points;
+    // Gradients (hermite) in the array of one entry per point that an empty `tangents` stands for (nullopt:
+    // default); stored{Before,After}: whether the curve keeps a tangents array before and after the edit.
+    SpliceRun<std::optional<Point>> tangents;
+    bool tangentsStoredBefore = false, tangentsStoredAfter = false;
+    SpliceRun<double> weights, knots;     // bspline: indices into weights and knots
+    SpliceRun<JointMode> jointModes;      // bezier-spline: indices into jointModes
+    bool operator==(const PointSplice&) const = default;
+    std::ptrdiff_t pointDelta() const {
+        return static_cast<std::ptrdiff_t>(points.inserted.size()) - static_cast<std::ptrdiff_t>(points.removed.size());
+    }
+};
+// Applies the splice forwards (removed -> inserted) or backwards to the curve it was made for, in O(entries
+// changed + the arrays' move behind them); the curve must be the one it fits (asserted).
+void applySplice(Curve& c, const PointSplice& s, bool forward);
+// The splice that turns a into b (same kind and settings, other arrays differing in one place at most): common
+// prefix and suffix left out. O(size), for edits that are computed on a copy.
+std::optional<PointSplice> spliceBetween(const Curve& a, const Curve& b);
+
+// An insertion or deletion as a splice: what insertPointAt / deletePoints make, without copying the curve. For
+// the long chains (hermite, bezier-spline of more than kSpliceDirectMinPoints points) it is computed in O(1) from
+// the patch concerned (the curve must be valid, as every curve in the editor is); for the others it is the
+// spliceBetween of the full edit, or (a cubic bezier that becomes a bezier-spline) the whole new curve. Neither
+// when refused (message says why).
+struct CurveSpliceResult {
+    std::optional<PointSplice> splice;
+    std::optional<Curve> curve;  // the edit is not a splice: the new curve
+    std::string message;
+    int newIndex = -1;
+    std::optional<double> shapeChange;
+};
+inline constexpr std::size_t kSpliceDirectMinPoints = 64;
+CurveSpliceResult insertSpliceAt(const Curve& c, double t, std::optional<Point> clicked = std::nullopt);
+CurveSpliceResult deleteSplice(const Curve& c, std::span<const int> points, std::span<const int> handles);
 
 // Inserts a point at parameter t of the curve's domain (clicked: where the user clicked, in world units; by
 // default the curve's point at t):

@@ -57,15 +57,40 @@ void notePointsOf(EditorState& s, const PointRef& r) { noteEdit(s, {SceneEdit::K
 
 void noteCurve(EditorState& s, int ci) { noteEdit(s, {SceneEdit::Kind::Curve, ci, 0, -1}); }
 
-// After a history step was applied either way: what its changes touched.
-void noteStep(EditorState& s, const HistoryStep& step) {
+// What a splice applied forwards (or backwards) changed, as the caches see it: the points run, widened to the
+// gradients' and weights' runs (an edit computed on a copy may reset a gradient beside the points it removes).
+SceneEdit spliceSceneEdit(int curve, const PointSplice& sp, bool forward) {
+    std::size_t first = sp.points.at, end = sp.points.at + (forward ? sp.points.removed : sp.points.inserted).size();
+    auto widen = [&](const auto& run, bool any) {
+        if (!any) return;
+        const std::size_t from = (forward ? run.removed : run.inserted).size();
+        if (from == 0 && (forward ? run.inserted : run.removed).empty()) return;
+        first = std::min(first, run.at);
+        end = std::max(end, run.at + from);
+    };
+    widen(sp.tangents, sp.tangentsStoredBefore || sp.tangentsStoredAfter);
+    widen(sp.weights, true);
+    const std::ptrdiff_t delta = forward ? sp.pointDelta() : -sp.pointDelta();
+    const auto removed = static_cast<std::ptrdiff_t>(end - first);
+    return {SceneEdit::Kind::Spliced, curve, static_cast<int>(first), static_cast<int>(end) - 1,
+            static_cast<int>(removed + delta)};
+}
+
+// After a history step was applied (forward: redone): what its changes touched.
+void noteStep(EditorState& s, const HistoryStep& step, bool forward) {
     bool structural = false;
-    for (const DocumentChange& c : step.changes)
+    for (const DocumentChange& c : step.changes) {
         if (const auto* e = std::get_if<CurveEdit>(&c)) structural = structural || !e->before || !e->after;
+        structural = structural || std::holds_alternative<SpliceEdit>(c);
+    }
     if (structural && step.changes.size() > 1) return noteEdit(s, {});  // indices shifted between changes
     for (const DocumentChange& c : step.changes) {
         if (const auto* p = std::get_if<PointEdit>(&c)) {
             notePointsOf(s, p->ref);
+            continue;
+        }
+        if (const auto* sp = std::get_if<SpliceEdit>(&c)) {
+            noteEdit(s, spliceSceneEdit(sp->curve, sp->splice, forward));
             continue;
         }
         const auto& e = std::get<CurveEdit>(c);
@@ -680,17 +705,19 @@ bool deleteSelection(EditorState& s) {
     std::vector<DocumentChange> changes;
     std::string message;
     for (const auto& [ci, which] : perCurve) {
-        CurveEditResult r = deletePoints(curveAt(s, ci), which.first, which.second);
-        if (!r.curve) {
+        CurveSpliceResult r = deleteSplice(curveAt(s, ci), which.first, which.second);
+        if (!r.splice && !r.curve) {
             setStatus(s, curveLabel(s, ci) + ": " + r.message, true);
             return false;
         }
         message = r.message;
-        changes.push_back(CurveEdit{ci, curveAt(s, ci), *r.curve});
+        if (r.splice) changes.push_back(SpliceEdit{ci, std::move(*r.splice)});
+        else changes.push_back(CurveEdit{ci, curveAt(s, ci), std::move(*r.curve)});
     }
     for (const DocumentChange& c : changes) {
         applyChange(s.doc, c, true);
-        noteCurve(s, std::get<CurveEdit>(c).index);
+        if (const auto* e = std::get_if<SpliceEdit>(&c)) noteEdit(s, spliceSceneEdit(e->curve, e->splice, true));
+        else noteCurve(s, std::get<CurveEdit>(c).index);
     }
     s.history.record(perCurve.size() == 1 ? message : "delete points", std::move(changes));
     s.style.selection.points.clear();
@@ -774,13 +801,21 @@ bool setTangentDefault(EditorState& s, int curve, int knot) {
 
 bool insertAt(EditorState& s, int curve, double t, std::optional<Point> clicked) {
     if (!validCurveIndex(s, curve)) return false;
-    CurveEditResult r = insertPointAt(curveAt(s, curve), t, clicked);
-    if (r.curve && r.shapeChange) r.message = "new knot at the click; the split patch moved by up to " +
-                                              pixelsText(*r.shapeChange * s.view.scale) +
-                                              " (one gradient per knot cannot keep both halves exactly)";
-    setStatus(s, r.message, !r.curve);
-    if (!r.curve) return false;
-    recordCurveChange(s, curve, std::move(*r.curve), "insert a point");
+    CurveSpliceResult r = insertSpliceAt(curveAt(s, curve), t, clicked);
+    const bool done = r.splice || r.curve;
+    if (done && r.shapeChange) r.message = "new knot at the click; the split patch moved by up to " +
+                                           pixelsText(*r.shapeChange * s.view.scale) +
+                                           " (one gradient per knot cannot keep both halves exactly)";
+    setStatus(s, r.message, !done);
+    if (!done) return false;
+    if (r.splice) {  // only the points around the insertion are kept and told to the caches: O(1) in a long chain
+        SpliceEdit e{curve, std::move(*r.splice)};
+        applySplice(curveAt(s, curve), e.splice, true);
+        noteEdit(s, spliceSceneEdit(curve, e.splice, true));
+        s.history.record("insert a point", {std::move(e)});
+    } else {
+        recordCurveChange(s, curve, std::move(*r.curve), "insert a point");
+    }
     s.style.selection.curve = curve;
     s.style.selection.points.clear();
     if (r.newIndex >= 0) s.style.selection.points.push_back(PointRef{curve, r.newIndex, false});
@@ -935,7 +970,7 @@ bool undo(EditorState& s) {
         setStatus(s, "nothing to undo");
         return false;
     }
-    noteStep(s, *step);
+    noteStep(s, *step, false);
     validateSelection(s);
     setStatus(s, "undone: " + step->label);
     return true;
@@ -948,7 +983,7 @@ bool redo(EditorState& s) {
         setStatus(s, "nothing to redo");
         return false;
     }
-    noteStep(s, *step);
+    noteStep(s, *step, true);
     validateSelection(s);
     setStatus(s, "redone: " + step->label);
     return true;

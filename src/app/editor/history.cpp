@@ -20,6 +20,11 @@ void applyChange(Document& doc, const DocumentChange& change, bool forward) {
         }
         return;
     }
+    if (const auto* sp = std::get_if<SpliceEdit>(&change)) {
+        assert(sp->curve >= 0 && sp->curve < static_cast<int>(doc.curves.size()));
+        applySplice(doc.curves[static_cast<size_t>(sp->curve)], sp->splice, forward);
+        return;
+    }
     const auto& e = std::get<CurveEdit>(change);
     const std::optional<Curve>& from = forward ? e.before : e.after;
     const std::optional<Curve>& to = forward ? e.after : e.before;
@@ -40,6 +45,10 @@ std::size_t curveBytes(const Curve& c) {
     return sizeof(Curve) + c.name.capacity() + c.points.capacity() * sizeof(Point) +
            c.tangents.capacity() * sizeof(std::optional<Point>);
 }
+template <class T>
+std::size_t runBytes(const SpliceRun<T>& r) {
+    return (r.removed.capacity() + r.inserted.capacity()) * sizeof(T);
+}
 }  // namespace
 
 std::size_t changeBytes(const DocumentChange& change) {
@@ -47,6 +56,10 @@ std::size_t changeBytes(const DocumentChange& change) {
     if (const auto* e = std::get_if<CurveEdit>(&change)) {
         if (e->before) n += curveBytes(*e->before);
         if (e->after) n += curveBytes(*e->after);
+    }
+    if (const auto* sp = std::get_if<SpliceEdit>(&change)) {
+        const PointSplice& s = sp->splice;
+        n += runBytes(s.points) + runBytes(s.tangents) + runBytes(s.weights) + runBytes(s.knots) + runBytes(s.jointModes);
     }
     return n;
 }

@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "editor/curve_edits.hpp"
 #include "io/document.hpp"
 #include "render/scene_style.hpp"
 
@@ -25,7 +26,13 @@ struct CurveEdit {
     int index = -1;
     std::optional<Curve> before, after;
 };
-using DocumentChange = std::variant<PointEdit, CurveEdit>;
+// Points of curve `curve` spliced (an insertion or deletion, curve_edits.hpp): only the entries removed and
+// inserted are kept, so an undo step of one point in a curve of 10^6 holds a few hundred bytes, not two copies.
+struct SpliceEdit {
+    int curve = -1;
+    PointSplice splice;
+};
+using DocumentChange = std::variant<PointEdit, CurveEdit, SpliceEdit>;
 
 // Applies a change forwards (to its after state) or backwards. The change must fit the document (asserted).
 void applyChange(Document& doc, const DocumentChange& change, bool forward);

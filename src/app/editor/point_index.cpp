@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "curves/hermite.hpp"
 #include "curves/patches.hpp"
 
 namespace splinelab {
@@ -198,6 +199,9 @@ void PointIndex::layChunks(Grid& g, const Curve& c) {
     g.chain = (c.kind == CurveKind::Hermite && g.handles) || (c.kind == CurveKind::BezierSpline && !curveProblem(c));
     g.patches = g.chain ? patchCount(c) : 0;
     const std::size_t chunks = (g.patches + kPickChunkPatches - 1) / kPickChunkPatches;
+    g.chunkStart.clear();
+    for (std::size_t k = 0; k < chunks; ++k) g.chunkStart.push_back(k * kPickChunkPatches);
+    g.chunkStart.push_back(g.patches);
     g.chunkLo.assign(chunks, glm::dvec2(0));
     g.chunkHi.assign(chunks, glm::dvec2(0));
     g.chunkStale.assign(chunks, 1);
@@ -211,7 +215,7 @@ bool PointIndex::patchesNear(const Grid& g, const Curve& c, glm::dvec2 lo, glm::
     const CurvePatches chain(c);
     std::vector<Point> scratch;
     for (std::size_t k = 0; k < g.chunkStale.size(); ++k) {
-        const std::size_t first = k * kPickChunkPatches, last = std::min(first + kPickChunkPatches, g.patches);
+        const std::size_t first = g.chunkStart[k], last = g.chunkStart[k + 1];
         if (g.chunkStale[k]) {
             glm::dvec2 a(std::numeric_limits<double>::infinity()), b(-std::numeric_limits<double>::infinity());
             for (std::size_t j = first; j < last; ++j)
@@ -256,7 +260,8 @@ void PointIndex::updatePoints(Grid& g, const Curve& c, int first, int last) {
     }
     if (g.chain)
         for (const PatchRange& r : patchesTouchedBy(c, static_cast<std::size_t>(first), static_cast<std::size_t>(last)))
-            for (std::size_t k = r.first / kPickChunkPatches; k * kPickChunkPatches < r.last; ++k) g.chunkStale[k] = 1;
+            for (std::size_t k = chunkOf(g, r.first); k < g.chunkStale.size() && g.chunkStart[k] < r.last; ++k)
+                g.chunkStale[k] = 1;
     if (!g.handles) return;
     // A knot's default gradient is the central difference of its neighbours: their handles move too.
     for (int j = first - 1; j <= last + 1; ++j) {
@@ -296,7 +301,141 @@ void PointIndex::apply(std::span<const Curve> curves, const SceneEdit& e) {
             if (g.points != c.points.size() || g.kind != c.kind || g.closed != c.closed) return build(g, c);
             return updatePoints(g, c, e.first, e.last);
         }
+        case SceneEdit::Kind::Spliced: {
+            if (now != count || e.curve < 0 || e.curve >= count) return rebuild(curves);
+            Grid& g = grids_[static_cast<std::size_t>(e.curve)];
+            const Curve& c = curves[static_cast<std::size_t>(e.curve)];
+            const int removed = e.last - e.first + 1;
+            if (g.kind != c.kind || g.closed != c.closed || e.first < 0 || removed < 0 || e.inserted < 0 ||
+                static_cast<std::int64_t>(g.points) + e.inserted - removed != static_cast<std::int64_t>(c.points.size()) ||
+                e.first + removed > static_cast<int>(g.points))
+                return build(g, c);
+            return splice(g, c, e.first, removed, e.inserted);
+        }
     }
+}
+
+std::size_t PointIndex::chunkOf(const Grid& g, std::size_t patch) {
+    const auto it = std::upper_bound(g.chunkStart.begin(), g.chunkStart.end(), patch);
+    return it == g.chunkStart.begin() ? 0 : static_cast<std::size_t>(it - g.chunkStart.begin()) - 1;
+}
+
+void PointIndex::spliceChunks(Grid& g, const Curve& c, std::size_t oldPatches, std::size_t first, std::size_t inserted) {
+    const std::size_t patches = patchCount(c);
+    // The patches that changed, in the new numbering (those of the points spliced in and of their neighbours),
+    // and what they were: the patches before them are the same, those after them the old ones shifted.
+    const std::size_t lo = first == 0 ? 0 : first - 1, hi = std::min(first + inserted, c.points.size() - 1);
+    const std::vector<PatchRange> touched = patchesTouchedBy(c, lo, hi);
+    const auto delta = static_cast<std::ptrdiff_t>(patches) - static_cast<std::ptrdiff_t>(oldPatches);
+    if (touched.size() != 1 || g.chunkStart.size() < 2 ||
+        static_cast<std::ptrdiff_t>(touched[0].last) - delta < static_cast<std::ptrdiff_t>(touched[0].first))
+        return layChunks(g, c);  // round the seam of a closed curve: lay them again
+    const std::size_t na = touched[0].first, nb = touched[0].last;
+    const std::size_t ob = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(nb) - delta);
+    // Old chunks starting inside the replaced range [na, ob) merge into the one before; those from ob on shift.
+    // A chunk keeps its bounds when its patches are the same ones (shifted or not), else it is stale.
+    std::vector<std::size_t> starts;
+    std::vector<std::uint8_t> stale;
+    std::vector<glm::dvec2> los, his;
+    for (std::size_t k = 0; k + 1 < g.chunkStart.size(); ++k) {
+        const std::size_t s = g.chunkStart[k];
+        if (s > na && s < ob) continue;
+        const std::size_t moved = s >= ob && s > 0 ? static_cast<std::size_t>(static_cast<std::ptrdiff_t>(s) + delta) : s;
+        if (moved >= patches || (!starts.empty() && moved <= starts.back())) continue;
+        starts.push_back(moved);
+        stale.push_back(g.chunkStale[k]);
+        los.push_back(g.chunkLo[k]);
+        his.push_back(g.chunkHi[k]);
+    }
+    if (starts.empty() || patches == 0) return layChunks(g, c);
+    starts.push_back(patches);
+    g.chunkStart.assign(1, 0);
+    g.chunkStale.clear();
+    g.chunkLo.clear();
+    g.chunkHi.clear();
+    for (std::size_t k = 0; k + 1 < starts.size(); ++k) {
+        std::size_t a = starts[k];
+        const std::size_t b = starts[k + 1];
+        const bool reached = a < nb && b > na;
+        for (; b - a > 2 * kPickChunkPatches; a += kPickChunkPatches) {  // grown past twice the size: split
+            g.chunkStart.push_back(a + kPickChunkPatches);
+            g.chunkStale.push_back(1);
+            g.chunkLo.push_back(los[k]);
+            g.chunkHi.push_back(his[k]);
+        }
+        g.chunkStart.push_back(b);
+        g.chunkStale.push_back(reached ? 1 : stale[k]);
+        g.chunkLo.push_back(los[k]);
+        g.chunkHi.push_back(his[k]);
+    }
+    g.patches = patches;
+}
+
+void PointIndex::splice(Grid& g, const Curve& c, int first, int removed, int inserted) {
+    const std::size_t oldN = g.points, n = c.points.size();
+    if (oldN + static_cast<std::size_t>(inserted) < static_cast<std::size_t>(removed) + 64 ||
+        static_cast<std::size_t>(removed + inserted) > n / 4 + 64)
+        return build(g, c);  // a short curve, or most of it: cheaper to start again
+    const auto f = static_cast<std::size_t>(first), r = static_cast<std::size_t>(removed), k = static_cast<std::size_t>(inserted);
+    // The curve's validity decides which entries exist (handles) and whether it has chunks: a splice of a
+    // valid chain with finite points keeps it valid; anything else decides it afresh.
+    for (std::size_t i = f; i < f + k; ++i) {
+        if (!validPoint(c, c.points[i])) return build(g, c);
+        if (i < c.tangents.size() && c.tangents[i] && !validPoint(c, *c.tangents[i])) return build(g, c);
+    }
+    if (c.kind == CurveKind::Hermite && (!g.handles || (!c.tangents.empty() && c.tangents.size() != n) ||
+                                         hermitePatchCount(static_cast<int>(n), c.closed) < 1))
+        return build(g, c);
+    if (c.kind == CurveKind::BezierSpline && (!g.chain || (n - 1) % 3 != 0 || n < 4)) return build(g, c);
+    const std::size_t oldPatches = g.patches;
+
+    const std::size_t blocks = g.handles ? 2 : 1;
+    for (std::size_t b = 0; b < blocks; ++b)
+        for (std::size_t i = f; i < f + r; ++i) {
+            const auto id = static_cast<std::uint32_t>(b * oldN + i);
+            if (g.indexed[id]) unlink(g, id);
+        }
+    // Every entry id behind the splice shifts (and the handles' block starts at the new count).
+    const auto delta = static_cast<std::int64_t>(k) - static_cast<std::int64_t>(r);
+    const auto N = static_cast<std::uint32_t>(oldN), F = static_cast<std::uint32_t>(f);
+    const auto renumber = [&](std::uint32_t id) -> std::uint32_t {
+        if (id == kNone) return id;
+        const bool handle = id >= N;
+        const std::uint32_t i = handle ? id - N : id;
+        const auto moved = static_cast<std::uint32_t>(i < F ? static_cast<std::int64_t>(i) : static_cast<std::int64_t>(i) + delta);
+        return handle ? static_cast<std::uint32_t>(n) + moved : moved;
+    };
+    for (std::uint32_t& id : g.next) id = renumber(id);
+    for (std::uint32_t& id : g.prev) id = renumber(id);
+    for (Slot& s : g.slots)
+        if (s.key != ~std::uint64_t(0)) s.head = renumber(s.head);
+    const auto spliceArray = [&](auto& v, auto fill) {
+        for (std::size_t b = blocks; b-- > 0;) {
+            const auto at = v.begin() + static_cast<std::ptrdiff_t>(b * oldN + f);
+            const std::size_t common = std::min(r, k);
+            std::fill(at, at + static_cast<std::ptrdiff_t>(common), fill);
+            if (k > r) v.insert(at + static_cast<std::ptrdiff_t>(r), k - r, fill);
+            else v.erase(at + static_cast<std::ptrdiff_t>(k), at + static_cast<std::ptrdiff_t>(r));
+        }
+    };
+    spliceArray(g.pos, glm::dvec2(0));
+    spliceArray(g.next, kNone);
+    spliceArray(g.prev, kNone);
+    spliceArray(g.indexed, std::uint8_t(0));
+    g.points = static_cast<std::uint32_t>(n);
+    for (std::size_t i = f; i < f + k; ++i) move(g, static_cast<std::uint32_t>(i), {c.points[i].x, c.points[i].y});
+    if (g.handles) {
+        // The new knots' handles, and their neighbours' (central differences reach one knot either side).
+        const auto sn = static_cast<std::int64_t>(n);
+        for (std::int64_t j = static_cast<std::int64_t>(f) - 1; j <= static_cast<std::int64_t>(f + k); ++j) {
+            std::int64_t q = j;
+            if (c.closed) q = (j % sn + sn) % sn;
+            else if (q < 0 || q >= sn) continue;
+            const Point h = knotHandle(c, static_cast<std::size_t>(q));
+            move(g, static_cast<std::uint32_t>(n + static_cast<std::size_t>(q)), {h.x, h.y});
+        }
+    }
+    if (g.chain) spliceChunks(g, c, oldPatches, f, k);
 }
 
 std::size_t PointIndex::memoryBytes() const {

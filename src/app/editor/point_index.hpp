@@ -18,7 +18,8 @@ namespace splinelab {
 class PointIndex {
 public:
     void rebuild(std::span<const Curve> curves);                        // indexes every curve afresh
-    // Follows one edit already made to curves (SceneEdits' contract); a Points edit costs O(points moved).
+    // Follows one edit already made to curves (SceneEdits' contract); a Points edit costs O(points moved), a
+    // Spliced one O(points changed) plus one move of the per-entry arrays behind the splice.
     void apply(std::span<const Curve> curves, const SceneEdit& edit);
 
     // The answer of pickPoint(curves, view, pixel, options) for the curves this index follows: the nearest
@@ -63,12 +64,20 @@ private:
         // (computed when a pick first needs them after an edit reached the chunk).
         bool chain = false;
         std::size_t patches = 0;
+        // Chunk k holds patches [chunkStart[k], chunkStart[k + 1]): about kPickChunkPatches each, fewer or more
+        // (up to twice) where splices shifted them.
+        std::vector<std::size_t> chunkStart;
         mutable std::vector<glm::dvec2> chunkLo, chunkHi;
         mutable std::vector<std::uint8_t> chunkStale;
     };
     static void build(Grid& g, const Curve& c);
     static void updatePoints(Grid& g, const Curve& c, int first, int last);
     static void layChunks(Grid& g, const Curve& c);
+    // Points [first, first + removed) of the indexed curve replaced by `inserted` (c is the curve after): the
+    // entries behind shift, in one pass over the per-entry arrays, and only the chunks the splice reaches go stale.
+    static void splice(Grid& g, const Curve& c, int first, int removed, int inserted);
+    static void spliceChunks(Grid& g, const Curve& c, std::size_t oldPatches, std::size_t first, std::size_t inserted);
+    static std::size_t chunkOf(const Grid& g, std::size_t patch);
     // The patches of chunks whose bounds reach the world box; false when curve c is not searched by chunks.
     static bool patchesNear(const Grid& g, const Curve& c, glm::dvec2 lo, glm::dvec2 hi, std::vector<PatchRange>& out);
     static std::uint64_t cellKey(const Grid& g, glm::dvec2 p);
