@@ -32,7 +32,8 @@ namespace splinelab {
 namespace {
 
 constexpr glm::ivec2 kWindow{1600, 1000};
-enum Kind : int { kHermite = 0, kSpline = 1 };
+enum Kind : int { kHermite = 0, kSpline = 1, kBSpline = 2, kNatural = 3, kCatmullRom = 4 };
+const char* kKindNames[] = {"hermite", "spline", "bspline", "natural-cubic", "catmull-rom"};
 enum ViewKind : int { kFit = 0, kZoomed = 1 };
 
 // A long wave across [0, 1000] x [0, 600]: every point of the document in one fitted view.
@@ -40,7 +41,9 @@ Document makeDocument(Kind kind, int points) {
     std::mt19937_64 gen(42);
     std::uniform_real_distribution<double> jitter(-1, 1);
     Curve c;
-    c.kind = kind == kHermite ? CurveKind::Hermite : CurveKind::BezierSpline;
+    const CurveKind kinds[] = {CurveKind::Hermite, CurveKind::BezierSpline, CurveKind::BSpline, CurveKind::NaturalCubic,
+                               CurveKind::CatmullRom};
+    c.kind = kinds[kind];  // a bspline of degree 3 on the default (clamped uniform) knots
     c.name = "long";
     c.points.reserve(static_cast<size_t>(points));
     for (int i = 0; i < points; ++i) {
@@ -89,7 +92,7 @@ void setView(Fixture& f, ViewKind v) {
 void beginKnotDrag(Fixture& f) {
     EditorState& s = f.state;
     if (s.drag) pointerUp(s);
-    const int i = f.kind == kHermite ? f.points / 2 : 3 * (f.points / 6);  // a joint of the spline
+    const int i = f.kind == kSpline ? 3 * (f.points / 6) : f.points / 2;  // a joint of the spline
     const glm::dvec2 at = s.view.worldToPixel(s.doc.curves[0].points[static_cast<size_t>(i)]);
     const bool tangents = s.style.layers.tangents;
     s.style.layers.tangents = false;
@@ -312,8 +315,19 @@ void registerAll() {
     };
     const Doc docs[] = {{kHermite, 1000},  {kHermite, 100000}, {kHermite, 1000000}, {kSpline, 1000},
                         {kSpline, 100000}, {kSpline, 300001},  {kSpline, 1000000}};
+    // The spline families (issue 12): a drag re-flattens the p + 1 segments of a bspline control point, the four of
+    // a catmull-rom knot, and those of a natural cubic that moved by more than the tolerance.
+    for (Kind kind : {kBSpline, kNatural, kCatmullRom})
+        for (int points : {1000, 100000}) {
+            const std::string name = kKindNames[kind];
+            for (int v : {kFit, kZoomed})
+                benchmark::RegisterBenchmark(("DragStep/" + name + (v == kFit ? "/fit" : "/zoomed")).c_str(), BM_DragStep)
+                    ->Args({kind, points, v})->Unit(benchmark::kMicrosecond);
+            benchmark::RegisterBenchmark(("DragFrame/" + name + "/zoomed").c_str(), BM_DragFrame)
+                ->Args({kind, points, kZoomed})->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+        }
     for (const Doc& d : docs) {
-        const char* name = d.kind == kHermite ? "hermite" : "spline";
+        const char* name = kKindNames[d.kind];
         for (int v : {kFit, kZoomed}) {
             const std::string view = v == kFit ? "fit" : "zoomed";
             benchmark::RegisterBenchmark(("DragStep/" + std::string(name) + "/" + view).c_str(), BM_DragStep)

@@ -20,6 +20,19 @@ namespace {
 
 bool isChain(const Curve& c) { return c.kind == CurveKind::BezierSpline || c.kind == CurveKind::Hermite; }
 
+}  // namespace
+
+bool hasLocalPatches(const Curve& c) {
+    return c.kind == CurveKind::BezierSpline || c.kind == CurveKind::Hermite || c.kind == CurveKind::CatmullRom ||
+           (c.kind == CurveKind::BSpline && c.weights.empty() && (c.closed || c.knots.empty()));
+}
+
+namespace {
+
+// Patch j on [j, j + 1], its control points derived from a few points in O(degree^2): the chains, catmull-rom,
+// and the bsplines whose knots are uniform (default or closed) and that have no weights.
+bool isUnitLocal(const Curve& c) { return hasLocalPatches(c); }
+
 // The pieces of the kinds that are one polynomial (or two quadratics) cut at their knots.
 std::vector<BezierPiece> globalFormPieces(const Curve& c) {
     std::vector<BezierPiece> pieces;
@@ -100,14 +113,21 @@ std::vector<PatchRange> patchesTouchedBy(const Curve& c, size_t first, size_t la
     if (count == 0 || first > last) return {};
     long long lo = 0, hi = count - 1;  // inclusive, possibly beyond [0, count) on a closed curve
     const auto f = static_cast<long long>(first), l = static_cast<long long>(last);
-    if (c.kind == CurveKind::Hermite) {
+    // Unit-local kinds whose patch j uses points j - a .. j + b (mod n when closed): point i reaches i - b .. i + a.
+    bool local = true;
+    if (c.kind == CurveKind::Hermite || c.kind == CurveKind::CatmullRom) {  // knots j - 1 .. j + 2
         lo = f - 2;
         hi = l + 1;
     } else if (c.kind == CurveKind::BezierSpline) {
         lo = f == 0 ? 0 : (f - 1) / 3;  // point 3j belongs to patches j - 1 and j
         hi = l / 3;
+    } else if (c.kind == CurveKind::BSpline && (c.closed || c.knots.empty())) {  // uniform spans: points j .. j + p
+        lo = f - c.degree;
+        hi = l;
+    } else {
+        local = false;
     }
-    if (c.kind == CurveKind::Hermite && c.closed) {
+    if (local && c.closed && c.kind != CurveKind::BezierSpline) {
         if (hi - lo + 1 >= count) return {{0, static_cast<size_t>(count)}};  // round the whole loop
         const long long a = ((lo % count) + count) % count, b = ((hi % count) + count) % count;
         if (a <= b) return {{static_cast<size_t>(a), static_cast<size_t>(b) + 1}};
@@ -129,7 +149,7 @@ PatchAt unitPatchAt(double t, size_t count) {
 CurvePatches::CurvePatches(const Curve& c) : c_(&c) {
     // The chains are checked by their caller (a check here would cost O(n) per patch asked for); the few-point
     // kinds are checked before their global form is computed.
-    if (isChain(c)) {
+    if (isUnitLocal(c)) {
         count_ = patchCount(c);
         return;
     }
@@ -139,13 +159,14 @@ CurvePatches::CurvePatches(const Curve& c) : c_(&c) {
 }
 
 Domain CurvePatches::interval(size_t j) const {
-    if (isChain(*c_)) return {static_cast<double>(j), static_cast<double>(j + 1)};
+    if (isUnitLocal(*c_)) return {static_cast<double>(j), static_cast<double>(j + 1)};
     if (c_->kind == CurveKind::Bezier) return {0.0, 1.0};
     return {pieces_[j].t0, pieces_[j].t1};
 }
 
 int CurvePatches::degree(size_t j) const {
-    if (isChain(*c_)) return 3;
+    if (isChain(*c_) || c_->kind == CurveKind::CatmullRom) return 3;
+    if (isUnitLocal(*c_)) return c_->degree;
     if (c_->kind == CurveKind::Bezier) return static_cast<int>(c_->points.size()) - 1;
     return static_cast<int>(pieces_[j].ctrl.size()) - 1;
 }
@@ -161,6 +182,17 @@ std::span<const Point> CurvePatches::controls(size_t j, std::vector<Point>& scra
             scratch.assign(Q.begin(), Q.end());
             return scratch;
         }
+        case CurveKind::CatmullRom: {
+            const std::array<Point, 4> Q = catmullRomPiece(*c_, j);
+            scratch.assign(Q.begin(), Q.end());
+            return scratch;
+        }
+        case CurveKind::BSpline:
+            if (pieces_.empty()) {
+                scratch = bsplinePiece(*c_, j).ctrl;
+                return scratch;
+            }
+            return pieces_[j].ctrl;
         default: return pieces_[j].ctrl;
     }
 }
@@ -175,7 +207,7 @@ BezierPiece CurvePatches::patch(size_t j) const {
 }
 
 PatchAt CurvePatches::at(double t) const {
-    if (isChain(*c_)) return unitPatchAt(t, count_);
+    if (isUnitLocal(*c_)) return unitPatchAt(t, count_);
     const double lo = interval(0).t0, hi = interval(count_ - 1).t1;
     t = t >= lo ? std::min(t, hi) : lo;
     size_t j = 0;

@@ -41,6 +41,10 @@ struct PatchAt {
 // last one, and mu = t - j. count >= 1.
 PatchAt unitPatchAt(double t, size_t count);
 
+// True when CurvePatches derives each patch from a few points in O(degree^2) (the chains, catmull-rom, the
+// non-rational bsplines of uniform knots: default or closed), so a patch costs the same in 10^3 or 10^6 points.
+bool hasLocalPatches(const Curve& c);
+
 // The patches of one curve. The curve must be valid (curveProblem empty) and outlive this view. O(1) to make for the
 // chains, which hold their control points (or derive them in O(1) a patch); kinds whose patches come from one global
 // form (quadratic, parabola, polynomial) compute them once here.
@@ -84,8 +88,11 @@ struct PatchRange {
 };
 // The patches whose control points change when points [first, last] of a valid curve move: a hermite knot's own
 // two patches and its neighbours' (their central-difference gradients use it), patches i-2 .. i+1, wrapping round
-// a closed curve; a bezier-spline point's patch (a joint both of its own); every patch of the other kinds (one
-// global form). At most two ranges, ascending; empty when the curve has no patches.
+// a closed curve, and the same for a catmull-rom knot (segment j uses knots j-1 .. j+2); a bezier-spline point's
+// patch (a joint both of its own); a bspline control point's p + 1 segments i-p .. i when its knots are uniform
+// (the default clamped ones, or closed: wrapping); every patch of the other kinds (a natural cubic's change
+// reaches the whole curve, decaying; custom knots). At most two ranges, ascending; empty when the curve has no
+// patches.
 std::vector<PatchRange> patchesTouchedBy(const Curve& c, size_t first, size_t last);
 
 // A hermite curve's knot handles: hermiteHandle(knot, its resolved gradient), the outgoing one (the incoming one is

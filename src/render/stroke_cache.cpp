@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <utility>
 
 #include <glm/common.hpp>
@@ -23,9 +24,17 @@ bool finitePoint(const Curve& c, const Point& p) {
 }
 
 
-// Chunks hold patches of a chain; another kind is one chunk, flattened whole.
-int patchCountOf(const Curve& c) {
-    return c.kind == CurveKind::BezierSpline || c.kind == CurveKind::Hermite ? static_cast<int>(patchCount(c)) : 1;
+// Chunks hold patches of a curve whose patches are local (hasLocalPatches); another kind is one chunk, flattened
+// whole.
+int patchCountOf(const Curve& c) { return hasLocalPatches(c) ? static_cast<int>(patchCount(c)) : 1; }
+
+// The points whose markers (and control polygon edges) chunk [p0, p1) of `patches` draws: each point in one chunk.
+std::pair<int, int> chunkPoints(const Curve& c, int p0, int p1, int patches) {
+    const bool last = p1 == patches;
+    if (c.kind == CurveKind::BezierSpline) return {3 * p0, 3 * p1 + (last ? 1 : 0) - 3 * p0};
+    if (c.kind == CurveKind::BSpline)  // segment j uses control points j .. j + p: the last chunk takes the rest
+        return {p0, (last ? static_cast<int>(c.points.size()) : p1) - p0};
+    return {p0, p1 + (last && !c.closed ? 1 : 0) - p0};  // knot j starts patch j
 }
 
 }  // namespace
@@ -51,6 +60,10 @@ void StrokeCache::computeBounds(StrokeChunk& k, const Curve& c) {
     std::vector<Point> scratch;
     for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p)
         for (const Point& q : patches.controls(static_cast<std::size_t>(p), scratch)) add(q);
+    if (c.kind == CurveKind::BSpline) {  // its markers and polygon, to the point that joins the next chunk
+        const int end = std::min(k.firstPoint + k.pointCount + 1, static_cast<int>(c.points.size()));
+        for (int i = k.firstPoint; i < end; ++i) add(c.points[static_cast<std::size_t>(i)]);
+    }
     if (c.kind == CurveKind::Hermite)  // the whole gradient line of every knot the chunk draws: both handles
         for (int i = k.firstPoint; i < k.firstPoint + k.pointCount; ++i) {
             const Point& knot = c.points[static_cast<std::size_t>(i)];
@@ -70,7 +83,7 @@ void StrokeCache::reset(CurveStrokes& cs, const Curve& c) {
     cs.kind = c.kind;
     cs.closed = c.closed;
     cs.points = c.points.size();
-    cs.piecewise = cs.valid && (c.kind == CurveKind::Hermite || c.kind == CurveKind::BezierSpline);
+    cs.piecewise = cs.valid && hasLocalPatches(c);
     cs.patches = cs.valid ? patchCountOf(c) : 0;
     cs.relayout = true;
     if (!cs.valid) return;
@@ -81,15 +94,11 @@ void StrokeCache::reset(CurveStrokes& cs, const Curve& c) {
         cs.chunks.push_back(std::move(k));
         return;
     }
-    const bool spline = c.kind == CurveKind::BezierSpline;
     for (int p0 = 0; p0 < cs.patches; p0 += kPatchesPerChunk) {
         StrokeChunk k;
         k.firstPatch = p0;
         k.patchCount = std::min(kPatchesPerChunk, cs.patches - p0);
-        const int p1 = p0 + k.patchCount;
-        k.firstPoint = spline ? 3 * p0 : p0;
-        const int end = (spline ? 3 * p1 : p1) + (p1 == cs.patches && !(c.kind == CurveKind::Hermite && c.closed) ? 1 : 0);
-        k.pointCount = end - k.firstPoint;
+        std::tie(k.firstPoint, k.pointCount) = chunkPoints(c, p0, p0 + k.patchCount, cs.patches);
         computeBounds(k, c);
         cs.chunks.push_back(std::move(k));
     }
@@ -147,7 +156,8 @@ void replacePatches(StrokeChunk& k, std::size_t a, std::size_t b, std::size_t co
 
 void StrokeCache::splicePoints(CurveStrokes& cs, const Curve& c, int first, int removed, int inserted) {
     const std::size_t n = c.points.size();
-    if (!cs.valid || !cs.piecewise || cs.kind != c.kind || cs.closed != c.closed || first < 0 || removed < 0 ||
+    const bool spliceable = c.kind == CurveKind::Hermite || c.kind == CurveKind::BezierSpline || c.kind == CurveKind::CatmullRom;
+    if (!spliceable || !cs.valid || !cs.piecewise || cs.kind != c.kind || cs.closed != c.closed || first < 0 || removed < 0 ||
         inserted < 0 || cs.points + static_cast<std::size_t>(inserted) != n + static_cast<std::size_t>(removed) ||
         cs.chunks.empty())
         return reset(cs, c);
@@ -213,13 +223,8 @@ void StrokeCache::splicePoints(CurveStrokes& cs, const Curve& c, int first, int 
         kept.push_back(std::move(k));
     }
     cs.chunks = std::move(kept);
-    const bool spline = c.kind == CurveKind::BezierSpline;
-    const bool wraps = c.kind == CurveKind::Hermite && c.closed;
-    for (StrokeChunk& k : cs.chunks) {
-        const int p1 = k.firstPatch + k.patchCount;
-        k.firstPoint = spline ? 3 * k.firstPatch : k.firstPatch;
-        k.pointCount = (spline ? 3 * p1 : p1) + (p1 == patches && !wraps ? 1 : 0) - k.firstPoint;
-    }
+    for (StrokeChunk& k : cs.chunks)
+        std::tie(k.firstPoint, k.pointCount) = chunkPoints(c, k.firstPatch, k.firstPatch + k.patchCount, patches);
     cs.points = n;
     cs.patches = patches;
     if (relayout) {

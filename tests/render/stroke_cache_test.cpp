@@ -3,6 +3,7 @@
 // the mathematics says it changes; chunks out of view are not flattened.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "render/stroke_cache.hpp"
@@ -108,6 +109,48 @@ TEST(StrokeCache, AMoveFlattensOnlyThePatchesItChanges) {
     cache.update(curves, view, 0.25, &edits);
     EXPECT_EQ(cache.lastStats().patchesFlattened, 2);
     expectMatchesFreshFlattening(cache, curves, view, 0.25, "after the moves");
+}
+
+// A control point of a bspline of uniform knots is in the support of p + 1 basis functions, knot spans i .. i + p,
+// which are segments i - p .. i of the domain; a catmull-rom knot is used by the segments i - 2 .. i + 1 (each
+// segment by its four knots j - 1 .. j + 2). A drag in a long one re-flattens only those, and the strokes stay
+// those of a fresh flattening.
+TEST(StrokeCache, ADragInALongBSplineOrCatmullRomFlattensOnlyItsSegments) {
+    struct Case {
+        CurveKind kind;
+        int degree;
+        bool closed;
+    };
+    const Case cases[] = {{CurveKind::BSpline, 3, false}, {CurveKind::BSpline, 2, false}, {CurveKind::BSpline, 5, false},
+                          {CurveKind::BSpline, 3, true},  {CurveKind::CatmullRom, 3, false}, {CurveKind::CatmullRom, 3, true}};
+    const ViewTransform view = ViewTransform::fit(Box2{{0, 0}, {1000, 600}}, {1000, 600});
+    for (const Case& k : cases) {
+        Rng r(13);
+        const int n = 3000;
+        Curve c;
+        c.kind = k.kind;
+        c.degree = k.degree;
+        c.closed = k.closed;
+        for (int i = 0; i < n; ++i) c.points.push_back(Point(20 + i * 960.0 / n, 300 + 150 * std::sin(i * 0.37) + r.uniform(-20, 20), 0.0));
+        std::vector<Curve> curves{c};
+        StrokeCache cache;
+        SceneEdits edits;
+        edits.all();
+        cache.update(curves, view, 0.25, &edits);
+        ASSERT_TRUE(cache.curve(0).piecewise);
+        const int segments = k.kind == CurveKind::BSpline ? (k.closed ? n : n - k.degree) : (k.closed ? n : n - 1);
+        for (int step = 0; step < 24; ++step) {
+            const int i = step < 4 ? (step % 2 ? n - 1 - step / 2 : step / 2) : r.integer(0, n - 1);  // the ends too
+            curves[0].points[static_cast<size_t>(i)].y += r.uniform(-9, 9);
+            edits.clear();
+            edits.points(0, i, i);
+            cache.update(curves, view, 0.25, &edits);
+            const int lo = k.kind == CurveKind::BSpline ? i - k.degree : i - 2, hi = k.kind == CurveKind::BSpline ? i : i + 1;
+            const int expected = k.closed ? hi - lo + 1 : std::min(hi, segments - 1) - std::max(lo, 0) + 1;
+            EXPECT_EQ(cache.lastStats().patchesFlattened, expected) << kindName(k.kind) << " point " << i;
+        }
+        expectMatchesFreshFlattening(cache, curves, view, 0.25, std::string(kindName(k.kind)) + " after the drag");
+    }
 }
 
 TEST(StrokeCache, ZoomedInOnlyChunksInViewAreFlattened) {
