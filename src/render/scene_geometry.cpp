@@ -132,12 +132,18 @@ std::vector<StrokeSegment> strokeSegments(std::span<const glm::dvec2> polyline) 
 
 namespace {
 
+// A closed bspline's control polygon closes: P(m-1) joins P0 (the periodic curve uses P_(i mod m)).
+bool closedPolygon(const Curve& c) { return c.closed && c.points.size() >= 2; }
+
 // How many primitives span sp of a batch of this part makes.
 std::size_t spanSize(PointPart part, const PointSpan& sp, std::span<const Curve> curves) {
     if (sp.last <= sp.first) return 0;
     if (part != PointPart::Polygon) return static_cast<std::size_t>(sp.last - sp.first);
-    // The polyline through points first..min(last, n - 1): one segment per step, a lone point one dot.
-    const int end = std::min(sp.last, static_cast<int>(curves[static_cast<size_t>(sp.curve)].points.size()) - 1);
+    // The polyline through points first..min(last, n - 1): one segment per step, a lone point one dot. A closed
+    // curve's polygon is closed: its last span goes on to point n, which is point 0.
+    const Curve& c = curves[static_cast<size_t>(sp.curve)];
+    const int n = static_cast<int>(c.points.size());
+    const int end = std::min(sp.last, closedPolygon(c) ? n : n - 1);
     return end > sp.first ? static_cast<std::size_t>(end - sp.first) : end == sp.first ? 1 : 0;
 }
 
@@ -186,12 +192,12 @@ std::size_t PointPieces::next(std::vector<StrokeSegment>& out, std::size_t max) 
                 const Point g = curveTangentAt(c, static_cast<size_t>(k));
                 out.push_back({glm::vec2(view_.worldToPixel(hermiteHandle(knot, -g))),
                                glm::vec2(view_.worldToPixel(hermiteHandle(knot, g))), 0});
-            } else if (sp.first == static_cast<int>(c.points.size()) - 1) {  // a lone point (strokeSegments' dot)
-                const glm::vec2 p(view_.worldToPixel(c.points[static_cast<size_t>(k)]));
+            } else if (sp.first == static_cast<int>(c.points.size()) - 1 && !closedPolygon(c)) {  // a lone point
+                const glm::vec2 p(view_.worldToPixel(c.points[static_cast<size_t>(k)]));      // (strokeSegments' dot)
                 out.push_back({p, p, 0});
             } else {  // strokeSegments' running length, carried from piece to piece
                 const glm::dvec2 a = view_.worldToPixel(c.points[static_cast<size_t>(k)]);
-                const glm::dvec2 b = view_.worldToPixel(c.points[static_cast<size_t>(k) + 1]);
+                const glm::dvec2 b = view_.worldToPixel(c.points[(static_cast<size_t>(k) + 1) % c.points.size()]);
                 out.push_back({glm::vec2(a), glm::vec2(b), static_cast<float>(s_)});
                 s_ += glm::length(b - a);
             }
@@ -289,24 +295,72 @@ double overlayClearance(const SceneStyle& style) { return style.pointRadiusPx + 
 
 }  // namespace
 
+namespace {
+
+// Point k's name where the labels layer puts it.
+TextLabel pointLabel(const Curve& c, int i, int k, const ViewTransform& view, const SceneStyle& style) {
+    TextLabel l;
+    l.text = "P" + std::to_string(k);
+    l.size = {strokeTextWidth(l.text, kOverlayTextPx), kOverlayTextPx};
+    l.anchor = view.worldToPixel(c.points[static_cast<size_t>(k)]);
+    l.origin = placeBeside(l.anchor, labelDirection(c, k, view), l.size, overlayClearance(style));
+    l.curve = i;
+    l.index = k;
+    return l;
+}
+
+}  // namespace
+
 std::vector<TextLabel> pointLabels(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style) {
     std::vector<TextLabel> out;
     const Box2 shown = view.visibleWorld();
-    const double h = kOverlayTextPx;
     for (int i = 0; i < static_cast<int>(curves.size()); ++i) {
         const Curve& c = curves[static_cast<size_t>(i)];
         if (c.hidden || curveProblem(c)) continue;
         for (int k = 0; k < static_cast<int>(c.points.size()); ++k) {
             if (!inView(shown, c.points[static_cast<size_t>(k)])) continue;
-            const glm::dvec2 q = view.worldToPixel(c.points[static_cast<size_t>(k)]);
+            if (out.size() >= kMaxOverlayTexts) return out;
+            out.push_back(pointLabel(c, i, k, view, style));
+        }
+    }
+    return out;
+}
+
+std::string weightLabelText(double weight) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "w %.4g", weight);
+    return buf;
+}
+
+std::vector<TextLabel> weightLabels(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style) {
+    std::vector<TextLabel> out;
+    const Box2 shown = view.visibleWorld();
+    const double h = kOverlayTextPx;
+    for (int i = 0; i < static_cast<int>(curves.size()); ++i) {
+        const Curve& c = curves[static_cast<size_t>(i)];
+        if (c.kind != CurveKind::BSpline || c.weights.empty() || c.hidden || curveProblem(c)) continue;
+        for (int k = 0; k < static_cast<int>(c.points.size()); ++k) {
+            const double w = c.weights[static_cast<size_t>(k)];
+            if (w == 1.0 || !inView(shown, c.points[static_cast<size_t>(k)])) continue;
             if (out.size() >= kMaxOverlayTexts) return out;
             TextLabel l;
-            l.text = "P" + std::to_string(k);
+            l.text = weightLabelText(w);
             l.size = {strokeTextWidth(l.text, h), h};
-            l.origin = placeBeside(q, labelDirection(c, k, view), l.size, overlayClearance(style));
-            l.anchor = q;
+            l.anchor = view.worldToPixel(c.points[static_cast<size_t>(k)]);
             l.curve = i;
             l.index = k;
+            const glm::dvec2 dir = labelDirection(c, k, view);
+            if (style.layers.labels) {
+                // A second line of the name's tag, away from the point: above the name when the name is above the
+                // point (y down), else below it; flush with the name's side away from the point.
+                const TextLabel name = pointLabel(c, i, k, view, style);
+                l.origin.x = dir.x < -0.3  ? name.origin.x + name.size.x - l.size.x
+                             : dir.x > 0.3 ? name.origin.x
+                                           : name.origin.x + (name.size.x - l.size.x) / 2;
+                l.origin.y = dir.y <= 0 ? name.origin.y - 2 - h : name.origin.y + name.size.y + 2;
+            } else {
+                l.origin = placeBeside(l.anchor, dir, l.size, overlayClearance(style));
+            }
             out.push_back(std::move(l));
         }
     }
@@ -678,6 +732,7 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
     };
     if (L.labels) addTexts(pointLabels(curves, view, style), pal.label, 1.2f);
     if (L.badges) addTexts(continuityBadges(curves, view, style), pal.ink, 1.2f);
+    if (L.weights) addTexts(weightLabels(curves, view, style), pal.label, 1.2f);
 
     // The editor's highlights: rings around selected points (solid) and the hovered one (faint).
     MarkerBatch rings;

@@ -79,7 +79,8 @@ struct MarkerBatch {
 // is described, not built: PointPieces makes it a bounded piece at a time, so a frame of 10^6 points holds no
 // 10^6-entry array. The pieces, end to end, are the batch the description stands for.
 enum class PointPart : int {
-    Polygon,        // strokes: each span's points as one polyline, with the point that joins it to the next
+    Polygon,        // strokes: each span's points as one polyline, with the point that joins it to the next (a
+                    // closed curve's last span goes on to point 0: its polygon is closed)
     GradientLines,  // strokes: the whole gradient line through each Hermite knot
     GradientEnds,   // markers: a diamond on each Hermite handle
     Points,         // markers: discs on the curve, hollow squares off it
@@ -187,6 +188,12 @@ glm::dvec2 labelDirection(const Curve& c, int index, const ViewTransform& view);
 // marker and of the selection ring around it (radius pointRadiusPx + 4, 2 px wide). At most kMaxOverlayTexts.
 inline constexpr size_t kMaxOverlayTexts = 4000;
 std::vector<TextLabel> pointLabels(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style);
+
+// The weights layer: "w 0.7071" (the weight to 4 significant digits) beside each shown bspline control point in view
+// whose weight is not 1, clear of its marker: where its name would go (labelDirection), or, when the labels layer
+// shows the name, as a second line of it, on the side away from the point. At most kMaxOverlayTexts.
+std::string weightLabelText(double weight);
+std::vector<TextLabel> weightLabels(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style);
 
 // A joint's continuity as a badge: its parametric class, and the geometric one when it differs: "C2", "C1",
 // "C0 G1", "C1 G2", "C1 G0" (a stationary joint); "C-1" when even the positions differ.

@@ -11,6 +11,7 @@ const LayerField kLayerFields[] = {
     {"curve", &Layers::curve},   {"points", &Layers::points}, {"polygon", &Layers::polygon},
     {"construction", &Layers::construction}, {"tangents", &Layers::tangents}, {"grid", &Layers::grid},
     {"labels", &Layers::labels}, {"comb", &Layers::comb},     {"badges", &Layers::badges},
+    {"weights", &Layers::weights},
 };
 // A layer added to Layers and not listed here would be missing from the command line and the View menu.
 static_assert(sizeof(Layers) == std::size(kLayerFields) * sizeof(bool), "every layer of Layers is in kLayerFields");

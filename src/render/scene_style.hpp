@@ -24,11 +24,12 @@ struct Layers {
     bool labels = false;        // every point's name as the editor's points table spells it (P0, P1, ...) beside it
     bool comb = false;          // the curvature comb: teeth along the normal, combScale x curvature long, and their envelope
     bool badges = false;        // each joint's continuity as measure reports it ("C1", "C0 G1", ...) beside it
+    bool weights = false;       // a bspline control point's weight ("w 0.7071") beside it, where it is not 1 (NURBS)
     bool operator==(const Layers&) const = default;
 };
 
 // Names as the command line spells them ("curve", "points", "polygon", "construction", "tangents", "grid", "labels",
-// "comb", "badges");
+// "comb", "badges", "weights");
 // sets the layer and returns true, or returns false for an unknown name.
 bool setLayerByName(Layers& layers, std::string_view name, bool on);
 

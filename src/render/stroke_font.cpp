@@ -1,4 +1,4 @@
-// Glyph outlines of the stroke font (grid numbers, point names, continuity badges), on a 0.6 x 1 cell (y down), and their layout.
+// Glyph outlines of the stroke font (grid numbers, point names, continuity badges, weights), on a 0.6 x 1 cell (y down), and their layout.
 #include "render/stroke_font.hpp"
 
 
@@ -32,6 +32,7 @@ Glyph glyphFor(char ch) {
     case 'G': return {{{0.6, 0.12}, {0.48, 0}, {0.12, 0}, {0, 0.12}, {0, 0.88}, {0.12, 1}, {0.48, 1}, {0.6, 0.88},
                        {0.6, 0.58}, {0.32, 0.58}}};
     case 'e': return {{{0.05, 0.75}, {0.55, 0.75}, {0.55, 0.6}, {0.45, 0.5}, {0.15, 0.5}, {0.05, 0.6}, {0.05, 0.9}, {0.15, 1}, {0.5, 1}}};
+    case 'w': return {{{0, 0.5}, {0.15, 1}, {0.3, 0.62}, {0.45, 1}, {0.6, 0.5}}};
     default: return {};
     }
 }

@@ -17,12 +17,12 @@ namespace splinelab {
 namespace {
 
 constexpr int kMaxImageSide = 16384;
-constexpr const char* kLayerList = "curve, points, polygon, construction, tangents, grid, labels, comb, badges, ui";
+constexpr const char* kLayerList = "curve, points, polygon, construction, tangents, grid, labels, comb, badges, weights, ui";
 
 // --show: a comma list of layer names, each of the scene's layers or "ui"; the layers not named are off.
 Parsed<ShownLayers> parseLayerList(const std::string& text) {
     ShownLayers shown;
-    shown.layers = Layers{false, false, false, false, false, false, false, false, false};
+    for (const LayerField& f : layerFields()) shown.layers.*f.member = false;
     std::size_t start = 0;
     while (true) {
         const std::size_t comma = text.find(',', start);

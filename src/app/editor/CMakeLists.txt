@@ -46,6 +46,7 @@ add_library(splinelab_editor STATIC
   shortcuts.cpp
   cursor_readout.cpp
   layout.cpp
+  curve_params.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/bundled_index.cpp
 )
@@ -62,6 +63,7 @@ add_library(splinelab_editor_window STATIC
   editor_panels.cpp
   mu_panel.cpp
   file_dialogs.cpp
+  curve_params_panel.cpp
   headless_ui.cpp
 )
 target_link_libraries(splinelab_editor_window

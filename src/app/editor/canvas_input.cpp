@@ -18,7 +18,7 @@ namespace {
 constexpr double kDoubleClickSeconds = 0.4;
 constexpr double kDoubleClickPx = 6;  // in screen coordinates (scaled by the DPI factor)
 
-Modifiers toolModifiers(const InputMods& mods) { return Modifiers{mods.shift, mods.ctrl}; }
+Modifiers toolModifiers(const InputMods& mods) { return Modifiers{mods.shift, mods.ctrl, mods.alt}; }
 
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] Canvas input

@@ -21,6 +21,7 @@
 #include "curves/joint_modes.hpp"
 #include "curves/patches.hpp"
 #include "editor/cursor_readout.hpp"
+#include "editor/curve_params_panel.hpp"
 #include "editor/file_dialogs.hpp"
 #include "editor/mu_panel.hpp"
 #include "editor/shortcuts.hpp"
@@ -241,6 +242,15 @@ void jointMenu(EditorState& s, EditorUi& ui) {
     ImGui::EndPopup();
 }
 
+// A bspline control point's weight, in its row of the points table: a curve gains weights when one is set != 1.
+void weightField(EditorState& s, int ci, int i) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    double w = weightOf(s.doc.curves[static_cast<size_t>(ci)], static_cast<size_t>(i));
+    if (ImGui::InputDouble("##w", &w, 0, 0, "%.6g", ImGuiInputTextFlags_EnterReturnsTrue)) setWeight(s, ci, i, w);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("weight (NURBS): a finite number > 0; Alt+drag the point to scale it");
+}
+
 void pointsPanel(EditorState& s, int ci) {
     if (!ImGui::CollapsingHeader("Points and gradients", ImGuiTreeNodeFlags_DefaultOpen)) return;
     const Curve& c0 = s.doc.curves[static_cast<size_t>(ci)];
@@ -248,6 +258,7 @@ void pointsPanel(EditorState& s, int ci) {
     const int n = static_cast<int>(c0.points.size());
     const std::vector<Point> tangents = hermite ? curveTangents(c0) : std::vector<Point>{};
     const int rows = hermite ? 2 * n : n;
+    if (c0.kind == CurveKind::BSpline) ImGui::TextDisabled("control points, and their weights on the right (NURBS)");
     ImGui::BeginChild("points", ImVec2(0, std::min(rows, 10) * ImGui::GetFrameHeightWithSpacing() + 4), true);
     ImGuiListClipper clipper;  // a curve of 100,000 knots draws only the visible rows
     clipper.Begin(rows);
@@ -268,11 +279,13 @@ void pointsPanel(EditorState& s, int ci) {
             if (ImGui::Selectable(label, selected, 0, ImVec2(44, 0))) s.style.selection.points = {ref};
             ImGui::SameLine();
             const bool joint = c.kind == CurveKind::BezierSpline && i % 3 == 0;
-            ImGui::SetNextItemWidth((hermite && handle) || joint ? -90 : -1);
+            const bool weighted = c.kind == CurveKind::BSpline;  // the weight column (NURBS)
+            ImGui::SetNextItemWidth((hermite && handle) || joint || weighted ? -90 : -1);
             if (ImGui::InputScalarN("##v", ImGuiDataType_Double, v, c.dim, nullptr, nullptr, "%.6g",
                                     ImGuiInputTextFlags_EnterReturnsTrue))
                 setPoint(s, ref, Point(v[0], v[1], c.dim == 3 ? v[2] : 0.0));
             if (joint) jointModeCombo(s, ci, static_cast<size_t>(i / 3));
+            if (weighted) weightField(s, ci, i);
             if (handle) {
                 ImGui::SameLine();
                 const bool explicitTangent =
@@ -381,9 +394,11 @@ void curveMenu(EditorState& s) {
         }
         ImGui::EndMenu();
     }
-    const bool hermite = selected && s.doc.curves[static_cast<size_t>(ci)].kind == CurveKind::Hermite;
-    const bool closed = hermite && s.doc.curves[static_cast<size_t>(ci)].closed;
-    if (ImGui::MenuItem(closed ? "Open the curve" : "Close the curve", nullptr, false, hermite)) setCurveClosed(s, ci, !closed);
+    const CurveKind kind = selected ? s.doc.curves[static_cast<size_t>(ci)].kind : CurveKind::Bezier;
+    const bool closable = kind == CurveKind::Hermite || kind == CurveKind::BSpline || kind == CurveKind::NaturalCubic ||
+                          kind == CurveKind::CatmullRom;
+    const bool closed = closable && s.doc.curves[static_cast<size_t>(ci)].closed;
+    if (ImGui::MenuItem(closed ? "Open the curve" : "Close the curve", nullptr, false, closable)) setCurveClosed(s, ci, !closed);
     if (ImGui::MenuItem("Insert point at mu", nullptr, false, selected)) {
         const Domain d = curveDomain(s.doc.curves[static_cast<size_t>(ci)]);
         insertAt(s, ci, d.t0 + s.style.mu * (d.t1 - d.t0));
@@ -493,6 +508,7 @@ void sidebar(EditorState& s, EditorUi& ui) {
     const int ci = s.style.selection.curve;
     if (ci >= 0 && ci < static_cast<int>(s.doc.curves.size())) {
         if (ImGui::CollapsingHeader("Kind", ImGuiTreeNodeFlags_DefaultOpen)) kindPanel(s, ui, ci);
+        curveParamsPanel(s, ci);
         if (s.style.selection.curve == ci && ci < static_cast<int>(s.doc.curves.size())) pointsPanel(s, ci);
     }
     muPanel(s);

@@ -50,7 +50,9 @@ Curve& curveAt(EditorState& s, int i) { return s.doc.curves[static_cast<size_t>(
 
 // True when a and b draw and pick the same (a rename or a hide changes neither index nor strokes).
 bool sameGeometry(const Curve& a, const Curve& b) {
-    return a.kind == b.kind && a.dim == b.dim && a.closed == b.closed && a.points == b.points && a.tangents == b.tangents;
+    return a.kind == b.kind && a.dim == b.dim && a.closed == b.closed && a.points == b.points && a.tangents == b.tangents &&
+           a.degree == b.degree && a.knots == b.knots && a.weights == b.weights && a.alpha == b.alpha &&
+           a.endTangents == b.endTangents;
 }
 
 void notePointsOf(EditorState& s, const PointRef& r) { noteEdit(s, {SceneEdit::Kind::Points, r.curve, r.index, r.index}); }
@@ -453,6 +455,24 @@ void stepCurveDrag(EditorState& s, CurveDrag& g, const Point& target) {
     if (ok) g.changed = true;
 }
 
+// One step of a weight drag: the weight at the press times e^(pixels dragged up / kWeightDragPixelsPerE), within
+// [kMinDraggedWeight, kMaxDraggedWeight]. Only that weight changes, so the renderer re-flattens what a move of the
+// point would (its p + 1 spans).
+void stepWeightDrag(EditorState& s, WeightDrag& g, glm::dvec2 pixel) {
+    Curve& c = curveAt(s, g.curve);
+    const double w = std::clamp(g.startWeight * std::exp((g.startPixel.y - pixel.y) / kWeightDragPixelsPerE),
+                                kMinDraggedWeight, kMaxDraggedWeight);
+    if (c.weights.empty()) c.weights.assign(c.points.size(), 1.0);
+    const size_t i = static_cast<size_t>(g.index);
+    if (c.weights[i] == w) return;
+    c.weights[i] = w;
+    g.changed = true;
+    notePointsOf(s, PointRef{g.curve, g.index, false});
+    char text[64];
+    std::snprintf(text, sizeof text, "weight of P%d: %.6g", g.index, w);
+    setStatus(s, text);
+}
+
 }  // namespace
 
 double gridSnapStep(const ViewTransform& view) { return gridSpacing(view).snapStep(); }
@@ -475,7 +495,7 @@ std::optional<JointRef> jointUnder(EditorState& s, glm::dvec2 pixel) {
 // ---------------------------------------------------------------------------------------------------------
 
 void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
-    if (s.drag || s.curveDrag) pointerUp(s);
+    if (s.drag || s.curveDrag || s.weightDrag) pointerUp(s);
     s.box.reset();
     PickOptions opt = s.pick;
     opt.preferredCurve = s.style.selection.curve;
@@ -491,6 +511,13 @@ void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
             sel = {*ref};
         }
         s.style.selection.curve = ref->curve;
+        if (mods.alt && !ref->handle && curveAt(s, ref->curve).kind == CurveKind::BSpline) {
+            const Curve& c = curveAt(s, ref->curve);
+            sel = {*ref};
+            s.weightDrag = WeightDrag{ref->curve, ref->index, pixel, c, weightOf(c, static_cast<size_t>(ref->index)), false};
+            return;
+        }
+        if (mods.alt) setStatus(s, "Alt+drag sets the weight of a bspline's control point; this point's curve has none");
         if (isSelected(s, *ref)) s.drag = beginPointDrag(s, pixel, *ref, s.style.selection.points);
         return;
     }
@@ -507,6 +534,10 @@ void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
 
 void pointerMove(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
     s.cursorPixel = pixel;
+    if (s.weightDrag) {
+        stepWeightDrag(s, *s.weightDrag, pixel);
+        return;
+    }
     if (s.curveDrag) {
         CurveDrag& g = *s.curveDrag;
         const glm::dvec2 w0 = s.view.pixelToWorld(g.startPixel), w1 = s.view.pixelToWorld(pixel);
@@ -546,6 +577,14 @@ void pointerMove(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
 
 void pointerUp(EditorState& s) {
     s.box.reset();  // its selection was made as it moved
+    if (s.weightDrag) {
+        WeightDrag g = std::move(*s.weightDrag);
+        s.weightDrag.reset();
+        const Curve& now = curveAt(s, g.curve);
+        if (!g.changed || now == g.before) return;
+        s.history.record("drag a weight", {CurveEdit{g.curve, std::move(g.before), now}});
+        return;
+    }
     if (s.curveDrag) {
         CurveDrag g = std::move(*s.curveDrag);
         s.curveDrag.reset();
@@ -579,6 +618,12 @@ void cancelDrag(EditorState& s) {
         s.box.reset();
         validateSelection(s);
     }
+    if (s.weightDrag) {
+        WeightDrag g = std::move(*s.weightDrag);
+        s.weightDrag.reset();
+        curveAt(s, g.curve) = std::move(g.before);
+        notePointsOf(s, PointRef{g.curve, g.index, false});
+    }
     if (s.curveDrag) {
         CurveDrag g = std::move(*s.curveDrag);
         s.curveDrag.reset();
@@ -608,7 +653,9 @@ void cancelDrag(EditorState& s) {
     for (int ci : whole) noteCurve(s, ci);
 }
 
-bool gestureInProgress(const EditorState& s) { return s.drag.has_value() || s.box.has_value() || s.curveDrag.has_value(); }
+bool gestureInProgress(const EditorState& s) {
+    return s.drag.has_value() || s.box.has_value() || s.curveDrag.has_value() || s.weightDrag.has_value();
+}
 
 std::optional<std::pair<glm::dvec2, glm::dvec2>> selectionBox(const EditorState& s) {
     if (!s.box || !boxIsBigEnough(*s.box)) return std::nullopt;
@@ -616,7 +663,7 @@ std::optional<std::pair<glm::dvec2, glm::dvec2>> selectionBox(const EditorState&
 }
 
 void selectAll(EditorState& s) {
-    if (s.drag || s.curveDrag) cancelDrag(s);
+    if (s.drag || s.curveDrag || s.weightDrag) cancelDrag(s);
     auto& sel = s.style.selection.points;
     sel.clear();
     for (size_t ci = 0; ci < s.doc.curves.size(); ++ci) {
@@ -629,7 +676,7 @@ void selectAll(EditorState& s) {
 
 void doubleClick(EditorState& s, glm::dvec2 pixel) {
     s.box.reset();
-    if (s.drag || s.curveDrag) cancelDrag(s);
+    if (s.drag || s.curveDrag || s.weightDrag) cancelDrag(s);
     PickOptions opt = s.pick;
     opt.preferredCurve = s.style.selection.curve;
     opt.points = s.style.layers.points;
@@ -791,6 +838,32 @@ bool setSelectedJointModes(EditorState& s, JointMode mode) {
     return true;
 }
 
+double weightOf(const Curve& c, size_t index) { return index < c.weights.size() ? c.weights[index] : 1.0; }
+
+bool setWeight(EditorState& s, int curve, int index, double weight) {
+    if (!refExists(s.doc, PointRef{curve, index, false})) return false;
+    if (curveAt(s, curve).kind != CurveKind::BSpline) {
+        setStatus(s, "refused: only bspline control points have weights", true);
+        return false;
+    }
+    if (!std::isfinite(weight) || !(weight > 0)) {
+        setStatus(s, "refused: a weight must be a finite number > 0", true);
+        return false;
+    }
+    Curve c = curveAt(s, curve);
+    if (c.weights.empty()) {
+        if (weight == 1.0) return false;
+        c.weights.assign(c.points.size(), 1.0);
+    }
+    c.weights[static_cast<size_t>(index)] = weight;
+    if (std::all_of(c.weights.begin(), c.weights.end(), [](double w) { return w == 1.0; })) c.weights.clear();
+    if (auto problem = curveProblem(c)) {
+        setStatus(s, "refused: " + *problem, true);
+        return false;
+    }
+    return recordCurveChange(s, curve, std::move(c), "set a weight");
+}
+
 bool setTangentDefault(EditorState& s, int curve, int knot) {
     if (!validCurveIndex(s, curve)) return false;
     const int handles[] = {knot};
@@ -916,9 +989,15 @@ bool setCurveHidden(EditorState& s, int curve, bool hidden) {
 }
 
 bool setCurveClosed(EditorState& s, int curve, bool closed) {
-    if (!validCurveIndex(s, curve) || curveAt(s, curve).kind != CurveKind::Hermite) return false;
+    if (!validCurveIndex(s, curve)) return false;
     Curve c = curveAt(s, curve);
+    if (c.kind != CurveKind::Hermite && c.kind != CurveKind::BSpline && c.kind != CurveKind::NaturalCubic &&
+        c.kind != CurveKind::CatmullRom)
+        return false;
+    if (c.closed == closed) return false;
     c.closed = closed;
+    if (closed && c.kind == CurveKind::BSpline) c.knots.clear();  // the periodic uniform knots
+    if (closed && c.kind == CurveKind::NaturalCubic) c.endTangents = {};  // a closed curve has no ends
     if (auto problem = curveProblem(c)) {
         setStatus(s, "refused: " + *problem, true);
         return false;
@@ -964,7 +1043,7 @@ bool replaceCurve(EditorState& s, int curve, Curve replacement, const std::strin
 // ---------------------------------------------------------------------------------------------------------
 
 bool undo(EditorState& s) {
-    if (s.drag || s.curveDrag) cancelDrag(s);
+    if (s.drag || s.curveDrag || s.weightDrag) cancelDrag(s);
     const HistoryStep* step = s.history.undo(s.doc);
     if (!step) {
         setStatus(s, "nothing to undo");
@@ -977,7 +1056,7 @@ bool undo(EditorState& s) {
 }
 
 bool redo(EditorState& s) {
-    if (s.drag || s.curveDrag) cancelDrag(s);
+    if (s.drag || s.curveDrag || s.weightDrag) cancelDrag(s);
     const HistoryStep* step = s.history.redo(s.doc);
     if (!step) {
         setStatus(s, "nothing to redo");
@@ -1103,6 +1182,7 @@ void advanceAnimation(EditorState& s, double seconds) {
 void adoptDocument(EditorState& s, Document doc, std::string path) {
     s.drag.reset();
     s.curveDrag.reset();
+    s.weightDrag.reset();
     s.box.reset();
     s.doc = std::move(doc);
     noteEdit(s, {});
@@ -1113,6 +1193,7 @@ void adoptDocument(EditorState& s, Document doc, std::string path) {
     clearSelection(s);
     s.style.selection.hovered.reset();
     s.style.layers.labels = labelsShownByDefault(s.doc);
+    s.style.layers.weights = s.style.layers.labels;  // the weights beside the names, by the same rule
     s.style.combScale = defaultCombScale(s.doc.curves, effectiveView(s.doc));
     fitView(s);
 }
@@ -1195,7 +1276,7 @@ namespace {
 void stashTourStop(EditorState& s) {
     if (s.tourIndex < 0 || s.tourIndex >= static_cast<int>(s.tour.size())) return;
     TourStop& t = s.tour[static_cast<size_t>(s.tourIndex)];
-    if (s.drag || s.curveDrag) cancelDrag(s);
+    if (s.drag || s.curveDrag || s.weightDrag) cancelDrag(s);
     t.document = std::move(s.doc);
     t.history = std::move(s.history);
     t.savedId = s.savedId;
@@ -1210,7 +1291,10 @@ void startTour(EditorState& s, std::vector<TourStop> stops) {
     s.tour = std::move(stops);
     s.tourIndex = -1;
     if (s.tour.empty()) return;
-    for (TourStop& t : s.tour) t.layers.labels = t.layers.labels || labelsShownByDefault(t.document);
+    for (TourStop& t : s.tour) {
+        t.layers.labels = t.layers.labels || labelsShownByDefault(t.document);
+        t.layers.weights = t.layers.weights || labelsShownByDefault(t.document);
+    }
     goToTourStop(s, 0);
 }
 
@@ -1223,6 +1307,7 @@ bool goToTourStop(EditorState& s, int index) {
     s.tourIndex = index;
     s.drag.reset();
     s.curveDrag.reset();
+    s.weightDrag.reset();
     s.box.reset();
     s.doc = std::move(t.document);
     t.document = {};

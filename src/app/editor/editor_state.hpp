@@ -36,6 +36,7 @@ namespace splinelab {
 struct Modifiers {
     bool shift = false;  // adds to the selection
     bool ctrl = false;   // snaps to the grid while dragging
+    bool alt = false;    // on a bspline control point: the vertical drag sets its weight (WeightDrag)
 };
 
 // A drag in progress: the points it moves and where they started, so that every step moves them from
@@ -69,6 +70,21 @@ struct CurveDrag {
     std::vector<size_t> touched;  // the points a step may move (restored before each step)
     bool changed = false;
 };
+
+// Alt+drag on a bspline's control point: the vertical distance dragged scales its weight exponentially (up heavier,
+// by e every kWeightDragPixelsPerE pixels), so a weight stays positive and a drag back returns it exactly. The curve
+// gains weights (all 1) at the press; the whole drag is one undo step, Escape puts the curve back.
+struct WeightDrag {
+    int curve = -1;
+    int index = -1;
+    glm::dvec2 startPixel{0, 0};
+    Curve before;         // the curve as it was
+    double startWeight = 1;
+    bool changed = false;
+};
+inline constexpr double kWeightDragPixelsPerE = 120;
+// Weights a drag cannot pass (a weight of 1e-6 next to 1 already makes the point's pull vanish).
+inline constexpr double kMinDraggedWeight = 1e-6, kMaxDraggedWeight = 1e6;
 
 // A rubber band dragged from empty canvas: the points inside it are selected as it moves (added to those
 // selected before with Shift). Escape gives the selection back as it was before the press.
@@ -119,6 +135,7 @@ struct EditorState {
     double playSpeed = 0.25;        // mu per second
     std::optional<PointDrag> drag;
     std::optional<CurveDrag> curveDrag;  // the curve itself grabbed (an approximating kind)
+    std::optional<WeightDrag> weightDrag;  // a bspline control point's weight dragged (Alt)
     std::optional<BoxSelect> box;   // a rubber band in progress
     std::optional<glm::dvec2> cursorPixel;  // where the pointer last moved over the canvas (none: it left)
     std::vector<TourStop> tour;     // empty unless the bundled tour is open
@@ -152,7 +169,7 @@ void validateSelection(EditorState& s);         // drops references that no long
 // ---------------------------------------------------------------------------------------------------------
 
 // Left button down: picks a point (selects it, shift toggles it in the selection, and starts a drag of the
-// selection), else a curve (selects it and grabs it: a bezier, bezier-spline or bspline is dragged by the curve
+// selection; with Alt on a bspline's control point, a drag of its weight instead, WeightDrag), else a curve (selects it and grabs it: a bezier, bezier-spline or bspline is dragged by the curve
 // itself at the picked t, see CurveDrag; an interpolating kind by its knot nearest to the press), else clears the
 // point selection (the selected curve stays, so a double-click on empty canvas can append to it; Shift keeps it)
 // and starts a rubber band.
@@ -197,6 +214,11 @@ bool deleteSelection(EditorState& s);                         // points; selecte
 bool setPoint(EditorState& s, const PointRef& ref, const Point& value);  // numeric field: position or, for a
                                                                          // handle, the gradient itself
 bool setTangentDefault(EditorState& s, int curve, int knot);  // back to the central difference
+// A bspline control point's weight (the points table, WeightDrag): a finite number > 0, else refused with a
+// message. A curve without weights gains them (all 1) when one is set to anything but 1, and loses them when every
+// weight is 1 again (the same curve, non-rational).
+bool setWeight(EditorState& s, int curve, int index, double weight);
+double weightOf(const Curve& c, size_t index);  // 1 without weights
 // The handle mode of bezier-spline joints (joint indices: joint i is points[3i]), applied at once (setJointMode in
 // joint_modes.hpp): one undo step. Refused for other kinds and when nothing would change.
 bool setJointModes(EditorState& s, int curve, const std::vector<size_t>& joints, JointMode mode);
@@ -212,7 +234,9 @@ bool addCurve(EditorState& s, CurveKind kind);                // a small example
 bool removeCurve(EditorState& s, int curve);
 bool renameCurve(EditorState& s, int curve, const std::string& name);
 bool setCurveHidden(EditorState& s, int curve, bool hidden);
-bool setCurveClosed(EditorState& s, int curve, bool closed);  // hermite only
+// Hermite, bspline (periodic uniform: explicit knots are dropped), natural-cubic (its end tangents too) and
+// catmull-rom; refused with the reason when the curve cannot be closed (too few points).
+bool setCurveClosed(EditorState& s, int curve, bool closed);
 // Switches a curve's kind: keepShape uses the exact conversion (refused when none exists); otherwise the same
 // points are read as the other kind (counts adjusted minimally).
 bool changeKind(EditorState& s, int curve, CurveKind kind, bool keepShape);
@@ -274,7 +298,7 @@ std::string pointUnderCursorText(const EditorState& s);
 bool openDocument(EditorState& s, const std::string& path);
 // File > New: an empty untitled document (view [0, 16] x [0, 10]) in place of the open one, leaving the tour.
 void newDocument(EditorState& s);
-// Replaces the open document by an already loaded one (a new history). The labels layer is set by
+// Replaces the open document by an already loaded one (a new history). The labels and weights layers are set by
 // labelsShownByDefault, the comb's scale to defaultCombScale of its curves
 // in its view.
 void adoptDocument(EditorState& s, Document doc, std::string path);
@@ -290,7 +314,8 @@ bool exportTo(EditorState& s, const std::string& path, ExportFormat format);  //
 // [SECTION] The lecture tour
 // ---------------------------------------------------------------------------------------------------------
 
-// Opens the tour (stops as given; each stop's labels layer on when its show list names it or labelsShownByDefault);
+// Opens the tour (stops as given; each stop's labels and weights layers on when its show list names them or
+// labelsShownByDefault);
 // the first stop becomes the open document.
 void startTour(EditorState& s, std::vector<TourStop> stops);
 // Shows stop i (clamped); the current stop keeps its edits and history for when the user comes back.

@@ -11,6 +11,7 @@ const Shortcut kShortcuts[] = {
     {"Mouse", "Left-drag a knot, control point or gradient handle", "move it (the selection moves together)"},
     {"Mouse", "Left-drag a bezier-spline joint or handle", "a joint carries its handles; a handle follows its joint's mode (smooth: the other stays collinear, its length kept; symmetric: mirrored; an auto joint becomes smooth)"},
     {"Mouse", "Left-drag a curve away from its points", "drag the curve itself: a bezier, bezier-spline (the patch's handles) or bspline by the least change of its control points; other kinds move the nearest knot"},
+    {"Mouse", "Alt+drag a bspline control point up or down", "scale its weight (NURBS) by e for every 120 px up, 1/e down: the curve leans toward a heavier point; one drag, one undo step (the points table types it)"},
     {"Mouse", "Right-click a bezier-spline joint or handle", "choose the joint's handle mode: corner, smooth, symmetric, auto"},
     {"Mouse", "Click", "select a point, or a curve by its line"},
     {"Mouse", "Shift+click", "add a point to the selection (again: remove)"},

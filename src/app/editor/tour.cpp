@@ -6,7 +6,8 @@
 namespace splinelab {
 
 bool layersFromList(std::string_view list, Layers& layers) {
-    Layers l{false, false, false, false, false, false, false, false, false};
+    Layers l;
+    for (const LayerField& f : layerFields()) l.*f.member = false;
     size_t start = 0;
     while (start <= list.size()) {
         const size_t comma = std::min(list.find(',', start), list.size());
@@ -16,6 +17,16 @@ bool layersFromList(std::string_view list, Layers& layers) {
     layers = l;
     return true;
 }
+
+namespace {
+
+std::string layerNames() {
+    std::string names;
+    for (const LayerField& f : layerFields()) names.append(names.empty() ? "" : ", ").append(f.name);
+    return names;
+}
+
+}  // namespace
 
 TourResult parseTour(std::string_view text, const BundledLookup& lookup) {
     using nlohmann::json;
@@ -34,7 +45,7 @@ TourResult parseTour(std::string_view text, const BundledLookup& lookup) {
         stop.title = s.value("title", stop.sourceName);
         stop.text = s.value("text", "");
         if (s.contains("show") && (!s["show"].is_string() || !layersFromList(s["show"].get<std::string>(), stop.layers)))
-            return {{}, place + ".show: expected a comma list of curve, points, polygon, construction, tangents, grid, labels, comb, badges"};
+            return {{}, place + ".show: expected a comma list of " + layerNames()};
         if (s.contains("mu")) {
             if (!s["mu"].is_number() || !(s["mu"].get<double>() >= 0 && s["mu"].get<double>() <= 1))
                 return {{}, place + ".mu: expected a number in [0, 1]"};
