@@ -76,10 +76,12 @@ INSTANTIATE_TEST_SUITE_P(Figures, Golden, ::testing::ValuesIn(loadFigures()), te
 
 TEST(GoldenList, EveryBundledLectureDocumentHasAFigure) {
     const std::vector<Figure> figures = loadFigures();
-    for (const auto& entry : std::filesystem::directory_iterator(test::sourcePath("assets/lecture"))) {
-        const std::string rel = "assets/lecture/" + entry.path().filename().string();
-        EXPECT_TRUE(std::any_of(figures.begin(), figures.end(), [&](const Figure& f) { return f.document == rel; }))
-            << rel << " is not in tests/render/figures.txt";
+    for (const std::string folder : {"assets/lecture/", "assets/beyond/"}) {  // the tour's stops, lecture and beyond
+        for (const auto& entry : std::filesystem::directory_iterator(test::sourcePath(folder))) {
+            const std::string rel = folder + entry.path().filename().string();
+            EXPECT_TRUE(std::any_of(figures.begin(), figures.end(), [&](const Figure& f) { return f.document == rel; }))
+                << rel << " is not in tests/render/figures.txt";
+        }
     }
 }
 

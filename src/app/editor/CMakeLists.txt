@@ -3,7 +3,8 @@
 # display. The bundled documents are embedded at build time, like the shaders.
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake)
 
-file(GLOB SPLINELAB_LECTURE_DOCS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/lecture/*.json)
+file(GLOB SPLINELAB_LECTURE_DOCS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/lecture/*.json
+     ${PROJECT_SOURCE_DIR}/assets/beyond/*.json)
 set(SPLINELAB_BUNDLED ${PROJECT_SOURCE_DIR}/assets/tour.json ${SPLINELAB_LECTURE_DOCS})
 splinelab_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp NAMESPACE splinelab::bundled
                       FILES ${SPLINELAB_BUNDLED})

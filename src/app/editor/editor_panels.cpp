@@ -123,6 +123,7 @@ void tourSection(EditorState& s) {
     if (ImGui::Button("Next >")) goToTourStop(s, s.tourIndex + 1);
     ImGui::EndDisabled();
     const TourStop& shown = s.tour[static_cast<size_t>(s.tourIndex)];
+    if (!shown.part.empty()) ImGui::TextDisabled("%s", shown.part.c_str());
     ImGui::TextWrapped("%s", shown.title.c_str());
     ImGui::Spacing();
     ImGui::TextWrapped("%s", shown.text.c_str());

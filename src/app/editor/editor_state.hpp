@@ -99,6 +99,7 @@ inline constexpr double kBoxSelectMinPx = 3;
 
 // One stop of the lecture tour: a figure, what it shows, and the user's edits of it.
 struct TourStop {
+    std::string part;   // the part of the tour it belongs to ("Beyond the lecture"); empty: the lecture's own
     std::string title;
     std::string text;
     std::string sourceName;  // e.g. "lecture/de-casteljau.json"

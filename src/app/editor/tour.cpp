@@ -43,6 +43,8 @@ TourResult parseTour(std::string_view text, const BundledLookup& lookup) {
         TourStop stop;
         stop.sourceName = s["document"].get<std::string>();
         stop.title = s.value("title", stop.sourceName);
+        if (s.contains("part") && !s["part"].is_string()) return {{}, place + ".part: expected a string"};
+        stop.part = s.value("part", "");
         stop.text = s.value("text", "");
         if (s.contains("show") && (!s["show"].is_string() || !layersFromList(s["show"].get<std::string>(), stop.layers)))
             return {{}, place + ".show: expected a comma list of " + layerNames()};

@@ -19,7 +19,8 @@ struct TourResult {
     std::string error;  // empty on success; "tour.json: stops[3].document: ..." otherwise
 };
 
-// {"splinelab-tour": 1, "stops": [{"document", "title", "text", "show": "curve,points,...", "mu": 0.25}]}.
+// {"splinelab-tour": 1, "stops": [{"document", "part", "title", "text", "show": "curve,points,...", "mu": 0.25}]}
+// ("part": the stops after the lecture's are "Beyond the lecture"; optional).
 // Every named document must load; a stop whose document fails is an error (bundled data is ours to keep right).
 TourResult parseTour(std::string_view text, const BundledLookup& lookup);
 
