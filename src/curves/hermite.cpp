@@ -15,6 +15,15 @@ Mat4 hermiteInverseMatrix() {
     return {{{1, 0, 0, 0}, {0, 1, 0, 0}, {-3, -2, 3, -1}, {2, 1, -2, 1}}};
 }
 
+std::array<double, 4> hermiteBasis(double mu) {
+    const Mat4 M = hermiteInverseMatrix();
+    const double powers[4] = {1, mu, mu * mu, mu * mu * mu};
+    std::array<double, 4> h{};
+    for (size_t k = 0; k < 4; ++k)
+        for (size_t r = 0; r < 4; ++r) h[k] += powers[r] * M[r][k];
+    return h;
+}
+
 Mat4 multiply(const Mat4& A, const Mat4& B) {
     Mat4 C{};
     for (int i = 0; i < 4; ++i)

@@ -20,6 +20,10 @@ Mat4 hermiteInverseMatrix();
 Mat4 multiply(const Mat4& A, const Mat4& B);
 
 CubicCoeffs hermitePatchCoeffs(const Point& p0, const Point& t0, const Point& p1, const Point& t1);
+// The four Hermite basis functions at mu, the weights of (P_i, P'_i, P_i+1, P'_i+1) in P(mu): the row
+// (1, mu, mu^2, mu^3) H^-1, i.e. 2mu^3 - 3mu^2 + 1, mu^3 - 2mu^2 + mu, -2mu^3 + 3mu^2, mu^3 - mu^2. The first and
+// third sum to 1 (a partition of unity of the points); the gradients' two vanish at both ends.
+std::array<double, 4> hermiteBasis(double mu);
 
 // The handle rule, the one place it is written: a knot with gradient g has its outgoing handle at knot + g / 3
 // (the inner Bezier control point of the cubic patch leaving it, since B'(0) = 3 (P1 - P0)); its incoming handle

@@ -84,6 +84,29 @@ Point polynomialEval(std::span<const Point> knots, double mu) {
     return Point(static_cast<double>(num[0] / den), static_cast<double>(num[1] / den), static_cast<double>(num[2] / den));
 }
 
+std::vector<double> lagrangeBasis(int n, double mu) {
+    std::vector<double> L(static_cast<size_t>(std::max(n, 0)) + 1, 0.0);
+    if (n <= 0) {
+        L[0] = 1;
+        return L;
+    }
+    const std::vector<double> w = equispacedWeights(n);
+    std::vector<long double> r(L.size());
+    long double den = 0.0L;
+    const long double m = mu;
+    for (int i = 0; i <= n; ++i) {
+        const long double d = m - static_cast<long double>(i) / n;
+        if (d == 0.0L || static_cast<double>(i) / n == mu) {  // at a node: the unit vector, as polynomialEval
+            L[static_cast<size_t>(i)] = 1;
+            return L;
+        }
+        r[static_cast<size_t>(i)] = w[static_cast<size_t>(i)] / d;
+        den += r[static_cast<size_t>(i)];
+    }
+    for (size_t i = 0; i < L.size(); ++i) L[i] = static_cast<double>(r[i] / den);
+    return L;
+}
+
 Point polynomialDeriv(std::span<const Point> knots, double mu) {
     const int n = static_cast<int>(knots.size()) - 1;
     if (n < 1) return Point(0.0);

@@ -33,6 +33,10 @@ std::array<Point, 3> parabolaToBezier(const ParabolaCoeffs& c, double xa, double
 // The interpolating polynomial of degree n through knots[i] at mu = i/n, in barycentric form.
 Point polynomialEval(std::span<const Point> knots, double mu);
 Point polynomialDeriv(std::span<const Point> knots, double mu);
+// The n + 1 Lagrange basis polynomials of the nodes i/n at mu, L_i(mu) = prod_(j != i) (mu - j/n) / (i/n - j/n), so
+// that the polynomial is sum L_i(mu) knots[i]: the same barycentric form as polynomialEval (in extended precision),
+// exactly the unit vector e_i at node i/n; they sum to 1. n >= 0.
+std::vector<double> lagrangeBasis(int n, double mu);
 // The same polynomial's Bezier control points (exact in exact arithmetic; conditioning worsens with degree).
 std::vector<Point> polynomialToBezier(std::span<const Point> knots);
 std::vector<Point> bezierToPolynomialKnots(std::span<const Point> ctrl);  // the curve at mu = i/n

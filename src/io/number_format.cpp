@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace splinelab {
 
@@ -21,6 +22,30 @@ void appendShortest(std::string& out, double v) {
 std::string formatShortest(double v) {
     std::string s;
     appendShortest(s, v);
+    return s;
+}
+
+std::string formatForReading(double v, double scale, int significant) {
+    if (!std::isfinite(v)) return formatShortest(v);
+    significant = std::clamp(significant, 1, 17);
+    scale = std::abs(scale);
+    if (!std::isfinite(scale) || !(scale > 0)) scale = std::abs(v);
+    char buf[64];
+    if (scale == 0) return "0";
+    const int magnitude = static_cast<int>(std::floor(std::log10(scale)));
+    if (magnitude >= 7 || magnitude < -9) {
+        if (std::abs(v) < scale * std::pow(10.0, -significant)) return "0";
+        std::snprintf(buf, sizeof buf, "%.*g", significant, v);
+        return buf;
+    }
+    const int decimals = std::max(0, significant - 1 - magnitude);
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    std::string s = buf;
+    if (s.find('.') != std::string::npos) {
+        while (s.back() == '0') s.pop_back();
+        if (s.back() == '.') s.pop_back();
+    }
+    if (s == "-0") s = "0";
     return s;
 }
 

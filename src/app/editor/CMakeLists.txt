@@ -46,6 +46,8 @@ add_library(splinelab_editor STATIC
   recovery.cpp
   shortcuts.cpp
   cursor_readout.cpp
+  mu_readout.cpp
+  kind_choice.cpp
   layout.cpp
   curve_params.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp

@@ -33,15 +33,6 @@ Point flat(const Curve& c, Point p) {
     return p;
 }
 
-// Hermite basis on [0, 1]: P(v) = h00 p0 + h10 t0 + h01 p1 + h11 t1.
-struct HermiteBasis {
-    double h00, h10, h01, h11;
-};
-HermiteBasis hermiteBasis(double v) {
-    const double v2 = v * v, v3 = v2 * v;
-    return {2 * v3 - 3 * v2 + 1, v3 - 2 * v2 + v, -2 * v3 + 3 * v2, v3 - v2};
-}
-
 // A bezier-spline's patch holding t, split there by de Casteljau: 7 points replace its 4, the same curve. As a
 // splice: the patch's two handles replaced by five points (the split's handles and the new joint between them).
 CurveSpliceResult splitChainSplice(const Curve& c, double t) {
@@ -297,14 +288,13 @@ Point bestSplitGradient(const Point& p0, const Point& t0, const Point& p1, const
     double den = 0.0;
     for (int i = 0; i < samples; ++i) {
         const double v = (i + 0.5) / samples;
-        const HermiteBasis L = hermiteBasis(v);
-        const Point restL = L.h00 * p0 + L.h10 * t0 + L.h01 * m;
-        num += L.h11 * (patch.eval(s * v) - restL);
-        den += L.h11 * L.h11;
-        const HermiteBasis R = hermiteBasis(v);
-        const Point restR = R.h00 * m + R.h01 * p1 + R.h11 * t1;
-        num += R.h10 * (patch.eval(s + (1 - s) * v) - restR);
-        den += R.h10 * R.h10;
+        const std::array<double, 4> h = hermiteBasis(v);  // h00, h10, h01, h11
+        const Point restL = h[0] * p0 + h[1] * t0 + h[2] * m;
+        num += h[3] * (patch.eval(s * v) - restL);
+        den += h[3] * h[3];
+        const Point restR = h[0] * m + h[2] * p1 + h[3] * t1;
+        num += h[1] * (patch.eval(s + (1 - s) * v) - restR);
+        den += h[1] * h[1];
     }
     return den > 0 ? num / den : patch.deriv(s);
 }

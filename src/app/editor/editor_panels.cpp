@@ -23,6 +23,7 @@
 #include "editor/cursor_readout.hpp"
 #include "editor/curve_params_panel.hpp"
 #include "editor/file_dialogs.hpp"
+#include "editor/kind_choice.hpp"
 #include "editor/mu_panel.hpp"
 #include "editor/shortcuts.hpp"
 
@@ -38,20 +39,24 @@ std::string curveTitle(const Curve& c, int i) {
     return (c.name.empty() ? "curve " + std::to_string(i) : c.name) + "  (" + std::string(kindName(c.kind)) + ")";
 }
 
-// The kind a curve switches to between interpolating and approximating: its natural counterpart.
-CurveKind switchTarget(CurveKind k) {
-    switch (k) {
-        case CurveKind::Bezier: return CurveKind::Polynomial;
-        case CurveKind::BezierSpline: return CurveKind::Hermite;
-        case CurveKind::Hermite: return CurveKind::BezierSpline;
-        case CurveKind::Polynomial:
-        case CurveKind::Quadratic:
-        case CurveKind::Parabola: return CurveKind::Bezier;
-        case CurveKind::BSpline: return CurveKind::NaturalCubic;  // the C2 cubic families
-        case CurveKind::NaturalCubic: return CurveKind::BSpline;
-        case CurveKind::CatmullRom: return CurveKind::BezierSpline;  // exact, as a hermite to its spline
+// A combo of every kind, grouped interpolating / approximating, showing `shown`; true when one was picked.
+bool kindCombo(const char* id, CurveKind shown, CurveKind& picked, float width) {
+    ImGui::SetNextItemWidth(width);
+    if (!ImGui::BeginCombo(id, kindName(shown).data())) return false;
+    bool chosen = false;
+    for (const KindGroup& g : kindGroups()) {
+        ImGui::TextDisabled("%s", std::string(g.name).c_str());
+        for (CurveKind k : g.kinds) {
+            ImGui::Indent(8);
+            if (ImGui::Selectable(kindName(k).data(), k == shown)) {
+                picked = k;
+                chosen = true;
+            }
+            ImGui::Unindent(8);
+        }
     }
-    return CurveKind::Bezier;
+    ImGui::EndCombo();
+    return chosen;
 }
 
 }  // namespace
@@ -138,7 +143,9 @@ void tourSection(EditorState& s) {
 void curvesPanel(EditorState& s, EditorUi& ui) {
     if (!ImGui::CollapsingHeader("Curves", ImGuiTreeNodeFlags_DefaultOpen)) return;
     const int n = static_cast<int>(s.doc.curves.size());
-    ImGui::BeginChild("curve list", ImVec2(0, std::min(6, std::max(n, 1)) * ImGui::GetFrameHeightWithSpacing() + 4), true);
+    const float listHeight = static_cast<float>(std::min(6, std::max(n, 1))) * ImGui::GetFrameHeightWithSpacing() -
+                             ImGui::GetStyle().ItemSpacing.y + 2 * ImGui::GetStyle().WindowPadding.y;
+    ImGui::BeginChild("curve list", ImVec2(0, listHeight), true);
     for (int i = 0; i < n; ++i) {
         ImGui::PushID(i);
         bool visible = !s.doc.curves[static_cast<size_t>(i)].hidden;
@@ -150,56 +157,79 @@ void curvesPanel(EditorState& s, EditorUi& ui) {
         ImGui::PopID();
     }
     ImGui::EndChild();
-    ImGui::SetNextItemWidth(140);
-    const char* current = kindName(kAllKinds[ui.newCurveKind]).data();
-    if (ImGui::BeginCombo("##newkind", current)) {
-        for (int k = 0; k < 6; ++k)
-            if (ImGui::Selectable(kindName(kAllKinds[k]).data(), k == ui.newCurveKind)) ui.newCurveKind = k;
-        ImGui::EndCombo();
-    }
+    // The new curve's kind, labelled as such, beside the button that adds it.
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("New curve:");
+    ImGui::SameLine();
+    const float addWidth = ImGui::CalcTextSize("Add curve").x + 2 * ImGui::GetStyle().FramePadding.x;
+    CurveKind newKind = kAllKinds[ui.newCurveKind];
+    if (kindCombo("##newkind", newKind, newKind, ImGui::GetContentRegionAvail().x - addWidth - ImGui::GetStyle().ItemSpacing.x))
+        ui.newCurveKind = static_cast<int>(std::find(std::begin(kAllKinds), std::end(kAllKinds), newKind) - std::begin(kAllKinds));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the kind of the next curve that Add curve makes");
     ImGui::SameLine();
     if (ImGui::Button("Add curve")) addCurve(s, kAllKinds[ui.newCurveKind]);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("adds a %s in an empty place of the view", kindName(kAllKinds[ui.newCurveKind]).data());
     const int sel = s.style.selection.curve;
     if (sel < 0 || sel >= n) return;
-    ImGui::SameLine();
-    if (ImGui::Button("Delete curve")) {
-        removeCurve(s, sel);
-        return;
-    }
     if (ui.renameFieldCurve != sel || (!ImGui::IsAnyItemActive() && ui.renameField != s.doc.curves[static_cast<size_t>(sel)].name)) {
         ui.renameField = s.doc.curves[static_cast<size_t>(sel)].name;
         ui.renameFieldCurve = sel;
     }
-    ImGui::SetNextItemWidth(200);
-    if (ImGui::InputText("name", &ui.renameField, ImGuiInputTextFlags_EnterReturnsTrue) || ImGui::IsItemDeactivatedAfterEdit())
+    const float deleteWidth = ImGui::CalcTextSize("Delete curve").x + 2 * ImGui::GetStyle().FramePadding.x;
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("Name:");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - deleteWidth - ImGui::GetStyle().ItemSpacing.x);
+    if (ImGui::InputText("##name", &ui.renameField, ImGuiInputTextFlags_EnterReturnsTrue) || ImGui::IsItemDeactivatedAfterEdit())
         renameCurve(s, sel, ui.renameField);
+    ImGui::SameLine();
+    if (ImGui::Button("Delete curve")) removeCurve(s, sel);
 }
 
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] Selected curve: kind, points and gradients
 // ---------------------------------------------------------------------------------------------------------
 
+// The curve's kind in a combo; picking another kind chooses what to convert to (at first the counterpart in the
+// other group), and two labelled buttons convert:
+// keeping the shape (exact, or greyed with convertKeepingShape's reason) or keeping the points (read anew).
 void kindPanel(EditorState& s, EditorUi& ui, int ci) {
     const Curve& c = s.doc.curves[static_cast<size_t>(ci)];
-    ImGui::Text("%s: %s", std::string(kindName(c.kind)).c_str(), isInterpolating(c.kind) ? "interpolating" : "approximating");
-    const CurveKind target = switchTarget(c.kind);
-    const std::string to(kindName(target));
-    ImGui::TextUnformatted(isInterpolating(c.kind) ? "Make it approximating:" : "Make it interpolating:");
-    if (ImGui::Button(("keep shape -> " + to).c_str())) changeKind(s, ci, target, true);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the exact conversion: the same curve with other points");
-    ImGui::SameLine();
-    if (ImGui::Button(("keep points -> " + to).c_str())) changeKind(s, ci, target, false);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the same points read as %s: see the difference", to.c_str());
-    ImGui::SetNextItemWidth(140);
-    if (ImGui::BeginCombo("##anykind", kindName(kAllKinds[ui.convertKind]).data())) {
-        for (int k = 0; k < 6; ++k)
-            if (ImGui::Selectable(kindName(kAllKinds[k]).data(), k == ui.convertKind)) ui.convertKind = k;
-        ImGui::EndCombo();
+    if (ui.convertFor != ci || ui.convertFrom != c.kind) {  // another curve, or converted: offer the counterpart
+        ui.convertFor = ci;
+        ui.convertFrom = c.kind;
+        ui.convertTarget = counterpartKind(c.kind);
     }
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("Kind:");
     ImGui::SameLine();
-    if (ImGui::Button("keep shape")) changeKind(s, ci, kAllKinds[ui.convertKind], true);
+    CurveKind picked = c.kind;
+    if (kindCombo("##kind", c.kind, picked, ImGui::GetContentRegionAvail().x * 0.55f) && picked != c.kind) ui.convertTarget = picked;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the curve's kind: pick another to choose what it converts to");
     ImGui::SameLine();
-    if (ImGui::Button("keep points")) changeKind(s, ci, kAllKinds[ui.convertKind], false);
+    ImGui::TextDisabled("%s", isInterpolating(c.kind) ? "interpolating" : "approximating");
+    const KindChoice choice = kindChoice(c, ui.convertTarget);
+    const std::string to(kindName(choice.target));
+    ImGui::Text("Convert to %s:", to.c_str());
+    const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2;
+    ImGui::BeginDisabled(!choice.keepShape.possible);
+    if (ImGui::Button("Keep the shape", ImVec2(half, 0))) changeKind(s, ci, choice.target, true);
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("%s", choice.keepShape.possible ? ("the same curve as a " + to + ", exactly: other points").c_str()
+                                                          : choice.keepShape.reason.c_str());
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!choice.keepPoints.possible);
+    if (ImGui::Button("Keep the points", ImVec2(half, 0))) changeKind(s, ci, choice.target, false);
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("%s", choice.keepPoints.possible ? ("the same points read as a " + to + ": the curve changes").c_str()
+                                                           : choice.keepPoints.reason.c_str());
+    if (!choice.keepShape.possible && choice.target != c.kind) {
+        ImGui::PushTextWrapPos(0);
+        ImGui::TextDisabled("No exact %s: %s", to.c_str(), choice.keepShape.reason.c_str());
+        ImGui::PopTextWrapPos();
+    }
     if (s.doc.curves[static_cast<size_t>(ci)].kind == CurveKind::Bezier && ImGui::Button("Raise degree (same shape)"))
         raiseCurveDegree(s, ci);
     if (s.doc.curves[static_cast<size_t>(ci)].kind == CurveKind::Hermite) {
@@ -512,7 +542,7 @@ void sidebar(EditorState& s, EditorUi& ui) {
         curveParamsPanel(s, ci);
         if (s.style.selection.curve == ci && ci < static_cast<int>(s.doc.curves.size())) pointsPanel(s, ci);
     }
-    muPanel(s);
+    muPanel(s, ui.mu);
     viewPanel(s);
     ImGui::End();
     sidebarEdge(ui);

@@ -9,6 +9,7 @@
 
 #include "editor/editor_state.hpp"
 #include "editor/layout.hpp"
+#include "editor/mu_panel.hpp"
 #include "editor/recovery.hpp"
 #include "editor/shortcuts.hpp"
 
@@ -38,8 +39,12 @@ struct EditorUi {
     bool quitNow = false;         // set when the window may close
     std::string pathField;        // the dialogs' text field
     int exportFormat = 0;         // csv, json, svg, obj
-    int newCurveKind = 2;         // index into kAllKinds (hermite)
-    int convertKind = 0;
+    int newCurveKind = 2;         // index into kAllKinds (hermite): the kind Add curve makes
+    // The kind panel's conversion target, chosen for curve convertFor while it is of kind convertFrom (otherwise the
+    // counterpart kind is offered afresh).
+    int convertFor = -1;
+    CurveKind convertFrom = CurveKind::Bezier;
+    CurveKind convertTarget = CurveKind::Bezier;
     std::string renameField;
     int renameFieldCurve = -1;
     bool dialogJustOpened = false;
@@ -48,6 +53,7 @@ struct EditorUi {
     std::string folderField;      // the unsaved-changes list's "save all into" folder
     std::optional<JointRef> jointMenu;  // a right-click on a bezier-spline joint: its handle-mode menu opens
     JointRef jointMenuShown;            // the joint whose menu is open
+    MuPanelUi mu;                       // the mu panel's knot drag
 };
 
 // Between ImGui::NewFrame() and ImGui::Render(), before the input is applied: lays the window out for this

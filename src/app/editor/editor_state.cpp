@@ -1010,9 +1010,10 @@ bool changeKind(EditorState& s, int curve, CurveKind kind, bool keepShape) {
     const Curve& c = curveAt(s, curve);
     const std::string from(kindName(c.kind)), to(kindName(kind));
     if (c.kind == kind) return false;
-    std::optional<Curve> r = keepShape ? convertKeepShape(c, kind) : std::optional<Curve>(reinterpretKeepPoints(c, kind));
-    if (!r) {
-        setStatus(s, "no exact conversion from " + from + " to " + to + " for this curve: try keep points", true);
+    ShapeConversion shape = keepShape ? convertKeepingShape(c, kind) : ShapeConversion{};
+    std::optional<Curve> r = keepShape ? std::move(shape.curve) : std::optional<Curve>(reinterpretKeepPoints(c, kind));
+    if (!r) {  // convertKeepingShape says why, in a line for the user
+        setStatus(s, shape.reason.empty() ? "no exact conversion from " + from + " to " + to + " for this curve" : shape.reason, true);
         return false;
     }
     if (auto problem = curveProblem(*r)) {
