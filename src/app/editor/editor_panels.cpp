@@ -227,7 +227,7 @@ void kindPanel(EditorState& s, EditorUi& ui, int ci) {
                                                            : choice.keepPoints.reason.c_str());
     if (!choice.keepShape.possible && choice.target != c.kind) {
         ImGui::PushTextWrapPos(0);
-        ImGui::TextDisabled("No exact %s: %s", to.c_str(), choice.keepShape.reason.c_str());
+        ImGui::TextDisabled("%s", choice.keepShape.reason.c_str());
         ImGui::PopTextWrapPos();
     }
     if (s.doc.curves[static_cast<size_t>(ci)].kind == CurveKind::Bezier && ImGui::Button("Raise degree (same shape)"))

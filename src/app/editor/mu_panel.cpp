@@ -181,9 +181,9 @@ void hermiteSection(const Curve& c, const MuReadout& r) {
     const std::string names[4] = {"P_" + std::to_string(j), "P'_" + std::to_string(j), "P_" + std::to_string(k),
                                   "P'_" + std::to_string(k)};
     if (beginTable("hermite values", 3, 4)) {
-        column("", 0.9f);
-        column("h(mu)", 1.2f);
-        column("geometry G", 3.0f);
+        column("", 1.4f);
+        column("h(mu)", 1.1f);
+        column("geometry G", 2.6f);
         ImGui::TableHeadersRow();
         for (size_t i = 0; i < 4; ++i) {
             ImGui::TableNextRow();
