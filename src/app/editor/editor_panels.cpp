@@ -42,7 +42,7 @@ std::string curveTitle(const Curve& c, int i) {
 // A combo of every kind, grouped interpolating / approximating, showing `shown`; true when one was picked.
 bool kindCombo(const char* id, CurveKind shown, CurveKind& picked, float width) {
     ImGui::SetNextItemWidth(width);
-    if (!ImGui::BeginCombo(id, kindName(shown).data())) return false;
+    if (!ImGui::BeginCombo(id, kindName(shown).data(), ImGuiComboFlags_HeightLargest)) return false;  // all nine, no scrolling
     bool chosen = false;
     for (const KindGroup& g : kindGroups()) {
         ImGui::TextDisabled("%s", std::string(g.name).c_str());
