@@ -199,6 +199,7 @@ void kindPanel(EditorState& s, EditorUi& ui, int ci) {
         ui.convertFor = ci;
         ui.convertFrom = c.kind;
         ui.convertTarget = counterpartKind(c.kind);
+        ui.kindChoice.reset();
     }
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("Kind:");
@@ -208,7 +209,20 @@ void kindPanel(EditorState& s, EditorUi& ui, int ci) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("the curve's kind: pick another to choose what it converts to");
     ImGui::SameLine();
     ImGui::TextDisabled("%s", isInterpolating(c.kind) ? "interpolating" : "approximating");
-    const KindChoice choice = kindChoice(c, ui.convertTarget);
+    Curve sketch;  // what tells this curve from another of the same history id, in O(1)
+    sketch.kind = c.kind;
+    sketch.closed = c.closed;
+    sketch.degree = c.degree;
+    sketch.alpha = c.alpha;
+    sketch.points = {Point(double(c.points.size()), double(c.knots.size()), double(c.weights.size()))};
+    if (!c.points.empty()) sketch.points.insert(sketch.points.end(), {c.points.front(), c.points.back()});
+    if (!ui.kindChoice || ui.kindChoice->target != ui.convertTarget || ui.kindChoiceHistory != s.history.currentId() ||
+        !(ui.kindChoiceSketch == sketch)) {
+        ui.kindChoice = kindChoice(c, ui.convertTarget);
+        ui.kindChoiceHistory = s.history.currentId();
+        ui.kindChoiceSketch = std::move(sketch);
+    }
+    const KindChoice choice = *ui.kindChoice;
     const std::string to(kindName(choice.target));
     ImGui::Text("Convert to %s:", to.c_str());
     const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "editor/editor_state.hpp"
+#include "editor/kind_choice.hpp"
 #include "editor/layout.hpp"
 #include "editor/mu_panel.hpp"
 #include "editor/recovery.hpp"
@@ -45,6 +46,11 @@ struct EditorUi {
     int convertFor = -1;
     CurveKind convertFrom = CurveKind::Bezier;
     CurveKind convertTarget = CurveKind::Bezier;
+    // What the kind panel offers for that target, made again only when the document or the target changes: a
+    // conversion of a long curve costs its length.
+    std::optional<KindChoice> kindChoice;
+    std::uint64_t kindChoiceHistory = 0;
+    Curve kindChoiceSketch;  // the curve's kind, flags and end points then (another document has the same history ids)
     std::string renameField;
     int renameFieldCurve = -1;
     bool dialogJustOpened = false;
