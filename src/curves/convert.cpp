@@ -11,6 +11,7 @@
 #include "curves/curve.hpp"
 #include "curves/hermite.hpp"
 #include "curves/interpolate.hpp"
+#include "curves/measure.hpp"
 #include "curves/natural_cubic.hpp"
 #include "curves/patches.hpp"
 
@@ -211,6 +212,28 @@ bool reproducesChain(const std::vector<BezierPiece>& pieces, const std::vector<P
     return true;
 }
 
+// A bezier-spline made from a smoother kind keeps that smoothness when it is edited: each joint's handle mode comes
+// from the chain's continuity there, as measure reports it (one home): C1 symmetric, G1 smooth, otherwise corner.
+// The chain's t is the source's (patch j on [j, j + 1] is its piece j), so these are the source's classes; a closing
+// joint (closed: the chain's last point is its first) gets its class at both ends. The ends of an open chain have one
+// handle each and stay corners.
+void setJointModesFromContinuity(Curve& chain, bool closed) {
+    const size_t k = (chain.points.size() - 1) / 3;
+    PiecedCurve pc = piecedCurve(chain);
+    pc.closed = closed;  // its closing knot is then measured, first
+    const std::vector<JointContinuity> joints = curveJointContinuity(pc);
+    if (joints.size() != (closed ? 1 : 0) + (k > 0 ? k - 1 : 0)) return;
+    auto modeOf = [](const JointContinuity& j) {
+        return j.parametric >= 1 ? JointMode::Symmetric : j.geometric >= 1 ? JointMode::Smooth : JointMode::Corner;
+    };
+    std::vector<JointMode> modes(k + 1, JointMode::Corner);
+    const size_t first = closed ? 1 : 0;
+    if (closed) modes[0] = modes[k] = modeOf(joints[0]);
+    for (size_t i = 1; i < k; ++i) modes[i] = modeOf(joints[first + i - 1]);
+    if (std::any_of(modes.begin(), modes.end(), [](JointMode m) { return m != JointMode::Corner; }))
+        chain.jointModes = std::move(modes);
+}
+
 OrWhy<Curve> toHermite(const Curve& c) {
     const CurveKind target = CurveKind::Hermite;
     if (c.kind == CurveKind::Quadratic || c.kind == CurveKind::Parabola) {
@@ -358,7 +381,9 @@ OrWhy<Curve> convert(const Curve& c, CurveKind target) {
         case CurveKind::BezierSpline: {
             auto chain = asCubicChain(c);
             if (!chain.value) return {std::nullopt, chain.why};
-            return {withPoints(c, target, std::move(*chain.value)), {}};
+            Curve r = withPoints(c, target, std::move(*chain.value));
+            setJointModesFromContinuity(r, c.closed && r.points.front() == r.points.back());
+            return {r, {}};
         }
         case CurveKind::Hermite: return toHermite(c);
         case CurveKind::BSpline: return toBSpline(c);

@@ -172,3 +172,17 @@ TEST_F(ConvertCli, BadArgumentsAndDocuments) {
 }
 
 }  // namespace
+
+// A bezier-spline from a smoother kind carries the joints' handle modes its continuity calls for, in the file: the
+// natural cubic's interior joints (C2) symmetric, its ends corners; the closed uniform catmull-rom (C1) symmetric
+// all round, its closing joint at both ends.
+TEST_F(ConvertCli, ABezierSplineFromASmoothCurveWritesItsJointModes) {
+    const RunResult r = run(doc() + " --to bezier-spline --curve 1");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find(R"("joints": ["corner", "symmetric", "symmetric", "corner"])"), std::string::npos) << r.out;
+    const Document d = converted(r);
+    EXPECT_EQ(d.curves[1].jointModes, (std::vector<JointMode>{JointMode::Corner, JointMode::Symmetric,
+                                                               JointMode::Symmetric, JointMode::Corner}));
+    const Document closed = converted(run(doc() + " --to bezier-spline --curve 4"));
+    EXPECT_EQ(closed.curves[4].jointModes, std::vector<JointMode>(5, JointMode::Symmetric));
+}
