@@ -73,6 +73,7 @@ void naturalEnd(EditorState& s, int ci, int end) {
     ImGui::PushID(end);
     const Curve& c = s.doc.curves[static_cast<size_t>(ci)];
     const std::optional<Point> tangent = c.endTangents[static_cast<size_t>(end)];
+    ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted(end == 0 ? "start" : "end  ");
     ImGui::SameLine();
     if (ImGui::RadioButton("natural", !tangent) && tangent) setEndTangent(s, ci, end, std::nullopt);
@@ -84,8 +85,8 @@ void naturalEnd(EditorState& s, int ci, int end) {
     const Curve& now = s.doc.curves[static_cast<size_t>(ci)];
     if (const std::optional<Point> t = now.endTangents[static_cast<size_t>(end)]) {
         double v[3] = {t->x, t->y, t->z};
-        ImGui::SetNextItemWidth(-1);
-        if (ImGui::InputScalarN("##tangent", ImGuiDataType_Double, v, now.dim, nullptr, nullptr, "%.6g",
+        ImGui::SetNextItemWidth(-50);
+        if (ImGui::InputScalarN("dC/dt", ImGuiDataType_Double, v, now.dim, nullptr, nullptr, "%.6g",
                                 ImGuiInputTextFlags_EnterReturnsTrue))
             setEndTangent(s, ci, end, Point(v[0], v[1], v[2]));
     }

@@ -303,7 +303,7 @@ void pointsPanel(EditorState& s, int ci) {
     const int n = static_cast<int>(c0.points.size());
     const std::vector<Point> tangents = hermite ? curveTangents(c0) : std::vector<Point>{};
     const int rows = hermite ? 2 * n : n;
-    if (c0.kind == CurveKind::BSpline) ImGui::TextDisabled("control points, and their weights on the right (NURBS)");
+    if (c0.kind == CurveKind::BSpline) ImGui::TextDisabled("x, y (z) and the weight w (NURBS)");
     ImGui::BeginChild("points", ImVec2(0, std::min(rows, 10) * ImGui::GetFrameHeightWithSpacing() + 4), true);
     ImGuiListClipper clipper;  // a curve of 100,000 knots draws only the visible rows
     clipper.Begin(rows);
