@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "curves/curve.hpp"
+#include "io/atomic_file.hpp"
 #include "io/document.hpp"
 
 namespace splinelab {
@@ -62,11 +63,21 @@ std::string exportObj(const Document& doc, const std::vector<std::vector<FlatVer
 // 3D curves are projected on x, y. The picture's longer side is 1000 px.
 std::string exportSvg(const Document& doc, const ExportSampling& sampling);
 
+// The most points an export gives one curve: a bound on memory, far above any use.
+inline constexpr int kMaxExportSamples = 10'000'000;
+// What an export of doc in format refuses of sampling before anything is written, in the command line's words
+// (its options name the choices; the editor's Export dialog offers the same): arc-length placement with svg, which
+// keeps the exact path, and a spacing that would give a curve more than kMaxExportSamples points. Empty: none.
+std::string exportSamplingProblem(const Document& doc, ExportFormat format, const ExportSampling& sampling);
+
 // The whole export as text in the given format.
 std::string exportDocument(const Document& doc, ExportFormat format, const ExportSampling& sampling);
 // The same bytes handed to write piece by piece (CSV: about 1 MiB at a time, one curve's points at most in
 // memory; the other formats: in one piece). False as soon as write returns false.
 bool streamExport(const Document& doc, ExportFormat format, const ExportSampling& sampling,
                   const std::function<bool(std::string_view)>& write);
+// The export written to path atomically (writeFileAtomicStreamed), piece by piece: what `splinelab export -o` and the
+// editor's Export write. Checks exportSamplingProblem first; on any failure path is left as it was.
+WriteResult writeExportFile(const std::string& path, const Document& doc, ExportFormat format, const ExportSampling& sampling);
 
 }  // namespace splinelab

@@ -233,6 +233,18 @@ std::string exportObj(const Document& doc, const std::vector<std::vector<FlatVer
     return out;
 }
 
+std::string exportSamplingProblem(const Document& doc, ExportFormat format, const ExportSampling& sampling) {
+    if ((sampling.spacing != 0 || sampling.arcLength) && format == ExportFormat::Svg)
+        return std::string(sampling.spacing != 0 ? "--spacing" : "--arc-length") +
+               " places points by arc length, and svg keeps the exact path: use csv, json or obj";
+    if (sampling.spacing != 0)
+        for (std::size_t i = 0; i < doc.curves.size(); ++i)
+            if (arcLengthRows(curveLength(doc.curves[i]), sampling.spacing) > kMaxExportSamples)
+                return "--spacing " + formatShortest(sampling.spacing) + " gives curve " + std::to_string(i) + " more than " +
+                       std::to_string(kMaxExportSamples) + " points; use a larger spacing";
+    return "";
+}
+
 bool streamExport(const Document& doc, ExportFormat format, const ExportSampling& sampling,
                   const std::function<bool(std::string_view)>& write) {
     if (format != ExportFormat::Csv) return write(exportDocument(doc, format, sampling));
@@ -273,6 +285,11 @@ std::string exportDocument(const Document& doc, ExportFormat format, const Expor
         case ExportFormat::Svg: break;
     }
     return {};
+}
+
+WriteResult writeExportFile(const std::string& path, const Document& doc, ExportFormat format, const ExportSampling& sampling) {
+    if (std::string problem = exportSamplingProblem(doc, format, sampling); !problem.empty()) return {false, problem};
+    return writeFileAtomicStreamed(path, [&](const ByteSink& write) { return streamExport(doc, format, sampling, write); });
 }
 
 }  // namespace splinelab

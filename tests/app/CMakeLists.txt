@@ -1,6 +1,7 @@
 # Editor tests: the logic without a window (picking, tools, selection, history, conversions, files).
 splinelab_test(editor_tests
   SOURCES history_test.cpp curve_edits_test.cpp splice_test.cpp picking_test.cpp point_index_test.cpp editor_tools_test.cpp editor_files_test.cpp tour_test.cpp shortcuts_test.cpp shaping_tools_test.cpp cursor_readout_test.cpp layout_test.cpp status_bar_test.cpp families_editor_test.cpp mu_panel_test.cpp kind_choice_test.cpp
+  file_browser_test.cpp remembered_test.cpp
   LIBS splinelab_editor)
 
 # The editor in a real window under Xvfb, driven by xdotool (skipped, exit 77, when DISPLAY is unset). The

@@ -8,19 +8,11 @@
 
 #include "commands/commands.hpp"
 #include "commands/options.hpp"
-#include "curves/arc_length.hpp"
 #include "io/atomic_file.hpp"
 #include "io/document.hpp"
 #include "io/export.hpp"
-#include "io/number_format.hpp"
 
 namespace splinelab {
-namespace {
-
-inline constexpr int kMaxSamples = 10'000'000;  // per curve; a bound on memory, far above any use
-
-}  // namespace
-
 void addExportOptions(CLI::App& cmd, ExportArgs& args) {
     cmd.add_option("DOC", args.doc, "The splinelab document (JSON) to export")->required();
     std::vector<std::pair<std::string, ExportFormat>> formats;
@@ -38,7 +30,7 @@ void addExportOptions(CLI::App& cmd, ExportArgs& args) {
                        "N >= 2 points per curve at evenly spaced parameters over its whole domain, ends included "
                        "(parabola: evenly spaced x)")
             ->type_name("N")
-            ->check(CLI::Range(2, kMaxSamples));
+            ->check(CLI::Range(2, kMaxExportSamples));
     // Not given, the tolerance stays 0 and the exporter takes its default (io/export.hpp decides it).
     CLI::Option* tolerance =
         cmd.add_option("-t,--tolerance", args.sampling.tolerance,
@@ -69,18 +61,10 @@ int runExport(const ExportArgs& args) {
     if (!loaded) return kExitBadInput;
     // Every option was checked while parsing; what is left needs the format and the document together.
     const ExportSampling& sampling = args.sampling;
-    if ((sampling.spacing != 0 || sampling.arcLength) && args.format == ExportFormat::Svg) {
-        reportError(std::string(sampling.spacing != 0 ? "--spacing" : "--arc-length") +
-                    " places points by arc length, and svg keeps the exact path: use csv, json or obj");
+    if (const std::string problem = exportSamplingProblem(*loaded, args.format, sampling); !problem.empty()) {
+        reportError(problem);
         return kExitBadInput;
     }
-    if (sampling.spacing != 0)
-        for (std::size_t i = 0; i < loaded->curves.size(); ++i)
-            if (arcLengthRows(curveLength(loaded->curves[i]), sampling.spacing) > kMaxSamples) {
-                reportError("--spacing " + formatShortest(sampling.spacing) + " gives curve " + std::to_string(i) +
-                            " more than " + std::to_string(kMaxSamples) + " points; use a larger spacing");
-                return kExitBadInput;
-            }
 
     // Streamed: a million-point export never holds all of its text (docs/editing-at-scale.md).
     if (args.output.empty()) {
@@ -93,8 +77,7 @@ int runExport(const ExportArgs& args) {
         }
         return kExitOk;
     }
-    const WriteResult w = writeFileAtomicStreamed(
-        args.output, [&](const ByteSink& write) { return streamExport(*loaded, args.format, sampling, write); });
+    const WriteResult w = writeExportFile(args.output, *loaded, args.format, sampling);
     if (!w.ok) {
         reportError(w.error);
         return kExitBadInput;

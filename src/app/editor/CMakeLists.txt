@@ -44,6 +44,9 @@ add_library(splinelab_editor STATIC
   tour.cpp
   bundled.cpp
   recovery.cpp
+  state_folder.cpp
+  remembered.cpp
+  file_browser.cpp
   shortcuts.cpp
   cursor_readout.cpp
   mu_readout.cpp

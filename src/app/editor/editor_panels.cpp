@@ -458,11 +458,7 @@ void menuBar(EditorState& s, EditorUi& ui) {
     if (ImGui::BeginMenu("File")) {
         commandItem(s, ui, "New", EditorCommand::New);
         commandItem(s, ui, "Open...", EditorCommand::Open);
-        if (ImGui::BeginMenu("Open Recent", !ui.recentFiles.empty())) {
-            for (const std::string& path : ui.recentFiles)
-                if (ImGui::MenuItem(path.c_str())) requestOpen(s, ui, path);
-            ImGui::EndMenu();
-        }
+        openRecentMenu(s, ui);
         commandItem(s, ui, "Save", EditorCommand::Save);
         commandItem(s, ui, "Save As...", EditorCommand::SaveAs);
         commandItem(s, ui, "Export...", EditorCommand::Export);
@@ -487,6 +483,7 @@ void menuBar(EditorState& s, EditorUi& ui) {
         ImGui::Separator();
         if (ImGui::MenuItem("Light theme", nullptr, s.style.theme == Theme::Light)) s.style.theme = Theme::Light;
         if (ImGui::MenuItem("Dark theme", nullptr, s.style.theme == Theme::Dark)) s.style.theme = Theme::Dark;
+        fontSizeMenu(ui);
         ImGui::Separator();
         const std::string sidebarKey(shortcutFor(EditorCommand::ToggleSidebar));
         ImGui::MenuItem("Sidebar", sidebarKey.c_str(), &ui.layout.sidebarVisible);

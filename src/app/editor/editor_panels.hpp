@@ -3,15 +3,19 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "editor/editor_state.hpp"
+#include "editor/export_options.hpp"
+#include "editor/file_browser.hpp"
 #include "editor/kind_choice.hpp"
 #include "editor/layout.hpp"
 #include "editor/mu_panel.hpp"
 #include "editor/recovery.hpp"
+#include "editor/remembered.hpp"
 #include "editor/shortcuts.hpp"
 
 namespace splinelab {
@@ -32,14 +36,16 @@ struct EditorUi {
     std::string curveReadout;
     bool helpVisible = false;     // F1 or ?
     bool aboutVisible = false;    // Help > About
-    std::vector<std::string> recentFiles;  // File > Open Recent, newest first (empty: the item is disabled)
+    Remembered remembered;        // the recent files (File > Open Recent), the browser's last folder, the font size
+    std::filesystem::path rememberedPath;  // where they are kept (rememberedFile()); empty: not written (tests)
     bool headless = false;        // render --show ui: a picture, nothing is acted on
     EditorDialog dialog = EditorDialog::None;
     PendingAction pending = PendingAction::None;
     std::string pendingPath;      // for PendingAction::OpenPath (a dropped file)
     bool quitNow = false;         // set when the window may close
-    std::string pathField;        // the dialogs' text field
-    int exportFormat = 0;         // csv, json, svg, obj
+    std::string pathField;        // where the file dialog starts: a file's path or a folder
+    FileBrowser browser;          // the Open, Save as and Export dialogs' folder, listing and name field
+    ExportOptions exportOptions;  // the Export dialog's format and sampling, as the command line's options
     int newCurveKind = 2;         // index into kAllKinds (hermite): the kind Add curve makes
     // The kind panel's conversion target, chosen for curve convertFor while it is of kind convertFrom (otherwise the
     // counterpart kind is offered afresh).

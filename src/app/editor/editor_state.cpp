@@ -1253,13 +1253,12 @@ bool saveDocumentAs(EditorState& s, const std::string& path) {
     return true;
 }
 
-bool exportTo(EditorState& s, const std::string& path, ExportFormat format) {
+bool exportTo(EditorState& s, const std::string& path, ExportFormat format, const ExportSampling& sampling) {
     if (path.empty()) {
         setStatus(s, "give a file name to export to", true);
         return false;
     }
-    const ExportSampling sampling{0, defaultExportTolerance(effectiveView(s.doc))};
-    const WriteResult w = writeFileAtomic(path, exportDocument(s.doc, format, sampling));
+    const WriteResult w = writeExportFile(path, s.doc, format, sampling);
     if (!w.ok) {
         setStatus(s, w.error.empty() ? "cannot write " + path : w.error, true);
         return false;

@@ -309,7 +309,9 @@ inline constexpr size_t kLabelsByDefaultMaxPoints = 50;
 bool labelsShownByDefault(const Document& doc);
 bool saveDocument(EditorState& s);                             // to s.path; refused when there is none
 bool saveDocumentAs(EditorState& s, const std::string& path);  // then s.path = path
-bool exportTo(EditorState& s, const std::string& path, ExportFormat format);  // as `splinelab export` writes it
+// Writes the export as `splinelab export` with the same format and sampling does (writeExportFile: one code path);
+// the default sampling is the command line's default (the tolerance from the view).
+bool exportTo(EditorState& s, const std::string& path, ExportFormat format, const ExportSampling& sampling = {});
 
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] The lecture tour

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #ifdef SPLINELAB_TEST_SEAMS
 #include <cstdio>
@@ -23,6 +24,7 @@
 #include "editor/file_dialogs.hpp"
 #include "editor/editor_state.hpp"
 #include "editor/recovery.hpp"
+#include "editor/remembered.hpp"
 #include "platform/ui_context.hpp"
 #include "platform/window.hpp"
 #include "render/renderer.hpp"
@@ -104,6 +106,9 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
     // A copy of unsaved changes that a crash left behind: offered back before anything else.
     RecoveryKeeper keeper(recoveryFolder());
     EditorUi ui;
+    ui.rememberedPath = rememberedFile();  // the recent files, the browser's folder, the font size
+    ui.remembered = readRemembered(ui.rememberedPath);
+    if (std::error_code ec; !docPath.empty() && std::filesystem::is_regular_file(docPath, ec)) rememberFile(ui, docPath);
     RecoveryOffers recovery = findRecoveries(keeper.folder(), s, docPath);  // with the tour, one per edited stop
     if (!recovery.warning.empty()) setStatus(s, recovery.warning, true);
     if (!recovery.offers.empty() && acceptRecovery) {

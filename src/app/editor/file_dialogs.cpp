@@ -5,7 +5,9 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,14 +18,52 @@ namespace {
 constexpr const char* kFormatNames[] = {"csv", "json", "svg", "obj"};
 constexpr ExportFormat kFormats[] = {ExportFormat::Csv, ExportFormat::Json, ExportFormat::Svg, ExportFormat::Obj};
 
+int formatIndex(ExportFormat f) {
+    for (int k = 0; k < 4; ++k)
+        if (kFormats[k] == f) return k;
+    return 0;
+}
+
+// The types a dialog's browser lists, and whether it names a new file.
+void startBrowser(EditorUi& ui, EditorDialog d) {
+    if (d == EditorDialog::Open) ui.browser.start(ui.pathField, false, {".json"});
+    if (d == EditorDialog::SaveAs) ui.browser.start(ui.pathField, true, {".json"});
+    if (d == EditorDialog::Export)
+        ui.browser.start(ui.pathField, true, {std::string(".") + kFormatNames[formatIndex(ui.exportOptions.format)]});
+}
+
 void openDialog(EditorUi& ui, EditorDialog d) {
     ui.dialog = d;
     ui.dialogJustOpened = true;
+    startBrowser(ui, d);
 }
 
-std::string withExtension(const std::string& path, const char* ext) {
-    if (path.empty()) return std::string("curves.") + ext;
+// Where a dialog starts when the document gives it no file: the browser's last folder, else the working folder.
+std::filesystem::path startFolder(const EditorUi& ui) {
+    std::error_code ec;
+    if (!ui.remembered.folder.empty() && std::filesystem::is_directory(ui.remembered.folder, ec)) return ui.remembered.folder;
+    return std::filesystem::current_path(ec);
+}
+
+std::string withExtension(const EditorUi& ui, const std::string& path, const char* ext) {
+    if (path.empty()) return (startFolder(ui) / (std::string("curves.") + ext)).string();
     return std::filesystem::path(path).replace_extension(ext).string();
+}
+
+void keepRemembered(EditorUi& ui) {
+    if (!ui.rememberedPath.empty()) writeRemembered(ui.rememberedPath, ui.remembered);  // best effort: a memory, not work
+}
+
+// The browser's folder once a dialog chose a file there.
+void rememberFolder(EditorUi& ui, const std::filesystem::path& file) {
+    ui.remembered.folder = file.parent_path().string();
+    keepRemembered(ui);
+}
+
+bool openAndRemember(EditorState& s, EditorUi& ui, const std::string& path) {
+    if (!openDocument(s, path)) return false;
+    rememberFile(ui, path);
+    return true;
 }
 
 // Runs what waited for the unsaved-changes question.
@@ -33,17 +73,21 @@ void runPending(EditorState& s, EditorUi& ui) {
     switch (p) {
         case PendingAction::Quit: ui.quitNow = true; break;
         case PendingAction::Open:
-            ui.pathField = s.path;
+            ui.pathField = !ui.remembered.folder.empty() || s.path.empty() ? startFolder(ui).string() : s.path;
             openDialog(ui, EditorDialog::Open);
             break;
-        case PendingAction::OpenPath: openDocument(s, ui.pendingPath); break;
+        case PendingAction::OpenPath: openAndRemember(s, ui, ui.pendingPath); break;
         case PendingAction::New: newDocument(s); break;
         case PendingAction::None: break;
     }
 }
 
-
 }  // namespace
+
+void rememberFile(EditorUi& ui, const std::string& path) {
+    noteRecentFile(ui.remembered, path);
+    keepRemembered(ui);
+}
 
 void requestQuit(EditorState& s, EditorUi& ui) {
     ui.pending = PendingAction::Quit;
@@ -59,12 +103,12 @@ void requestOpen(EditorState& s, EditorUi& ui, const std::string& path) {
 }
 
 void requestSaveAs(EditorState& s, EditorUi& ui) {
-    ui.pathField = s.path.empty() ? (std::filesystem::current_path() / "curves.json").string() : s.path;
+    ui.pathField = s.path.empty() ? (startFolder(ui) / "curves.json").string() : s.path;
     openDialog(ui, EditorDialog::SaveAs);
 }
 
 void requestExport(EditorState& s, EditorUi& ui) {
-    ui.pathField = withExtension(s.path, kFormatNames[ui.exportFormat]);
+    ui.pathField = withExtension(ui, s.path, kFormatNames[formatIndex(ui.exportOptions.format)]);
     openDialog(ui, EditorDialog::Export);
 }
 
@@ -73,7 +117,9 @@ bool requestSave(EditorState& s, EditorUi& ui) {
         requestSaveAs(s, ui);
         return false;
     }
-    return saveDocument(s);
+    if (!saveDocument(s)) return false;
+    rememberFile(ui, s.path);
+    return true;
 }
 
 void requestNew(EditorState& s, EditorUi& ui) {
@@ -82,38 +128,170 @@ void requestNew(EditorState& s, EditorUi& ui) {
     else runPending(s, ui);
 }
 
+void openRecentMenu(EditorState& s, EditorUi& ui) {
+    if (!ImGui::BeginMenu("Open Recent", !ui.remembered.recent.empty())) return;
+    std::string chosen;
+    for (const std::string& path : ui.remembered.recent) {
+        std::error_code ec;
+        const bool there = std::filesystem::is_regular_file(path, ec);  // a missing file is shown greyed
+        if (ImGui::MenuItem(path.c_str(), nullptr, false, there)) chosen = path;
+    }
+    ImGui::EndMenu();
+    if (!chosen.empty()) requestOpen(s, ui, chosen);
+}
+
+void fontSizeMenu(EditorUi& ui) {
+    if (!ImGui::BeginMenu("Font size")) return;
+    for (FontSize size : kAllFontSizes) {
+        std::string label(fontSizeName(size));
+        label[0] = static_cast<char>(label[0] - 'a' + 'A');
+        if (ImGui::MenuItem(label.c_str(), nullptr, ui.remembered.fontSize == size) && ui.remembered.fontSize != size) {
+            ui.remembered.fontSize = size;
+            keepRemembered(ui);
+        }
+    }
+    ImGui::EndMenu();
+}
 
 namespace {
 
-bool pathDialog(const char* title, EditorUi& ui, const char* action, bool withFormat) {
-    bool accepted = false;
-    if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        if (withFormat) {
-            for (int k = 0; k < 4; ++k) {
-                if (k) ImGui::SameLine();
-                if (ImGui::RadioButton(kFormatNames[k], ui.exportFormat == k)) {
-                    ui.exportFormat = k;
-                    ui.pathField = std::filesystem::path(ui.pathField).replace_extension(kFormatNames[k]).string();
-                }
-            }
-        }
-        if (ui.dialogJustOpened) ImGui::SetKeyboardFocusHere();
-        ui.dialogJustOpened = false;
-        ImGui::SetNextItemWidth(460);
-        if (ImGui::InputText("##path", &ui.pathField, ImGuiInputTextFlags_EnterReturnsTrue)) accepted = true;
-        if (ImGui::Button(action)) accepted = true;
+// The Export dialog's format and sampling, laid out as the command line's options. Typing a value picks its
+// placement, so that a value can be given from the keyboard alone (Tab from the name field). True when Enter was
+// pressed in one of its fields: the dialog's action.
+bool exportChoices(EditorUi& ui) {
+    bool enter = false;
+    auto enterIn = [&] {
+        if (ImGui::IsItemDeactivated() && (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
+                                           ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter))))
+            enter = true;
+    };
+    ExportOptions& o = ui.exportOptions;
+    ImGui::TextUnformatted("Format");
+    int format = formatIndex(o.format);
+    for (int k = 0; k < 4; ++k) {
         ImGui::SameLine();
-        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-            ui.dialog = EditorDialog::None;
-            ImGui::CloseCurrentPopup();
+        if (ImGui::RadioButton(kFormatNames[k], format == k) && format != k) {
+            o.format = kFormats[k];
+            std::filesystem::path name(ui.browser.name.empty() ? "curves" : ui.browser.name);
+            ui.browser.name = name.replace_extension(kFormatNames[k]).string();
+            ui.browser.extensions = {std::string(".") + kFormatNames[k]};
+            ui.browser.refresh();
         }
-        if (accepted) {
-            ui.dialog = EditorDialog::None;
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::EndPopup();
     }
+    const bool svg = o.format == ExportFormat::Svg;
+    auto placement = [&](const char* label, ExportPlacement p, bool enabled = true) {
+        ImGui::BeginDisabled(!enabled);
+        if (ImGui::RadioButton(label, o.placement == p)) o.placement = p;
+        ImGui::EndDisabled();
+    };
+    if (svg && (o.placement == ExportPlacement::Spacing || o.placement == ExportPlacement::ArcLengthSamples))
+        o.placement = ExportPlacement::DefaultTolerance;  // svg keeps the exact path: no arc-length placement
+    placement("tolerance from the view (the command line's default)", ExportPlacement::DefaultTolerance);
+    const float field = ImGui::GetFontSize() * 8;
+    placement("--tolerance T", ExportPlacement::Tolerance);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(field);
+    if (ImGui::InputDouble("##tolerance", &o.tolerance, 0, 0, "%.6g")) o.placement = ExportPlacement::Tolerance;
+    enterIn();
+    placement("--samples N", ExportPlacement::Samples);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(field);
+    if (ImGui::InputInt("##samples", &o.samples, 0, 0) && o.placement != ExportPlacement::ArcLengthSamples)
+        o.placement = ExportPlacement::Samples;
+    enterIn();
+    ImGui::SameLine();
+    placement("--arc-length", ExportPlacement::ArcLengthSamples, !svg);
+    placement("--spacing D", ExportPlacement::Spacing, !svg);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(field);
+    ImGui::BeginDisabled(svg);
+    if (ImGui::InputDouble("##spacing", &o.spacing, 0, 0, "%.6g")) o.placement = ExportPlacement::Spacing;
+    enterIn();
+    ImGui::EndDisabled();
+    if (svg) ImGui::TextDisabled("svg keeps the exact path: points by arc length are for csv, json and obj");
+    return enter;
+}
+
+// The built-in browser inside a dialog: the folder, its subfolders and files, the name field (any path may be
+// typed there: a folder is entered, a file chosen). Returns the file chosen this frame, if any.
+std::optional<std::filesystem::path> browserBody(EditorUi& ui, bool exporting) {
+    FileBrowser& b = ui.browser;
+    std::optional<std::filesystem::path> chosen;
+    if (ImGui::Button("Up")) b.up();
+    ImGui::SameLine();
+    if (ImGui::Button("Home")) b.home();
+    ImGui::SameLine();
+    ImGui::TextUnformatted(b.folder.string().c_str());
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float line = ImGui::GetFrameHeightWithSpacing();
+    const float footer = line * (exporting ? 8.5f : 3.2f) + style.ItemSpacing.y;
+    ImGui::BeginChild("##listing", ImVec2(0, std::max(line * 3, ImGui::GetContentRegionAvail().y - footer)), true);
+    if (!b.listing.error.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.84f, 0.19f, 0.15f, 1));
+        ImGui::TextWrapped("%s", b.listing.error.c_str());
+        ImGui::PopStyleColor();
+    }
+    std::string enter;
+    for (const std::string& f : b.listing.folders)
+        if (ImGui::Selectable((f + "/").c_str())) enter = f;
+    for (const std::string& f : b.listing.files) {
+        if (ImGui::Selectable(f.c_str(), b.name == f, ImGuiSelectableFlags_AllowDoubleClick)) {
+            b.name = f;
+            if (ImGui::IsMouseDoubleClicked(0)) chosen = b.fileIn(f);
+        }
+    }
+    if (b.listing.folders.empty() && b.listing.files.empty() && b.listing.error.empty())
+        ImGui::TextDisabled("no folders and no %s files here", b.extensions.empty() ? "" : b.extensions.front().c_str());
+    ImGui::EndChild();
+    if (!enter.empty()) b.enter(enter);
+    if (ui.dialogJustOpened) ImGui::SetKeyboardFocusHere();
+    ui.dialogJustOpened = false;
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::InputTextWithHint("##name", "a file name, or any path", &b.name, ImGuiInputTextFlags_EnterReturnsTrue)) {
+        chosen = b.accept();
+        if (!chosen) ImGui::SetKeyboardFocusHere(-1);  // a folder was entered: keep typing
+    }
+    return chosen;
+}
+
+// A dialog that chooses a path with the browser (Open, Save as, Export). Returns the accepted path, closing it.
+std::optional<std::string> pathDialog(const char* title, EditorUi& ui, const char* action, bool exporting) {
+    std::optional<std::string> accepted;
+    const ImGuiIO& io = ImGui::GetIO();
+    const float em = ImGui::GetFontSize();
+    ImGui::SetNextWindowSize(ImVec2(std::min(io.DisplaySize.x * 0.92f, em * 44), std::min(io.DisplaySize.y * 0.9f, em * (exporting ? 36.0f : 30.0f))),
+                             ImGuiCond_Appearing);
+    if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoSavedSettings)) return accepted;
+    std::optional<std::filesystem::path> chosen = browserBody(ui, exporting);
+    if (exporting) {
+        if (exportChoices(ui)) chosen = ui.browser.accept();
+    }
+    if (ImGui::Button(action)) chosen = ui.browser.accept();
+    ImGui::SameLine();
+    const bool cancel = ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+    if (!ui.browser.message.empty()) {
+        ImGui::SameLine();
+        ImGui::TextUnformatted(ui.browser.message.c_str());
+    }
+    if (chosen) {
+        accepted = chosen->string();
+        ui.pathField = *accepted;
+        rememberFolder(ui, *chosen);
+    }
+    if (cancel || accepted) {
+        ui.dialog = EditorDialog::None;
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
     return accepted;
+}
+
+bool exportWithOptions(EditorState& s, EditorUi& ui, const std::string& path) {
+    if (const std::string problem = exportOptionsProblem(ui.exportOptions); !problem.empty()) {
+        setStatus(s, problem, true);
+        return false;
+    }
+    return exportTo(s, path, ui.exportOptions.format, exportSamplingOf(ui.exportOptions));
 }
 
 }  // namespace
@@ -123,11 +301,13 @@ void drawFileDialogs(EditorState& s, EditorUi& ui) {
     const char* name = names[static_cast<int>(ui.dialog)];
     if (ui.dialog != EditorDialog::None && !ImGui::IsPopupOpen(name)) ImGui::OpenPopup(name);
     const ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.4f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.45f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     switch (ui.dialog) {
         case EditorDialog::SaveAs:
             if (ui.saveStop >= 0) {  // one stop of the unsaved-changes list; then back to the list, or on
-                if (pathDialog(name, ui, "Save", false) && saveTourStopAs(s, ui.saveStop, ui.pathField)) {
+                const std::optional<std::string> path = pathDialog(name, ui, "Save", false);
+                if (path && saveTourStopAs(s, ui.saveStop, *path)) {
+                    rememberFile(ui, *path);
                     ui.saveStop = -1;
                     if (!editedTourStops(s).empty()) openDialog(ui, EditorDialog::Unsaved);
                     else runPending(s, ui);
@@ -137,14 +317,16 @@ void drawFileDialogs(EditorState& s, EditorUi& ui) {
                 }
                 break;
             }
-            if (pathDialog(name, ui, "Save", false) && saveDocumentAs(s, ui.pathField) && ui.pending != PendingAction::None)
-                runPending(s, ui);
+            if (const std::optional<std::string> path = pathDialog(name, ui, "Save", false); path && saveDocumentAs(s, *path)) {
+                rememberFile(ui, *path);
+                if (ui.pending != PendingAction::None) runPending(s, ui);
+            }
             break;
         case EditorDialog::Open:
-            if (pathDialog(name, ui, "Open", false)) openDocument(s, ui.pathField);
+            if (const std::optional<std::string> path = pathDialog(name, ui, "Open", false)) openAndRemember(s, ui, *path);
             break;
         case EditorDialog::Export:
-            if (pathDialog(name, ui, "Export", true)) exportTo(s, ui.pathField, kFormats[ui.exportFormat]);
+            if (const std::optional<std::string> path = pathDialog(name, ui, "Export", true)) exportWithOptions(s, ui, *path);
             break;
         case EditorDialog::Unsaved:
             if (ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {

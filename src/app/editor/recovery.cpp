@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "editor/state_folder.hpp"
 #include "io/bounded_json.hpp"
 
 namespace splinelab {
@@ -22,13 +23,8 @@ namespace splinelab {
 // ---------------------------------------------------------------------------------------------------------
 
 std::filesystem::path recoveryFolder() {
-    const char* state = std::getenv("XDG_STATE_HOME");
-    if (state && *state && std::filesystem::path(state).is_absolute())
-        return std::filesystem::path(state) / "splinelab" / "recovery";
-    const char* home = std::getenv("HOME");
-    if (home && *home && std::filesystem::path(home).is_absolute())
-        return std::filesystem::path(home) / ".local" / "state" / "splinelab" / "recovery";
-    return {};
+    const std::filesystem::path state = stateFolder();
+    return state.empty() ? state : state / "recovery";
 }
 
 bool isTourKey(const std::string& key) { return key.rfind(kTourKeyPrefix, 0) == 0; }
