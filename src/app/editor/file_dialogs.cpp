@@ -291,6 +291,9 @@ bool exportWithOptions(EditorState& s, EditorUi& ui, const std::string& path) {
         setStatus(s, problem, true);
         return false;
     }
+    // A name typed with a format's extension ("out.svg") picks that format, as choosing it would.
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (const std::optional<ExportFormat> f = exportFormatFromName(ext.empty() ? "" : ext.substr(1))) ui.exportOptions.format = *f;
     return exportTo(s, path, ui.exportOptions.format, exportSamplingOf(ui.exportOptions));
 }
 
