@@ -51,8 +51,14 @@ wait_for() {  # wait_for DESCRIPTION COMMAND...: up to 10 s
   done
 }
 
+dialog_is() {  # the layout report's open dialog: 0 none, 2 Open, 3 Export (EditorDialog)
+  python3 -c "import json, sys; sys.exit(0 if json.load(open(sys.argv[1]))['dialog'] == int(sys.argv[2]) else 1)" \
+    "$SPLINELAB_TEST_REPORT" "$1"
+}
+
 # 1. Open through the browser: Ctrl+O, type a folder (entered), then a file in it.
 xdotool key ctrl+o
+wait_for "Ctrl+O did not open the Open dialog" dialog_is 2
 pause
 xdotool type --delay 30 "sub/"
 xdotool key Return
@@ -73,7 +79,9 @@ print("ok: recent files", r["recent"], "folder", r["folder"])
 PY
 
 # 2. Export with --samples 37: Ctrl+E, the name field has the focus; Tab Tab reaches N (after T).
+wait_for "a dialog stayed open" dialog_is 0
 xdotool key ctrl+e
+wait_for "Ctrl+E did not open the Export dialog" dialog_is 3
 pause
 xdotool type --delay 20 "$WORK/gui-samples.csv"
 xdotool key Tab; pause 0.3; xdotool key Tab; pause 0.3
@@ -85,7 +93,9 @@ cmp "$WORK/gui-samples.csv" "$WORK/cli-samples.csv" || { echo "FAIL: the GUI's c
 echo "ok: GUI export = splinelab export --format csv --samples 37 ($(wc -l <"$WORK/cli-samples.csv") lines)"
 
 # 3. Export as json (the typed extension picks the format) with --spacing 0.75: Tab x3 reaches D.
+wait_for "a dialog stayed open" dialog_is 0
 xdotool key ctrl+e
+wait_for "Ctrl+E did not open the Export dialog" dialog_is 3
 pause
 xdotool type --delay 20 "$WORK/gui-spacing.json"
 xdotool key Tab; pause 0.3; xdotool key Tab; pause 0.3; xdotool key Tab; pause 0.3
