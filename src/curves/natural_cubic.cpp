@@ -129,15 +129,19 @@ std::array<Point, 4> naturalCubicPiece(const Curve& c, size_t i) {
     return {a, a + naturalCubicDerivativeAt(c, i) / 3.0, b - naturalCubicDerivativeAt(c, j) / 3.0, b};
 }
 
+std::array<Point, 4> naturalCubicPieceFrom(const Curve& c, std::span<const Point> D, size_t i) {
+    const size_t j = (i + 1) % c.points.size();
+    return {c.points[i], c.points[i] + D[i] / 3.0, c.points[j] - D[j] / 3.0, c.points[j]};
+}
+
 std::vector<BezierPiece> naturalCubicBezierPieces(const Curve& c) {
-    const size_t n = c.points.size(), count = naturalCubicPieceCount(c);
+    const size_t count = naturalCubicPieceCount(c);
     const std::vector<Point> D = naturalCubicDerivatives(c.points, c.endTangents, c.closed);
     std::vector<BezierPiece> out;
     out.reserve(count);
     for (size_t i = 0; i < count; ++i) {
-        const size_t j = (i + 1) % n;
-        out.push_back({{c.points[i], c.points[i] + D[i] / 3.0, c.points[j] - D[j] / 3.0, c.points[j]},
-                       static_cast<double>(i), static_cast<double>(i + 1), {}});
+        const std::array<Point, 4> q = naturalCubicPieceFrom(c, D, i);
+        out.push_back({{q.begin(), q.end()}, static_cast<double>(i), static_cast<double>(i + 1), {}});
     }
     return out;
 }

@@ -28,6 +28,8 @@ Point naturalCubicDerivativeAt(const Curve& c, size_t i);
 size_t naturalCubicPieceCount(const Curve& c);  // n - 1 open, n closed
 // Piece i on t in [i, i+1] in Bezier form: K_i, K_i + D_i / 3, K_(i+1) - D_(i+1) / 3, K_(i+1).
 std::array<Point, 4> naturalCubicPiece(const Curve& c, size_t i);
+// Piece i from the derivatives D (naturalCubicDerivatives of the curve): what naturalCubicBezierPieces holds.
+std::array<Point, 4> naturalCubicPieceFrom(const Curve& c, std::span<const Point> D, size_t i);
 // All pieces from one solve of the whole system (O(n)).
 std::vector<BezierPiece> naturalCubicBezierPieces(const Curve& c);
 

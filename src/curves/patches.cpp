@@ -32,6 +32,8 @@ namespace {
 // Patch j on [j, j + 1], its control points derived from a few points in O(degree^2): the chains, catmull-rom,
 // and the bsplines whose knots are uniform (default or closed) and that have no weights.
 bool isUnitLocal(const Curve& c) { return hasLocalPatches(c); }
+// Patch j on [j, j + 1]: these and the natural cubic.
+bool isUnit(const Curve& c) { return isUnitLocal(c) || c.kind == CurveKind::NaturalCubic; }
 
 // The pieces of the kinds that are one polynomial (or two quadratics) cut at their knots.
 std::vector<BezierPiece> globalFormPieces(const Curve& c) {
@@ -155,17 +157,18 @@ CurvePatches::CurvePatches(const Curve& c) : c_(&c) {
     }
     if (curveProblem(c)) return;
     count_ = patchCount(c);
-    pieces_ = globalFormPieces(c);
+    if (c.kind == CurveKind::NaturalCubic) derivatives_ = naturalCubicDerivatives(c.points, c.endTangents, c.closed);
+    else pieces_ = globalFormPieces(c);
 }
 
 Domain CurvePatches::interval(size_t j) const {
-    if (isUnitLocal(*c_)) return {static_cast<double>(j), static_cast<double>(j + 1)};
+    if (isUnit(*c_)) return {static_cast<double>(j), static_cast<double>(j + 1)};
     if (c_->kind == CurveKind::Bezier) return {0.0, 1.0};
     return {pieces_[j].t0, pieces_[j].t1};
 }
 
 int CurvePatches::degree(size_t j) const {
-    if (isChain(*c_) || c_->kind == CurveKind::CatmullRom) return 3;
+    if (isChain(*c_) || c_->kind == CurveKind::CatmullRom || c_->kind == CurveKind::NaturalCubic) return 3;
     if (isUnitLocal(*c_)) return c_->degree;
     if (c_->kind == CurveKind::Bezier) return static_cast<int>(c_->points.size()) - 1;
     return static_cast<int>(pieces_[j].ctrl.size()) - 1;
@@ -179,6 +182,11 @@ std::span<const Point> CurvePatches::controls(size_t j, std::vector<Point>& scra
         case CurveKind::Hermite: {
             const size_t a = j, b = (j + 1) % P.size();
             const std::array<Point, 4> Q = hermitePatchControls(P[a], curveTangentAt(*c_, a), P[b], curveTangentAt(*c_, b));
+            scratch.assign(Q.begin(), Q.end());
+            return scratch;
+        }
+        case CurveKind::NaturalCubic: {
+            const std::array<Point, 4> Q = naturalCubicPieceFrom(*c_, derivatives_, j);
             scratch.assign(Q.begin(), Q.end());
             return scratch;
         }
@@ -207,7 +215,7 @@ BezierPiece CurvePatches::patch(size_t j) const {
 }
 
 PatchAt CurvePatches::at(double t) const {
-    if (isUnitLocal(*c_)) return unitPatchAt(t, count_);
+    if (isUnit(*c_)) return unitPatchAt(t, count_);
     const double lo = interval(0).t0, hi = interval(count_ - 1).t1;
     t = t >= lo ? std::min(t, hi) : lo;
     size_t j = 0;

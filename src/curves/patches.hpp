@@ -47,7 +47,7 @@ bool hasLocalPatches(const Curve& c);
 
 // The patches of one curve. The curve must be valid (curveProblem empty) and outlive this view. O(1) to make for the
 // chains, which hold their control points (or derive them in O(1) a patch); kinds whose patches come from one global
-// form (quadratic, parabola, polynomial) compute them once here.
+// form (quadratic, parabola, polynomial; a natural cubic's derivatives) compute them once here.
 class CurvePatches {
 public:
     explicit CurvePatches(const Curve& c);
@@ -79,6 +79,7 @@ private:
     const Curve* c_;
     size_t count_ = 0;
     std::vector<BezierPiece> pieces_;  // kinds with a global form only
+    std::vector<Point> derivatives_;   // natural-cubic: the derivatives at the knots, from one solve
 };
 
 // Patches [first, last) of a curve.

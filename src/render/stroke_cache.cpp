@@ -26,7 +26,8 @@ bool finitePoint(const Curve& c, const Point& p) {
 
 // Chunks hold patches of a curve whose patches are local (hasLocalPatches); another kind is one chunk, flattened
 // whole.
-int patchCountOf(const Curve& c) { return hasLocalPatches(c) ? static_cast<int>(patchCount(c)) : 1; }
+bool chunked(const Curve& c) { return hasLocalPatches(c) || c.kind == CurveKind::NaturalCubic; }
+int patchCountOf(const Curve& c) { return chunked(c) ? static_cast<int>(patchCount(c)) : 1; }
 
 // The points whose markers (and control polygon edges) chunk [p0, p1) of `patches` draws: each point in one chunk.
 std::pair<int, int> chunkPoints(const Curve& c, int p0, int p1, int patches) {
@@ -50,14 +51,14 @@ bool boundsInView(glm::dvec2 lo, glm::dvec2 hi, const ViewTransform& view, doubl
 // ---------------------------------------------------------------------------------------------------------
 // Following edits
 
-void StrokeCache::computeBounds(StrokeChunk& k, const Curve& c) {
+void StrokeCache::computeBounds(CurveStrokes& cs, StrokeChunk& k, const Curve& c) {
     glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
     auto add = [&](const Point& p) {
         lo = glm::min(lo, glm::dvec2(p.x, p.y));
         hi = glm::max(hi, glm::dvec2(p.x, p.y));
     };
-    const CurvePatches patches(c);
-    std::vector<Point> scratch;
+    const CurvePatches& patches = patchesOf(c);
+    std::vector<Point>& scratch = controlScratch_;
     for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p)
         for (const Point& q : patches.controls(static_cast<std::size_t>(p), scratch)) add(q);
     if (c.kind == CurveKind::BSpline) {  // its markers and polygon, to the point that joins the next chunk
@@ -73,6 +74,43 @@ void StrokeCache::computeBounds(StrokeChunk& k, const Curve& c) {
         }
     k.lo = lo;
     k.hi = hi;
+    if (!k.built && c.kind == CurveKind::NaturalCubic)  // what its bounds hold, to compare later moves with
+        for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p)
+            noteDrawn(cs, patches, p);
+}
+
+const CurvePatches& StrokeCache::patchesOf(const Curve& c) {
+    if (!patches_ || patchesCurve_ != &c || patchesGeneration_ != generation_) {
+        patches_.emplace(c);
+        patchesCurve_ = &c;
+        patchesGeneration_ = generation_;
+    }
+    return *patches_;
+}
+
+void StrokeCache::noteDrawn(CurveStrokes& cs, const CurvePatches& patches, int patch) {
+    if (cs.kind != CurveKind::NaturalCubic || static_cast<std::size_t>(patch) >= cs.drawn.size()) return;
+    const std::span<const Point> q = patches.controls(static_cast<std::size_t>(patch), controlScratch_);
+    std::copy(q.begin(), q.end(), cs.drawn[static_cast<std::size_t>(patch)].begin());
+}
+
+void StrokeCache::markMovedPatches(CurveStrokes& cs, const Curve& c) {
+    const CurvePatches& patches = patchesOf(c);
+    const double limit = tolPx_ / view_.scale;  // world units: the tolerance in pixels at this view
+    std::size_t ki = 0;
+    for (int p = 0; p < cs.patches; ++p) {
+        const std::span<const Point> q = patches.controls(static_cast<std::size_t>(p), controlScratch_);
+        const std::array<Point, 4>& was = cs.drawn[static_cast<std::size_t>(p)];
+        // A Bezier's points are convex combinations of its control points: none moved farther than they did.
+        double moved = 0;
+        for (std::size_t i = 0; i < 4; ++i) moved = std::max(moved, glm::length(glm::dvec2(q[i].x - was[i].x, q[i].y - was[i].y)));
+        if (!(moved > limit)) continue;
+        while (p >= cs.chunks[ki].firstPatch + cs.chunks[ki].patchCount) ++ki;
+        StrokeChunk& k = cs.chunks[ki];
+        k.boundsStale = true;
+        if (k.built) k.stale.push_back(p);
+        if (cs.touched.empty() || cs.touched.back() != static_cast<int>(ki)) cs.touched.push_back(static_cast<int>(ki));
+    }
 }
 
 void StrokeCache::reset(CurveStrokes& cs, const Curve& c) {
@@ -83,10 +121,11 @@ void StrokeCache::reset(CurveStrokes& cs, const Curve& c) {
     cs.kind = c.kind;
     cs.closed = c.closed;
     cs.points = c.points.size();
-    cs.piecewise = cs.valid && hasLocalPatches(c);
+    cs.piecewise = cs.valid && chunked(c);
     cs.patches = cs.valid ? patchCountOf(c) : 0;
     cs.relayout = true;
     if (!cs.valid) return;
+    if (cs.piecewise && c.kind == CurveKind::NaturalCubic) cs.drawn.assign(static_cast<std::size_t>(cs.patches), {});
     if (!cs.piecewise) {
         StrokeChunk k;
         k.patchCount = cs.patches;
@@ -99,7 +138,7 @@ void StrokeCache::reset(CurveStrokes& cs, const Curve& c) {
         k.firstPatch = p0;
         k.patchCount = std::min(kPatchesPerChunk, cs.patches - p0);
         std::tie(k.firstPoint, k.pointCount) = chunkPoints(c, p0, p0 + k.patchCount, cs.patches);
-        computeBounds(k, c);
+        computeBounds(cs, k, c);
         cs.chunks.push_back(std::move(k));
     }
 }
@@ -119,6 +158,10 @@ void StrokeCache::markPoints(CurveStrokes& cs, const Curve& c, int first, int la
     if (!cs.piecewise) {
         cs.chunks[0].built = false;
         cs.touched.push_back(0);
+        return;
+    }
+    if (c.kind == CurveKind::NaturalCubic) {  // every patch moved, most by nothing that shows: see markMovedPatches
+        cs.moved = true;
         return;
     }
     std::vector<int> patches;
@@ -295,7 +338,9 @@ void StrokeCache::applyEdits(std::span<const Curve> curves, const SceneEdits& ed
         } else {
             if (cs.splice) splicePoints(cs, curves[i], cs.splice->first, cs.splice->last - cs.splice->first + 1, cs.splice->inserted);
             for (const auto& [first, last] : cs.pending) markPoints(cs, curves[i], first, last);
+            if (cs.moved && cs.piecewise && cs.kind == CurveKind::NaturalCubic) markMovedPatches(cs, curves[i]);
         }
+        cs.moved = false;
         cs.pending.clear();
         cs.splice.reset();
         cs.copy.reset();
@@ -314,7 +359,9 @@ void StrokeCache::compareWithCopies(std::span<const Curve> curves) {
         if (cs.seen && cs.copy && *cs.copy == c) continue;
         const bool sameShape = cs.seen && cs.copy && cs.copy->kind == c.kind && cs.copy->closed == c.closed &&
                                cs.copy->dim == c.dim && cs.copy->points.size() == c.points.size() &&
-                               cs.copy->tangents.size() == c.tangents.size();
+                               cs.copy->tangents.size() == c.tangents.size() && cs.copy->degree == c.degree &&
+                               cs.copy->knots == c.knots && cs.copy->weights == c.weights && cs.copy->alpha == c.alpha &&
+                               cs.copy->endTangents == c.endTangents;
         if (!sameShape) {
             reset(cs, c);
         } else {
@@ -331,6 +378,8 @@ void StrokeCache::compareWithCopies(std::span<const Curve> curves) {
                     runStart = -1;
                 }
             }
+            if (cs.moved && cs.piecewise && cs.kind == CurveKind::NaturalCubic) markMovedPatches(cs, c);
+            cs.moved = false;
         }
         cs.copy = c;
     }
@@ -363,7 +412,7 @@ void markDirty(StrokeChunk& k, std::size_t from, std::size_t to) {
 }  // namespace
 
 // Appends chunk k's segments to out (and, given patchEnd, where each patch's end up, counted from out's start).
-int StrokeCache::flattenChunkInto(const StrokeChunk& k, const Curve& c, const CurveStrokes& cs,
+int StrokeCache::flattenChunkInto(const StrokeChunk& k, const Curve& c, CurveStrokes& cs,
                                   std::vector<StrokeSegment>& out, std::vector<std::uint32_t>* patchEnd) {
     if (!cs.piecewise) {
         const PixelPolyline poly = flattenToPixels(c, view_, tolPx_);
@@ -374,17 +423,18 @@ int StrokeCache::flattenChunkInto(const StrokeChunk& k, const Curve& c, const Cu
         stats_.patchesFlattened += std::max(1, cs.patches);
         return std::max(1, cs.patches);
     }
-    const CurvePatches patches(c);
+    const CurvePatches& patches = patchesOf(c);
     PatchFlattener flattener(patches, flattening());
     for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p) {
         flattenPatch(flattener, p, out);
+        noteDrawn(cs, patches, p);
         if (patchEnd) patchEnd->push_back(static_cast<std::uint32_t>(out.size()));
     }
     return k.patchCount;
 }
 
 int StrokeCache::flattenChunk(int i, int chunk, const Curve& c, std::vector<StrokeSegment>& out) {
-    const CurveStrokes& cs = curves_[static_cast<std::size_t>(i)];
+    CurveStrokes& cs = curves_[static_cast<std::size_t>(i)];
     return flattenChunkInto(cs.chunks[static_cast<std::size_t>(chunk)], c, cs, out, nullptr);
 }
 
@@ -402,7 +452,7 @@ void StrokeCache::setKeepSegments(bool keep) {
     }
 }
 
-void StrokeCache::rebuildChunk(StrokeChunk& k, const Curve& c, const CurveStrokes& cs) {
+void StrokeCache::rebuildChunk(StrokeChunk& k, const Curve& c, CurveStrokes& cs) {
     k.segments.clear();
     k.patchEnd.clear();
     k.stale.clear();
@@ -413,12 +463,13 @@ void StrokeCache::rebuildChunk(StrokeChunk& k, const Curve& c, const CurveStroke
     markDirty(k, 0, k.segments.size());
 }
 
-void StrokeCache::refreshStale(StrokeChunk& k, const Curve& c) {
+void StrokeCache::refreshStale(StrokeChunk& k, const Curve& c, CurveStrokes& cs) {
     std::sort(k.stale.begin(), k.stale.end());
     k.stale.erase(std::unique(k.stale.begin(), k.stale.end()), k.stale.end());
-    const CurvePatches patches(c);
+    const CurvePatches& patches = patchesOf(c);
     PatchFlattener flattener(patches, flattening());
     for (int p : k.stale) {
+        noteDrawn(cs, patches, p);
         const std::size_t local = static_cast<std::size_t>(p - k.firstPatch);
         const std::size_t begin = local ? k.patchEnd[local - 1] : 0, end = k.patchEnd[local];
         scratch_.clear();
@@ -452,7 +503,7 @@ void StrokeCache::build(CurveStrokes& cs, const Curve& c, bool hidden) {
     for (std::size_t t = 0; t < count; ++t) {
         StrokeChunk& k = cs.chunks[cs.scanAll ? t : static_cast<std::size_t>(touched[t])];
         if (k.boundsStale) {
-            computeBounds(k, c);
+            computeBounds(cs, k, c);
             k.boundsStale = false;
         }
         k.inView = !hidden && cs.valid && (!cs.piecewise || boundsInView(k.lo, k.hi, view_, kCullMarginPx));
@@ -472,7 +523,7 @@ void StrokeCache::build(CurveStrokes& cs, const Curve& c, bool hidden) {
             rebuildChunk(k, c, cs);
             any = true;
         } else if (!k.stale.empty()) {
-            refreshStale(k, c);
+            refreshStale(k, c, cs);
             any = true;
         }
     }
@@ -488,6 +539,7 @@ void StrokeCache::build(CurveStrokes& cs, const Curve& c, bool hidden) {
 
 void StrokeCache::update(std::span<const Curve> curves, const ViewTransform& view, double tolPx, const SceneEdits* edits) {
     stats_ = {};
+    ++generation_;
     if (!(view == view_) || tolPx != tolPx_) {
         view_ = view;
         tolPx_ = tolPx;

@@ -58,6 +58,11 @@ struct CurveStrokes {
     bool needsReset = false;     // while edits are applied
     std::vector<std::pair<int, int>> pending;
     std::optional<SceneEdit> splice;  // a Spliced edit to apply (one per update, else the curve is reset)
+    // A natural cubic: a moved knot moves every patch a little (decaying about 0.268 a knot away), so its patches
+    // are compared with `drawn`, each patch's control points when it was last flattened (an unbuilt chunk's: when
+    // its bounds were taken), and flattened again only when one moved by more than the tolerance.
+    bool moved = false;
+    std::vector<std::array<Point, 4>> drawn;
 };
 
 struct StrokeCacheStats {
@@ -106,11 +111,15 @@ private:
     void build(CurveStrokes& cs, const Curve& c, bool hidden);
     void flattenPatch(PatchFlattener& flattener, int patch, std::vector<StrokeSegment>& out);
     PatchFlattening flattening() const { return {tolPx_, map_, clip_}; }  // in pixels, clipped to the image
-    int flattenChunkInto(const StrokeChunk& k, const Curve& c, const CurveStrokes& cs, std::vector<StrokeSegment>& out,
+    int flattenChunkInto(const StrokeChunk& k, const Curve& c, CurveStrokes& cs, std::vector<StrokeSegment>& out,
                          std::vector<std::uint32_t>* patchEnd);
-    void rebuildChunk(StrokeChunk& k, const Curve& c, const CurveStrokes& cs);
-    void refreshStale(StrokeChunk& k, const Curve& c);
-    static void computeBounds(StrokeChunk& k, const Curve& c);
+    void rebuildChunk(StrokeChunk& k, const Curve& c, CurveStrokes& cs);
+    void refreshStale(StrokeChunk& k, const Curve& c, CurveStrokes& cs);
+    void computeBounds(CurveStrokes& cs, StrokeChunk& k, const Curve& c);
+    void markMovedPatches(CurveStrokes& cs, const Curve& c);  // a natural cubic's (see CurveStrokes::drawn)
+    // The curve's patches, made once per update (a natural cubic's solve is O(n)); c must not change meanwhile.
+    const CurvePatches& patchesOf(const Curve& c);
+    void noteDrawn(CurveStrokes& cs, const CurvePatches& patches, int patch);
 
     std::vector<CurveStrokes> curves_;
     ViewTransform view_;
@@ -121,6 +130,11 @@ private:
     StrokeCacheStats stats_;
     std::vector<StrokeSegment> scratch_;
     std::vector<std::uint32_t> released_;
+    std::uint64_t generation_ = 0;  // one per update: patches_ is for patchesCurve_ in this one
+    std::uint64_t patchesGeneration_ = ~std::uint64_t(0);
+    const Curve* patchesCurve_ = nullptr;
+    std::optional<CurvePatches> patches_;
+    std::vector<Point> controlScratch_;
 };
 
 // True when the world box [lo, hi] reaches the image (widened by marginPx) under view.

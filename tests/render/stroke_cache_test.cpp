@@ -6,6 +6,9 @@
 #include <cmath>
 #include <random>
 
+#include <glm/geometric.hpp>
+
+#include "curves/bezier.hpp"
 #include "render/stroke_cache.hpp"
 
 namespace splinelab {
@@ -150,6 +153,70 @@ TEST(StrokeCache, ADragInALongBSplineOrCatmullRomFlattensOnlyItsSegments) {
             EXPECT_EQ(cache.lastStats().patchesFlattened, expected) << kindName(k.kind) << " point " << i;
         }
         expectMatchesFreshFlattening(cache, curves, view, 0.25, std::string(kindName(k.kind)) + " after the drag");
+    }
+}
+
+// A natural cubic's knot moves every patch, by amounts that decay about 0.268 a knot away: a drag re-flattens the
+// patches whose control points moved by more than the tolerance since they were flattened, a handful, and every
+// patch left as it was lies within the tolerance of the exact new curve (its control points did not move farther,
+// and a Bezier is a convex combination of them), checked against the patches of a fresh solve.
+TEST(StrokeCache, ADragInALongNaturalCubicFlattensWhatMovedByMoreThanTheTolerance) {
+    const ViewTransform view = ViewTransform::fit(Box2{{0, 0}, {1000, 600}}, {1000, 600});
+    const double tol = 0.25;
+    for (bool closed : {false, true}) {
+        Rng r(14);
+        const int n = 3000;
+        Curve c;
+        c.kind = CurveKind::NaturalCubic;
+        c.closed = closed;
+        for (int i = 0; i < n; ++i) c.points.push_back(Point(20 + i * 960.0 / n, 300 + 150 * std::sin(i * 0.37) + r.uniform(-20, 20), 0.0));
+        std::vector<Curve> curves{c};
+        StrokeCache cache;
+        SceneEdits edits;
+        edits.all();
+        cache.update(curves, view, tol, &edits);
+        ASSERT_TRUE(cache.curve(0).piecewise);
+        // The strokes as each patch was flattened, to compare with the exact patches.
+        const int i = n / 2;
+        int most = 0;
+        for (int step = 1; step <= 30; ++step) {
+            curves[0].points[static_cast<size_t>(i)].y = c.points[static_cast<size_t>(i)].y + 3.0 * step;  // a drag up
+            edits.clear();
+            edits.points(0, i, i);
+            cache.update(curves, view, tol, &edits);
+            most = std::max(most, cache.lastStats().patchesFlattened);
+        }
+        // 3 px a step decays below 0.25 px within two knots either side; the drift of farther patches adds up
+        // until it passes the tolerance, and then they are flattened again: a few more.
+        EXPECT_LE(most, 16) << (closed ? "closed" : "open");
+        EXPECT_GE(most, 2);
+        const CurvePatches exact(curves[0]);
+        const AxisMap map = view.toPixels();
+        const CurveStrokes& cs = cache.curve(0);
+        for (const StrokeChunk& k : cs.chunks) {
+            ASSERT_TRUE(k.built);
+            for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p) {
+                // Each stroke vertex of patch p is within tol of the patch as flattened; that patch's control
+                // points are within tol of the exact ones: the vertex is within 2 tol of the exact curve.
+                const std::size_t local = static_cast<std::size_t>(p - k.firstPatch);
+                const std::size_t from = local ? k.patchEnd[local - 1] : 0, to = k.patchEnd[local];
+                const BezierPiece piece = exact.patch(static_cast<std::size_t>(p));
+                double polygon = 0;  // samples 1/8 px apart at most along the patch
+                for (std::size_t q = 1; q < piece.ctrl.size(); ++q)
+                    polygon += glm::length(map.apply(piece.ctrl[q]) - map.apply(piece.ctrl[q - 1]));
+                const int samples = 16 + static_cast<int>(8 * polygon);
+                for (std::size_t sIdx = from; sIdx < to; ++sIdx) {
+                    const glm::dvec2 a(k.segments[sIdx].a);
+                    double best = 1e300;
+                    for (int u = 0; u <= samples; ++u) {
+                        const Point q = map.apply(bezierEval(piece.ctrl, u / double(samples)));
+                        const glm::dvec2 pq(q.x, q.y);
+                        best = std::min(best, glm::length(pq - a));
+                    }
+                    ASSERT_LE(best, 2 * tol + 0.02) << "patch " << p;
+                }
+            }
+        }
     }
 }
 
