@@ -60,7 +60,8 @@ polynomial) live, exact to the number. Its export and render commands work\n\
 headless: CSV, JSON, SVG, OBJ and PNG.")
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6, libglfw3")
+# fonts-dejavu-core: the UI font (DejaVu Sans), loaded at run time from its path (src/platform/ui_context.hpp).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6, libglfw3, fonts-dejavu-core")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_STRIP_FILES ON)
 include(CPack)

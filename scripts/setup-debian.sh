@@ -7,6 +7,7 @@ PACKAGES="build-essential cmake ninja-build pkg-config git
   libgtest-dev libgmock-dev libbenchmark-dev
   libcairo2-dev libagg-dev librsvg2-bin hyperfine
   clang libclang-rt-14-dev valgrind
+  fonts-dejavu-core
   xvfb xdotool x11-apps imagemagick
   desktop-file-utils shared-mime-info libglib2.0-bin"
 SUDO=""

@@ -80,6 +80,8 @@ SPLINELAB_GLFW_FORWARD(int, glfwGetMouseButton, (GLFWwindow* window, int button)
 SPLINELAB_GLFW_FORWARD(GLFWglproc, glfwGetProcAddress, (const char* procname), (procname))
 SPLINELAB_GLFW_FORWARD(double, glfwGetTime, (), ())
 SPLINELAB_GLFW_FORWARD(int, glfwGetWindowAttrib, (GLFWwindow* window, int attrib), (window, attrib))
+SPLINELAB_GLFW_FORWARD(void, glfwGetWindowContentScale, (GLFWwindow* window, float* xscale, float* yscale),
+                       (window, xscale, yscale))
 SPLINELAB_GLFW_FORWARD(void, glfwGetWindowSize, (GLFWwindow* window, int* width, int* height),
                        (window, width, height))
 SPLINELAB_GLFW_FORWARD(void*, glfwGetWindowUserPointer, (GLFWwindow* window), (window))

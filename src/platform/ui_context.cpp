@@ -10,6 +10,8 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "platform/window.hpp"
@@ -80,6 +82,14 @@ void forwardDeferredReleases(GLFWwindow* w) {
 void applyTheme(UiTheme theme) {
     if (theme == UiTheme::Dark) ImGui::StyleColorsDark();
     else ImGui::StyleColorsLight();
+    // Outlined frames: the light theme's fields and unchosen radio circles are white on a white dialog otherwise.
+    ImGui::GetStyle().FrameBorderSize = 1;
+}
+
+bool fileExists(const char* path) {
+    std::FILE* f = std::fopen(path, "rb");
+    if (f) std::fclose(f);
+    return f != nullptr;
 }
 
 void createContext(UiTheme theme) {
@@ -93,7 +103,7 @@ void createContext(UiTheme theme) {
 
 }  // namespace
 
-std::unique_ptr<UiContext> UiContext::forWindow(Window& window, UiTheme theme) {
+std::unique_ptr<UiContext> UiContext::forWindow(Window& window, UiTheme theme, float fontPixels) {
     createContext(theme);
     GLFWwindow* w = window.glfwHandle();
     ImGui_ImplGlfw_InitForOpenGL(w, false);  // false: the callbacks are chained here, around the deferral
@@ -107,16 +117,21 @@ std::unique_ptr<UiContext> UiContext::forWindow(Window& window, UiTheme theme) {
     chain.cursorEnter = glfwSetCursorEnterCallback(w, onCursorEnter);
     std::unique_ptr<UiContext> ui(new UiContext);
     ui->window_ = &window;
+    ui->wantedPixels_ = fontPixels;
+    ui->applyFont();
     return ui;
 }
 
-std::unique_ptr<UiContext> UiContext::offscreen(glm::ivec2 displaySize, UiTheme theme) {
+std::unique_ptr<UiContext> UiContext::offscreen(glm::ivec2 displaySize, UiTheme theme, float fontPixels) {
     createContext(theme);
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(displaySize.x), static_cast<float>(displaySize.y));
     io.DeltaTime = 1.0f / 60.0f;
     ImGui_ImplOpenGL3_Init(kGlslVersion);
-    return std::unique_ptr<UiContext>(new UiContext);
+    std::unique_ptr<UiContext> ui(new UiContext);
+    ui->wantedPixels_ = fontPixels;
+    ui->applyFont();
+    return ui;
 }
 
 UiContext::~UiContext() {
@@ -137,7 +152,42 @@ UiContext::~UiContext() {
 
 void UiContext::setTheme(UiTheme theme) { applyTheme(theme); }
 
+void UiContext::setFontPixels(float pixels) { wantedPixels_ = pixels; }
+
+void UiContext::applyFont() {
+    if (window_) {
+        float sx = 1, sy = 1;
+        glfwGetWindowContentScale(window_->glfwHandle(), &sx, &sy);
+        if (std::isfinite(sy) && sy > 0) contentScale_ = std::clamp(sy, 0.5f, 4.0f);
+    }
+    const float pixels = std::round(wantedPixels_ * contentScale_);
+    if (pixels == appliedPixels_) return;
+    ImGuiIO& io = ImGui::GetIO();
+    io.Fonts->Clear();
+    static bool reportedMissing = false;
+    trueType_ = fileExists(kUiFontPath);
+    if (trueType_) {
+        ImFontConfig config;
+        config.OversampleH = 2;  // the atlas stays small; subpixel placement keeps the text even
+        trueType_ = io.Fonts->AddFontFromFileTTF(kUiFontPath, pixels, &config) != nullptr;
+    }
+    if (!trueType_) {
+        if (!reportedMissing)
+            std::fprintf(stderr, "splinelab: no %s (Debian: fonts-dejavu-core); the UI uses Dear ImGui's built-in font\n", kUiFontPath);
+        reportedMissing = true;
+        ImFontConfig config;
+        config.SizePixels = pixels;
+        io.Fonts->AddFontDefault(&config);
+    }
+    if (appliedPixels_ != 0) {  // the first atlas goes up with the backend's device objects, in the first frame
+        ImGui_ImplOpenGL3_DestroyFontsTexture();
+        ImGui_ImplOpenGL3_CreateFontsTexture();
+    }
+    appliedPixels_ = pixels;
+}
+
 void UiContext::beginFrame() {
+    applyFont();  // between frames, never while one is drawn
     ImGui_ImplOpenGL3_NewFrame();
     if (window_) ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();

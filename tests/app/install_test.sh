@@ -103,7 +103,7 @@ if command -v dpkg-deb >/dev/null && command -v dpkg-shlibdeps >/dev/null && com
   (cd "$BUILD" && cpack -G DEB -B "$WORK/deb" >"$WORK/cpack.log" 2>&1) || { cat "$WORK/cpack.log"; fail "cpack -G DEB"; }
   deb=$(ls "$WORK"/deb/splinelab_*.deb)
   depends=$(dpkg-deb -f "$deb" Depends)
-  for lib in libosmesa6 libglfw3 libc6 libstdc++6 libpng16-16; do
+  for lib in libosmesa6 libglfw3 fonts-dejavu-core libc6 libstdc++6 libpng16-16; do
     echo "$depends" | grep -q "$lib" || fail "the package does not depend on $lib: $depends"
   done
   [ "$(dpkg-deb -f "$deb" Section)" = graphics ] || fail "Section is not graphics"

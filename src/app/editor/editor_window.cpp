@@ -129,7 +129,7 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
     std::unique_ptr<Renderer> renderer = Renderer::create(error);
     if (!renderer) return "cannot start the renderer: " + error;
     Theme uiTheme = s.style.theme;
-    std::unique_ptr<UiContext> imgui = UiContext::forWindow(*window, uiThemeOf(uiTheme));
+    std::unique_ptr<UiContext> imgui = UiContext::forWindow(*window, uiThemeOf(uiTheme), uiFontPixels(ui.remembered.fontSize));
 #ifdef SPLINELAB_TEST_SEAMS
     const char* testDrop = std::getenv("SPLINELAB_TEST_DROP");
     if (testDrop && *testDrop) std::signal(SIGUSR1, onTestDropSignal);
@@ -167,6 +167,7 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
         if (!frame.events.empty()) busyFrames = 3;
         s.pick.radiusPx = kPickRadius * frame.scale.x;
 
+        imgui->setFontPixels(uiFontPixels(ui.remembered.fontSize));  // View > Font size: from this frame
         imgui->beginFrame();
         layoutEditorWindow(ui);
         setCanvas(s, editorCanvas(ui, frame.scale));  // the input below lands in this frame's canvas
