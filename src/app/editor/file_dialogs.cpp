@@ -224,7 +224,7 @@ std::optional<std::filesystem::path> browserBody(EditorUi& ui, bool exporting) {
     ImGui::TextUnformatted(b.folder.string().c_str());
     const ImGuiStyle& style = ImGui::GetStyle();
     const float line = ImGui::GetFrameHeightWithSpacing();
-    const float footer = line * (exporting ? 8.5f : 3.2f) + style.ItemSpacing.y;
+    const float footer = line * (exporting ? 7.3f : 2.2f) + style.ItemSpacing.y;  // the name field, the choices, the buttons
     ImGui::BeginChild("##listing", ImVec2(0, std::max(line * 3, ImGui::GetContentRegionAvail().y - footer)), true);
     if (!b.listing.error.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.84f, 0.19f, 0.15f, 1));
