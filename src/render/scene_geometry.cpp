@@ -1,6 +1,6 @@
 // Builds a scene's strokes and markers in pixel space: grid, control polygons, de Casteljau's and de Boor's
-// constructions, the curvature comb, curves, Hermite handles, points, their names, the joints' continuity and
-// the editor's highlights.
+// constructions, the curvature comb, measure's bounds, extrema and inflections, curves, Hermite handles, points,
+// their names, the joints' continuity and the editor's highlights.
 //
 // [SECTION] Palette
 // [SECTION] Curves in pixel space
@@ -60,6 +60,7 @@ Palette makePalette(Theme theme) {
         p.handle = hex(0x505050);
         p.ink = hex(0x000000);
         p.pointOfMu = hex(0xD55E00);  // vermillion
+        p.extremum = hex(0xF0E442);   // yellow: the Okabe-Ito colour no curve uses on a light ground
         // Okabe-Ito: blue, vermillion, bluish green, reddish purple, orange, sky blue.
         p.curves = {hex(0x0072B2), hex(0xD55E00), hex(0x009E73), hex(0xCC79A7), hex(0xE69F00), hex(0x56B4E9)};
     } else {
@@ -72,6 +73,7 @@ Palette makePalette(Theme theme) {
         p.handle = hex(0xC8C8C8);
         p.ink = hex(0xFFFFFF);
         p.pointOfMu = hex(0xF0E442);  // yellow
+        p.extremum = hex(0xF0E442);   // yellow, outlined in white: a diamond, not mu's disc
         // Okabe-Ito, light ones first on a dark ground: sky blue, orange, bluish green, reddish purple, yellow, vermillion.
         p.curves = {hex(0x56B4E9), hex(0xE69F00), hex(0x009E73), hex(0xCC79A7), hex(0xF0E442), hex(0xD55E00)};
     }
@@ -463,6 +465,33 @@ std::vector<CombTooth> curvatureComb(const Curve& c, const ViewTransform& view, 
     return out;
 }
 
+MeasureMarks measureMarks(const Curve& c) {
+    // The last few curves marked, by value: comparing a curve is far cheaper than measuring it.
+    struct Memo {
+        Curve curve;
+        MeasureMarks marks;
+    };
+    static thread_local std::vector<Memo> memo;
+    for (const Memo& m : memo)
+        if (m.curve == c) return m.marks;
+    MeasureMarks out;
+    if (!curveProblem(c)) {
+        const PiecedCurve pc = piecedCurve(c);
+        const Bounds3 b = curveBounds(pc);
+        out.valid = true;
+        out.bounds = {{b.min.x, b.min.y}, {b.max.x, b.max.y}};
+        for (const Extremum& e : curveExtrema(pc))
+            if (e.axis < 2) out.extrema.push_back(e.point);
+        for (const Inflection& f : curveInflections(pc)) out.inflections.push_back({f.point, curveDeriv(c, f.t)});
+    }
+    constexpr size_t kMemoCurves = 8;
+    if (memo.size() >= kMemoCurves) memo.erase(memo.begin());
+    memo.push_back({c, out});
+    return out;
+}
+
+bool measureMarked(const SceneStyle& style, int curve) { return style.selection.curve < 0 || style.selection.curve == curve; }
+
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] Picking helpers
 // ---------------------------------------------------------------------------------------------------------
@@ -662,6 +691,20 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         }
     }
 
+    const bool anyMarks = L.bounds || L.extrema || L.inflections;
+    std::vector<MeasureMarks> marks(anyMarks ? static_cast<size_t>(count) : 0);
+    if (anyMarks)
+        for (int i = 0; i < count; ++i)
+            if (visible(i) && measureMarked(style, i)) marks[static_cast<size_t>(i)] = measureMarks(curves[i]);
+    if (L.bounds)
+        for (int i = 0; i < count; ++i) {
+            const MeasureMarks& m = marks[static_cast<size_t>(i)];
+            if (!m.valid) continue;
+            const glm::dvec2 a = view.worldToPixel(m.bounds.min), b = view.worldToPixel(m.bounds.max);
+            const glm::dvec2 box[] = {a, {b.x, a.y}, b, {a.x, b.y}, a};
+            items.push_back(StrokeBatch{{pal.curveColour(i), thin, 6, 4}, strokeSegments(box)});
+        }
+
     MarkerBatch constructionPoints, pointOfMu;
     if (L.construction)
         for (int i = 0; i < count; ++i) {
@@ -712,6 +755,18 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         }
     }
 
+    if (L.inflections) {  // a tick across the curve, along its normal on screen
+        StrokeBatch ticks{{pal.ink, 2}, {}};
+        for (const MeasureMarks& m : marks)
+            for (const MeasureMarks::Tick& t : m.inflections) {
+                const glm::dvec2 d{t.direction.x, -t.direction.y};  // on screen, y down
+                if (!(glm::length(d) > 0)) continue;
+                const glm::dvec2 q = view.worldToPixel(t.point), n = glm::dvec2(-d.y, d.x) / glm::length(d);
+                addLine(ticks, q - n * double(kInflectionTickHalfPx), q + n * double(kInflectionTickHalfPx));
+            }
+        if (!ticks.segments.empty()) items.push_back(std::move(ticks));
+    }
+
     if (!constructionPoints.markers.empty()) items.push_back(std::move(constructionPoints));
 
     if (L.points) {
@@ -722,6 +777,14 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
     }
 
     if (!pointOfMu.markers.empty()) items.push_back(std::move(pointOfMu));
+
+    if (L.extrema) {  // over the points: an extremum is often beside a knot, whose disc would hide it
+        MarkerBatch diamonds;
+        for (const MeasureMarks& m : marks)
+            for (const Point& p : m.extrema)
+                diamonds.markers.push_back({glm::vec2(px(view, p)), kExtremumRadiusPx, MarkerShape::Diamond, pal.extremum, pal.ink, 1.25f});
+        if (!diamonds.markers.empty()) items.push_back(std::move(diamonds));
+    }
 
     // Names and badges over everything but the highlights: text in the label colour, badges in ink.
     auto addTexts = [&](const std::vector<TextLabel>& texts, Rgba colour, float width) {

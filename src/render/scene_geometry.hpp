@@ -29,6 +29,7 @@ using Rgba = glm::vec4;  // straight (not premultiplied) alpha, components in [0
 
 struct Palette {
     Rgba background, gridMinor, gridMajor, axis, label, polygon, handle, ink, pointOfMu;
+    Rgba extremum;             // the extrema layer's diamonds (outlined in ink)
     std::vector<Rgba> curves;  // curve i uses curves[i % size]
     Rgba curveColour(int i) const { return curves[static_cast<size_t>(i) % curves.size()]; }
     Rgba constructionLevel(int level, int levels) const;  // graded (viridis-like ramp, lightness monotonic)
@@ -216,6 +217,26 @@ std::vector<CombTooth> curvatureComb(const Curve& c, const ViewTransform& view, 
 // over the shown curves' comb samples is a tenth of the view's shorter side (so a sharp tip does not shrink the rest
 // of the comb to nothing); (side / 8)^2 when the curves are straight.
 double defaultCombScale(std::span<const Curve> curves, const Box2& view);
+
+// The bounds, extrema and inflections layers of one curve (world units): curveBounds' box of the drawn (x, y),
+// curveExtrema's points of x and y (the projection's: a 3D curve's z extrema are not drawn) and curveInflections'
+// points with the curve's derivative there (the direction the tick crosses), from measure (one home). Empty for an
+// invalid curve. Made again only when the curve changed: the editor redraws an unchanged curve every frame, and a
+// 10^4-point curve takes a tenth of a second to measure.
+struct MeasureMarks {
+    bool valid = false;
+    Box2 bounds;
+    std::vector<Point> extrema;
+    struct Tick {
+        Point point, direction;
+    };
+    std::vector<Tick> inflections;
+};
+MeasureMarks measureMarks(const Curve& c);
+// Which curves the measure layers mark: the selected curve, or every shown curve when none is selected.
+bool measureMarked(const SceneStyle& style, int curve);
+inline constexpr float kInflectionTickHalfPx = 8.5f;  // the tick's half length across the curve, and its width 2 px
+inline constexpr float kExtremumRadiusPx = 5.0f;      // the diamond's half diagonal
 
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] What the editor picks and drags (world units)

@@ -12,6 +12,7 @@ const LayerField kLayerFields[] = {
     {"construction", &Layers::construction}, {"tangents", &Layers::tangents}, {"grid", &Layers::grid},
     {"labels", &Layers::labels}, {"comb", &Layers::comb},     {"badges", &Layers::badges},
     {"weights", &Layers::weights},
+    {"bounds", &Layers::bounds}, {"extrema", &Layers::extrema}, {"inflections", &Layers::inflections},
 };
 // A layer added to Layers and not listed here would be missing from the command line and the View menu.
 static_assert(sizeof(Layers) == std::size(kLayerFields) * sizeof(bool), "every layer of Layers is in kLayerFields");

@@ -25,11 +25,15 @@ struct Layers {
     bool comb = false;          // the curvature comb: teeth along the normal, combScale x curvature long, and their envelope
     bool badges = false;        // each joint's continuity as measure reports it ("C1", "C0 G1", ...) beside it
     bool weights = false;       // a bspline control point's weight ("w 0.7071") beside it, where it is not 1 (NURBS)
+    // measure's facts on the canvas, for the selected curve (every shown curve when none is selected):
+    bool bounds = false;        // the curve's tight bounding box (curveBounds, of the drawn (x, y)), dashed
+    bool extrema = false;       // a diamond at each local extremum of x or y (curveExtrema)
+    bool inflections = false;   // a tick across the curve at each inflection (curveInflections)
     bool operator==(const Layers&) const = default;
 };
 
 // Names as the command line spells them ("curve", "points", "polygon", "construction", "tangents", "grid", "labels",
-// "comb", "badges", "weights");
+// "comb", "badges", "weights", "bounds", "extrema", "inflections");
 // sets the layer and returns true, or returns false for an unknown name.
 bool setLayerByName(Layers& layers, std::string_view name, bool on);
 

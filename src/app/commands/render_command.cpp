@@ -17,7 +17,12 @@ namespace splinelab {
 namespace {
 
 constexpr int kMaxImageSide = 16384;
-constexpr const char* kLayerList = "curve, points, polygon, construction, tangents, grid, labels, comb, badges, weights, ui";
+// The scene's layers as layerFields() lists them, and the editor's panels.
+std::string layerList() {
+    std::string out;
+    for (const LayerField& f : layerFields()) (out += f.name) += ", ";
+    return out + "ui";
+}
 
 // --show: a comma list of layer names, each of the scene's layers or "ui"; the layers not named are off.
 Parsed<ShownLayers> parseLayerList(const std::string& text) {
@@ -31,7 +36,7 @@ Parsed<ShownLayers> parseLayerList(const std::string& text) {
         if (name == "ui")
             shown.ui = true;
         else if (!setLayerByName(shown.layers, name, true))
-            return {std::nullopt, "unknown layer '" + name + "' (expected a comma list of " + kLayerList + ")"};
+            return {std::nullopt, "unknown layer '" + name + "' (expected a comma list of " + layerList() + ")"};
         if (comma == std::string::npos) return {shown, {}};
         start = comma + 1;
     }
@@ -49,7 +54,7 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& args) {
         ->type_name("M")
         ->check(numberIn("mu", 0, 1));
     addParsedOption<ShownLayers>(cmd, "--show", args.show, parseLayerList,
-                                 std::string("Comma list of layers among ") + kLayerList +
+                                 "Comma list of layers among " + layerList() +
                                      " (default: curve,points,polygon,tangents,grid, plus construction when --mu is given)",
                                  "LAYERS");
     cmd.add_option_function<double>(
