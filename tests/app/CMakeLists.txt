@@ -4,6 +4,11 @@ splinelab_test(editor_tests
   file_browser_test.cpp remembered_test.cpp
   LIBS splinelab_editor)
 
+# The Measure panel's rows and its off-frame measuring (the panel's own file, in the window library).
+splinelab_test(measure_panel_tests
+  SOURCES measure_panel_test.cpp
+  LIBS splinelab_editor_window)
+
 # The editor in a real window under Xvfb, driven by xdotool (skipped, exit 77, when DISPLAY is unset). The
 # window tests run splinelab-test, whose layout report (SPLINELAB_TEST_REPORT) says where the canvas is.
 add_test(NAME editor_e2e

@@ -70,11 +70,13 @@ add_library(splinelab_editor_window STATIC
   mu_panel.cpp
   file_dialogs.cpp
   curve_params_panel.cpp
+  measure_panel.cpp
   headless_ui.cpp
 )
+find_package(Threads REQUIRED)  # the Measure panel measures on a worker thread
 target_link_libraries(splinelab_editor_window
   PUBLIC splinelab_editor splinelab_render splinelab_io
-  PRIVATE splinelab_platform splinelab_imgui splinelab_curves glm::glm)
+  PRIVATE splinelab_platform splinelab_imgui splinelab_curves glm::glm Threads::Threads)
 # For the tests: SPLINELAB_TEST_DROP, a file dropped on the window on SIGUSR1, and SPLINELAB_TEST_REPORT, the
 # layout and the markers' places in a file (editor_window.cpp).
 splinelab_test_seams(splinelab_editor_window editor_window.cpp)

@@ -14,6 +14,7 @@
 #include "editor/kind_choice.hpp"
 #include "editor/layout.hpp"
 #include "editor/mu_panel.hpp"
+#include "editor/measure_panel.hpp"
 #include "editor/recovery.hpp"
 #include "editor/remembered.hpp"
 #include "editor/shortcuts.hpp"
@@ -66,6 +67,7 @@ struct EditorUi {
     std::optional<JointRef> jointMenu;  // a right-click on a bezier-spline joint: its handle-mode menu opens
     JointRef jointMenuShown;            // the joint whose menu is open
     MuPanelUi mu;                       // the mu panel's knot drag
+    MeasurePanelState measure;          // the Measure panel's measurements of the selected curve
 };
 
 // Between ImGui::NewFrame() and ImGui::Render(), before the input is applied: lays the window out for this
