@@ -1,7 +1,7 @@
 # Editor tests: the logic without a window (picking, tools, selection, history, conversions, files).
 splinelab_test(editor_tests
   SOURCES history_test.cpp curve_edits_test.cpp splice_test.cpp picking_test.cpp point_index_test.cpp editor_tools_test.cpp editor_files_test.cpp tour_test.cpp shortcuts_test.cpp shaping_tools_test.cpp cursor_readout_test.cpp layout_test.cpp status_bar_test.cpp families_editor_test.cpp mu_panel_test.cpp kind_choice_test.cpp
-  file_browser_test.cpp remembered_test.cpp
+  file_browser_test.cpp remembered_test.cpp desktop_chooser_test.cpp
   LIBS splinelab_editor)
 
 # The Measure panel's rows and its off-frame measuring (the panel's own file, in the window library).
@@ -13,7 +13,8 @@ splinelab_test(measure_panel_tests
 # window tests run splinelab-test, whose layout report (SPLINELAB_TEST_REPORT) says where the canvas is.
 add_test(NAME editor_e2e
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.sh $<TARGET_FILE:splinelab-test> ${CMAKE_CURRENT_BINARY_DIR}/e2e)
-set_tests_properties(editor_e2e PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 180)
+set_tests_properties(editor_e2e PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 180
+                     ENVIRONMENT SPLINELAB_FILE_CHOOSER=builtin)
 
 # Issue 6, no lost work and hostile input: hostile documents through every command (the real executable and
 # the editor's open path), failed saves in the editor, the recovery store.
@@ -31,7 +32,9 @@ target_compile_definitions(editor_robustness_tests PRIVATE SPLINELAB_EXE="$<TARG
 foreach(e2e recovery tour_recovery window selection layout files)
   add_test(NAME ${e2e}_e2e
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${e2e}_e2e_test.sh $<TARGET_FILE:splinelab-test> ${CMAKE_CURRENT_BINARY_DIR}/${e2e}-e2e)
-  set_tests_properties(${e2e}_e2e PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 240)
+  # The window tests drive the built-in file browser, never a desktop chooser that may be installed.
+  set_tests_properties(${e2e}_e2e PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 240
+                       ENVIRONMENT SPLINELAB_FILE_CHOOSER=builtin)
 endforeach()
 
 # Issue 14, startup in milliseconds: commands that do not draw load no GL library.

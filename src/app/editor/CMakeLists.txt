@@ -47,6 +47,7 @@ add_library(splinelab_editor STATIC
   state_folder.cpp
   remembered.cpp
   file_browser.cpp
+  desktop_chooser.cpp
   shortcuts.cpp
   cursor_readout.cpp
   mu_readout.cpp

@@ -4,11 +4,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "editor/editor_state.hpp"
+#include "editor/desktop_chooser.hpp"
 #include "editor/export_options.hpp"
 #include "editor/file_browser.hpp"
 #include "editor/kind_choice.hpp"
@@ -46,6 +48,9 @@ struct EditorUi {
     bool quitNow = false;         // set when the window may close
     std::string pathField;        // where the file dialog starts: a file's path or a folder
     FileBrowser browser;          // the Open, Save as and Export dialogs' folder, listing and name field
+    // Open and Save as through the desktop's own chooser when there is one (desktop_chooser.hpp): while it runs, the
+    // dialog is this process, not a popup. Export keeps the built-in dialog: it also chooses format and sampling.
+    std::shared_ptr<ChooserProcess> chooser;
     ExportOptions exportOptions;  // the Export dialog's format and sampling, as the command line's options
     int newCurveKind = 2;         // index into kAllKinds (hermite): the kind Add curve makes
     // The kind panel's conversion target, chosen for curve convertFor while it is of kind convertFrom (otherwise the

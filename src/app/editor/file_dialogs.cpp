@@ -32,10 +32,43 @@ void startBrowser(EditorUi& ui, EditorDialog d) {
         ui.browser.start(ui.pathField, true, {std::string(".") + kFormatNames[formatIndex(ui.exportOptions.format)]});
 }
 
+// Open and Save as in the desktop's chooser, when there is one; false: use the built-in browser.
+bool startDesktopChooser(EditorUi& ui, EditorDialog d) {
+    if (ui.headless || (d != EditorDialog::Open && d != EditorDialog::SaveAs)) return false;
+    ChooserRequest request;
+    request.save = d == EditorDialog::SaveAs;
+    request.title = request.save ? "Save the document as" : "Open a splinelab document";
+    std::error_code ec;
+    request.start = ui.pathField.empty() ? std::string() : std::filesystem::absolute(ui.pathField, ec).string();
+    request.extensions = {".json"};
+    const std::optional<std::vector<std::string>> argv = desktopChooserCommand(request);
+    if (!argv) return false;
+    auto chooser = std::make_shared<ChooserProcess>();
+    std::string error;
+    if (!chooser->start(*argv, error)) return false;
+    ui.chooser = std::move(chooser);
+    return true;
+}
+
 void openDialog(EditorUi& ui, EditorDialog d) {
     ui.dialog = d;
     ui.dialogJustOpened = true;
     startBrowser(ui, d);
+    if (!startDesktopChooser(ui, d)) ui.chooser.reset();
+}
+
+// While the desktop's chooser is open: its answer once it gives one. nullopt: still open, cancelled (the dialog
+// closes) or failed (the built-in browser takes over).
+std::optional<std::string> desktopChooserAnswer(EditorUi& ui) {
+    const std::optional<ChooserResult> r = ui.chooser->poll();
+    if (!r) return std::nullopt;
+    ui.chooser.reset();
+    switch (r->outcome) {
+        case ChooserResult::Outcome::Chosen: ui.dialog = EditorDialog::None; return r->path;
+        case ChooserResult::Outcome::Cancelled: ui.dialog = EditorDialog::None; return std::nullopt;
+        case ChooserResult::Outcome::Failed: ui.browser.message = r->error; return std::nullopt;
+    }
+    return std::nullopt;
 }
 
 // Where a dialog starts when the document gives it no file: the browser's last folder, else the working folder.
@@ -257,6 +290,11 @@ std::optional<std::filesystem::path> browserBody(EditorUi& ui, bool exporting) {
 // A dialog that chooses a path with the browser (Open, Save as, Export). Returns the accepted path, closing it.
 std::optional<std::string> pathDialog(const char* title, EditorUi& ui, const char* action, bool exporting) {
     std::optional<std::string> accepted;
+    if (ui.chooser) {
+        accepted = desktopChooserAnswer(ui);
+        if (accepted) rememberFolder(ui, *accepted);
+        return accepted;
+    }
     const ImGuiIO& io = ImGui::GetIO();
     const float em = ImGui::GetFontSize();
     ImGui::SetNextWindowSize(ImVec2(std::min(io.DisplaySize.x * 0.92f, em * 44), std::min(io.DisplaySize.y * 0.9f, em * (exporting ? 36.0f : 30.0f))),
@@ -302,7 +340,7 @@ bool exportWithOptions(EditorState& s, EditorUi& ui, const std::string& path) {
 void drawFileDialogs(EditorState& s, EditorUi& ui) {
     const char* names[] = {"", "Save as", "Open", "Export", "Unsaved changes", "Recover unsaved changes"};
     const char* name = names[static_cast<int>(ui.dialog)];
-    if (ui.dialog != EditorDialog::None && !ImGui::IsPopupOpen(name)) ImGui::OpenPopup(name);
+    if (ui.dialog != EditorDialog::None && !ui.chooser && !ImGui::IsPopupOpen(name)) ImGui::OpenPopup(name);
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.45f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     switch (ui.dialog) {
