@@ -64,7 +64,8 @@ TEST(MeasureRows, JointsReadTheirClassesAndACuspIsUnbounded) {
     EXPECT_EQ(g1->value, "t 2  (6, 1)");
     // A cusp: handles on the ends' own points make the speed vanish there.
     const Curve cusp = curve(CurveKind::Bezier, {{0, 0, 0}, {0, 0, 0}, {1, 1, 0}, {2, 0, 0}});
-    const MeasureRow* k = find(measureRows(cusp, measureCurve(cusp)), MeasureRow::Group::Curvature, "max curvature");
+    const std::vector<MeasureRow> cuspRows = measureRows(cusp, measureCurve(cusp));  // find points into it: kept alive
+    const MeasureRow* k = find(cuspRows, MeasureRow::Group::Curvature, "max curvature");
     ASSERT_NE(k, nullptr);
     EXPECT_FALSE(k->t);
 }
