@@ -497,16 +497,6 @@ TEST(ExportFormats, Names) {
     EXPECT_FALSE(exportFormatFromName("CSV"));
 }
 
-TEST(ExportExamples, BundledExamplesLoadAndExport) {
-    for (const char* name : {"every-kind-2d.json", "curves-3d.json"}) {
-        SCOPED_TRACE(name);
-        const LoadResult r = loadDocument(std::string(SPLINELAB_SOURCE_DIR) + "/assets/examples/" + name);
-        ASSERT_TRUE(r.document) << r.error;
-        const bool has3D = std::any_of(r.document->curves.begin(), r.document->curves.end(), [](const Curve& c) { return c.dim == 3; });
-        expectSamples(*r.document, exportDocument(*r.document, ExportFormat::Csv, ExportSampling{11, 0}), has3D, 11);
-    }
-}
-
 }  // namespace
 
 // ---- The spline families (issue 12) in every format ----
@@ -628,6 +618,47 @@ TEST(ExportFamilies, EveryPointFormatStatesTheCurveAtItsT) {
     std::size_t vertices = 0;
     for (const std::string& line : split(obj, '\n')) vertices += line.rfind("v ", 0) == 0;
     EXPECT_EQ(vertices, 5 * doc.curves.size());
+}
+
+// The bundled examples: the lecture's kinds sampled against their closed forms (expectSamples), the families at
+// evenly spaced t over their domain on curveEval, a non-rational 2D bspline on its Cox-de Boor sum, and the NURBS
+// circle of families-2d.json on its circle.
+TEST(ExportExamples, BundledExamplesLoadAndExport) {
+    for (const char* name : {"every-kind-2d.json", "families-2d.json", "curves-3d.json"}) {
+        SCOPED_TRACE(name);
+        const LoadResult r = loadDocument(std::string(SPLINELAB_SOURCE_DIR) + "/assets/examples/" + name);
+        ASSERT_TRUE(r.document) << r.error;
+        Document lecture = *r.document, families = *r.document;
+        const auto isFamily = [](const Curve& c) {
+            return c.kind == CurveKind::BSpline || c.kind == CurveKind::NaturalCubic || c.kind == CurveKind::CatmullRom;
+        };
+        std::erase_if(lecture.curves, isFamily);
+        std::erase_if(families.curves, [&](const Curve& c) { return !isFamily(c); });
+        const auto is3D = [](const Document& d) {
+            return std::any_of(d.curves.begin(), d.curves.end(), [](const Curve& c) { return c.dim == 3; });
+        };
+        if (!lecture.curves.empty()) expectSamples(lecture, exportDocument(lecture, ExportFormat::Csv, ExportSampling{11, 0}), is3D(lecture), 11);
+        if (families.curves.empty()) continue;
+        const auto rows = parseCsv(exportDocument(families, ExportFormat::Csv, ExportSampling{11, 0}), is3D(families), families.curves.size());
+        for (std::size_t i = 0; i < families.curves.size(); ++i) {
+            const Curve& c = families.curves[i];
+            SCOPED_TRACE(c.name);
+            const Domain d = curveDomain(c);
+            ASSERT_EQ(rows[i].size(), 11u);
+            for (std::size_t k = 0; k < 11; ++k) {
+                const Row& row = rows[i][k];
+                EXPECT_NEAR(row.t, d.t0 + (d.t1 - d.t0) * double(k) / 10, 1e-15 * std::max({1.0, std::abs(d.t0), std::abs(d.t1)}));
+                const Point exact = curveEval(c, row.t);
+                EXPECT_EQ(row.p, c.dim == 3 ? exact : Point(exact.x, exact.y, 0));
+                if (c.kind == CurveKind::BSpline && c.weights.empty() && c.dim == 2) {
+                    EXPECT_LE(dist(row.p, bsplineBySum(c, row.t)), 1e-9 * scaleOf(c)) << "t = " << row.t;
+                }
+                if (c.name == "NURBS circle, radius 90") {
+                    EXPECT_NEAR(dist(row.p, Point(1000, 650, 0)), 90, 1e-12 * 90);
+                }
+            }
+        }
+    }
 }
 
 }  // namespace
