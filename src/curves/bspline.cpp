@@ -253,6 +253,20 @@ std::vector<double> bsplineJoints(const Curve& c) {
 
 size_t bsplineSpan(const Curve& c, double t) { return Basis(c).span(t); }
 
+std::vector<Domain> bsplinePointSupport(const Curve& c, size_t i) {
+    const Basis b(c);
+    const size_t p = static_cast<size_t>(b.p);
+    std::vector<Domain> out;
+    // N_k is non-zero on (u_k, u_(k+p+1)); of a closed curve, N_k and N_(k+m) act on P_(k mod m).
+    for (size_t k = i; k < b.count(); k += b.closed ? b.m : b.count()) {
+        const double lo = std::max(b.knot(k), b.t0()), hi = std::min(b.knot(k + p + 1), b.t1());
+        if (!(lo < hi)) continue;
+        if (!out.empty() && out.back().t1 >= lo) out.back().t1 = std::max(out.back().t1, hi);  // a short loop
+        else out.push_back({lo, hi});
+    }
+    return out;
+}
+
 DeBoorLevels deBoorLevels(const Curve& c, double t) {
     const Basis b(c);
     DeBoorLevels out;

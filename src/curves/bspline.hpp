@@ -31,6 +31,12 @@ std::vector<double> bsplineJoints(const Curve& c);  // the distinct knot values 
 // belongs to the last non-empty span.
 size_t bsplineSpan(const Curve& c, double t);
 
+// Where the curve depends on control point i (i < points.size(), a valid curve): the support of its basis
+// function, [u_i, u_(i+p+1)] clipped to the domain (a NURBS too: w_i N_i P_i is the only term with P_i); closed, the
+// two periodic basis functions on P_i (N_i and N_(i+m)), so the range wraps round [0, m]. Ascending, disjoint,
+// each of positive length; O(1) (the default and periodic knots are not made).
+std::vector<Domain> bsplinePointSupport(const Curve& c, size_t i);
+
 // de Boor's algorithm at t: levels[0] are the p + 1 active control points P_(s-p)..P_s (for NURBS projected;
 // the scheme runs on the homogeneous points w P, w and each level is shown projected), level r has p + 1 - r
 // points, levels[p] = { C(t) }. firstPoint is the index of levels[0][0] in c.points.

@@ -2,6 +2,7 @@
 // that flattenCurve, export, the stroke cache and picking all go through.
 #include "curves/patches.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -139,6 +140,67 @@ std::vector<PatchRange> patchesTouchedBy(const Curve& c, size_t first, size_t la
     hi = std::min(hi, count - 1);
     if (lo > hi) return {};
     return {{static_cast<size_t>(lo), static_cast<size_t>(hi) + 1}};
+}
+
+namespace {
+
+// Unit patches (indices beyond [0, count) wrap round a closed curve and are cut off an open one) as ranges of t,
+// ascending, merged where they touch.
+std::vector<Domain> unitPatchRanges(std::vector<long long> js, long long count, bool closed) {
+    for (long long& j : js) j = closed ? ((j % count) + count) % count : j;
+    std::erase_if(js, [&](long long j) { return j < 0 || j >= count; });
+    std::sort(js.begin(), js.end());
+    js.erase(std::unique(js.begin(), js.end()), js.end());
+    std::vector<Domain> out;
+    for (const long long j : js) {
+        const auto t = static_cast<double>(j);
+        if (!out.empty() && out.back().t1 == t) out.back().t1 = t + 1.0;
+        else out.push_back({t, t + 1.0});
+    }
+    return out;
+}
+
+// Knot k of a hermite curve has the default gradient (a difference of its neighbours); false where there is no knot k.
+bool defaultGradient(const Curve& c, long long k) {
+    const auto n = static_cast<long long>(c.points.size());
+    if (c.closed) k = ((k % n) + n) % n;
+    if (k < 0 || k >= n) return false;
+    const auto u = static_cast<size_t>(k);
+    return u >= c.tangents.size() || !c.tangents[u].has_value();
+}
+
+}  // namespace
+
+std::vector<Domain> curvePointSupport(const Curve& c, size_t i) {
+    const auto count = static_cast<long long>(patchCount(c));
+    const auto k = static_cast<long long>(i);
+    switch (c.kind) {
+        case CurveKind::BSpline: return bsplinePointSupport(c, i);
+        case CurveKind::BezierSpline: return unitPatchRanges({k % 3 == 0 ? k / 3 - 1 : k / 3, k / 3}, count, false);
+        case CurveKind::Hermite: {
+            // Patch j joins knots j and j + 1 with their gradients; of those, g_(i-1) and g_(i+1) use P_i.
+            std::vector<long long> js{k - 1, k};
+            if (defaultGradient(c, k - 1)) js.push_back(k - 2);
+            if (defaultGradient(c, k + 1)) js.push_back(k + 1);
+            return unitPatchRanges(std::move(js), count, c.closed);
+        }
+        case CurveKind::CatmullRom: return unitPatchRanges({k - 2, k - 1, k, k + 1}, count, c.closed);
+        default: return {curveDomain(c)};
+    }
+}
+
+size_t patchesWithin(const CurvePatches& patches, std::span<const Domain> ranges) {
+    size_t inside = 0;
+    for (size_t j = 0; j < patches.count(); ++j) {
+        const Domain d = patches.interval(j);
+        const double mid = 0.5 * (d.t0 + d.t1);
+        for (const Domain& r : ranges)
+            if (r.t0 <= mid && mid <= r.t1) {
+                ++inside;
+                break;
+            }
+    }
+    return inside;
 }
 
 PatchAt unitPatchAt(double t, size_t count) {

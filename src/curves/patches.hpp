@@ -96,6 +96,23 @@ struct PatchRange {
 // patches.
 std::vector<PatchRange> patchesTouchedBy(const Curve& c, size_t first, size_t last);
 
+// Where a valid curve depends on its point i (i < points.size()): the closure of the parameters t at which moving
+// P_i moves C(t), the exact rule (patchesTouchedBy is the flattening's cautious one). Per kind:
+//   bspline        the support of N_i,p, [u_i, u_(i+p+1)] within the domain (bsplinePointSupport: NURBS, custom and
+//                  closed knots too)
+//   bezier-spline  a joint 3j: patches j - 1 and j; a handle 3j + 1 or 3j + 2: patch j
+//   hermite        patches i - 1 and i (its own), and i - 2 and i + 1 where the neighbour's gradient is the default
+//                  one (a central or one-sided difference that uses P_i), wrapping round a closed curve
+//   catmull-rom    segments i - 2 .. i + 1 (segment j is made of knots j - 1 .. j + 2, phantoms included), wrapping
+//   the others     the whole domain (bezier, quadratic, parabola, polynomial; a natural cubic's change decays but
+//                  reaches every piece)
+// Ascending, disjoint ranges of positive length (a closed curve's may be two: [0, a] and [b, end]); empty when the
+// curve does not depend on P_i at all (a bspline whose knots give N_i no room in the domain). O(1) but for the
+// whole-domain kinds' curveDomain.
+std::vector<Domain> curvePointSupport(const Curve& c, size_t i);
+// How many of the patches lie inside the ranges (the readout's "4 of 9 spans"): patches whose middle is in one.
+size_t patchesWithin(const CurvePatches& patches, std::span<const Domain> ranges);
+
 // A hermite curve's knot handles: hermiteHandle(knot, its resolved gradient), the outgoing one (the incoming one is
 // hermiteHandle(knot, -gradient)). knotHandle is O(1) (knot < points.size()); knotHandles is every knot's, empty
 // unless the curve is a hermite.
