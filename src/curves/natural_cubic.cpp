@@ -8,7 +8,7 @@
 namespace splinelab {
 namespace {
 
-inline constexpr long kWindow = 40;                  // half-width of the one-knot solve
+inline constexpr long kWindow = static_cast<long>(kNaturalCubicWindow);  // half-width of the one-knot solve
 inline constexpr size_t kWholeSolveBelow = 4 * kWindow;  // shorter curves: the whole system, even for one knot
 
 bool finite(const Point& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
@@ -56,8 +56,9 @@ std::vector<Point> solveCyclic(const std::vector<Point>& r) {
 }
 
 // The rows of the knots lo..hi (global indices; wrapped mod n when closed). A row that is a true end gets its end
-// condition; a cut (a window edge inside the curve) gets D = the central difference there.
-std::vector<Point> solveRange(const Curve& c, long lo, long hi) {
+// condition; a cut (a window edge inside the curve) gets D = known[i] when known is given, else the central
+// difference there.
+std::vector<Point> solveRange(const Curve& c, long lo, long hi, const std::vector<Point>* known = nullptr) {
     const auto n = static_cast<long>(c.points.size());
     auto K = [&](long i) { return c.points[static_cast<size_t>(((i % n) + n) % n)]; };
     std::vector<Row> rows;
@@ -69,6 +70,7 @@ std::vector<Point> solveRange(const Curve& c, long lo, long hi) {
         else if (first) row = Row{0.0, 2.0, 1.0, 3.0 * (K(1) - K(0))};
         else if (last && c.endTangents[1]) row = Row{0.0, 1.0, 0.0, *c.endTangents[1]};
         else if (last) row = Row{1.0, 2.0, 0.0, 3.0 * (K(n - 1) - K(n - 2))};
+        else if ((i == lo || i == hi) && known) row = Row{0.0, 1.0, 0.0, (*known)[static_cast<size_t>(((i % n) + n) % n)]};
         else if (i == lo || i == hi) row = Row{0.0, 1.0, 0.0, 0.5 * (K(i + 1) - K(i - 1))};
         rows.push_back(row);
     }
@@ -114,6 +116,32 @@ Point naturalCubicDerivativeAt(const Curve& c, size_t i) {
         hi = std::min(hi, ln - 1);
     }
     return solveRange(c, lo, hi)[static_cast<size_t>(li - lo)];
+}
+
+NaturalCubicRows naturalCubicRowsMovedBy(const Curve& c, size_t first, size_t last) {
+    const auto n = static_cast<long>(c.points.size());
+    NaturalCubicRows rows{static_cast<long>(first) - 1 - kWindow, static_cast<long>(last) + 1 + kWindow, false};
+    if (c.closed) {
+        rows.whole = rows.hi - rows.lo + 1 >= n;  // round the whole loop (the cuts would meet)
+    } else {
+        rows.lo = std::max(rows.lo, 0L);
+        rows.hi = std::min(rows.hi, n - 1);
+        rows.whole = rows.lo == 0 && rows.hi == n - 1;
+    }
+    if (rows.whole) rows = {0, n - 1, true};
+    return rows;
+}
+
+void updateNaturalCubicDerivatives(const Curve& c, size_t first, size_t last, std::vector<Point>& D) {
+    const auto n = static_cast<long>(c.points.size());
+    const NaturalCubicRows rows = naturalCubicRowsMovedBy(c, first, last);
+    if (rows.whole) {
+        D = naturalCubicDerivatives(c.points, c.endTangents, c.closed);
+        return;
+    }
+    // An open curve's window that reaches an end has its end row there, not a cut: solveRange tells them apart.
+    const std::vector<Point> x = solveRange(c, rows.lo, rows.hi, &D);
+    for (long i = rows.lo; i <= rows.hi; ++i) D[static_cast<size_t>(((i % n) + n) % n)] = x[static_cast<size_t>(i - rows.lo)];
 }
 
 size_t naturalCubicPieceCount(const Curve& c) {

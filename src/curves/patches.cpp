@@ -127,6 +127,10 @@ std::vector<PatchRange> patchesTouchedBy(const Curve& c, size_t first, size_t la
     } else if (c.kind == CurveKind::BSpline && (c.closed || c.knots.empty())) {  // uniform spans: points j .. j + p
         lo = f - c.degree;
         hi = l;
+    } else if (c.kind == CurveKind::NaturalCubic) {  // patch j uses D_j, D_(j+1): those solved again, and beyond
+        const auto w = static_cast<long long>(kNaturalCubicWindow);
+        lo = f - 1 - w;
+        hi = l + w;
     } else {
         local = false;
     }
@@ -223,6 +227,10 @@ CurvePatches::CurvePatches(const Curve& c) : c_(&c) {
     else pieces_ = globalFormPieces(c);
 }
 
+CurvePatches::CurvePatches(const Curve& c, const std::vector<Point>* derivatives) : c_(&c), kept_(derivatives) {
+    count_ = patchCount(c);
+}
+
 Domain CurvePatches::interval(size_t j) const {
     if (isUnit(*c_)) return {static_cast<double>(j), static_cast<double>(j + 1)};
     if (c_->kind == CurveKind::Bezier) return {0.0, 1.0};
@@ -248,7 +256,7 @@ std::span<const Point> CurvePatches::controls(size_t j, std::vector<Point>& scra
             return scratch;
         }
         case CurveKind::NaturalCubic: {
-            const std::array<Point, 4> Q = naturalCubicPieceFrom(*c_, derivatives_, j);
+            const std::array<Point, 4> Q = naturalCubicPieceFrom(*c_, kept_ ? *kept_ : derivatives_, j);
             scratch.assign(Q.begin(), Q.end());
             return scratch;
         }

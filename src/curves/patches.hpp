@@ -51,6 +51,10 @@ bool hasLocalPatches(const Curve& c);
 class CurvePatches {
 public:
     explicit CurvePatches(const Curve& c);
+    // A natural cubic's patches from derivatives kept by the caller (updateNaturalCubicDerivatives as its knots move),
+    // in O(1): a view of *derivatives (size c.points.size()), which must outlive this object; c must be valid (its
+    // caller checks, as for the chains). What is drawn while dragging; every other caller solves whole (above).
+    CurvePatches(const Curve& c, const std::vector<Point>* derivatives);
 
     const Curve& curve() const { return *c_; }
     size_t count() const { return count_; }
@@ -80,6 +84,7 @@ private:
     size_t count_ = 0;
     std::vector<BezierPiece> pieces_;  // kinds with a global form only
     std::vector<Point> derivatives_;   // natural-cubic: the derivatives at the knots, from one solve
+    const std::vector<Point>* kept_ = nullptr;  // natural-cubic: the caller's instead (a pointer: copies stay valid)
 };
 
 // Patches [first, last) of a curve.
@@ -91,9 +96,11 @@ struct PatchRange {
 // two patches and its neighbours' (their central-difference gradients use it), patches i-2 .. i+1, wrapping round
 // a closed curve, and the same for a catmull-rom knot (segment j uses knots j-1 .. j+2); a bezier-spline point's
 // patch (a joint both of its own); a bspline control point's p + 1 segments i-p .. i when its knots are uniform
-// (the default clamped ones, or closed: wrapping); every patch of the other kinds (a natural cubic's change
-// reaches the whole curve, decaying; custom knots). At most two ranges, ascending; empty when the curve has no
-// patches.
+// (the default clamped ones, or closed: wrapping); a natural cubic's patches first - 1 - W .. last + W (W =
+// kNaturalCubicWindow, wrapping when closed): its change reaches the whole curve, decaying, but every other
+// patch's control points move by at most kNaturalCubicFarChange / 3 (about 1e-22) times the largest move of a
+// point (natural_cubic.hpp states the bound); every patch of the other kinds (custom knots). At most two ranges,
+// ascending; empty when the curve has no patches.
 std::vector<PatchRange> patchesTouchedBy(const Curve& c, size_t first, size_t last);
 
 // Where a valid curve depends on its point i (i < points.size()): the closure of the parameters t at which moving

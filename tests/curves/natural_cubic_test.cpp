@@ -1,8 +1,13 @@
 // The natural cubic spline against the mathematics: zero second derivatives at natural ends, C2 at every knot,
-// the tridiagonal system's residual, clamped and periodic ends, the windowed solve, and the refusals.
+// the tridiagonal system's residual, clamped and periodic ends, the windowed solve, a drag's windowed update, and the
+// refusals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "curves/curve.hpp"
 #include "curves/natural_cubic.hpp"
@@ -137,4 +142,121 @@ TEST(NaturalCubic, Refusals) {
     Curve h = makeCurve(CurveKind::Hermite, {Point(0.0), Point(1, 0, 0)});
     h.endTangents[0] = Point(1, 0, 0);
     EXPECT_EQ(issue(h), "end_tangents | only natural-cubic curves have end tangents");
+}
+
+namespace {
+
+// The rows of the system written out here from natural_cubic.hpp's definition, and the largest residual of D.
+double largestResidual(const Curve& c, const std::vector<Point>& D) {
+    const std::vector<Point>& K = c.points;
+    const size_t n = K.size();
+    double worst = 0;
+    for (size_t i = 0; i < n; ++i) {
+        Point lhs, rhs;
+        if (!c.closed && i == 0 && c.endTangents[0]) lhs = D[0], rhs = *c.endTangents[0];
+        else if (!c.closed && i == 0) lhs = 2.0 * D[0] + D[1], rhs = 3.0 * (K[1] - K[0]);
+        else if (!c.closed && i == n - 1 && c.endTangents[1]) lhs = D[n - 1], rhs = *c.endTangents[1];
+        else if (!c.closed && i == n - 1) lhs = D[n - 2] + 2.0 * D[n - 1], rhs = 3.0 * (K[n - 1] - K[n - 2]);
+        else {
+            const size_t a = (i + n - 1) % n, b = (i + 1) % n;
+            lhs = D[a] + 4.0 * D[i] + D[b];
+            rhs = 3.0 * (K[b] - K[a]);
+        }
+        worst = std::max(worst, dist(lhs, rhs));
+    }
+    return worst;
+}
+
+double sizeOf(const std::vector<Point>& K) {
+    Point lo = K[0], hi = K[0];
+    for (const Point& k : K) lo = glm::min(lo, k), hi = glm::max(hi, k);
+    return glm::length(hi - lo);
+}
+
+enum class Ends { Natural, Clamped, Closed };
+const char* endsName(Ends e) { return e == Ends::Natural ? "natural" : e == Ends::Clamped ? "clamped" : "closed"; }
+
+Curve movingCurve(size_t n, Ends ends, unsigned seed) {
+    Curve c = makeCurve(CurveKind::NaturalCubic, randomKnots(n, 2, seed));
+    c.closed = ends == Ends::Closed;
+    if (ends == Ends::Clamped) c.endTangents = {Point(40, -70, 0), Point(-25, 90, 0)};
+    return c;
+}
+
+// A run of knots [first, last] to move (inside 0 .. n-1): one knot, or a run up to 100 long (wider than the
+// window), starting near the first knot, ending near the last, or anywhere.
+std::pair<size_t, size_t> randomRun(size_t n, std::mt19937& rng) {
+    std::uniform_int_distribution<int> where(0, 2), len(0, 3);
+    const size_t span = len(rng) == 0 ? std::uniform_int_distribution<size_t>(1, std::min<size_t>(n, 100))(rng)
+                                      : 1;
+    const size_t most = n - span;  // first can be 0 .. n - span
+    size_t first = 0;
+    switch (where(rng)) {
+        case 0: first = std::uniform_int_distribution<size_t>(0, std::min<size_t>(most, 3))(rng); break;
+        case 1: first = most - std::uniform_int_distribution<size_t>(0, std::min<size_t>(most, 3))(rng); break;
+        default: first = std::uniform_int_distribution<size_t>(0, most)(rng); break;
+    }
+    return {first, first + span - 1};
+}
+
+void moveRun(Curve& c, size_t first, size_t last, std::mt19937& rng) {
+    std::uniform_real_distribution<double> U(-60, 60);
+    for (size_t i = first; i <= last; ++i) c.points[i] += Point(U(rng), U(rng), 0.0);
+}
+
+}  // namespace
+
+// A drag's update: the rows near the moved knots solved again with the old derivatives at the cuts. After many
+// moves (one knot or a run, at the ends and inside) it is the whole system's solution: equal to a fresh solve to
+// 1e-12 of the curve's size, and the rows (written out above) hold.
+TEST(NaturalCubic, UpdatedDerivativesAfterManyMovesEqualTheWholeSolve) {
+    for (Ends ends : {Ends::Natural, Ends::Clamped, Ends::Closed})
+        for (size_t n : {10u, 200u, 5000u}) {
+            Curve c = movingCurve(n, ends, static_cast<unsigned>(n) + 3);
+            std::vector<Point> D = naturalCubicDerivatives(c.points, c.endTangents, c.closed);
+            std::mt19937 rng(static_cast<unsigned>(n) * 7 + static_cast<unsigned>(ends));
+            const int moves = n == 5000 ? 150 : 400;
+            double worstD = 0, worstResidual = 0;
+            for (int m = 0; m < moves; ++m) {
+                const auto [first, last] = randomRun(n, rng);
+                moveRun(c, first, last, rng);
+                updateNaturalCubicDerivatives(c, first, last, D);
+                const double size = sizeOf(c.points);
+                const std::vector<Point> fresh = naturalCubicDerivatives(c.points, c.endTangents, c.closed);
+                for (size_t i = 0; i < n; ++i) worstD = std::max(worstD, dist(D[i], fresh[i]) / size);
+                worstResidual = std::max(worstResidual, largestResidual(c, D) / size);
+            }
+            EXPECT_LT(worstD, 1e-12) << endsName(ends) << " n " << n;
+            EXPECT_LT(worstResidual, 1e-12) << endsName(ends) << " n " << n;
+        }
+}
+
+// The rows an update solves again: beyond them (the cuts included) the kept derivatives do not change at all, and
+// the window is no wider than the moved run plus 2 W + 3 rows.
+TEST(NaturalCubic, AnUpdateChangesOnlyTheRowsOfItsWindow) {
+    for (Ends ends : {Ends::Natural, Ends::Clamped, Ends::Closed}) {
+        const size_t n = 2000;
+        Curve c = movingCurve(n, ends, 21);
+        std::vector<Point> D = naturalCubicDerivatives(c.points, c.endTangents, c.closed);
+        std::mt19937 rng(5);
+        for (int m = 0; m < 100; ++m) {
+            const auto [first, last] = randomRun(n, rng);
+            moveRun(c, first, last, rng);
+            const std::vector<Point> before = D;
+            updateNaturalCubicDerivatives(c, first, last, D);
+            const NaturalCubicRows rows = naturalCubicRowsMovedBy(c, first, last);
+            ASSERT_FALSE(rows.whole);
+            EXPECT_LE(rows.hi - rows.lo + 1, static_cast<long>(last - first + 2 * kNaturalCubicWindow + 3));
+            const auto ln = static_cast<long>(n);
+            for (long i = 0; i < ln; ++i) {
+                // Solved: strictly between the cuts (counted round a closed curve), or an open curve's end row.
+                const long k = ((i - rows.lo) % ln + ln) % ln;
+                const bool endRow = !c.closed && ((i == 0 && rows.lo == 0) || (i == ln - 1 && rows.hi == ln - 1));
+                const bool solved = endRow || (k > 0 && k < rows.hi - rows.lo);
+                if (!solved) {
+                    ASSERT_EQ(D[static_cast<size_t>(i)], before[static_cast<size_t>(i)]) << endsName(ends) << " " << i;
+                }
+            }
+        }
+    }
 }

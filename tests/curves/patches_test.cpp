@@ -7,6 +7,7 @@
 
 #include "curves/bezier.hpp"
 #include "curves/hermite.hpp"
+#include "curves/natural_cubic.hpp"
 #include "curves/patches.hpp"
 #include "test_support.hpp"
 
@@ -362,4 +363,63 @@ TEST(PatchesTouchedBy, NamesEveryPatchAMovedPointChanges) {
             EXPECT_LE(total, spline ? 2u : 4u);
         }
     }
+}
+
+// A natural cubic's move reaches every patch, decaying about 0.268 a knot away: patchesTouchedBy names those that
+// change by more than 1e-15 of the curve's size (rounding aside, the others change by under 6e-23 of the move),
+// found by moving runs of knots (one or several, at the ends and inside; open, clamped, closed) and comparing
+// every patch of a whole solve before and after. The patches made from kept derivatives (updated by
+// updateNaturalCubicDerivatives) are those of the whole solve.
+TEST(PatchesTouchedBy, NamesEveryNaturalCubicPatchThatMovesAboveRounding) {
+    std::mt19937 gen(8);
+    std::uniform_real_distribution<double> u(-100, 100);
+    for (int variant = 0; variant < 3; ++variant)
+        for (size_t n : {10u, 200u, 5000u}) {
+            std::vector<Point> pts;
+            for (size_t i = 0; i < n; ++i) pts.push_back(Point(u(gen), u(gen), 0));
+            Curve c = makeCurve(CurveKind::NaturalCubic, pts);
+            c.closed = variant == 2;
+            if (variant == 1) c.endTangents = {Point(30, 10, 0), Point(-5, 60, 0)};
+            const double size = std::sqrt(2.0) * 200;  // the knots' box, at most
+            std::vector<Point> D = naturalCubicDerivatives(c.points, c.endTangents, c.closed);
+            const int moves = n == 5000 ? 40 : 120;
+            for (int m = 0; m < moves; ++m) {
+                const size_t span = m % 4 == 0 ? std::min<size_t>(n, 1 + static_cast<size_t>(m) % 60) : 1;
+                const size_t most = n - span;
+                const size_t first = m % 3 == 0 ? std::min<size_t>(most, static_cast<size_t>(m) % 3)
+                                   : m % 3 == 1 ? most - std::min<size_t>(most, static_cast<size_t>(m) % 4)
+                                                : std::uniform_int_distribution<size_t>(0, most)(gen);
+                const size_t last = first + span - 1;
+                const CurvePatches before(c);
+                std::vector<std::vector<Point>> was(before.count());
+                for (size_t j = 0; j < before.count(); ++j) was[j] = before.patch(j).ctrl;
+                for (size_t i = first; i <= last; ++i) c.points[i] += Point(u(gen), u(gen), 0);
+                const CurvePatches after(c);
+                const auto ranges = patchesTouchedBy(c, first, last);
+                auto named = [&](size_t j) {
+                    for (const PatchRange& r : ranges)
+                        if (j >= r.first && j < r.last) return true;
+                    return false;
+                };
+                ASSERT_EQ(was.size(), after.count());
+                for (size_t j = 0; j < after.count(); ++j) {
+                    const std::vector<Point> now = after.patch(j).ctrl;
+                    double moved = 0;
+                    for (size_t q = 0; q < 4; ++q) moved = std::max(moved, dist(was[j][q], now[q]));
+                    ASSERT_TRUE(moved <= 1e-15 * size || named(j))
+                        << "variant " << variant << " n " << n << " knots " << first << ".." << last << " patch " << j
+                        << " moved " << moved;
+                }
+                size_t total = 0;
+                for (const PatchRange& r : ranges) total += r.last - r.first;
+                EXPECT_LE(total, span + 2 * kNaturalCubicWindow + 1);
+                updateNaturalCubicDerivatives(c, first, last, D);
+                const CurvePatches kept(c, &D);
+                ASSERT_EQ(kept.count(), after.count());
+                for (size_t j = 0; j < after.count(); ++j) {
+                    const std::vector<Point> a = after.patch(j).ctrl, b = kept.patch(j).ctrl;
+                    for (size_t q = 0; q < 4; ++q) ASSERT_LT(dist(a[q], b[q]), 1e-12 * size) << "patch " << j;
+                }
+            }
+        }
 }
