@@ -85,21 +85,6 @@ struct Basis {
 
 Point project(const HPoint& h) { return Point(h.x, h.y, h.z) / h.w; }
 
-// The piece of span s: b_k = blossom(u_s^(p-k), u_(s+1)^k).
-std::vector<HPoint> spanBezier(const Basis& b, size_t s) {
-    const int p = b.p;
-    std::vector<HPoint> out(static_cast<size_t>(p) + 1);
-    HPoint d[kMaxBSplineDegree + 1];
-    double x[kMaxBSplineDegree];
-    const double us = b.knot(s), ue = b.knot(s + 1);
-    for (int k = 0; k <= p; ++k) {
-        for (int r = 0; r < p; ++r) x[r] = r < p - k ? us : ue;
-        b.scheme(s, x, p, d);
-        out[static_cast<size_t>(k)] = d[p];
-    }
-    return out;
-}
-
 HPoint pointInSpan(const Basis& b, size_t s, double t) {
     HPoint d[kMaxBSplineDegree + 1];
     double x[kMaxBSplineDegree];
@@ -108,19 +93,45 @@ HPoint pointInSpan(const Basis& b, size_t s, double t) {
     return d[b.p];
 }
 
-BezierPiece pieceOfSpan(const Basis& b, size_t s) {
-    std::vector<HPoint> h = spanBezier(b, s);
-    // The joint once: the value at u_(s+1) as the next span computes it (the first span's start, closed).
+// The homogeneous piece of span s into h[0..p]: b_k = blossom(u_s^(p-k), u_(s+1)^k), and the joint once: the value
+// at u_(s+1) as the next span computes it (the first span's start, closed).
+void spanBezierInto(const Basis& b, size_t s, HPoint* h) {
+    const int p = b.p;
+    HPoint d[kMaxBSplineDegree + 1];
+    double x[kMaxBSplineDegree];
+    const double us = b.knot(s), ue = b.knot(s + 1);
+    for (int k = 0; k < p; ++k) {
+        for (int r = 0; r < p; ++r) x[r] = r < p - k ? us : ue;
+        b.scheme(s, x, p, d);
+        h[k] = d[p];
+    }
     const size_t next = b.nextSpan(s);
-    if (next < b.count()) h.back() = pointInSpan(b, next, b.knot(next));
-    else if (b.closed) h.back() = pointInSpan(b, b.firstSpan(), b.t0());
+    if (next < b.count()) h[p] = pointInSpan(b, next, b.knot(next));
+    else if (b.closed) h[p] = pointInSpan(b, b.firstSpan(), b.t0());
+    else {
+        std::fill(x, x + p, ue);
+        b.scheme(s, x, p, d);
+        h[p] = d[p];
+    }
+}
+
+void pieceOfSpanInto(const Basis& b, size_t s, std::vector<Point>& ctrl, std::vector<double>* weights) {
+    HPoint h[kMaxBSplineDegree + 1];
+    spanBezierInto(b, s, h);
+    const size_t n = static_cast<size_t>(b.p) + 1;
+    ctrl.resize(n);
+    for (size_t k = 0; k < n; ++k) ctrl[k] = project(h[k]);
+    if (!weights) return;
+    weights->clear();
+    if (!b.c.weights.empty())
+        for (size_t k = 0; k < n; ++k) weights->push_back(h[k].w);
+}
+
+BezierPiece pieceOfSpan(const Basis& b, size_t s) {
     BezierPiece piece;
+    pieceOfSpanInto(b, s, piece.ctrl, &piece.weights);
     piece.t0 = b.knot(s);
     piece.t1 = b.knot(s + 1);
-    piece.ctrl.reserve(h.size());
-    for (const HPoint& q : h) piece.ctrl.push_back(project(q));
-    if (!b.c.weights.empty())
-        for (const HPoint& q : h) piece.weights.push_back(q.w);
     return piece;
 }
 
@@ -352,6 +363,32 @@ BezierPiece bsplinePiece(const Curve& c, size_t i) {
         for (size_t k = 0; k < i; ++k) s = b.nextSpan(s);
     }
     return pieceOfSpan(b, s);
+}
+
+void bsplineSpanPiece(const Curve& c, size_t s, std::vector<Point>& ctrl, std::vector<double>* weights) {
+    pieceOfSpanInto(Basis(c), s, ctrl, weights);
+}
+
+BSplineSpans::BSplineSpans(const Curve& c) {
+    const Basis b(c);
+    first_ = b.firstSpan();
+    if (b.closed || c.knots.empty()) {  // uniform: every span in the domain is non-empty
+        count_ = b.count() > first_ ? b.count() - first_ : 0;
+        return;
+    }
+    bool simple = true;
+    for (size_t s = first_; s < b.count() && simple; ++s) simple = b.knot(s) < b.knot(s + 1);
+    if (simple) {
+        count_ = b.count() > first_ ? b.count() - first_ : 0;
+        return;
+    }
+    for (size_t s = first_; s < b.count(); s = b.nextSpan(s)) table_.push_back(static_cast<std::uint32_t>(s));
+    count_ = table_.size();
+}
+
+size_t BSplineSpans::pieceAtOrAfter(size_t s) const {
+    if (table_.empty()) return s <= first_ ? 0 : std::min(s - first_, count_);
+    return static_cast<size_t>(std::lower_bound(table_.begin(), table_.end(), s) - table_.begin());
 }
 
 std::vector<BezierPiece> bsplineBezierPieces(const Curve& c) {

@@ -2,6 +2,7 @@
 // insertion, and the exact (homogeneous, for NURBS) Bezier piece of every knot span.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -68,6 +69,32 @@ Point bsplineDeriv(const Curve& c, double t);  // dC/dt (quotient rule on the ho
 size_t bsplinePieceCount(const Curve& c);
 BezierPiece bsplinePiece(const Curve& c, size_t i);
 std::vector<BezierPiece> bsplineBezierPieces(const Curve& c);
+
+// Which knot span holds each Bezier piece: piece i is the i-th non-empty span s in [p, count) (u_s < u_(s+1)), the
+// span whose piece depends on control points s - p .. s alone (N_i,p is non-zero only on [u_i, u_(i+p+1)]). Made
+// once per knot vector: O(1) for the default and periodic knots and for a curve's own knots with no empty span in
+// the domain (piece i is span first + i), else a table of one scan, O(m); then O(1) a piece and O(log m) a span.
+// A caller that keeps it while only points move (a drag) pays nothing per frame for it. The curve must be a
+// valid bspline, and its degree, point count and knots must not change while the spans are used for it.
+class BSplineSpans {
+public:
+    BSplineSpans() = default;
+    explicit BSplineSpans(const Curve& c);
+    size_t count() const { return count_; }  // bsplinePieceCount
+    size_t span(size_t piece) const { return table_.empty() ? first_ + piece : table_[piece]; }  // piece < count()
+    size_t pieceAtOrAfter(size_t s) const;  // the first piece whose span is >= s; count() when none
+    bool operator==(const BSplineSpans&) const = default;
+
+private:
+    size_t first_ = 0, count_ = 0;
+    std::vector<std::uint32_t> table_;  // empty: the spans from first_ on are all non-empty
+};
+
+// The Bezier piece of non-empty knot span s in the domain, written into ctrl (and its weights into *weights when
+// the curve is rational; cleared otherwise), reusing their capacity: bsplinePiece's points, bit for bit, from
+// control points s - p .. s and knots u_(s-p+1) .. u_(s+p) only (its joint with the next piece, computed in the
+// next non-empty span, gives the points after s coefficient 0 exactly). O(p^3), no allocation once warm.
+void bsplineSpanPiece(const Curve& c, size_t s, std::vector<Point>& ctrl, std::vector<double>* weights);
 
 // Boehm's knot insertion: the same curve (open bsplines) with u in the domain inserted once; knots (and weights,
 // for NURBS) are explicit in the result. Refused (nullopt) when u is outside the domain, on a closed curve, or

@@ -25,16 +25,16 @@ bool isChain(const Curve& c) { return c.kind == CurveKind::BezierSpline || c.kin
 
 bool hasLocalPatches(const Curve& c) {
     return c.kind == CurveKind::BezierSpline || c.kind == CurveKind::Hermite || c.kind == CurveKind::CatmullRom ||
-           (c.kind == CurveKind::BSpline && c.weights.empty() && (c.closed || c.knots.empty()));
+           c.kind == CurveKind::BSpline;
 }
 
 namespace {
 
-// Patch j on [j, j + 1], its control points derived from a few points in O(degree^2): the chains, catmull-rom,
-// and the bsplines whose knots are uniform (default or closed) and that have no weights.
-bool isUnitLocal(const Curve& c) { return hasLocalPatches(c); }
-// Patch j on [j, j + 1]: these and the natural cubic.
-bool isUnit(const Curve& c) { return isUnitLocal(c) || c.kind == CurveKind::NaturalCubic; }
+bool uniformBSpline(const Curve& c) { return c.kind == CurveKind::BSpline && (c.closed || c.knots.empty()); }
+// Patch j on [j, j + 1], its control points derived from a few points: the chains, catmull-rom.
+bool isUnitLocal(const Curve& c) { return isChain(c) || c.kind == CurveKind::CatmullRom; }
+// Patch j on [j, j + 1]: these, the natural cubic and the bsplines of uniform knots (default or closed).
+bool isUnit(const Curve& c) { return isUnitLocal(c) || c.kind == CurveKind::NaturalCubic || uniformBSpline(c); }
 
 // The pieces of the kinds that are one polynomial (or two quadratics) cut at their knots.
 std::vector<BezierPiece> globalFormPieces(const Curve& c) {
@@ -77,7 +77,7 @@ std::vector<BezierPiece> globalFormPieces(const Curve& c) {
             }
             break;
         }
-        case CurveKind::BSpline: return bsplineBezierPieces(c);  // per knot span; homogeneous pieces for NURBS
+        case CurveKind::BSpline: break;  // local: a piece at a time (bsplineSpanPiece)
         case CurveKind::NaturalCubic: return naturalCubicBezierPieces(c);  // one solve of the tridiagonal system
         case CurveKind::CatmullRom: return catmullRomBezierPieces(c);
         case CurveKind::Bezier:
@@ -111,9 +111,18 @@ size_t patchCount(const Curve& c) {
     return 0;
 }
 
-std::vector<PatchRange> patchesTouchedBy(const Curve& c, size_t first, size_t last) {
-    const auto count = static_cast<long long>(patchCount(c));
+namespace {
+
+std::vector<PatchRange> touchedBy(const Curve& c, const BSplineSpans* spans, size_t first, size_t last) {
+    const auto count = static_cast<long long>(spans ? spans->count() : patchCount(c));
     if (count == 0 || first > last) return {};
+    if (c.kind == CurveKind::BSpline && !c.closed) {  // knot spans first .. last + p, those that are non-empty
+        const BSplineSpans own = spans ? BSplineSpans() : BSplineSpans(c);
+        const BSplineSpans& S = spans ? *spans : own;
+        const size_t a = S.pieceAtOrAfter(first), b = S.pieceAtOrAfter(last + static_cast<size_t>(c.degree) + 1);
+        if (a >= b) return {};
+        return {{a, b}};
+    }
     long long lo = 0, hi = count - 1;  // inclusive, possibly beyond [0, count) on a closed curve
     const auto f = static_cast<long long>(first), l = static_cast<long long>(last);
     // Unit-local kinds whose patch j uses points j - a .. j + b (mod n when closed): point i reaches i - b .. i + a.
@@ -124,7 +133,7 @@ std::vector<PatchRange> patchesTouchedBy(const Curve& c, size_t first, size_t la
     } else if (c.kind == CurveKind::BezierSpline) {
         lo = f == 0 ? 0 : (f - 1) / 3;  // point 3j belongs to patches j - 1 and j
         hi = l / 3;
-    } else if (c.kind == CurveKind::BSpline && (c.closed || c.knots.empty())) {  // uniform spans: points j .. j + p
+    } else if (c.kind == CurveKind::BSpline) {  // closed, periodic uniform: segment j uses points j .. j + p
         lo = f - c.degree;
         hi = l;
     } else if (c.kind == CurveKind::NaturalCubic) {  // patch j uses D_j, D_(j+1): those solved again, and beyond
@@ -144,6 +153,19 @@ std::vector<PatchRange> patchesTouchedBy(const Curve& c, size_t first, size_t la
     hi = std::min(hi, count - 1);
     if (lo > hi) return {};
     return {{static_cast<size_t>(lo), static_cast<size_t>(hi) + 1}};
+}
+
+}  // namespace
+
+std::vector<PatchRange> patchesTouchedBy(const Curve& c, size_t first, size_t last) {
+    return touchedBy(c, nullptr, first, last);
+}
+
+std::vector<PatchRange> patchesTouchedBy(const CurvePatches& patches, size_t first, size_t last) {
+    const Curve& c = patches.curve();
+    if (c.kind != CurveKind::BSpline) return touchedBy(c, nullptr, first, last);
+    if (patches.count() == 0) return {};
+    return touchedBy(c, patches.spans().get(), first, last);
 }
 
 namespace {
@@ -214,7 +236,21 @@ PatchAt unitPatchAt(double t, size_t count) {
     return {static_cast<size_t>(j), t - j};
 }
 
-CurvePatches::CurvePatches(const Curve& c) : c_(&c) {
+CurvePatches::CurvePatches(const Curve& c) : CurvePatches(c, std::shared_ptr<const BSplineSpans>()) {}
+
+CurvePatches::CurvePatches(const Curve& c, std::shared_ptr<const BSplineSpans> spans) : c_(&c) {
+    if (c.kind == CurveKind::BSpline) {
+        if (spans) {
+            spans_ = std::move(spans);
+            count_ = spans_->count();
+            return;
+        }
+        // Uniform non-rational ones are checked by their caller, like the chains; the others here, as before.
+        if ((uniformBSpline(c) && c.weights.empty()) ? patchCount(c) == 0 : curveProblem(c).has_value()) return;
+        spans_ = std::make_shared<const BSplineSpans>(c);
+        count_ = spans_->count();
+        return;
+    }
     // The chains are checked by their caller (a check here would cost O(n) per patch asked for); the few-point
     // kinds are checked before their global form is computed.
     if (isUnitLocal(c)) {
@@ -234,18 +270,23 @@ CurvePatches::CurvePatches(const Curve& c, const std::vector<Point>* derivatives
 Domain CurvePatches::interval(size_t j) const {
     if (isUnit(*c_)) return {static_cast<double>(j), static_cast<double>(j + 1)};
     if (c_->kind == CurveKind::Bezier) return {0.0, 1.0};
+    if (c_->kind == CurveKind::BSpline) {
+        const size_t s = spans_->span(j);
+        return {c_->knots[s], c_->knots[s + 1]};
+    }
     return {pieces_[j].t0, pieces_[j].t1};
 }
 
 int CurvePatches::degree(size_t j) const {
     if (isChain(*c_) || c_->kind == CurveKind::CatmullRom || c_->kind == CurveKind::NaturalCubic) return 3;
-    if (isUnitLocal(*c_)) return c_->degree;
+    if (c_->kind == CurveKind::BSpline) return c_->degree;
     if (c_->kind == CurveKind::Bezier) return static_cast<int>(c_->points.size()) - 1;
     return static_cast<int>(pieces_[j].ctrl.size()) - 1;
 }
 
-std::span<const Point> CurvePatches::controls(size_t j, std::vector<Point>& scratch) const {
+std::span<const Point> CurvePatches::controls(size_t j, std::vector<Point>& scratch, std::vector<double>* weights) const {
     const std::span<const Point> P(c_->points);
+    if (weights) weights->clear();
     switch (c_->kind) {
         case CurveKind::Bezier: return P;
         case CurveKind::BezierSpline: return P.subspan(3 * j, 4);
@@ -266,22 +307,18 @@ std::span<const Point> CurvePatches::controls(size_t j, std::vector<Point>& scra
             return scratch;
         }
         case CurveKind::BSpline:
-            if (pieces_.empty()) {
-                scratch = bsplinePiece(*c_, j).ctrl;
-                return scratch;
-            }
-            return pieces_[j].ctrl;
+            bsplineSpanPiece(*c_, spans_->span(j), scratch, weights);
+            return scratch;
         default: return pieces_[j].ctrl;
     }
 }
 
 BezierPiece CurvePatches::patch(size_t j) const {
     std::vector<Point> scratch;
-    const std::span<const Point> P = controls(j, scratch);
+    std::vector<double> weights;
+    const std::span<const Point> P = controls(j, scratch, &weights);
     const Domain d = interval(j);
-    BezierPiece piece{std::vector<Point>(P.begin(), P.end()), d.t0, d.t1};
-    if (!pieces_.empty()) piece.weights = pieces_[j].weights;  // a NURBS piece's
-    return piece;
+    return BezierPiece{std::vector<Point>(P.begin(), P.end()), d.t0, d.t1, std::move(weights)};
 }
 
 PatchAt CurvePatches::at(double t) const {
@@ -289,7 +326,9 @@ PatchAt CurvePatches::at(double t) const {
     const double lo = interval(0).t0, hi = interval(count_ - 1).t1;
     t = t >= lo ? std::min(t, hi) : lo;
     size_t j = 0;
-    while (j + 1 < count_ && interval(j + 1).t0 <= t) ++j;
+    if (c_->kind == CurveKind::BSpline) j = std::min(spans_->pieceAtOrAfter(bsplineSpan(*c_, t)), count_ - 1);  // O(log m)
+    else
+        while (j + 1 < count_ && interval(j + 1).t0 <= t) ++j;
     const Domain d = interval(j);
     return {j, std::clamp((t - d.t0) / (d.t1 - d.t0), 0.0, 1.0)};
 }
@@ -345,7 +384,7 @@ FlatPatch PatchFlattener::flatten(size_t j) {
     if (sampled_) {
         flattenSampled(j);
     } else {
-        const std::span<const Point> P = patches_.controls(j, ctrl_);
+        const std::span<const Point> P = patches_.controls(j, ctrl_, &weights_);
         mapped_.clear();
         for (const Point& p : P) mapped_.push_back(how_.map.apply(p));
         const Domain d = patches_.interval(j);
@@ -354,10 +393,10 @@ FlatPatch PatchFlattener::flatten(size_t j) {
             // Off screen: a chord (its ends are on the curve) is all that is needed to keep joints and parameters.
             out_.push_back({mapped_.front(), d.t0});
             out_.push_back({mapped_.back(), d.t1});
-        } else if (const BezierPiece piece = patches_.patch(j); !piece.weights.empty()) {
+        } else if (!weights_.empty()) {
             // A rational piece (NURBS): the hull bound of flattenRationalBezier (the map is affine, so mapping the
             // projected points with their weights maps the curve).
-            flattenRationalBezier(mapped_, piece.weights, how_.tol, d.t0, d.t1, out_, true);
+            flattenRationalBezier(mapped_, weights_, how_.tol, d.t0, d.t1, out_, true);
         } else {
             flattenBezier(mapped_, how_.tol, d.t0, d.t1, out_, true);
         }

@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
 
 #include "curves/axis_map.hpp"
+#include "curves/bspline.hpp"
 #include "curves/curve.hpp"
 #include "curves/flatten.hpp"
 #include "curves/point.hpp"
@@ -25,6 +27,9 @@ namespace splinelab {
 //   quadratic      2 quadratics, on [0, 1/2] and [1/2, 1]: the middle knot is a joint
 //   parabola       2 quadratics, between the knots in the order of x (t = x)
 //   polynomial     n-1 pieces of degree n-1, one per knot interval [i/(n-1), (i+1)/(n-1)]
+//   bspline        one piece of degree p per non-empty knot span [u_s, u_(s+1)] (BSplineSpans), from control points
+//                  s-p .. s (homogeneous, with weights, for NURBS); uniform knots (default, closed): patch j on [j, j+1]
+//   natural-cubic, catmull-rom   n-1 cubics (n when closed), patch j on [j, j+1]
 // A new piecewise kind adds its row here (patchCount, CurvePatches) and every caller follows.
 
 // The number of patches, in O(1) (0 when the curve has too few points for its kind).
@@ -41,8 +46,8 @@ struct PatchAt {
 // last one, and mu = t - j. count >= 1.
 PatchAt unitPatchAt(double t, size_t count);
 
-// True when CurvePatches derives each patch from a few points in O(degree^2) (the chains, catmull-rom, the
-// non-rational bsplines of uniform knots: default or closed), so a patch costs the same in 10^3 or 10^6 points.
+// True when CurvePatches derives each patch from a few points in O(degree^3) (the chains, catmull-rom, every bspline:
+// uniform or its own knots, rational or not), so a patch costs the same in 10^3 or 10^6 points.
 bool hasLocalPatches(const Curve& c);
 
 // The patches of one curve. The curve must be valid (curveProblem empty) and outlive this view. O(1) to make for the
@@ -55,6 +60,10 @@ public:
     // in O(1): a view of *derivatives (size c.points.size()), which must outlive this object; c must be valid (its
     // caller checks, as for the chains). What is drawn while dragging; every other caller solves whole (above).
     CurvePatches(const Curve& c, const std::vector<Point>* derivatives);
+    // A bspline with the spans of its knot vector made earlier (BSplineSpans; nullptr: made here): O(1), and the
+    // caller vouches that c is valid and has the knots, degree and point count the spans were made for. Other
+    // kinds ignore spans.
+    CurvePatches(const Curve& c, std::shared_ptr<const BSplineSpans> spans);
 
     const Curve& curve() const { return *c_; }
     size_t count() const { return count_; }
@@ -62,8 +71,12 @@ public:
     int degree(size_t j) const;       // its control points minus one
     // Patch j's control points: a view into the curve (or into this object) where they are stored, else written to
     // scratch (whose capacity is reused: no allocation per patch in a loop). Valid until scratch or the curve changes.
-    std::span<const Point> controls(size_t j, std::vector<Point>& scratch) const;
+    // Given weights, a rational patch's (NURBS) weights are written there, and it is cleared for a polynomial one.
+    std::span<const Point> controls(size_t j, std::vector<Point>& scratch, std::vector<double>* weights = nullptr) const;
     BezierPiece patch(size_t j) const;  // the same, as a value
+    // A bspline's: patch j's knot span s (control points s - p .. s, indices mod m when closed), and the spans.
+    size_t knotSpan(size_t j) const { return spans_->span(j); }
+    const std::shared_ptr<const BSplineSpans>& spans() const { return spans_; }
 
     // The patch holding curve parameter t, and mu within it: t clamped to the domain; a joint belongs to the patch
     // it starts, the end of the domain to the last patch (mu = 1). count() >= 1.
@@ -83,6 +96,7 @@ private:
     const Curve* c_;
     size_t count_ = 0;
     std::vector<BezierPiece> pieces_;  // kinds with a global form only
+    std::shared_ptr<const BSplineSpans> spans_;  // bspline only
     std::vector<Point> derivatives_;   // natural-cubic: the derivatives at the knots, from one solve
     const std::vector<Point>* kept_ = nullptr;  // natural-cubic: the caller's instead (a pointer: copies stay valid)
 };
@@ -95,13 +109,15 @@ struct PatchRange {
 // The patches whose control points change when points [first, last] of a valid curve move: a hermite knot's own
 // two patches and its neighbours' (their central-difference gradients use it), patches i-2 .. i+1, wrapping round
 // a closed curve, and the same for a catmull-rom knot (segment j uses knots j-1 .. j+2); a bezier-spline point's
-// patch (a joint both of its own); a bspline control point's p + 1 segments i-p .. i when its knots are uniform
-// (the default clamped ones, or closed: wrapping); a natural cubic's patches first - 1 - W .. last + W (W =
-// kNaturalCubicWindow, wrapping when closed): its change reaches the whole curve, decaying, but every other
-// patch's control points move by at most kNaturalCubicFarChange / 3 (about 1e-22) times the largest move of a
-// point (natural_cubic.hpp states the bound); every patch of the other kinds (custom knots). At most two ranges,
-// ascending; empty when the curve has no patches.
+// patch (a joint both of its own); a bspline control point i's knot spans i .. i + p (the support of N_i,p,
+// [u_i, u_(i+p+1)]), those of them that are non-empty (uniform or its own knots, NURBS too; closed: wrapping); a
+// natural cubic's patches first - 1 - W .. last + W (W = kNaturalCubicWindow, wrapping when closed): its change
+// reaches the whole curve, decaying, but every other patch's control points move by at most kNaturalCubicFarChange
+// / 3 (about 1e-22) times the largest move of a point (natural_cubic.hpp states the bound); every patch of the other
+// kinds. At most two ranges, ascending; empty when the curve has no patches. A bspline with its own knots costs O(m)
+// here (its spans are found); given its patches (their spans), O(log m).
 std::vector<PatchRange> patchesTouchedBy(const Curve& c, size_t first, size_t last);
+std::vector<PatchRange> patchesTouchedBy(const CurvePatches& patches, size_t first, size_t last);
 
 // Where a valid curve depends on its point i (i < points.size()): the closure of the parameters t at which moving
 // P_i moves C(t), the exact rule (patchesTouchedBy is the flattening's cautious one). Per kind:
@@ -164,6 +180,7 @@ private:
     bool sampled_ = false;
     size_t concatenated_ = 0;  // vertices flattened so far, joints counted once (for the sampled path's cap)
     std::vector<Point> ctrl_, mapped_;
+    std::vector<double> weights_;  // a rational patch's
     std::vector<FlatVertex> out_;
 };
 

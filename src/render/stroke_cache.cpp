@@ -30,11 +30,14 @@ bool chunked(const Curve& c) { return hasLocalPatches(c) || c.kind == CurveKind:
 int patchCountOf(const Curve& c) { return chunked(c) ? static_cast<int>(patchCount(c)) : 1; }
 
 // The points whose markers (and control polygon edges) chunk [p0, p1) of `patches` draws: each point in one chunk.
-std::pair<int, int> chunkPoints(const Curve& c, int p0, int p1, int patches) {
+std::pair<int, int> chunkPoints(const Curve& c, const CurvePatches& cp, int p0, int p1, int patches) {
     const bool last = p1 == patches;
     if (c.kind == CurveKind::BezierSpline) return {3 * p0, 3 * p1 + (last ? 1 : 0) - 3 * p0};
-    if (c.kind == CurveKind::BSpline)  // segment j uses control points j .. j + p: the last chunk takes the rest
-        return {p0, (last ? static_cast<int>(c.points.size()) : p1) - p0};
+    if (c.kind == CurveKind::BSpline) {  // patch j (knot span s) uses control points s - p .. s: the last chunk takes the rest
+        auto firstPoint = [&](int j) { return static_cast<int>(cp.knotSpan(static_cast<std::size_t>(j))) - c.degree; };
+        const int a = firstPoint(p0);
+        return {a, (last ? static_cast<int>(c.points.size()) : firstPoint(p1)) - a};
+    }
     return {p0, p1 + (last && !c.closed ? 1 : 0) - p0};  // knot j starts patch j
 }
 
@@ -57,7 +60,7 @@ void StrokeCache::computeBounds(CurveStrokes& cs, StrokeChunk& k, const Curve& c
         lo = glm::min(lo, glm::dvec2(p.x, p.y));
         hi = glm::max(hi, glm::dvec2(p.x, p.y));
     };
-    const CurvePatches& patches = patchesOf(c);
+    const CurvePatches& patches = patchesOf(cs, c);
     std::vector<Point>& scratch = controlScratch_;
     for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p)
         for (const Point& q : patches.controls(static_cast<std::size_t>(p), scratch)) add(q);
@@ -79,9 +82,9 @@ void StrokeCache::computeBounds(CurveStrokes& cs, StrokeChunk& k, const Curve& c
             noteDrawn(cs, patches, p);
 }
 
-const CurvePatches& StrokeCache::patchesOf(const Curve& c) {
+const CurvePatches& StrokeCache::patchesOf(const CurveStrokes& cs, const Curve& c) {
     if (!patches_ || patchesCurve_ != &c || patchesGeneration_ != generation_) {
-        patches_.emplace(c);
+        patches_.emplace(c, cs.spans);  // a bspline's spans, kept since its reset: O(1)
         patchesCurve_ = &c;
         patchesGeneration_ = generation_;
     }
@@ -95,7 +98,7 @@ void StrokeCache::noteDrawn(CurveStrokes& cs, const CurvePatches& patches, int p
 }
 
 void StrokeCache::markMovedPatches(CurveStrokes& cs, const Curve& c) {
-    const CurvePatches& patches = patchesOf(c);
+    const CurvePatches& patches = patchesOf(cs, c);
     const double limit = tolPx_ / view_.scale;  // world units: the tolerance in pixels at this view
     std::size_t ki = 0;
     for (int p = 0; p < cs.patches; ++p) {
@@ -125,6 +128,12 @@ void StrokeCache::reset(CurveStrokes& cs, const Curve& c) {
     cs.patches = cs.valid ? patchCountOf(c) : 0;
     cs.relayout = true;
     if (!cs.valid) return;
+    if (c.kind == CurveKind::BSpline) {  // its knot spans, for every later step that only moves points
+        cs.spans = std::make_shared<const BSplineSpans>(c);
+        cs.degree = c.degree;
+        cs.knotCount = c.knots.size();
+        cs.weightCount = c.weights.size();
+    }
     if (cs.piecewise && c.kind == CurveKind::NaturalCubic) cs.drawn.assign(static_cast<std::size_t>(cs.patches), {});
     if (!cs.piecewise) {
         StrokeChunk k;
@@ -137,7 +146,7 @@ void StrokeCache::reset(CurveStrokes& cs, const Curve& c) {
         StrokeChunk k;
         k.firstPatch = p0;
         k.patchCount = std::min(kPatchesPerChunk, cs.patches - p0);
-        std::tie(k.firstPoint, k.pointCount) = chunkPoints(c, p0, p0 + k.patchCount, cs.patches);
+        std::tie(k.firstPoint, k.pointCount) = chunkPoints(c, patchesOf(cs, c), p0, p0 + k.patchCount, cs.patches);
         computeBounds(cs, k, c);
         cs.chunks.push_back(std::move(k));
     }
@@ -146,6 +155,9 @@ void StrokeCache::reset(CurveStrokes& cs, const Curve& c) {
 void StrokeCache::markPoints(CurveStrokes& cs, const Curve& c, int first, int last) {
     const int n = static_cast<int>(c.points.size());
     if (!cs.valid || cs.kind != c.kind || cs.closed != c.closed || cs.points != c.points.size()) return reset(cs, c);
+    if (c.kind == CurveKind::BSpline &&  // knots, degree and weights change by a curve edit; a stray one starts again
+        (cs.degree != c.degree || cs.knotCount != c.knots.size() || cs.weightCount != c.weights.size()))
+        return reset(cs, c);
     first = std::max(first, 0);
     last = std::min(last, n - 1);
     if (first > last) return;
@@ -165,7 +177,11 @@ void StrokeCache::markPoints(CurveStrokes& cs, const Curve& c, int first, int la
         return;
     }
     std::vector<int> patches;
-    for (const PatchRange& r : patchesTouchedBy(c, static_cast<size_t>(first), static_cast<size_t>(last)))
+    const std::vector<PatchRange> touched =
+        c.kind == CurveKind::BSpline  // its spans: O(log m), not a scan of its knots
+            ? patchesTouchedBy(patchesOf(cs, c), static_cast<size_t>(first), static_cast<size_t>(last))
+            : patchesTouchedBy(c, static_cast<size_t>(first), static_cast<size_t>(last));
+    for (const PatchRange& r : touched)
         for (size_t p = r.first; p < r.last; ++p) patches.push_back(static_cast<int>(p));
     for (int p : patches) {
         const std::size_t ki = chunkOfPatch(cs, p);
@@ -267,7 +283,7 @@ void StrokeCache::splicePoints(CurveStrokes& cs, const Curve& c, int first, int 
     }
     cs.chunks = std::move(kept);
     for (StrokeChunk& k : cs.chunks)
-        std::tie(k.firstPoint, k.pointCount) = chunkPoints(c, k.firstPatch, k.firstPatch + k.patchCount, patches);
+        std::tie(k.firstPoint, k.pointCount) = chunkPoints(c, patchesOf(cs, c), k.firstPatch, k.firstPatch + k.patchCount, patches);
     cs.points = n;
     cs.patches = patches;
     if (relayout) {
@@ -423,7 +439,7 @@ int StrokeCache::flattenChunkInto(const StrokeChunk& k, const Curve& c, CurveStr
         stats_.patchesFlattened += std::max(1, cs.patches);
         return std::max(1, cs.patches);
     }
-    const CurvePatches& patches = patchesOf(c);
+    const CurvePatches& patches = patchesOf(cs, c);
     PatchFlattener flattener(patches, flattening());
     for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p) {
         flattenPatch(flattener, p, out);
@@ -466,7 +482,7 @@ void StrokeCache::rebuildChunk(StrokeChunk& k, const Curve& c, CurveStrokes& cs)
 void StrokeCache::refreshStale(StrokeChunk& k, const Curve& c, CurveStrokes& cs) {
     std::sort(k.stale.begin(), k.stale.end());
     k.stale.erase(std::unique(k.stale.begin(), k.stale.end()), k.stale.end());
-    const CurvePatches& patches = patchesOf(c);
+    const CurvePatches& patches = patchesOf(cs, c);
     PatchFlattener flattener(patches, flattening());
     for (int p : k.stale) {
         noteDrawn(cs, patches, p);

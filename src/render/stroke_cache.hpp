@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -63,6 +64,11 @@ struct CurveStrokes {
     // its bounds were taken), and flattened again only when one moved by more than the tolerance.
     bool moved = false;
     std::vector<std::array<Point, 4>> drawn;
+    // A bspline: its knot spans, made at its reset for the degree, knots and weights it had then (a drag step
+    // reuses them: O(p + 1) spans a step, not a scan of its knots).
+    std::shared_ptr<const BSplineSpans> spans;
+    int degree = 0;
+    std::size_t knotCount = 0, weightCount = 0;
 };
 
 struct StrokeCacheStats {
@@ -118,7 +124,7 @@ private:
     void computeBounds(CurveStrokes& cs, StrokeChunk& k, const Curve& c);
     void markMovedPatches(CurveStrokes& cs, const Curve& c);  // a natural cubic's (see CurveStrokes::drawn)
     // The curve's patches, made once per update (a natural cubic's solve is O(n)); c must not change meanwhile.
-    const CurvePatches& patchesOf(const Curve& c);
+    const CurvePatches& patchesOf(const CurveStrokes& cs, const Curve& c);
     void noteDrawn(CurveStrokes& cs, const CurvePatches& patches, int patch);
 
     std::vector<CurveStrokes> curves_;

@@ -156,6 +156,87 @@ TEST(StrokeCache, ADragInALongBSplineOrCatmullRomFlattensOnlyItsSegments) {
     }
 }
 
+// A NURBS and a bspline with its own knots (interior knots repeated, so that some spans are empty): control point i
+// reaches the non-empty knot spans among i .. i + p, one patch each, counted here from the knot vector. A drag
+// re-flattens only those, the strokes stay those of a fresh flattening, and every point's marker lies in the
+// bounds of the one chunk that draws it.
+TEST(StrokeCache, ADragInALongNurbsOrCustomKnotBSplineFlattensOnlyItsSpans) {
+    struct Case {
+        const char* name;
+        int degree;
+        bool closed, rational, ownKnots;
+    };
+    const Case cases[] = {{"nurbs", 3, false, true, false},
+                          {"closed nurbs", 3, true, true, false},
+                          {"own knots", 3, false, false, true},
+                          {"nurbs with own knots", 4, false, true, true}};
+    const ViewTransform view = ViewTransform::fit(Box2{{0, 0}, {1000, 600}}, {1000, 600});
+    for (const Case& k : cases) {
+        Rng r(29);
+        const int n = 3000, p = k.degree;
+        Curve c;
+        c.kind = CurveKind::BSpline;
+        c.degree = p;
+        c.closed = k.closed;
+        for (int i = 0; i < n; ++i) c.points.push_back(Point(20 + i * 960.0 / n, 300 + 150 * std::sin(i * 0.37) + r.uniform(-20, 20), 0.0));
+        if (k.rational)
+            for (int i = 0; i < n; ++i) c.weights.push_back(r.uniform(0.3, 3.0));
+        if (k.ownKnots) {  // clamped; every third interior value doubled, every seventh repeated p times
+            c.knots.assign(static_cast<size_t>(p) + 1, 0.0);
+            double x = 0;
+            for (int v = 1; c.knots.size() < static_cast<size_t>(n); ++v) {
+                x += r.uniform(0.5, 2.0);
+                const int repeat = v % 7 == 0 ? p : v % 3 == 0 ? 2 : 1;
+                for (int q = 0; q < repeat && c.knots.size() < static_cast<size_t>(n); ++q) c.knots.push_back(x);
+            }
+            c.knots.insert(c.knots.end(), static_cast<size_t>(p) + 1, x + 1.0);
+        }
+        ASSERT_FALSE(curveProblem(c).has_value()) << k.name << ": " << *curveProblem(c);
+        // The knot vector in use and its non-empty spans in the domain (knot spans p .. count - 1).
+        const size_t count = k.closed ? static_cast<size_t>(n + p) : static_cast<size_t>(n);
+        std::vector<double> u = c.knots;
+        if (u.empty())
+            for (size_t i = 0; i < count + static_cast<size_t>(p) + 1; ++i)
+                u.push_back(k.closed ? static_cast<double>(i) - p : std::clamp(static_cast<double>(i) - p, 0.0, static_cast<double>(n - p)));
+        auto nonEmpty = [&](size_t s) { return s >= static_cast<size_t>(p) && s < count && u[s] < u[s + 1]; };
+        int segments = 0;
+        for (size_t s = 0; s < count; ++s) segments += nonEmpty(s) ? 1 : 0;
+        std::vector<Curve> curves{c};
+        StrokeCache cache;
+        SceneEdits edits;
+        edits.all();
+        cache.update(curves, view, 0.25, &edits);
+        ASSERT_TRUE(cache.curve(0).piecewise) << k.name;
+        ASSERT_EQ(cache.curve(0).patches, segments) << k.name;
+        for (int step = 0; step < 24; ++step) {
+            const int i = step < 4 ? (step % 2 ? n - 1 - step / 2 : step / 2) : r.integer(0, n - 1);  // the ends too
+            curves[0].points[static_cast<size_t>(i)].y += r.uniform(-9, 9);
+            if (k.rational && step % 3 == 0) curves[0].weights[static_cast<size_t>(i)] *= r.uniform(0.5, 2.0);
+            edits.clear();
+            edits.points(0, i, i);
+            cache.update(curves, view, 0.25, &edits);
+            // Spans i .. i + p; closed, spans j with j - p = i - p .. i modulo n (every span non-empty): p + 1 of them.
+            int expected = 0;
+            if (k.closed) expected = p + 1;
+            else
+                for (size_t s = static_cast<size_t>(i); s <= static_cast<size_t>(i + p); ++s) expected += nonEmpty(s) ? 1 : 0;
+            EXPECT_EQ(cache.lastStats().patchesFlattened, expected) << k.name << " point " << i;
+        }
+        expectMatchesFreshFlattening(cache, curves, view, 0.25, std::string(k.name) + " after the drag");
+        const CurveStrokes& cs = cache.curve(0);
+        int next = 0;
+        for (const StrokeChunk& ch : cs.chunks) {
+            EXPECT_EQ(ch.firstPoint, next) << k.name;
+            next = ch.firstPoint + ch.pointCount;
+            for (int q = ch.firstPoint; q < next; ++q) {
+                const Point& P = curves[0].points[static_cast<size_t>(q)];
+                EXPECT_TRUE(P.x >= ch.lo.x && P.x <= ch.hi.x && P.y >= ch.lo.y && P.y <= ch.hi.y) << k.name << " point " << q;
+            }
+        }
+        EXPECT_EQ(next, n) << k.name;
+    }
+}
+
 // A natural cubic's knot moves every patch, by amounts that decay about 0.268 a knot away: a drag re-flattens the
 // patches whose control points moved by more than the tolerance since they were flattened, a handful, and every
 // patch left as it was lies within the tolerance of the exact new curve (its control points did not move farther,
