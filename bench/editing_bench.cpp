@@ -317,8 +317,10 @@ void registerAll() {
                         {kSpline, 100000}, {kSpline, 300001},  {kSpline, 1000000}};
     // The spline families (issue 12): a drag re-flattens the p + 1 segments of a bspline control point, the four of
     // a catmull-rom knot, and those of a natural cubic that moved by more than the tolerance.
+    // A natural cubic's step is local too (a windowed solve of the knots within 40 of the moved one): 10^6 shows it.
     for (Kind kind : {kBSpline, kNatural, kCatmullRom})
-        for (int points : {1000, 100000}) {
+        for (int points : {1000, 100000, 1000000}) {
+            if (points == 1000000 && kind != kNatural) continue;
             const std::string name = kKindNames[kind];
             for (int v : {kFit, kZoomed})
                 benchmark::RegisterBenchmark(("DragStep/" + name + (v == kFit ? "/fit" : "/zoomed")).c_str(), BM_DragStep)

@@ -13,6 +13,7 @@
 #include <glm/geometric.hpp>
 
 #include "curves/hermite.hpp"
+#include "curves/natural_cubic.hpp"
 #include "curves/patches.hpp"
 
 namespace splinelab {
@@ -83,9 +84,13 @@ void StrokeCache::computeBounds(CurveStrokes& cs, StrokeChunk& k, const Curve& c
 }
 
 const CurvePatches& StrokeCache::patchesOf(const CurveStrokes& cs, const Curve& c) {
-    if (!patches_ || patchesCurve_ != &c || patchesGeneration_ != generation_) {
-        patches_.emplace(c, cs.spans);  // a bspline's spans, kept since its reset: O(1)
+    const bool kept = c.kind == CurveKind::NaturalCubic && cs.derivatives.size() == c.points.size();
+    const std::vector<Point>* derivatives = kept ? &cs.derivatives : nullptr;
+    if (!patches_ || patchesCurve_ != &c || patchesDerivatives_ != derivatives || patchesGeneration_ != generation_) {
+        if (kept) patches_.emplace(c, derivatives);  // O(1): a view of the kept derivatives
+        else patches_.emplace(c, cs.spans);          // a bspline's spans, kept since its reset: O(1)
         patchesCurve_ = &c;
+        patchesDerivatives_ = derivatives;
         patchesGeneration_ = generation_;
     }
     return *patches_;
@@ -98,22 +103,39 @@ void StrokeCache::noteDrawn(CurveStrokes& cs, const CurvePatches& patches, int p
 }
 
 void StrokeCache::markMovedPatches(CurveStrokes& cs, const Curve& c) {
+    // Runs whose windows come near each other are one move: an update keeps the old derivatives at its cuts,
+    // right (to rounding) only when no other moved knot lies within a window's width of them.
+    std::vector<std::pair<int, int>>& runs = cs.movedKnots;
+    std::sort(runs.begin(), runs.end());
+    const int reach = 2 * static_cast<int>(kNaturalCubicWindow) + 3;
+    std::vector<std::pair<int, int>> moves;
+    for (const auto& r : runs)
+        if (!moves.empty() && r.first <= moves.back().second + reach) moves.back().second = std::max(moves.back().second, r.second);
+        else moves.push_back(r);
+    runs.clear();
+    const int n = static_cast<int>(c.points.size());
+    if (c.closed && moves.size() > 1 && moves.front().first + n <= moves.back().second + reach)  // near round the seam
+        moves = {{moves.front().first, moves.back().second}};
+    for (const auto& [first, last] : moves)
+        updateNaturalCubicDerivatives(c, static_cast<std::size_t>(first), static_cast<std::size_t>(last), cs.derivatives);
+    // Beyond the windows no patch moved; inside them, those that moved by more than the tolerance are flattened
+    // again, and every chunk reached takes its bounds again.
     const CurvePatches& patches = patchesOf(cs, c);
     const double limit = tolPx_ / view_.scale;  // world units: the tolerance in pixels at this view
-    std::size_t ki = 0;
-    for (int p = 0; p < cs.patches; ++p) {
-        const std::span<const Point> q = patches.controls(static_cast<std::size_t>(p), controlScratch_);
-        const std::array<Point, 4>& was = cs.drawn[static_cast<std::size_t>(p)];
-        // A Bezier's points are convex combinations of its control points: none moved farther than they did.
-        double moved = 0;
-        for (std::size_t i = 0; i < 4; ++i) moved = std::max(moved, glm::length(glm::dvec2(q[i].x - was[i].x, q[i].y - was[i].y)));
-        if (!(moved > limit)) continue;
-        while (p >= cs.chunks[ki].firstPatch + cs.chunks[ki].patchCount) ++ki;
-        StrokeChunk& k = cs.chunks[ki];
-        k.boundsStale = true;
-        if (k.built) k.stale.push_back(p);
-        if (cs.touched.empty() || cs.touched.back() != static_cast<int>(ki)) cs.touched.push_back(static_cast<int>(ki));
-    }
+    for (const auto& [first, last] : moves)
+        for (const PatchRange& r : patchesTouchedBy(c, static_cast<std::size_t>(first), static_cast<std::size_t>(last)))
+            for (std::size_t p = r.first; p < r.last; ++p) {
+                const std::size_t ki = chunkOfPatch(cs, static_cast<int>(p));
+                StrokeChunk& k = cs.chunks[ki];
+                k.boundsStale = true;
+                if (cs.touched.empty() || cs.touched.back() != static_cast<int>(ki)) cs.touched.push_back(static_cast<int>(ki));
+                const std::span<const Point> q = patches.controls(p, controlScratch_);
+                const std::array<Point, 4>& was = cs.drawn[p];
+                // A Bezier's points are convex combinations of its control points: none moved farther than they did.
+                double moved = 0;
+                for (std::size_t i = 0; i < 4; ++i) moved = std::max(moved, glm::length(glm::dvec2(q[i].x - was[i].x, q[i].y - was[i].y)));
+                if (moved > limit && k.built) k.stale.push_back(static_cast<int>(p));
+            }
 }
 
 void StrokeCache::reset(CurveStrokes& cs, const Curve& c) {
@@ -134,7 +156,10 @@ void StrokeCache::reset(CurveStrokes& cs, const Curve& c) {
         cs.knotCount = c.knots.size();
         cs.weightCount = c.weights.size();
     }
-    if (cs.piecewise && c.kind == CurveKind::NaturalCubic) cs.drawn.assign(static_cast<std::size_t>(cs.patches), {});
+    if (cs.piecewise && c.kind == CurveKind::NaturalCubic) {
+        cs.drawn.assign(static_cast<std::size_t>(cs.patches), {});
+        cs.derivatives = naturalCubicDerivatives(c.points, c.endTangents, c.closed);  // the one whole solve
+    }
     if (!cs.piecewise) {
         StrokeChunk k;
         k.patchCount = cs.patches;
@@ -172,8 +197,8 @@ void StrokeCache::markPoints(CurveStrokes& cs, const Curve& c, int first, int la
         cs.touched.push_back(0);
         return;
     }
-    if (c.kind == CurveKind::NaturalCubic) {  // every patch moved, most by nothing that shows: see markMovedPatches
-        cs.moved = true;
+    if (c.kind == CurveKind::NaturalCubic) {  // the windows of the moved knots: see markMovedPatches
+        cs.movedKnots.push_back({first, last});
         return;
     }
     std::vector<int> patches;
@@ -354,9 +379,9 @@ void StrokeCache::applyEdits(std::span<const Curve> curves, const SceneEdits& ed
         } else {
             if (cs.splice) splicePoints(cs, curves[i], cs.splice->first, cs.splice->last - cs.splice->first + 1, cs.splice->inserted);
             for (const auto& [first, last] : cs.pending) markPoints(cs, curves[i], first, last);
-            if (cs.moved && cs.piecewise && cs.kind == CurveKind::NaturalCubic) markMovedPatches(cs, curves[i]);
+            if (!cs.movedKnots.empty() && cs.piecewise && cs.kind == CurveKind::NaturalCubic) markMovedPatches(cs, curves[i]);
         }
-        cs.moved = false;
+        cs.movedKnots.clear();
         cs.pending.clear();
         cs.splice.reset();
         cs.copy.reset();
@@ -394,8 +419,8 @@ void StrokeCache::compareWithCopies(std::span<const Curve> curves) {
                     runStart = -1;
                 }
             }
-            if (cs.moved && cs.piecewise && cs.kind == CurveKind::NaturalCubic) markMovedPatches(cs, c);
-            cs.moved = false;
+            if (!cs.movedKnots.empty() && cs.piecewise && cs.kind == CurveKind::NaturalCubic) markMovedPatches(cs, c);
+            cs.movedKnots.clear();
         }
         cs.copy = c;
     }
@@ -598,6 +623,7 @@ std::size_t StrokeCache::memoryBytes() const {
         for (const StrokeChunk& k : cs.chunks)
             bytes += k.segments.capacity() * sizeof(StrokeSegment) + k.patchEnd.capacity() * 4 + k.stale.capacity() * 4;
         if (cs.copy) bytes += cs.copy->points.capacity() * sizeof(Point) + cs.copy->tangents.capacity() * sizeof(std::optional<Point>);
+        bytes += cs.derivatives.capacity() * sizeof(Point) + cs.drawn.capacity() * sizeof(std::array<Point, 4>);
     }
     return bytes;
 }

@@ -59,10 +59,14 @@ struct CurveStrokes {
     bool needsReset = false;     // while edits are applied
     std::vector<std::pair<int, int>> pending;
     std::optional<SceneEdit> splice;  // a Spliced edit to apply (one per update, else the curve is reset)
-    // A natural cubic: a moved knot moves every patch a little (decaying about 0.268 a knot away), so its patches
-    // are compared with `drawn`, each patch's control points when it was last flattened (an unbuilt chunk's: when
-    // its bounds were taken), and flattened again only when one moved by more than the tolerance.
-    bool moved = false;
+    // A natural cubic: a moved knot moves every patch a little (decaying about 0.268 a knot away). Its derivatives
+    // are kept: a point edit updates those of the window around the moved knots (updateNaturalCubicDerivatives),
+    // every other edit solves them whole (reset), and its patches are made from them, so beyond the window
+    // (patchesTouchedBy) no patch moves at all. The window's patches are compared with `drawn`, each patch's
+    // control points when it was last flattened (an unbuilt chunk's: when its bounds were taken), and flattened
+    // again only when one moved by more than the tolerance.
+    std::vector<Point> derivatives;
+    std::vector<std::pair<int, int>> movedKnots;  // the runs of knots this update's point edits moved
     std::vector<std::array<Point, 4>> drawn;
     // A bspline: its knot spans, made at its reset for the degree, knots and weights it had then (a drag step
     // reuses them: O(p + 1) spans a step, not a scan of its knots).
@@ -122,8 +126,11 @@ private:
     void rebuildChunk(StrokeChunk& k, const Curve& c, CurveStrokes& cs);
     void refreshStale(StrokeChunk& k, const Curve& c, CurveStrokes& cs);
     void computeBounds(CurveStrokes& cs, StrokeChunk& k, const Curve& c);
-    void markMovedPatches(CurveStrokes& cs, const Curve& c);  // a natural cubic's (see CurveStrokes::drawn)
-    // The curve's patches, made once per update (a natural cubic's solve is O(n)); c must not change meanwhile.
+    // A natural cubic's moved knots (cs.movedKnots): its derivatives updated, and the window's patches that moved
+    // by more than the tolerance marked (see CurveStrokes::drawn).
+    void markMovedPatches(CurveStrokes& cs, const Curve& c);
+    // The curve's patches, made once per update (a natural cubic's from cs.derivatives); c must not change
+    // meanwhile.
     const CurvePatches& patchesOf(const CurveStrokes& cs, const Curve& c);
     void noteDrawn(CurveStrokes& cs, const CurvePatches& patches, int patch);
 
@@ -139,6 +146,7 @@ private:
     std::uint64_t generation_ = 0;  // one per update: patches_ is for patchesCurve_ in this one
     std::uint64_t patchesGeneration_ = ~std::uint64_t(0);
     const Curve* patchesCurve_ = nullptr;
+    const std::vector<Point>* patchesDerivatives_ = nullptr;
     std::optional<CurvePatches> patches_;
     std::vector<Point> controlScratch_;
 };

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "curves/bezier.hpp"
+#include "curves/natural_cubic.hpp"
 #include "render/stroke_cache.hpp"
 
 namespace splinelab {
@@ -299,6 +300,106 @@ TEST(StrokeCache, ADragInALongNaturalCubicFlattensWhatMovedByMoreThanTheToleranc
             }
         }
     }
+}
+
+// Drags in a long natural cubic (open, clamped, closed; followed by edits or found by comparison): one knot or a
+// run, near the ends and inside, two runs in one step, near each other or round a closed curve's seam. Each step
+// flattens no more than the patches the moved knots' windows hold, and afterwards the strokes are those of the
+// exact curve, a whole solve of the knots as they are: every patch was last flattened from control points within
+// the tolerance of the exact ones, and every patch last flattened from the exact ones holds exactly the segments
+// of a freshly built cache. Then an edit that is not a point move (the end tangents, the closed flag) solves again
+// whole: every segment is a fresh flattening's.
+TEST(StrokeCache, NaturalCubicDragsKeepTheStrokesOfTheExactCurve) {
+    const ViewTransform view = ViewTransform::fit(Box2{{0, 0}, {1000, 600}}, {1000, 600});
+    const AxisMap map = view.toPixels();
+    const double tol = 0.25;
+    enum class Ends { Natural, Clamped, Closed };
+    for (Ends ends : {Ends::Natural, Ends::Clamped, Ends::Closed})
+        for (bool followed : {true, false}) {
+            const std::string name = std::string(ends == Ends::Natural ? "natural" : ends == Ends::Clamped ? "clamped" : "closed") +
+                                     (followed ? ", followed" : ", compared");
+            Rng r(31 + static_cast<int>(ends) + (followed ? 10 : 0));
+            const int n = 3000;
+            Curve c;
+            c.kind = CurveKind::NaturalCubic;
+            c.closed = ends == Ends::Closed;
+            if (ends == Ends::Clamped) c.endTangents = {Point(30, 40, 0), Point(20, -50, 0)};
+            for (int i = 0; i < n; ++i)
+                c.points.push_back(Point(20 + i * 960.0 / n, 300 + 150 * std::sin(i * 0.37) + r.uniform(-20, 20), 0.0));
+            std::vector<Curve> curves{c};
+            StrokeCache cache;
+            SceneEdits edits;
+            edits.all();
+            cache.update(curves, view, tol, followed ? &edits : nullptr);
+            ASSERT_TRUE(cache.curve(0).piecewise) << name;
+            const int window = static_cast<int>(kNaturalCubicWindow);
+            int first = 0, last = 0;
+            for (int step = 0; step < 120; ++step) {
+                edits.clear();
+                std::vector<std::pair<int, int>> runs;
+                if (step % 6 != 0) {  // the same knots dragged on
+                    runs.push_back({first, last});
+                } else {
+                    const int where = r.integer(0, 2), span = r.integer(0, 2) == 0 ? r.integer(2, 30) : 1;
+                    first = where == 0 ? r.integer(0, 3) : where == 1 ? n - span - r.integer(0, 3) : r.integer(0, n - span);
+                    last = first + span - 1;
+                    runs.push_back({first, last});
+                    if (r.integer(0, 2) == 0) {  // a second run: within two windows of the first, or anywhere
+                        const int gap = r.integer(0, 1) ? r.integer(2, 2 * window + 6) : r.integer(0, n - 1);
+                        const int a = (last + gap) % n;
+                        if (a > last || c.closed) runs.push_back({a, std::min(a + r.integer(0, 3), n - 1)});
+                    }
+                }
+                int patchesReached = 0;
+                for (const auto& [a, b] : runs) {
+                    for (int i = a; i <= b; ++i)
+                        curves[0].points[static_cast<size_t>(i)] += Point(r.uniform(-4, 4), r.uniform(-4, 4), 0.0);
+                    edits.points(0, a, b);
+                    patchesReached += (b - a + 1) + 2 * window + 3;  // its window (merged runs: a few more)
+                }
+                cache.update(curves, view, tol, followed ? &edits : nullptr);
+                EXPECT_LE(cache.lastStats().patchesFlattened, patchesReached) << name << ", step " << step;
+            }
+            // Against the exact curve.
+            const CurvePatches exact(curves[0]);
+            StrokeCache fresh;
+            edits.all();
+            fresh.update(curves, view, tol, &edits);
+            const CurveStrokes& cs = cache.curve(0);
+            const CurveStrokes& fs = fresh.curve(0);
+            ASSERT_EQ(cs.chunks.size(), fs.chunks.size()) << name;
+            int same = 0;
+            for (size_t ki = 0; ki < cs.chunks.size(); ++ki) {
+                const StrokeChunk& k = cs.chunks[ki];
+                const StrokeChunk& f = fs.chunks[ki];
+                ASSERT_TRUE(k.built && f.built) << name;
+                for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p) {
+                    const std::vector<Point> q = exact.patch(static_cast<size_t>(p)).ctrl;
+                    double off = 0;  // pixels between the control points last flattened and the exact ones
+                    for (size_t j = 0; j < 4; ++j)
+                        off = std::max(off, glm::length(map.apply(cs.drawn[static_cast<size_t>(p)][j]) - map.apply(q[j])));
+                    ASSERT_LE(off, tol + 1e-9) << name << ", patch " << p;
+                    if (off > 1e-9) continue;
+                    ++same;
+                    const size_t local = static_cast<size_t>(p - k.firstPatch);
+                    const size_t from = local ? k.patchEnd[local - 1] : 0, to = k.patchEnd[local];
+                    const size_t ffrom = local ? f.patchEnd[local - 1] : 0, fto = f.patchEnd[local];
+                    ASSERT_EQ(to - from, fto - ffrom) << name << ", patch " << p;
+                    for (size_t s = 0; s < to - from; ++s) {
+                        ASSERT_LT(glm::length(glm::dvec2(k.segments[from + s].a - f.segments[ffrom + s].a)), 1e-3) << name << ", patch " << p;
+                        ASSERT_LT(glm::length(glm::dvec2(k.segments[from + s].b - f.segments[ffrom + s].b)), 1e-3) << name << ", patch " << p;
+                    }
+                }
+            }
+            EXPECT_GE(same, n / 2) << name;  // most patches never moved
+            // An edit of another kind: solved whole again.
+            if (c.closed) curves[0].closed = false;
+            else curves[0].endTangents = ends == Ends::Clamped ? std::array<std::optional<Point>, 2>{} : std::array<std::optional<Point>, 2>{Point(-30, 10, 0), std::nullopt};
+            edits.clear();
+            edits.curve(0);
+            cache.update(curves, view, tol, followed ? &edits : nullptr);
+            expectMatchesFreshFlattening(cache, curves, view, tol, name + ", after another edit");
+        }
 }
 
 TEST(StrokeCache, ZoomedInOnlyChunksInViewAreFlattened) {
