@@ -67,9 +67,10 @@ void expectMatchesFreshFlattening(const StrokeCache& cache, std::span<const Curv
         }
         // Bounds hold every control point of their patches, so culling never drops a visible piece.
         if (cs.piecewise) {
+            const CurvePatches patches(curves[i]);  // once: a natural cubic's is a whole solve
             for (const StrokeChunk& k : cs.chunks)
                 for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p)
-                    for (const Point& q : CurvePatches(curves[i]).patch(static_cast<size_t>(p)).ctrl)
+                    for (const Point& q : patches.patch(static_cast<size_t>(p)).ctrl)
                         ASSERT_TRUE(q.x >= k.lo.x && q.x <= k.hi.x && q.y >= k.lo.y && q.y <= k.hi.y) << context;
         }
     }
@@ -307,8 +308,8 @@ TEST(StrokeCache, ADragInALongNaturalCubicFlattensWhatMovedByMoreThanTheToleranc
 // flattens no more than the patches the moved knots' windows hold, and afterwards the strokes are those of the
 // exact curve, a whole solve of the knots as they are: every patch was last flattened from control points within
 // the tolerance of the exact ones, and every patch last flattened from the exact ones holds exactly the segments
-// of a freshly built cache. Then an edit that is not a point move (the end tangents, the closed flag) solves again
-// whole: every segment is a fresh flattening's.
+// of a freshly built cache. Then an edit that is not a point move (the end tangents, the closed flag, an inserted
+// knot) solves again whole: every segment is a fresh flattening's.
 TEST(StrokeCache, NaturalCubicDragsKeepTheStrokesOfTheExactCurve) {
     const ViewTransform view = ViewTransform::fit(Box2{{0, 0}, {1000, 600}}, {1000, 600});
     const AxisMap map = view.toPixels();
@@ -399,6 +400,22 @@ TEST(StrokeCache, NaturalCubicDragsKeepTheStrokesOfTheExactCurve) {
             edits.curve(0);
             cache.update(curves, view, tol, followed ? &edits : nullptr);
             expectMatchesFreshFlattening(cache, curves, view, tol, name + ", after another edit");
+            // A knot inserted (a splice), then dragged: solved whole, then updated again.
+            const int at = n / 3;
+            curves[0].points.insert(curves[0].points.begin() + at, (curves[0].points[at - 1] + curves[0].points[at]) / 2.0);
+            edits.clear();
+            edits.spliced(0, at, 0, 1);
+            cache.update(curves, view, tol, followed ? &edits : nullptr);
+            expectMatchesFreshFlattening(cache, curves, view, tol, name + ", after an insertion");
+            curves[0].points[static_cast<size_t>(at)].y += 0.01;  // below the tolerance everywhere: nothing to flatten
+            edits.clear();
+            edits.points(0, at, at);
+            cache.update(curves, view, tol, followed ? &edits : nullptr);
+            EXPECT_EQ(cache.lastStats().patchesFlattened, 0) << name;
+            const std::vector<Point> whole = naturalCubicDerivatives(curves[0].points, curves[0].endTangents, curves[0].closed);
+            ASSERT_EQ(cache.curve(0).derivatives.size(), whole.size()) << name;
+            for (size_t i = 0; i < whole.size(); ++i)
+                ASSERT_LT(glm::length(cache.curve(0).derivatives[i] - whole[i]), 1e-9) << name << ", knot " << i;
         }
 }
 
