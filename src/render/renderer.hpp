@@ -67,9 +67,10 @@ public:
     // again (with keepStrokes; without, every draw flattens what is in view and keeps none of it). Whatever
     // grows with the points (markers, handles, polygons) is made and sent a piece at a time. edits: what changed since the last draw (the editor keeps them); nullptr: each curve is compared
     // with a copy kept from the last draw. Leaves GL_FRAMEBUFFER bound to target.framebuffer, blending off,
-    // and the viewport set to the target.
+    // and the viewport set to the target. marks: the measure layers' marks, made by the caller (see
+    // buildSceneGeometry); nullptr: measured in the draw.
     void draw(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style, RenderTarget target,
-              const SceneEdits* edits = nullptr);
+              const SceneEdits* edits = nullptr, const std::vector<CurveMarks>* marks = nullptr);
 
     void clearCurveCache();                       // forget every cached curve stroke
     const RenderStats& lastStats() const { return stats_; }

@@ -474,19 +474,28 @@ MeasureMarks measureMarks(const Curve& c) {
     static thread_local std::vector<Memo> memo;
     for (const Memo& m : memo)
         if (m.curve == c) return m.marks;
-    MeasureMarks out;
+    CurveMeasurements m;  // what the marks need of measureCurve, and no more (no length, joints or curvature)
     if (!curveProblem(c)) {
         const PiecedCurve pc = piecedCurve(c);
-        const Bounds3 b = curveBounds(pc);
-        out.valid = true;
-        out.bounds = {{b.min.x, b.min.y}, {b.max.x, b.max.y}};
-        for (const Extremum& e : curveExtrema(pc))
-            if (e.axis < 2) out.extrema.push_back(e.point);
-        for (const Inflection& f : curveInflections(pc)) out.inflections.push_back({f.point, curveDeriv(c, f.t)});
+        m.bounds = curveBounds(pc);
+        m.extrema = curveExtrema(pc);
+        m.inflections = curveInflections(pc);
     }
+    MeasureMarks out = measureMarks(c, m);
     constexpr size_t kMemoCurves = 8;
     if (memo.size() >= kMemoCurves) memo.erase(memo.begin());
     memo.push_back({c, out});
+    return out;
+}
+
+MeasureMarks measureMarks(const Curve& c, const CurveMeasurements& m) {
+    MeasureMarks out;
+    if (curveProblem(c)) return out;
+    out.valid = true;
+    out.bounds = {{m.bounds.min.x, m.bounds.min.y}, {m.bounds.max.x, m.bounds.max.y}};
+    for (const Extremum& e : m.extrema)
+        if (e.axis < 2) out.extrema.push_back(e.point);
+    for (const Inflection& f : m.inflections) out.inflections.push_back({f.point, curveDeriv(c, f.t)});
     return out;
 }
 
@@ -623,7 +632,7 @@ glm::dvec2 px(const ViewTransform& view, const Point& p) { return view.worldToPi
 }  // namespace
 
 SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style,
-                                 const StrokeCache* cache) {
+                                 const StrokeCache* cache, const std::vector<CurveMarks>* given) {
     const Palette& pal = paletteFor(style.theme);
     const Layers& L = style.layers;
     SceneGeometry g;
@@ -691,18 +700,35 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         }
     }
 
+    // The measure layers' marks: given (the editor's, perhaps stale) or measured here. marks[i] is curve i's, or
+    // nullptr where it is not marked.
     const bool anyMarks = L.bounds || L.extrema || L.inflections;
-    std::vector<MeasureMarks> marks(anyMarks ? static_cast<size_t>(count) : 0);
-    if (anyMarks)
-        for (int i = 0; i < count; ++i)
-            if (visible(i) && measureMarked(style, i)) marks[static_cast<size_t>(i)] = measureMarks(curves[i]);
+    std::vector<const MeasureMarks*> marks(anyMarks ? static_cast<size_t>(count) : 0, nullptr);
+    std::vector<float> marksAlpha(marks.size(), 1.0f);
+    std::vector<MeasureMarks> measuredHere(given ? 0 : marks.size());
+    for (int i = 0; i < static_cast<int>(marks.size()); ++i) {
+        if (!visible(i) || !measureMarked(style, i)) continue;
+        const size_t k = static_cast<size_t>(i);
+        if (!given) {
+            measuredHere[k] = measureMarks(curves[i]);
+            marks[k] = &measuredHere[k];
+        } else if (k < given->size() && (*given)[k].marks) {
+            marks[k] = (*given)[k].marks.get();
+            if ((*given)[k].stale) marksAlpha[k] = kStaleMarksAlpha;
+        }
+        if (marks[k] && !marks[k]->valid) marks[k] = nullptr;
+    }
+    auto faded = [&](Rgba c, size_t k) {
+        c.a *= marksAlpha[k];
+        return c;
+    };
     if (L.bounds)
         for (int i = 0; i < count; ++i) {
-            const MeasureMarks& m = marks[static_cast<size_t>(i)];
-            if (!m.valid) continue;
-            const glm::dvec2 a = view.worldToPixel(m.bounds.min), b = view.worldToPixel(m.bounds.max);
+            const MeasureMarks* m = marks[static_cast<size_t>(i)];
+            if (!m) continue;
+            const glm::dvec2 a = view.worldToPixel(m->bounds.min), b = view.worldToPixel(m->bounds.max);
             const glm::dvec2 box[] = {a, {b.x, a.y}, b, {a.x, b.y}, a};
-            items.push_back(StrokeBatch{{pal.curveColour(i), thin, 6, 4}, strokeSegments(box)});
+            items.push_back(StrokeBatch{{faded(pal.curveColour(i), static_cast<size_t>(i)), thin, 6, 4}, strokeSegments(box)});
         }
 
     MarkerBatch constructionPoints, pointOfMu;
@@ -755,16 +781,21 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         }
     }
 
-    if (L.inflections) {  // a tick across the curve, along its normal on screen
-        StrokeBatch ticks{{pal.ink, 2}, {}};
-        for (const MeasureMarks& m : marks)
-            for (const MeasureMarks::Tick& t : m.inflections) {
+    if (L.inflections) {  // a tick across the curve, along its normal on screen; stale ones in a batch of their own
+        StrokeBatch ticks{{pal.ink, 2}, {}}, staleTicks{{pal.ink, 2}, {}};
+        staleTicks.style.colour.a = pal.ink.a * kStaleMarksAlpha;
+        for (size_t k = 0; k < marks.size(); ++k) {
+            if (!marks[k]) continue;
+            StrokeBatch& into = marksAlpha[k] < 1 ? staleTicks : ticks;
+            for (const MeasureMarks::Tick& t : marks[k]->inflections) {
                 const glm::dvec2 d{t.direction.x, -t.direction.y};  // on screen, y down
                 if (!(glm::length(d) > 0)) continue;
                 const glm::dvec2 q = view.worldToPixel(t.point), n = glm::dvec2(-d.y, d.x) / glm::length(d);
-                addLine(ticks, q - n * double(kInflectionTickHalfPx), q + n * double(kInflectionTickHalfPx));
+                addLine(into, q - n * double(kInflectionTickHalfPx), q + n * double(kInflectionTickHalfPx));
             }
-        if (!ticks.segments.empty()) items.push_back(std::move(ticks));
+        }
+        for (StrokeBatch* b : {&staleTicks, &ticks})
+            if (!b->segments.empty()) items.push_back(std::move(*b));
     }
 
     if (!constructionPoints.markers.empty()) items.push_back(std::move(constructionPoints));
@@ -780,9 +811,11 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
 
     if (L.extrema) {  // over the points: an extremum is often beside a knot, whose disc would hide it
         MarkerBatch diamonds;
-        for (const MeasureMarks& m : marks)
-            for (const Point& p : m.extrema)
-                diamonds.markers.push_back({glm::vec2(px(view, p)), kExtremumRadiusPx, MarkerShape::Diamond, pal.extremum, pal.ink, 1.25f});
+        for (size_t k = 0; k < marks.size(); ++k)
+            if (marks[k])
+                for (const Point& p : marks[k]->extrema)
+                    diamonds.markers.push_back({glm::vec2(px(view, p)), kExtremumRadiusPx, MarkerShape::Diamond,
+                                                faded(pal.extremum, k), faded(pal.ink, k), 1.25f});
         if (!diamonds.markers.empty()) items.push_back(std::move(diamonds));
     }
 

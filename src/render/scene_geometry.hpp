@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -111,11 +112,14 @@ struct SceneGeometry {
 // ---------------------------------------------------------------------------------------------------------
 
 class StrokeCache;
+struct CurveMarks;
 // Everything but the curves' own segments (those come from curveStroke, cached by the renderer). With a cache
 // updated for these curves and this view, the points, handles and polygons of long curves are emitted only for
-// the chunks in view, and validity comes from the cache (no O(points) check per frame).
+// the chunks in view, and validity comes from the cache (no O(points) check per frame). The measure layers' marks
+// come from `marks` (one per curve, made elsewhere: the editor measures on a worker thread) when it is given, and
+// are otherwise measured here, synchronously (measureMarks: `render` has no frames to spread the work over).
 SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style,
-                                 const StrokeCache* cache = nullptr);
+                                 const StrokeCache* cache = nullptr, const std::vector<CurveMarks>* marks = nullptr);
 
 // A curve flattened in pixel space: its exact Bezier pieces mapped to pixels (affine maps commute with
 // Bezier) and flattened to tolPx, so the polyline is within tolPx of the true curve at this zoom.
@@ -233,6 +237,17 @@ struct MeasureMarks {
     std::vector<Tick> inflections;
 };
 MeasureMarks measureMarks(const Curve& c);
+// The same marks from measurements made already (m = measureCurve(c), or any with its bounds, extrema and
+// inflections): what the editor's worker thread makes, so that the layers and the Measure panel share one measuring.
+MeasureMarks measureMarks(const Curve& c, const CurveMeasurements& m);
+// The marks of one curve as a caller hands them to buildSceneGeometry: those of the curve, or, while it is measured
+// again (a drag of a long curve), those of its last measured version, stale, drawn at kStaleMarksAlpha so that they
+// read as "updating"; none (nullptr) while a curve was never measured.
+struct CurveMarks {
+    std::shared_ptr<const MeasureMarks> marks;
+    bool stale = false;
+};
+inline constexpr float kStaleMarksAlpha = 0.35f;
 // Which curves the measure layers mark: the selected curve, or every shown curve when none is selected.
 bool measureMarked(const SceneStyle& style, int curve);
 inline constexpr float kInflectionTickHalfPx = 8.5f;  // the tick's half length across the curve, and its width 2 px

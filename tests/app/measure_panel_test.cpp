@@ -1,9 +1,10 @@
-// The Measure panel's rows and its cache: measure's facts, rounded for reading, and measuring that never holds up
+// The Measure panel's rows and the worker that measures: measure's facts, rounded for reading, and measuring that never holds up
 // a frame.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <thread>
 
 #include "editor/measure_panel.hpp"
@@ -70,39 +71,101 @@ TEST(MeasureRows, JointsReadTheirClassesAndACuspIsUnbounded) {
     EXPECT_FALSE(k->t);
 }
 
-TEST(MeasureCache, ALongCurveIsMeasuredOffTheFrame) {
+TEST(MeasureWorker, ALongCurveIsMeasuredOffTheFrame) {
     Curve wave;
     wave.kind = CurveKind::Hermite;
     for (int i = 0; i < 10000; ++i) wave.points.push_back(Point(i, 50 * std::sin(i * 0.37), 0));
-    MeasureCache cache;
-    const auto start = std::chrono::steady_clock::now();
-    MeasureCache::Answer a = cache.get(wave, 0, std::chrono::milliseconds(0));
-    const double askMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    MeasureWorker worker;
+    worker.beginFrame(std::chrono::milliseconds(0));  // a frame with no time to spare
+    MeasureWorker::Answer a = worker.get(wave, 0);
     EXPECT_FALSE(a.current);
-    EXPECT_EQ(a.measurements, nullptr) << "nothing yet";
-    EXPECT_LT(askMs, 50) << "asking does not measure";
-    // It arrives; then asking again for the same curve is immediate and does not measure again.
+    EXPECT_EQ(a.measured, nullptr) << "nothing yet";
+    EXPECT_TRUE(worker.busy());
+    // It arrives; then asking again for the same curve answers at once and does not measure again.
     for (int i = 0; i < 600 && !a.current; ++i) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        a = cache.get(wave, 0, std::chrono::milliseconds(0));
+        worker.beginFrame(std::chrono::milliseconds(0));
+        a = worker.get(wave, 0);
     }
     ASSERT_TRUE(a.current);
+    EXPECT_EQ(worker.jobsStarted(), 1);
     const unsigned generation = a.generation;
-    EXPECT_EQ(a.measurements->joints.size(), 9998u);
-    std::printf("measuring a 10^4-knot hermite took %.0f ms on the worker\n", a.seconds * 1e3);
-    // A drag: the curve changes; the last measurements stay until the new ones are made.
+    EXPECT_EQ(a.measured->measurements.joints.size(), 9998u);
+    std::printf("measuring a 10^4-knot hermite took %.0f ms on the worker\n", a.measured->seconds * 1e3);
+    // A drag: the curve changes; the last measurements stay, marked stale, until the new ones are made.
     Curve dragged = wave;
     dragged.points[5000].y += 10;
-    a = cache.get(dragged, 0, std::chrono::milliseconds(0));
+    worker.beginFrame(std::chrono::milliseconds(0));
+    a = worker.get(dragged, 0);
     EXPECT_FALSE(a.current);
-    ASSERT_NE(a.measurements, nullptr);
+    ASSERT_NE(a.measured, nullptr);
     EXPECT_EQ(a.generation, generation);
-    EXPECT_EQ(*a.measured, wave);
-    a = cache.get(dragged, 0, std::chrono::hours(1));  // headless: waits
+    EXPECT_EQ(a.measured->curve, wave);
+    a = worker.get(dragged, 0, true);  // headless: waits
     EXPECT_TRUE(a.current);
-    EXPECT_EQ(*a.measured, dragged);
+    EXPECT_EQ(a.measured->curve, dragged);
     EXPECT_NE(a.generation, generation);
-    // A small curve is measured within the frame's wait.
+    // Another curve is never shown another's measurements, stale or not.
     const Curve small = curve(CurveKind::Bezier, {{0, 0, 0}, {1, 2, 0}, {3, 2, 0}, {4, 0, 0}});
-    EXPECT_TRUE(cache.get(small, 1, std::chrono::milliseconds(200)).current);
+    worker.beginFrame(std::chrono::milliseconds(0));
+    const MeasureWorker::Answer other = worker.get(small, 0);
+    if (other.measured) {
+        EXPECT_EQ(other.measured->curve, small);
+    }
+    EXPECT_TRUE(worker.get(small, 1, true).current);
+}
+
+TEST(MeasureWorker, ADragShowsTheLastMeasurementsWhileTheNewOnesAreMade) {
+    // The measuring is held on a gate the test opens: were get to wait for it, the test would hang here.
+    std::promise<void> gate;
+    std::shared_future<void> open = gate.get_future().share();
+    int measured = 0;
+    MeasureWorker worker([&, open](const Curve& c) {
+        ++measured;
+        if (measured > 1) open.wait();  // the first measuring is quick; the second is held
+        MeasuredCurve m = measureForEditor(c);
+        m.seconds = 1.0;  // as if it took a second: longer than any frame's budget
+        return m;
+    });
+    const Curve arch = curve(CurveKind::Bezier, {{0, 0, 0}, {0, 100, 0}, {100, 100, 0}, {100, 0, 0}});
+    worker.beginFrame(std::chrono::milliseconds(100000));
+    ASSERT_TRUE(worker.get(arch, 0).current) << "a first measuring is waited for within the budget";
+    Curve moved = arch;
+    moved.points[1].y = 120;
+    worker.beginFrame(kMeasureBudget);  // the window's budget; the last measuring took 1 s: not waited for
+    const MeasureWorker::Answer a = worker.get(moved, 0);
+    EXPECT_FALSE(a.current);
+    ASSERT_NE(a.measured, nullptr);
+    EXPECT_EQ(a.measured->curve, arch) << "the last version, stale";
+    gate.set_value();
+    EXPECT_TRUE(worker.get(moved, 0, true).current);
+}
+
+TEST(MeasureWorker, TheLayersMarksAreMeasuresOwn) {
+    // The marks the layers draw from the worker are those render measures synchronously (one home: measureMarks).
+    EditorState s;
+    s.doc.curves.push_back(curve(CurveKind::Bezier, {{0, 0, 0}, {0, 100, 0}, {100, 100, 0}, {100, 0, 0}}));
+    s.doc.curves.push_back(curve(CurveKind::Hermite, {{0, 0, 0}, {40, 80, 0}, {90, -30, 0}, {150, 10, 0}}));
+    MeasureWorker worker;
+    worker.beginFrame(std::chrono::milliseconds(100000));
+    EXPECT_TRUE(measureLayerMarks(s, worker).empty()) << "no measure layer on: nothing measured";
+    EXPECT_EQ(worker.jobsStarted(), 0);
+    s.style.layers.extrema = true;
+    s.style.selection.curve = -1;
+    std::vector<CurveMarks> marks = measureLayerMarks(s, worker);
+    ASSERT_EQ(marks.size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {
+        ASSERT_TRUE(marks[i].marks) << i;
+        EXPECT_FALSE(marks[i].stale);
+        const MeasureMarks direct = measureMarks(s.doc.curves[i]);
+        EXPECT_EQ(marks[i].marks->extrema, direct.extrema) << i;
+        EXPECT_EQ(marks[i].marks->bounds.min, direct.bounds.min) << i;
+        EXPECT_EQ(marks[i].marks->bounds.max, direct.bounds.max) << i;
+        ASSERT_EQ(marks[i].marks->inflections.size(), direct.inflections.size()) << i;
+    }
+    EXPECT_FALSE(marks[1].marks->inflections.empty()) << "the hermite has an inflection";
+    s.style.selection.curve = 1;  // a selected curve: only its marks
+    marks = measureLayerMarks(s, worker);
+    EXPECT_FALSE(marks[0].marks);
+    EXPECT_TRUE(marks[1].marks);
 }

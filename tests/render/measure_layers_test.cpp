@@ -91,6 +91,41 @@ TEST(MeasureLayers, TheSceneMarksTheMeasuredPlaces) {
     EXPECT_EQ(marked, curveExtrema(piecedCurve(doc.curves[1])).size());
 }
 
+TEST(MeasureLayers, GivenMarksAreDrawnAndStaleOnesFaded) {
+    // The editor hands the scene its worker's marks: curve 0's current, curve 1's stale (a drag measuring again).
+    const Document doc = loadDoc();
+    const ViewTransform view = ViewTransform::fit(effectiveView(doc), kSize);
+    SceneStyle style;
+    style.layers = Layers{};
+    style.layers.curve = style.layers.points = style.layers.polygon = style.layers.tangents = style.layers.grid = false;
+    style.layers.extrema = true;
+    const Palette& pal = paletteFor(style.theme);
+    std::vector<CurveMarks> given(doc.curves.size());
+    given[0] = {std::make_shared<const MeasureMarks>(measureMarks(doc.curves[0])), false};
+    given[1] = {std::make_shared<const MeasureMarks>(measureMarks(doc.curves[1])), true};
+    std::vector<float> alphas;
+    std::vector<glm::vec2> centres;
+    for (const DrawItem& item : buildSceneGeometry(doc.curves, view, style, nullptr, &given).items)
+        if (const auto* b = std::get_if<MarkerBatch>(&item))
+            for (const Marker& m : b->markers) {
+                centres.push_back(m.centre);
+                alphas.push_back(m.fill.a);
+            }
+    const size_t n0 = given[0].marks->extrema.size(), n1 = given[1].marks->extrema.size();
+    ASSERT_EQ(centres.size(), n0 + n1);
+    for (size_t k = 0; k < centres.size(); ++k) {
+        const Point& e = k < n0 ? given[0].marks->extrema[k] : given[1].marks->extrema[k - n0];
+        EXPECT_EQ(centres[k], glm::vec2(view.worldToPixel(e))) << k;
+        EXPECT_FLOAT_EQ(alphas[k], k < n0 ? pal.extremum.a : pal.extremum.a * kStaleMarksAlpha) << k;
+    }
+    // A curve with no marks yet (never measured) has none drawn: the scene does not measure it in the frame.
+    given[1].marks.reset();
+    size_t drawn = 0;
+    for (const DrawItem& item : buildSceneGeometry(doc.curves, view, style, nullptr, &given).items)
+        if (const auto* b = std::get_if<MarkerBatch>(&item)) drawn += b->markers.size();
+    EXPECT_EQ(drawn, n0);
+}
+
 TEST(MeasureLayers, RenderDrawsTheMarksWhereMeasureReportsThem) {
     const fs::path dir = freshDir("marks");
     const nlohmann::json m = measured(dir);

@@ -54,12 +54,14 @@ add_library(splinelab_editor STATIC
   kind_choice.cpp
   layout.cpp
   curve_params.cpp
+  measure_worker.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/bundled_index.cpp
 )
 splinelab_include_root(splinelab_editor editor)
+find_package(Threads REQUIRED)  # measure_worker.cpp measures on a worker thread
 target_link_libraries(splinelab_editor PUBLIC splinelab_io splinelab_render splinelab_scene splinelab_curves glm::glm
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 
 # The editor in its window: the main loop, the input on the canvas, the panels (Dear ImGui), and the panels
 # drawn headless for `render --show ui`. The window, its events and Dear ImGui's set-up come from
@@ -74,10 +76,9 @@ add_library(splinelab_editor_window STATIC
   measure_panel.cpp
   headless_ui.cpp
 )
-find_package(Threads REQUIRED)  # the Measure panel measures on a worker thread
 target_link_libraries(splinelab_editor_window
   PUBLIC splinelab_editor splinelab_render splinelab_io
-  PRIVATE splinelab_platform splinelab_imgui splinelab_curves glm::glm Threads::Threads)
+  PRIVATE splinelab_platform splinelab_imgui splinelab_curves glm::glm)
 # For the tests: SPLINELAB_TEST_DROP, a file dropped on the window on SIGUSR1, and SPLINELAB_TEST_REPORT, the
 # layout and the markers' places in a file (editor_window.cpp).
 splinelab_test_seams(splinelab_editor_window editor_window.cpp)

@@ -554,7 +554,7 @@ void sidebar(EditorState& s, EditorUi& ui) {
         if (s.style.selection.curve == ci && ci < static_cast<int>(s.doc.curves.size())) pointsPanel(s, ci);
     }
     muPanel(s, ui.mu);
-    measurePanel(s, ui.measure, ui.headless);
+    measurePanel(s, ui.measuring, ui.measure, ui.headless);
     viewPanel(s);
     ImGui::End();
     sidebarEdge(ui);

@@ -72,7 +72,8 @@ struct EditorUi {
     std::optional<JointRef> jointMenu;  // a right-click on a bezier-spline joint: its handle-mode menu opens
     JointRef jointMenuShown;            // the joint whose menu is open
     MuPanelUi mu;                       // the mu panel's knot drag
-    MeasurePanelState measure;          // the Measure panel's measurements of the selected curve
+    MeasurePanelState measure;          // the Measure panel's rows of the selected curve
+    MeasureWorker measuring;            // measures off the frame, for the Measure panel and the measure layers
 };
 
 // Between ImGui::NewFrame() and ImGui::Render(), before the input is applied: lays the window out for this

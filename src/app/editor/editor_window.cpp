@@ -144,7 +144,9 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
     int busyFrames = 2;  // frames to draw before sleeping: ImGui settles hover and layout in a frame or two
 
     while (!ui.quitNow) {
-        WindowFrame frame = window->beginFrame(busyFrames > 0 || s.playing || s.drag ? 0.0 : 0.5);
+        // While measuring runs off the frame, come back soon for its end: the marks and the panel become exact.
+        WindowFrame frame = window->beginFrame(busyFrames > 0 || s.playing || s.drag ? 0.0 : ui.measuring.busy() ? 0.02 : 0.5);
+        ui.measuring.beginFrame(kMeasureBudget);
 #ifdef SPLINELAB_TEST_SEAMS
         if (testDropRequested.exchange(false)) {
             InputEvent drop;
@@ -191,7 +193,8 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
 #endif
         keeper.update(s, t);  // after the panels: a save from a dialog removes the copy in the same frame
 
-        renderer->draw(s.doc.curves, s.view, s.style, RenderTarget{0, fb.x, fb.y}, &s.edits);  // only what changed
+        const std::vector<CurveMarks> marks = measureLayerMarks(s, ui.measuring);  // never measured in the frame
+        renderer->draw(s.doc.curves, s.view, s.style, RenderTarget{0, fb.x, fb.y}, &s.edits, &marks);  // only what changed
         s.edits.clear();
         imgui->draw(0, fb);
         window->endFrame();

@@ -1,4 +1,4 @@
-// The Measure panel: measure's facts for the selected curve, rounded for reading, measured on a worker thread.
+// The Measure panel: measure's facts for the selected curve, rounded for reading, measured on the worker thread.
 #include "editor/measure_panel.hpp"
 
 #include <imgui.h>
@@ -66,35 +66,6 @@ std::vector<MeasureRow> measureRows(const Curve& c, const CurveMeasurements& m) 
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// Measuring off the frame
-// ---------------------------------------------------------------------------------------------------------
-
-MeasureCache::Answer MeasureCache::get(const Curve& c, int tag, std::chrono::milliseconds wait) {
-    auto answer = [&]() {
-        Answer a;
-        if (done_) a = {&done_->measurements, &done_->curve, done_->tag, done_->curve == c, done_->seconds, generation_};
-        return a;
-    };
-    for (int round = 0; round < 2; ++round) {  // a stale job's end, then c's own
-        if (done_ && done_->curve == c) {
-            done_->tag = tag;  // the same curve under another name: the same measurements
-            break;
-        }
-        if (!job_.valid())
-            job_ = std::async(std::launch::async, [curve = c, tag]() {
-                const auto start = std::chrono::steady_clock::now();
-                CurveMeasurements m = measureCurve(curve);
-                const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
-                return Done{curve, tag, std::move(m), took.count()};
-            });
-        if (job_.wait_for(wait) != std::future_status::ready) break;
-        done_ = job_.get();
-        ++generation_;
-    }
-    return answer();
-}
-
-// ---------------------------------------------------------------------------------------------------------
 // The panel
 // ---------------------------------------------------------------------------------------------------------
 
@@ -135,7 +106,7 @@ void rowList(EditorState& s, const Curve& c, const std::vector<MeasureRow>& rows
 
 }  // namespace
 
-void measurePanel(EditorState& s, MeasurePanelState& panel, bool headless) {
+void measurePanel(EditorState& s, MeasureWorker& worker, MeasurePanelState& panel, bool headless) {
     if (!ImGui::CollapsingHeader("Measure")) return;
     Layers& L = s.style.layers;
     ImGui::Checkbox("bounds box", &L.bounds);
@@ -153,14 +124,15 @@ void measurePanel(EditorState& s, MeasurePanelState& panel, bool headless) {
         ImGui::TextWrapped("not measured: %s", problem->c_str());
         return;
     }
-    // A frame waits 4 ms at most; a long curve's facts follow a drag a little behind, marked as such.
-    const MeasureCache::Answer a = panel.cache.get(c, ci, headless ? std::chrono::hours(1) : std::chrono::milliseconds(4));
-    if (a.measurements && a.tag == ci && (panel.curve != ci || panel.generation != a.generation)) {
-        panel.rows = measureRows(*a.measured, *a.measurements);  // a stale version of the curve shown: its own rows
+    // A frame waits a few ms at most (the window's budget); a long curve's facts follow a drag a little behind,
+    // marked as such.
+    const MeasureWorker::Answer a = worker.get(c, ci, headless);
+    if (a.measured && (panel.curve != ci || panel.generation != a.generation)) {
+        panel.rows = measureRows(a.measured->curve, a.measured->measurements);  // a stale version: its own rows
         panel.curve = ci;
         panel.generation = a.generation;
     }
-    if (panel.curve != ci) {
+    if (panel.curve != ci || !a.measured) {
         ImGui::TextDisabled("measuring...");
         return;
     }
@@ -175,7 +147,7 @@ void measurePanel(EditorState& s, MeasurePanelState& panel, bool headless) {
             const std::string line = r.label + "  " + r.value;
             if (r.t ? ImGui::Selectable(line.c_str()) : (ImGui::TextWrapped("%s", line.c_str()), false)) goTo(s, c, r);
         }
-    if (!a.current) ImGui::TextDisabled("updating (measuring took %.0f ms)...", a.seconds * 1e3);
+    if (!a.current) ImGui::TextDisabled("updating (measuring took %.0f ms)...", a.measured->seconds * 1e3);
 }
 
 }  // namespace splinelab
