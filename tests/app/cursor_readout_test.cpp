@@ -58,5 +58,35 @@ TEST(CursorReadout, DuringACurveDragItFollowsTheGrabbedPoint) {
     pointerUp(s);
 }
 
+// On a long NURBS with its own knots the readout's pick (the editor's index, searching the chunks near the cursor)
+// is the whole search's: the same curve and parameter.
+TEST(CursorReadout, OnALongNurbsItPicksAsTheWholeSearchDoes) {
+    std::vector<Point> P;
+    for (int i = 0; i < 2000; ++i) P.push_back(Point(20 + i * 0.38, 300 + 150 * std::sin(i * 0.013), 0.0));
+    Curve c = makeCurve(CurveKind::BSpline, P);
+    c.degree = 3;
+    for (int i = 0; i < 2000; ++i) c.weights.push_back(1.0 + 0.5 * std::sin(i * 0.7));
+    c.knots.assign(4, 0.0);
+    for (int v = 1; c.knots.size() < P.size(); ++v)
+        for (int q = 0; q < (v % 4 == 0 ? 2 : 1) && c.knots.size() < P.size(); ++q) c.knots.push_back(v);
+    c.knots.insert(c.knots.end(), 4, c.knots.back() + 1.0);
+    ASSERT_FALSE(curveProblem(c).has_value()) << *curveProblem(c);
+    EditorState s = stateWith({c});
+    int hits = 0;
+    for (int k = 0; k < 40; ++k) {
+        const Domain d = curveDomain(c);
+        const Point at = curveEval(c, d.t0 + (d.t1 - d.t0) * (k + 0.5) / 40.0);
+        s.cursorPixel = s.view.worldToPixel(at) + glm::dvec2(0.5 * (k % 5), -0.75 * (k % 3));
+        const auto r = cursorReadout(s);
+        const auto want = pickCurve(s.doc.curves, s.view, *s.cursorPixel, s.pick.radiusPx, s.style.selection.curve);
+        ASSERT_EQ(r.has_value(), want.has_value()) << k;
+        if (!r) continue;
+        ++hits;
+        EXPECT_EQ(r->curve, want->curve) << k;
+        EXPECT_NEAR(r->facts.t, want->t, 1e-9 * d.t1) << k;
+    }
+    EXPECT_GT(hits, 30);
+}
+
 }  // namespace
 }  // namespace splinelab

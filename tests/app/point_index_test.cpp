@@ -303,5 +303,52 @@ TEST(PointIndex, CurvePickOnLongChainsWhileDragging) {
     }
 }
 
+// Long curves of the other local families (a NURBS, a closed NURBS, a bspline with its own knots, some repeated so
+// that spans are empty, a catmull-rom): the chunked curve pick gives the whole search's hits while drags move their
+// points, and after a knot vector replaced by a curve edit.
+TEST(PointIndex, CurvePickOnLongBSplinesAndNurbsWhileDragging) {
+    Rng r(12);
+    auto wave = [&](int n, double y, double dx) {
+        std::vector<Point> P;
+        for (int i = 0; i < n; ++i) P.push_back(Point(i * dx, y + 150 * std::sin(i * 0.011) + r.uniform(-10, 10), 0.0));
+        return P;
+    };
+    Curve nurbs = makeCurve(CurveKind::BSpline, wave(3000, 300, 0.25));
+    nurbs.degree = 3;
+    for (size_t i = 0; i < nurbs.points.size(); ++i) nurbs.weights.push_back(r.uniform(0.3, 3.0));
+    Curve closedNurbs = makeCurve(CurveKind::BSpline, wave(1500, 250, 0.5));
+    closedNurbs.degree = 2;
+    closedNurbs.closed = true;
+    for (size_t i = 0; i < closedNurbs.points.size(); ++i) closedNurbs.weights.push_back(r.uniform(0.5, 2.0));
+    Curve own = makeCurve(CurveKind::BSpline, wave(2000, 350, 0.375));
+    own.degree = 4;
+    own.knots.assign(5, 0.0);
+    for (int v = 1; own.knots.size() < own.points.size(); ++v)
+        for (int q = 0; q < (v % 5 == 0 ? 3 : 1) && own.knots.size() < own.points.size(); ++q) own.knots.push_back(v * 0.5);
+    own.knots.insert(own.knots.end(), 5, own.knots.back() + 1.0);
+    Curve cr = makeCurve(CurveKind::CatmullRom, wave(2500, 200, 0.3));
+    const std::vector<Curve> curves{nurbs, closedNurbs, own, cr};
+    for (const Curve& c : curves) ASSERT_FALSE(curveProblem(c).has_value()) << *curveProblem(c);
+    EditorState s = test::stateWith(curves);
+    for (int k = 0; k < 24; ++k) {
+        const int ci = r.integer(0, 3);
+        const Curve& c = s.doc.curves[static_cast<size_t>(ci)];
+        const int i = r.chance(0.3) ? (r.chance(0.5) ? 0 : static_cast<int>(c.points.size()) - 1)
+                                    : r.integer(0, static_cast<int>(c.points.size()) - 1);
+        pointerDown(s, s.view.worldToPixel(c.points[static_cast<size_t>(i)]), Modifiers{});
+        if (!s.drag) continue;
+        pointerMove(s, s.drag->startPixel + glm::dvec2(r.uniform(-300, 300), r.uniform(-300, 300)), Modifiers{});
+        pointerUp(s);
+        expectSameCurvePick(s.pickIndex, s.doc.curves, r, 12, "drag " + std::to_string(k));
+    }
+    // Another knot vector of the same length (a curve edit): the index lays its chunks again.
+    Curve moved = s.doc.curves[2];
+    for (size_t i = 5; i < moved.knots.size(); ++i) moved.knots[i] = 0.5 * static_cast<double>(std::min(i, moved.knots.size() - 5));
+    ASSERT_FALSE(curveProblem(moved).has_value()) << *curveProblem(moved);
+    s.doc.curves[2] = moved;
+    noteEdit(s, SceneEdit{SceneEdit::Kind::Curve, 2, 0, -1});
+    expectSameCurvePick(s.pickIndex, s.doc.curves, r, 40, "new knots");
+}
+
 }  // namespace
 }  // namespace splinelab

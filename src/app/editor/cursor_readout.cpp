@@ -30,7 +30,8 @@ std::string vector(const Point& p, int dim) {
 }  // namespace
 
 std::optional<CursorReadout> curveReadoutAt(const EditorState& s, glm::dvec2 pixel) {
-    const auto hit = pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve);
+    // The editor's index answers as pickCurve does, searching only the chunks near the pixel.
+    const auto hit = s.pickIndex.pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve);
     if (!hit) return std::nullopt;
     return readoutOf(s.doc.curves[static_cast<size_t>(hit->curve)], hit->curve, hit->t);
 }

@@ -74,6 +74,13 @@ double segmentDistance2(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b, double& along)
 std::optional<CurveHit> nearestOnCurve(const Curve& c, int ci, const ViewTransform& view, glm::dvec2 pixel,
                                        double radiusPx, std::optional<std::span<const PatchRange>> patches) {
     if (c.hidden || (!patches && curveProblem(c))) return std::nullopt;
+    return nearestOnCurve(CurvePatches(c), ci, view, pixel, radiusPx, patches);
+}
+
+std::optional<CurveHit> nearestOnCurve(const CurvePatches& chain, int ci, const ViewTransform& view, glm::dvec2 pixel,
+                                       double radiusPx, std::optional<std::span<const PatchRange>> patches) {
+    const Curve& c = chain.curve();
+    if (c.hidden) return std::nullopt;
     // Flattened in pixels, and only near the pixel: a piece whose control points all lie beyond one side of the pick
     // square (a clipped patch) is farther than the radius, as all of it is. The curve is streamed patch by patch, so
     // that a long curve costs a hull test per patch, not its whole flattening at the screen's tolerance.
@@ -94,7 +101,6 @@ std::optional<CurveHit> nearestOnCurve(const Curve& c, int ci, const ViewTransfo
             bestD2 = std::min(bestD2, d2);
         }
     };
-    const CurvePatches chain(c);
     const PatchFlattening how{kDefaultPixelTolerance, map, near};
     auto add = [&](const FlatPatch& p) {
         if (!p.clipped) addPolyline(p.vertices);

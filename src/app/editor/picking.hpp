@@ -42,5 +42,8 @@ std::optional<CurveHit> pickCurve(std::span<const Curve> curves, const ViewTrans
 // come within radiusPx + 1 px of the pixel (PointIndex::pickCurve: the patches of chunks whose bounds reach it).
 std::optional<CurveHit> nearestOnCurve(const Curve& c, int ci, const ViewTransform& view, glm::dvec2 pixel,
                                        double radiusPx, std::optional<std::span<const PatchRange>> patches = std::nullopt);
+// The same on the curve of `patches` (made by the caller, e.g. with a bspline's kept spans), which must be valid.
+std::optional<CurveHit> nearestOnCurve(const CurvePatches& patches, int ci, const ViewTransform& view, glm::dvec2 pixel,
+                                       double radiusPx, std::optional<std::span<const PatchRange>> ranges);
 
 }  // namespace splinelab

@@ -196,8 +196,15 @@ void PointIndex::build(Grid& g, const Curve& c) {
 }
 
 void PointIndex::layChunks(Grid& g, const Curve& c) {
-    g.chain = (c.kind == CurveKind::Hermite && g.handles) || (c.kind == CurveKind::BezierSpline && !curveProblem(c));
-    g.patches = g.chain ? patchCount(c) : 0;
+    g.chain = hasLocalPatches(c) && (c.kind == CurveKind::Hermite ? g.handles : !curveProblem(c));
+    g.spans.reset();
+    if (g.chain && c.kind == CurveKind::BSpline) {  // its knot spans: every later pick and drag step reuses them
+        g.spans = std::make_shared<const BSplineSpans>(c);
+        g.degree = c.degree;
+        g.knotCount = c.knots.size();
+        g.weightCount = c.weights.size();
+    }
+    g.patches = !g.chain ? 0 : g.spans ? g.spans->count() : patchCount(c);
     const std::size_t chunks = (g.patches + kPickChunkPatches - 1) / kPickChunkPatches;
     g.chunkStart.clear();
     for (std::size_t k = 0; k < chunks; ++k) g.chunkStart.push_back(k * kPickChunkPatches);
@@ -207,12 +214,15 @@ void PointIndex::layChunks(Grid& g, const Curve& c) {
     g.chunkStale.assign(chunks, 1);
 }
 
-bool PointIndex::patchesNear(const Grid& g, const Curve& c, glm::dvec2 lo, glm::dvec2 hi,
+bool PointIndex::chunksFollow(const Grid& g, const Curve& c) {
+    if (!g.chain || g.kind != c.kind || g.closed != c.closed || g.points != c.points.size()) return false;
+    if (g.spans)  // O(1): its patch count is the spans' while the knots stay
+        return g.degree == c.degree && g.knotCount == c.knots.size() && g.weightCount == c.weights.size();
+    return g.patches == patchCount(c);
+}
+
+void PointIndex::patchesNear(const Grid& g, const CurvePatches& chain, glm::dvec2 lo, glm::dvec2 hi,
                              std::vector<PatchRange>& out) {
-    if (!g.chain || g.kind != c.kind || g.closed != c.closed || g.points != c.points.size() ||
-        g.patches != patchCount(c))
-        return false;
-    const CurvePatches chain(c);
     std::vector<Point> scratch;
     for (std::size_t k = 0; k < g.chunkStale.size(); ++k) {
         const std::size_t first = g.chunkStart[k], last = g.chunkStart[k + 1];
@@ -231,7 +241,6 @@ bool PointIndex::patchesNear(const Grid& g, const Curve& c, glm::dvec2 lo, glm::
         if (!out.empty() && out.back().last == first) out.back().last = last;
         else out.push_back({first, last});
     }
-    return true;
 }
 
 void PointIndex::updatePoints(Grid& g, const Curve& c, int first, int last) {
@@ -251,15 +260,19 @@ void PointIndex::updatePoints(Grid& g, const Curve& c, int first, int last) {
         }
         if (!c.tangents.empty() && c.tangents.size() != c.points.size()) return build(g, c);
     }
-    if (c.kind == CurveKind::BezierSpline)  // a point that is not finite makes the spline invalid: no chunks then
+    if (g.chain && c.kind != CurveKind::Hermite)  // a point that is not finite makes the curve invalid: no chunks then
         for (int i = first; i <= last; ++i)
             if (!validPoint(c, c.points[static_cast<std::size_t>(i)])) return build(g, c);
+    if (g.spans && (g.degree != c.degree || g.knotCount != c.knots.size() || g.weightCount != c.weights.size()))
+        return build(g, c);  // knots change by a curve edit: one that came as a points edit starts again
     for (int i = first; i <= last; ++i) {
         const Point& p = c.points[static_cast<std::size_t>(i)];
         move(g, static_cast<std::uint32_t>(i), {p.x, p.y});
     }
     if (g.chain)
-        for (const PatchRange& r : patchesTouchedBy(c, static_cast<std::size_t>(first), static_cast<std::size_t>(last)))
+        for (const PatchRange& r : g.spans ? patchesTouchedBy(CurvePatches(c, g.spans), static_cast<std::size_t>(first),
+                                                              static_cast<std::size_t>(last))
+                                           : patchesTouchedBy(c, static_cast<std::size_t>(first), static_cast<std::size_t>(last)))
             for (std::size_t k = chunkOf(g, r.first); k < g.chunkStale.size() && g.chunkStart[k] < r.last; ++k)
                 g.chunkStale[k] = 1;
     if (!g.handles) return;
@@ -435,7 +448,8 @@ void PointIndex::splice(Grid& g, const Curve& c, int first, int removed, int ins
             move(g, static_cast<std::uint32_t>(n + static_cast<std::size_t>(q)), {h.x, h.y});
         }
     }
-    if (g.chain) spliceChunks(g, c, oldPatches, f, k);
+    if (c.kind == CurveKind::BSpline) layChunks(g, c);  // its knots changed with its points: new spans
+    else if (g.chain) spliceChunks(g, c, oldPatches, f, k);
 }
 
 std::size_t PointIndex::memoryBytes() const {
@@ -541,10 +555,13 @@ std::optional<CurveHit> PointIndex::pickCurve(std::span<const Curve> curves, con
     auto search = [&](int i) -> std::optional<CurveHit> {
         const Curve& c = curves[static_cast<std::size_t>(i)];
         if (c.hidden) return std::nullopt;
+        const Grid& g = grids_[static_cast<std::size_t>(i)];
+        if (!chunksFollow(g, c)) return nearestOnCurve(c, i, view, pixel, radiusPx);
+        const CurvePatches patches(c, g.spans);
         near.clear();
-        if (!patchesNear(grids_[static_cast<std::size_t>(i)], c, lo, hi, near)) return nearestOnCurve(c, i, view, pixel, radiusPx);
+        patchesNear(g, patches, lo, hi, near);
         if (near.empty()) return std::nullopt;
-        return nearestOnCurve(c, i, view, pixel, radiusPx, std::span<const PatchRange>(near));
+        return nearestOnCurve(patches, i, view, pixel, radiusPx, std::span<const PatchRange>(near));
     };
     const int n = static_cast<int>(curves.size());
     if (preferredCurve >= 0 && preferredCurve < n)

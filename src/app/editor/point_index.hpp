@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -30,10 +31,11 @@ public:
     std::optional<PointRef> pick(std::span<const Curve> curves, const ViewTransform& view, glm::dvec2 pixel,
                                  const PickOptions& options) const;
 
-    // The answer of pickCurve(curves, view, pixel, radiusPx, preferredCurve). A long hermite or bezier-spline is
-    // searched only in the chunks of kPickChunkPatches patches whose control points' bounds reach the pick square
-    // (a patch lies in the hull of its control points), so that a click costs about the same at 10^3 and 10^6
-    // points. Chunk bounds follow edits lazily: an edit marks the chunks it reaches, a pick refreshes those.
+    // The answer of pickCurve(curves, view, pixel, radiusPx, preferredCurve). A long curve of local patches
+    // (hasLocalPatches: hermite, bezier-spline, catmull-rom, every bspline and NURBS) is searched only in the chunks
+    // of kPickChunkPatches patches whose control points' bounds reach the pick square (a patch lies in the hull of
+    // its control points), so that a click costs about the same at 10^3 and 10^6 points. Chunk bounds follow edits
+    // lazily: an edit marks the chunks it reaches, a pick refreshes those.
     std::optional<CurveHit> pickCurve(std::span<const Curve> curves, const ViewTransform& view, glm::dvec2 pixel,
                                       double radiusPx, int preferredCurve = -1) const;
     static constexpr std::size_t kPickChunkPatches = 256;
@@ -60,10 +62,14 @@ private:
         std::vector<std::uint8_t> indexed;      // 0: not in any cell (a coordinate not finite)
         std::vector<Slot> slots;          // open addressing, power-of-two size
         std::size_t usedSlots = 0;
-        // A valid hermite or bezier-spline: its patches in chunks, each with the bounds of its control points
+        // A valid curve of local patches: its patches in chunks, each with the bounds of its control points
         // (computed when a pick first needs them after an edit reached the chunk).
         bool chain = false;
         std::size_t patches = 0;
+        // A bspline's knot spans, made when the chunks are laid, for the degree, knots and weights it had then.
+        std::shared_ptr<const BSplineSpans> spans;
+        int degree = 0;
+        std::size_t knotCount = 0, weightCount = 0;
         // Chunk k holds patches [chunkStart[k], chunkStart[k + 1]): about kPickChunkPatches each, fewer or more
         // (up to twice) where splices shifted them.
         std::vector<std::size_t> chunkStart;
@@ -78,8 +84,11 @@ private:
     static void splice(Grid& g, const Curve& c, int first, int removed, int inserted);
     static void spliceChunks(Grid& g, const Curve& c, std::size_t oldPatches, std::size_t first, std::size_t inserted);
     static std::size_t chunkOf(const Grid& g, std::size_t patch);
-    // The patches of chunks whose bounds reach the world box; false when curve c is not searched by chunks.
-    static bool patchesNear(const Grid& g, const Curve& c, glm::dvec2 lo, glm::dvec2 hi, std::vector<PatchRange>& out);
+    // True when curve c is searched by chunks: g has them and was made for c's kind, point count and knots.
+    static bool chunksFollow(const Grid& g, const Curve& c);
+    // The patches of chunks whose bounds reach the world box (chunksFollow(g, patches.curve())).
+    static void patchesNear(const Grid& g, const CurvePatches& patches, glm::dvec2 lo, glm::dvec2 hi,
+                            std::vector<PatchRange>& out);
     static std::uint64_t cellKey(const Grid& g, glm::dvec2 p);
     static std::int64_t cellCoord(double v, double inverseCell);
     static void link(Grid& g, std::uint32_t id);
