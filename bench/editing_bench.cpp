@@ -32,8 +32,8 @@ namespace splinelab {
 namespace {
 
 constexpr glm::ivec2 kWindow{1600, 1000};
-enum Kind : int { kHermite = 0, kSpline = 1, kBSpline = 2, kNatural = 3, kCatmullRom = 4 };
-const char* kKindNames[] = {"hermite", "spline", "bspline", "natural-cubic", "catmull-rom"};
+enum Kind : int { kHermite = 0, kSpline = 1, kBSpline = 2, kNatural = 3, kCatmullRom = 4, kNurbs = 5, kOwnKnots = 6 };
+const char* kKindNames[] = {"hermite", "spline", "bspline", "natural-cubic", "catmull-rom", "nurbs", "bspline-own-knots"};
 enum ViewKind : int { kFit = 0, kZoomed = 1 };
 
 // A long wave across [0, 1000] x [0, 600]: every point of the document in one fitted view.
@@ -42,13 +42,24 @@ Document makeDocument(Kind kind, int points) {
     std::uniform_real_distribution<double> jitter(-1, 1);
     Curve c;
     const CurveKind kinds[] = {CurveKind::Hermite, CurveKind::BezierSpline, CurveKind::BSpline, CurveKind::NaturalCubic,
-                               CurveKind::CatmullRom};
+                               CurveKind::CatmullRom, CurveKind::BSpline, CurveKind::BSpline};
     c.kind = kinds[kind];  // a bspline of degree 3 on the default (clamped uniform) knots
     c.name = "long";
     c.points.reserve(static_cast<size_t>(points));
     for (int i = 0; i < points; ++i) {
         const double x = 1000.0 * i / (points - 1);
         c.points.push_back(Point(x, 300 + 250 * std::sin(x * 0.05) + 5 * jitter(gen), 0.0));
+    }
+    if (kind == kNurbs)  // the same cubic with weights from 0.5 to 1.5: rational pieces
+        for (int i = 0; i < points; ++i) c.weights.push_back(1.0 + 0.5 * std::sin(i * 0.7));
+    if (kind == kOwnKnots) {  // clamped, uneven steps, every fourth interior knot doubled: some spans are empty
+        c.knots.assign(4, 0.0);
+        double u = 0;
+        for (int v = 1; c.knots.size() < static_cast<size_t>(points); ++v) {
+            u += 0.5 + 0.5 * (v % 3);
+            for (int q = 0; q < (v % 4 == 0 ? 2 : 1) && c.knots.size() < static_cast<size_t>(points); ++q) c.knots.push_back(u);
+        }
+        c.knots.insert(c.knots.end(), 4, u + 1.0);
     }
     Document doc;
     doc.view = Box2{{0, 0}, {1000, 600}};
@@ -318,7 +329,8 @@ void registerAll() {
     // The spline families (issue 12): a drag re-flattens the p + 1 segments of a bspline control point, the four of
     // a catmull-rom knot, and those of a natural cubic that moved by more than the tolerance.
     // A natural cubic's step is local too (a windowed solve of the knots within 40 of the moved one): 10^6 shows it.
-    for (Kind kind : {kBSpline, kNatural, kCatmullRom})
+    // NURBS and a bspline with its own knots (empty spans among them) likewise, and their curve pick by chunks.
+    for (Kind kind : {kBSpline, kNurbs, kOwnKnots, kNatural, kCatmullRom})
         for (int points : {1000, 100000, 1000000}) {
             if (points == 1000000 && kind != kNatural) continue;
             const std::string name = kKindNames[kind];
@@ -327,6 +339,12 @@ void registerAll() {
                     ->Args({kind, points, v})->Unit(benchmark::kMicrosecond);
             benchmark::RegisterBenchmark(("DragFrame/" + name + "/zoomed").c_str(), BM_DragFrame)
                 ->Args({kind, points, kZoomed})->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+            if (kind == kNurbs || kind == kOwnKnots) {
+                benchmark::RegisterBenchmark(("PickCurve/" + name + "/zoomed").c_str(), BM_PickCurve<true>)
+                    ->Args({kind, points, kZoomed})->Unit(benchmark::kMicrosecond);
+                benchmark::RegisterBenchmark(("PickCurveSearch/" + name + "/zoomed").c_str(), BM_PickCurve<false>)
+                    ->Args({kind, points, kZoomed})->Unit(benchmark::kMicrosecond);
+            }
         }
     for (const Doc& d : docs) {
         const char* name = kKindNames[d.kind];
