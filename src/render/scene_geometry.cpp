@@ -12,9 +12,11 @@
 #include "render/scene_geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -263,26 +265,38 @@ glm::dvec2 placeBeside(glm::dvec2 anchor, glm::dvec2 dir, glm::dvec2 size, doubl
     return centre - size * 0.5;
 }
 
-glm::dvec2 labelDirection(const Curve& c, int index, const ViewTransform& view) {
+namespace {
+
+// The direction of the label of points `indices` of c, all one point (q): away from all their neighbours.
+glm::dvec2 labelDirectionOf(const Curve& c, std::span<const int> indices, const ViewTransform& view) {
     const int n = static_cast<int>(c.points.size());
-    const glm::dvec2 q = view.worldToPixel(c.points[static_cast<size_t>(index)]);
+    const glm::dvec2 q = view.worldToPixel(c.points[static_cast<size_t>(indices.front())]);
     glm::dvec2 sum{0, 0}, along{0, 0};
     int neighbours = 0;
-    for (int step : {-1, 1}) {
-        int k = index + step;
-        if (c.closed) k = (k + n) % n;
-        if (k < 0 || k >= n || k == index) continue;
-        const glm::dvec2 d = view.worldToPixel(c.points[static_cast<size_t>(k)]) - q;
-        const double l = glm::length(d);
-        if (l < 1e-9) continue;
-        sum += d / l;
-        along = d / l;
-        ++neighbours;
-    }
+    for (const int index : indices)
+        for (int step : {-1, 1}) {
+            int k = index + step;
+            if (c.closed) k = (k + n) % n;
+            if (k < 0 || k >= n || k == index) continue;
+            const glm::dvec2 d = view.worldToPixel(c.points[static_cast<size_t>(k)]) - q;
+            const double l = glm::length(d);
+            if (l < 1e-9) continue;
+            sum += d / l;
+            along = d / l;
+            ++neighbours;
+        }
     if (neighbours == 0) return glm::normalize(glm::dvec2(1, -1));
     if (glm::length(sum) > 0.25) return -sum / glm::length(sum);
-    const glm::dvec2 perp{along.y, -along.x};  // in line: to the side, the upper one on screen
-    return perp.y <= 0 ? perp : -perp;
+    const glm::dvec2 perp{along.y, -along.x};  // in line: to the side, the upper one on screen (of a vertical line,
+    if (std::abs(perp.y) < 1e-9) return perp.x >= 0 ? perp : -perp;  // the right)
+    return perp.y < 0 ? perp : -perp;
+}
+
+}  // namespace
+
+glm::dvec2 labelDirection(const Curve& c, int index, const ViewTransform& view) {
+    const int one[] = {index};
+    return labelDirectionOf(c, one, view);
 }
 
 namespace {
@@ -319,9 +333,23 @@ std::vector<TextLabel> pointLabels(std::span<const Curve> curves, const ViewTran
     for (int i = 0; i < static_cast<int>(curves.size()); ++i) {
         const Curve& c = curves[static_cast<size_t>(i)];
         if (c.hidden || curveProblem(c)) continue;
+        // A point that is another of the curve's (a NURBS circle's P8 = P0, a closing joint) joins that point's
+        // name, "P0 = P8", rather than writing a second name over the first.
+        // Its place is away from the neighbours of all of them (a closing point's label goes outside the corner).
+        std::map<std::array<double, 3>, std::pair<size_t, std::vector<int>>> named;  // label, the points it names
         for (int k = 0; k < static_cast<int>(c.points.size()); ++k) {
-            if (!inView(shown, c.points[static_cast<size_t>(k)])) continue;
+            const Point& p = c.points[static_cast<size_t>(k)];
+            if (!inView(shown, p)) continue;
+            if (const auto it = named.find({p.x, p.y, p.z}); it != named.end()) {
+                TextLabel& l = out[it->second.first];
+                it->second.second.push_back(k);
+                l.text += " = P" + std::to_string(k);
+                l.size.x = strokeTextWidth(l.text, kOverlayTextPx);
+                l.origin = placeBeside(l.anchor, labelDirectionOf(c, it->second.second, view), l.size, overlayClearance(style));
+                continue;
+            }
             if (out.size() >= kMaxOverlayTexts) return out;
+            named.emplace(std::array<double, 3>{p.x, p.y, p.z}, std::pair{out.size(), std::vector<int>{k}});
             out.push_back(pointLabel(c, i, k, view, style));
         }
     }

@@ -190,7 +190,8 @@ glm::dvec2 placeBeside(glm::dvec2 anchor, glm::dvec2 dir, glm::dvec2 size, doubl
 glm::dvec2 labelDirection(const Curve& c, int index, const ViewTransform& view);
 
 // The labels layer: "P<i>" (the editor's name of points[i]) beside each shown point in view, clear of its
-// marker and of the selection ring around it (radius pointRadiusPx + 4, 2 px wide). At most kMaxOverlayTexts.
+// marker and of the selection ring around it (radius pointRadiusPx + 4, 2 px wide). Points of a curve that are
+// equal share one label at the first of them, "P0 = P8" (its index the first's). At most kMaxOverlayTexts.
 inline constexpr size_t kMaxOverlayTexts = 4000;
 std::vector<TextLabel> pointLabels(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style);
 

@@ -9,6 +9,7 @@
 
 #include "curves/curve.hpp"
 #include "render/scene_geometry.hpp"
+#include "render/stroke_font.hpp"
 
 namespace splinelab {
 namespace {
@@ -58,6 +59,35 @@ TEST(PointLabels, EveryPointInTheImageIsNamedAsThePointsTableNamesIt) {
         // Clear of the marker and of the selection ring (radius r + 4, 2 px wide) around it.
         EXPECT_GE(distanceToBox(l.anchor, l.origin, l.size), style.pointRadiusPx + 5 + 1) << l.text;
     }
+}
+
+TEST(PointLabels, EqualPointsShareOneLabel) {
+    // A NURBS circle's last control point is its first: one label "P0 = P8", not two names written over each other.
+    // Equal points of different curves keep a label each.
+    Curve circle = curve(CurveKind::BSpline, {{1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {-1, 1, 0}, {-1, 0, 0}, {-1, -1, 0},
+                                              {0, -1, 0}, {1, -1, 0}, {1, 0, 0}});
+    circle.degree = 2;
+    circle.knots = {0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4};
+    const double h = std::sqrt(0.5);
+    circle.weights = {1, h, 1, h, 1, h, 1, h, 1};
+    const Curve other = curve(CurveKind::Bezier, {{1, 0, 0}, {2, 1, 0}});
+    const ViewTransform view = ViewTransform::fit({{-2, -2}, {3, 2}}, {500, 400});
+    SceneStyle style;
+    const std::vector<TextLabel> labels = pointLabels(std::vector<Curve>{circle, other}, view, style);
+    ASSERT_EQ(labels.size(), 8u + 2u);
+    EXPECT_EQ(labels[0].text, "P0 = P8");
+    EXPECT_EQ(labels[0].index, 0);
+    EXPECT_EQ(labels[0].size.x, strokeTextWidth("P0 = P8", kOverlayTextPx));
+    EXPECT_GE(distanceToBox(labels[0].anchor, labels[0].origin, labels[0].size), style.pointRadiusPx + 5 + 1);
+    // Away from both its neighbours, P1 above and P7 below, so to the side (on a vertical line, the right), not
+    // below P0 as P0's own neighbour alone would put it, over the curve.
+    EXPECT_GT(labels[0].origin.x, labels[0].anchor.x);
+    EXPECT_LT(labels[0].origin.y, labels[0].anchor.y);
+    EXPECT_GT(labels[0].origin.y + labels[0].size.y, labels[0].anchor.y);
+    for (size_t k = 1; k < 8; ++k) EXPECT_EQ(labels[k].text, "P" + std::to_string(k));
+    EXPECT_EQ(labels[8].text, "P0");
+    EXPECT_EQ(labels[8].curve, 1);
+    EXPECT_EQ(labels[8].anchor, labels[0].anchor);
 }
 
 TEST(PointLabels, GoOutsideTheAngleOfTheNeighbours) {
