@@ -215,18 +215,21 @@ std::vector<Domain> curvePointSupport(const Curve& c, size_t i) {
     }
 }
 
-size_t patchesWithin(const CurvePatches& patches, std::span<const Domain> ranges) {
-    size_t inside = 0;
-    for (size_t j = 0; j < patches.count(); ++j) {
+std::vector<PatchRange> patchesWithin(const CurvePatches& patches, std::span<const Domain> ranges) {
+    std::vector<PatchRange> out;
+    if (patches.count() == 0) return out;
+    auto middle = [&](size_t j) {
         const Domain d = patches.interval(j);
-        const double mid = 0.5 * (d.t0 + d.t1);
-        for (const Domain& r : ranges)
-            if (r.t0 <= mid && mid <= r.t1) {
-                ++inside;
-                break;
-            }
+        return 0.5 * (d.t0 + d.t1);
+    };
+    for (const Domain& r : ranges) {
+        size_t j = patches.at(r.t0).index;
+        while (j < patches.count() && middle(j) < r.t0) ++j;
+        const size_t first = j;
+        while (j < patches.count() && middle(j) <= r.t1) ++j;
+        if (j > first) out.push_back({first, j});
     }
-    return inside;
+    return out;
 }
 
 PatchAt unitPatchAt(double t, size_t count) {

@@ -133,8 +133,10 @@ std::vector<PatchRange> patchesTouchedBy(const CurvePatches& patches, size_t fir
 // curve does not depend on P_i at all (a bspline whose knots give N_i no room in the domain). O(1) but for the
 // whole-domain kinds' curveDomain.
 std::vector<Domain> curvePointSupport(const Curve& c, size_t i);
-// How many of the patches lie inside the ranges (the readout's "4 of 9 spans"): patches whose middle is in one.
-size_t patchesWithin(const CurvePatches& patches, std::span<const Domain> ranges);
+// The patches inside the ranges, one PatchRange per range that holds any (a support's ends are joints, so its
+// patches are whole: a patch counts when its middle is in the range): what the influence layer strokes and counts
+// ("4 of 9 spans"). O(patches inside) for the unit kinds, O(count) for the others.
+std::vector<PatchRange> patchesWithin(const CurvePatches& patches, std::span<const Domain> ranges);
 
 // A hermite curve's knot handles: hermiteHandle(knot, its resolved gradient), the outgoing one (the incoming one is
 // hermiteHandle(knot, -gradient)). knotHandle is O(1) (knot < points.size()); knotHandles is every knot's, empty

@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -748,6 +749,62 @@ Box2 effectiveView(const Document& doc) {
         margin = std::max(1.0, 1e-3 * magnitude);
     }
     return Box2{lo - margin, hi + margin};
+}
+
+std::optional<size_t> findCurve(const Document& doc, std::string_view which) {
+    for (size_t i = 0; i < doc.curves.size(); ++i)
+        if (doc.curves[i].name == which) return i;
+    size_t index = 0;
+    const auto [end, ec] = std::from_chars(which.data(), which.data() + which.size(), index);
+    if (ec == std::errc() && end == which.data() + which.size() && index < doc.curves.size()) return index;
+    return std::nullopt;
+}
+
+namespace {
+
+bool allDigits(std::string_view s) {
+    return !s.empty() && std::all_of(s.begin(), s.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+}
+
+}  // namespace
+
+std::string pointPickFormError(std::string_view text) {
+    const size_t colon = text.rfind(':');
+    if (colon == std::string_view::npos || colon == 0 || !allDigits(text.substr(colon + 1)))
+        return "expected CURVE:POINT (a curve's name or index, then a point's index from 0, e.g. 0:6), got '" +
+               printableInMessage(text) + "'";
+    return {};
+}
+
+PointPick pickPoint(const Document& doc, std::string_view text) {
+    PointPick pick;
+    if (std::string e = pointPickFormError(text); !e.empty()) {
+        pick.error = std::move(e);
+        return pick;
+    }
+    const size_t colon = text.rfind(':');
+    const std::string_view curveText = text.substr(0, colon), pointText = text.substr(colon + 1);
+    const std::optional<size_t> curve = findCurve(doc, curveText);
+    const size_t n = doc.curves.size();
+    if (!curve) {
+        pick.error = "no curve has the name '" + printableInMessage(curveText) + "'" +
+                     (n == 0 ? std::string(", and the document has no curves")
+                             : ", and it is not an index from 0 to " + std::to_string(n - 1));
+        return pick;
+    }
+    const Curve& c = doc.curves[*curve];
+    size_t point = 0;
+    const auto [end, ec] = std::from_chars(pointText.data(), pointText.data() + pointText.size(), point);
+    if (ec != std::errc() || end != pointText.data() + pointText.size() || point >= c.points.size()) {
+        pick.error = "curve " + std::to_string(*curve) + " ('" + printableInMessage(c.name) + "') has " +
+                     std::to_string(c.points.size()) + " points: " + printableInMessage(pointText) +
+                     (c.points.empty() ? std::string(" is not one of them")
+                                       : " is not an index from 0 to " + std::to_string(c.points.size() - 1));
+        return pick;
+    }
+    pick.curve = *curve;
+    pick.point = point;
+    return pick;
 }
 
 }  // namespace splinelab

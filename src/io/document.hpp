@@ -42,4 +42,19 @@ SaveResult saveDocumentAtomic(const Document& doc, const std::string& path);
 // The view to show: the document's, or all points fitted with a margin (never empty).
 Box2 effectiveView(const Document& doc);
 
+// A curve of the document by its name, or by its index from 0 when no curve has that name (the command line's
+// --curve and --select, a tour stop's "select"); nullopt when it is neither.
+std::optional<size_t> findCurve(const Document& doc, std::string_view which);
+
+// "CURVE:POINT", split at the last ':': findCurve's curve and one of its points by its index from 0 (render --select,
+// a tour stop's "select"). Both indices, or the reason in one line with no place in front, e.g. "no curve has the
+// name 'x', and it is not an index from 0 to 1" or "curve 0 ('before') has 12 points: 12 is not an index from 0 to 11".
+struct PointPick {
+    size_t curve = 0, point = 0;
+    std::string error;  // empty when the pick is good
+};
+PointPick pickPoint(const Document& doc, std::string_view text);
+// The form alone, before any document is read: empty, or why text is not CURVE:POINT.
+std::string pointPickFormError(std::string_view text);
+
 }  // namespace splinelab

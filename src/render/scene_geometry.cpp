@@ -63,6 +63,7 @@ Palette makePalette(Theme theme) {
         p.ink = hex(0x000000);
         p.pointOfMu = hex(0xD55E00);  // vermillion
         p.extremum = hex(0xF0E442);   // yellow: the Okabe-Ito colour no curve uses on a light ground
+        p.influence = Rgba(0.941f, 0.894f, 0.259f, 0.9f);  // the same yellow, a highlighter pen's
         // Okabe-Ito: blue, vermillion, bluish green, reddish purple, orange, sky blue.
         p.curves = {hex(0x0072B2), hex(0xD55E00), hex(0x009E73), hex(0xCC79A7), hex(0xE69F00), hex(0x56B4E9)};
     } else {
@@ -76,6 +77,7 @@ Palette makePalette(Theme theme) {
         p.ink = hex(0xFFFFFF);
         p.pointOfMu = hex(0xF0E442);  // yellow
         p.extremum = hex(0xF0E442);   // yellow, outlined in white: a diamond, not mu's disc
+        p.influence = Rgba(1.0f, 1.0f, 1.0f, 0.3f);  // a glow
         // Okabe-Ito, light ones first on a dark ground: sky blue, orange, bluish green, reddish purple, yellow, vermillion.
         p.curves = {hex(0x56B4E9), hex(0xE69F00), hex(0x009E73), hex(0xCC79A7), hex(0xF0E442), hex(0xD55E00)};
     }
@@ -456,6 +458,89 @@ std::vector<TextLabel> continuityBadges(std::span<const Curve> curves, const Vie
     return out;
 }
 
+// ---------------------------------------------------------------------------------------------------------
+// [SECTION] The influence layer
+// ---------------------------------------------------------------------------------------------------------
+
+namespace {
+
+const char* patchWord(CurveKind k, bool plural) {
+    switch (k) {
+        case CurveKind::BSpline: return plural ? "spans" : "span";
+        case CurveKind::CatmullRom: return plural ? "segments" : "segment";
+        case CurveKind::Bezier:
+        case CurveKind::BezierSpline:
+        case CurveKind::Hermite: return plural ? "patches" : "patch";
+        default: return plural ? "pieces" : "piece";
+    }
+}
+
+std::string shortNumber(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v == 0 ? 0.0 : v);  // no "-0"
+    return buf;
+}
+
+}  // namespace
+
+std::optional<PointInfluence> pointInfluence(std::span<const Curve> curves, const Selection& selection) {
+    for (auto it = selection.points.rbegin(); it != selection.points.rend(); ++it) {
+        const PointRef& ref = *it;
+        if (ref.handle || ref.curve < 0 || ref.curve >= static_cast<int>(curves.size())) continue;
+        const Curve& c = curves[static_cast<size_t>(ref.curve)];
+        if (c.hidden || ref.index < 0 || ref.index >= static_cast<int>(c.points.size()) || curveProblem(c)) continue;
+        PointInfluence in;
+        in.curve = ref.curve;
+        in.index = ref.index;
+        in.ranges = curvePointSupport(c, static_cast<size_t>(ref.index));
+        const CurvePatches patches(c);
+        in.patches = patchesWithin(patches, in.ranges);
+        for (const PatchRange& r : in.patches) in.patchesInside += r.last - r.first;
+        in.patchCount = patches.count();
+        const std::string name = "P" + std::to_string(ref.index);
+        if (in.ranges.empty()) {
+            in.readout = name + " does not move the curve";
+            return in;
+        }
+        in.readout = name + " moves t in ";
+        for (size_t k = 0; k < in.ranges.size(); ++k)
+            in.readout += (k ? " and [" : "[") + shortNumber(in.ranges[k].t0) + ", " + shortNumber(in.ranges[k].t1) + "]";
+        if (in.patchCount == 1) in.readout += ": the whole curve";
+        else if (in.patchesInside == in.patchCount)
+            in.readout += ": all " + std::to_string(in.patchCount) + " " + patchWord(c.kind, true);
+        else
+            in.readout += ": " + std::to_string(in.patchesInside) + " of " + std::to_string(in.patchCount) + " " +
+                          patchWord(c.kind, in.patchCount != 1);
+        return in;
+    }
+    return std::nullopt;
+}
+
+TextLabel influenceReadout(const PointInfluence& influence, std::span<const Curve> curves, const ViewTransform& view,
+                           const SceneStyle& style) {
+    TextLabel l;
+    l.text = influence.readout;
+    l.curve = influence.curve;
+    l.index = influence.index;
+    const double room = view.size.x - 2 * kInfluenceInsetPx;
+    const double width = strokeTextWidth(l.text, kInfluenceTextPx);
+    const double h = width > room && width > 0 ? std::max(1.0, kInfluenceTextPx * room / width) : kInfluenceTextPx;
+    l.size = {strokeTextWidth(l.text, h), h};
+    l.anchor = view.worldToPixel(curves[static_cast<size_t>(influence.curve)].points[static_cast<size_t>(influence.index)]);
+    // The first corner whose plate (the box and kInfluencePlatePx round it) keeps clear of the point's ring.
+    const glm::dvec2 lo = glm::dvec2(view.origin) + kInfluenceInsetPx, hi = glm::dvec2(view.origin + view.size) - kInfluenceInsetPx;
+    const glm::dvec2 corners[] = {lo, {hi.x - l.size.x, lo.y}, {lo.x, hi.y - l.size.y}, hi - l.size};
+    l.origin = corners[0];
+    for (const glm::dvec2& c : corners) {
+        const glm::dvec2 nearest = glm::clamp(l.anchor, c, c + l.size);
+        if (glm::length(l.anchor - nearest) >= kInfluencePlatePx + l.size.y / 2 + overlayClearance(style)) {
+            l.origin = c;
+            break;
+        }
+    }
+    return l;
+}
+
 namespace {
 
 // The comb's samples of a curve: enough teeth to read a single Bezier's comb, fewer per patch on long chains.
@@ -791,6 +876,44 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
             pointOfMu.markers.push_back({glm::vec2(px(view, levels[n][0])), r + 1.5f, MarkerShape::Disc, pal.pointOfMu, pal.ink, 1.5f});
         }
 
+    // Under the curves: the highlighter over the patches the selected point moves, and a tick across the curve at
+    // each end of that range inside the domain.
+    const std::optional<PointInfluence> influence =
+        L.influence ? pointInfluence(curves, style.selection) : std::optional<PointInfluence>();
+    if (influence) {
+        const Curve& c = curves[static_cast<size_t>(influence->curve)];
+        const float haloWidth = style.lineWidthPx + kInfluenceHaloPx;
+        StrokeBatch halo{{pal.influence, haloWidth}, {}}, ticks{{pal.ink, 2}, {}};
+        const CurvePatches patches(c);
+        const glm::dvec2 lo = glm::dvec2(view.origin), hi = lo + glm::dvec2(view.size);
+        const PatchFlattening how{style.tolerancePx, view.toPixels(), Box2{lo - 64.0, hi + 64.0}};
+        std::vector<glm::dvec2> run;
+        for (const PatchRange& pr : influence->patches) {
+            run.clear();
+            flattenPatches(
+                patches, how,
+                [&](const FlatPatch& fp) {
+                    for (const FlatVertex& v : fp.vertices)
+                        if (run.empty() || run.back() != glm::dvec2(v.p.x, v.p.y)) run.push_back({v.p.x, v.p.y});
+                },
+                pr.first, pr.last);
+            addPolyline(halo, run);
+        }
+        const Domain d = curveDomain(c);
+        const double half = haloWidth / 2.0 + 4.0;
+        for (const Domain& r : influence->ranges)
+            for (const double t : {r.t0, r.t1}) {
+                if (t <= d.t0 || t >= d.t1) continue;
+                const Point dv = curveDeriv(c, t);
+                const glm::dvec2 dir{dv.x, -dv.y};  // on screen, y down
+                if (!(glm::length(dir) > 0)) continue;
+                const glm::dvec2 q = view.worldToPixel(curveEval(c, t)), n = glm::dvec2(-dir.y, dir.x) / glm::length(dir);
+                addLine(ticks, q - n * half, q + n * half);
+            }
+        if (!halo.segments.empty()) items.push_back(std::move(halo));
+        if (!ticks.segments.empty()) items.push_back(std::move(ticks));
+    }
+
     if (L.curve)
         for (int i = 0; i < count; ++i)
             if (visible(i))
@@ -857,6 +980,15 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
     if (L.labels) addTexts(pointLabels(curves, view, style), pal.label, 1.2f);
     if (L.badges) addTexts(continuityBadges(curves, view, style), pal.ink, 1.2f);
     if (L.weights) addTexts(weightLabels(curves, view, style), pal.label, 1.2f);
+    if (influence) {  // on a plate of the background (one wide capsule), so the grid's lines and numbers stay behind it
+        const TextLabel t = influenceReadout(*influence, curves, view, style);
+        Rgba plate = pal.background;
+        plate.a = 0.9f;
+        const double y = t.origin.y + 0.5 * t.size.y;
+        items.push_back(StrokeBatch{{plate, static_cast<float>(t.size.y + 2 * kInfluencePlatePx)},
+                                    {{glm::vec2(t.origin.x, y), glm::vec2(t.origin.x + t.size.x, y), 0}}});
+        addTexts({t}, pal.ink, 1.3f);
+    }
 
     // The editor's highlights: rings around selected points (solid) and the hovered one (faint).
     MarkerBatch rings;

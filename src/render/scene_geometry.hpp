@@ -17,6 +17,7 @@
 
 #include "curves/curve.hpp"
 #include "curves/measure.hpp"
+#include "curves/patches.hpp"
 #include "render/scene_style.hpp"
 #include "render/view_transform.hpp"
 
@@ -31,6 +32,7 @@ using Rgba = glm::vec4;  // straight (not premultiplied) alpha, components in [0
 struct Palette {
     Rgba background, gridMinor, gridMajor, axis, label, polygon, handle, ink, pointOfMu;
     Rgba extremum;             // the extrema layer's diamonds (outlined in ink)
+    Rgba influence;            // the influence layer's highlighter under the curve
     std::vector<Rgba> curves;  // curve i uses curves[i % size]
     Rgba curveColour(int i) const { return curves[static_cast<size_t>(i) % curves.size()]; }
     Rgba constructionLevel(int level, int levels) const;  // graded (viridis-like ramp, lightness monotonic)
@@ -222,6 +224,30 @@ std::vector<CombTooth> curvatureComb(const Curve& c, const ViewTransform& view, 
 // over the shown curves' comb samples is a tenth of the view's shorter side (so a sharp tip does not shrink the rest
 // of the comb to nothing); (side / 8)^2 when the curves are straight.
 double defaultCombScale(std::span<const Curve> curves, const Box2& view);
+
+// The influence layer: where the curve depends on the selected point, from the curves' rule (curvePointSupport), as
+// the whole patches it covers (patchesWithin), and its readout: "P6 moves t in [3, 7]: 4 of 9 spans" (the kind's
+// word for a patch: spans of a bspline, segments of a catmull-rom, pieces of the global kinds, patches of the
+// chains), "P2 moves t in [0, 1]: the whole curve", "P0 does not move the curve".
+struct PointInfluence {
+    int curve = -1, index = -1;
+    std::vector<Domain> ranges;
+    std::vector<PatchRange> patches;
+    size_t patchesInside = 0, patchCount = 0;
+    std::string readout;
+};
+// Of the selection's last point that is not a Hermite handle, on a shown valid curve; nullopt when there is none.
+std::optional<PointInfluence> pointInfluence(std::span<const Curve> curves, const Selection& selection);
+// The readout's place: a corner of the canvas, kInfluenceInsetPx in, the first of top-left, top-right, bottom-left,
+// bottom-right whose plate (a capsule round the text, kInfluencePlatePx + half the text height beyond it, in the background colour) keeps
+// clear of the selected point's ring; top-left when none does. kInfluenceTextPx high, smaller when the canvas is too
+// narrow for the line. anchor is the point.
+inline constexpr double kInfluenceTextPx = 13;
+inline constexpr double kInfluenceInsetPx = 14;
+inline constexpr double kInfluencePlatePx = 6;
+TextLabel influenceReadout(const PointInfluence& influence, std::span<const Curve> curves, const ViewTransform& view,
+                           const SceneStyle& style);
+inline constexpr float kInfluenceHaloPx = 10;  // the highlighter is the curve's width plus this
 
 // The bounds, extrema and inflections layers of one curve (world units): curveBounds' box of the drawn (x, y),
 // curveExtrema's points of x and y (the projection's: a 3D curve's z extrema are not drawn) and curveInflections'

@@ -11,7 +11,7 @@ const LayerField kLayerFields[] = {
     {"curve", &Layers::curve},   {"points", &Layers::points}, {"polygon", &Layers::polygon},
     {"construction", &Layers::construction}, {"tangents", &Layers::tangents}, {"grid", &Layers::grid},
     {"labels", &Layers::labels}, {"comb", &Layers::comb},     {"badges", &Layers::badges},
-    {"weights", &Layers::weights},
+    {"weights", &Layers::weights}, {"influence", &Layers::influence},
     {"bounds", &Layers::bounds}, {"extrema", &Layers::extrema}, {"inflections", &Layers::inflections},
 };
 // A layer added to Layers and not listed here would be missing from the command line and the View menu.

@@ -25,6 +25,8 @@ struct Layers {
     bool comb = false;          // the curvature comb: teeth along the normal, combScale x curvature long, and their envelope
     bool badges = false;        // each joint's continuity as measure reports it ("C1", "C0 G1", ...) beside it
     bool weights = false;       // a bspline control point's weight ("w 0.7071") beside it, where it is not 1 (NURBS)
+    bool influence = false;     // where the curve depends on the selected point: that t-range highlighted, its ends
+                                // ticked, and a readout ("P6 moves t in [3, 7]: 4 of 9 spans") in the canvas's corner
     // measure's facts on the canvas, for the selected curve (every shown curve when none is selected):
     bool bounds = false;        // the curve's tight bounding box (curveBounds, of the drawn (x, y)), dashed
     bool extrema = false;       // a diamond at each local extremum of x or y (curveExtrema)
@@ -33,7 +35,7 @@ struct Layers {
 };
 
 // Names as the command line spells them ("curve", "points", "polygon", "construction", "tangents", "grid", "labels",
-// "comb", "badges", "weights", "bounds", "extrema", "inflections");
+// "comb", "badges", "weights", "influence", "bounds", "extrema", "inflections");
 // sets the layer and returns true, or returns false for an unknown name.
 bool setLayerByName(Layers& layers, std::string_view name, bool on);
 

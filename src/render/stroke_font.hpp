@@ -1,5 +1,5 @@
-// A tiny stroke font for the grid's numbers, the points' names and the joints' continuity (digits, '-', '.', '+',
-// 'e', 'P', 'C', 'G'): drawn with the renderer's own strokes, so labels need no texture and look the same headless
+// A tiny stroke font for the grid's numbers, the points' names, the joints' continuity, the weights and the influence
+// readout (digits, '-', '.', '+', ',', ':', '[', ']', 'P', 'C', 'G' and the lower-case letters of the readout): drawn with the renderer's own strokes, so labels need no texture and look the same headless
 // and in the window.
 #pragma once
 
@@ -10,8 +10,9 @@
 
 namespace splinelab {
 
-// Polylines (pixels) of text whose top-left corner is at origin, glyphs heightPx tall. Characters other than
-// "0123456789-.+ePCG" are skipped with a space's advance.
+// Polylines (pixels) of text whose top-left corner is at origin, glyphs heightPx tall (descenders of 'g' and 'p' a
+// quarter below). Characters other than "0123456789-.+,:[]PCG" and "acdefghilmnoprstuvw" are skipped with a space's
+// advance.
 std::vector<std::vector<glm::dvec2>> strokeText(std::string_view text, glm::dvec2 origin, double heightPx);
 double strokeTextWidth(std::string_view text, double heightPx);
 

@@ -16,7 +16,7 @@ namespace {
 
 const char* kDoc = R"({"splinelab": 1, "curves": [{"kind": "bezier", "points": [[0, 0], [1, 2], [3, 0]]}]})";
 const std::string kHelpHint = " (see splinelab --help)";
-const std::string kLayers = "curve, points, polygon, construction, tangents, grid, labels, comb, badges, weights, bounds, extrema, inflections, ui";
+const std::string kLayers = "curve, points, polygon, construction, tangents, grid, labels, comb, badges, weights, influence, bounds, extrema, inflections, ui";
 
 class CommandLine : public ::testing::Test {
 protected:

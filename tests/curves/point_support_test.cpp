@@ -19,6 +19,12 @@ namespace {
 // knot, where a degree-4 basis function is still 5e-11.
 constexpr int kPerUnit = 64;
 
+size_t patchesInside(const Curve& c, const std::vector<Domain>& ranges) {
+    size_t n = 0;
+    for (const PatchRange& r : patchesWithin(CurvePatches(c), ranges)) n += r.last - r.first;
+    return n;
+}
+
 bool inRanges(const std::vector<Domain>& ranges, double t) {
     for (const Domain& r : ranges)
         if (r.t0 <= t && t <= r.t1) return true;
@@ -44,6 +50,17 @@ void expectSupportIsWhereItMoves(const Curve& c, size_t i, Point delta = Point(0
             EXPECT_LT(ranges[r - 1].t1, ranges[r].t0) << "point " << i << ": " << show(ranges);
         }
     }
+    // The patches inside are whole and cover the ranges exactly.
+    double covered = 0, length = 0;
+    const CurvePatches patches(c);
+    for (const PatchRange& pr : patchesWithin(patches, ranges))
+        for (size_t j = pr.first; j < pr.last; ++j) {
+            const Domain pd = patches.interval(j);
+            covered += pd.t1 - pd.t0;
+            EXPECT_TRUE(inRanges(ranges, pd.t0) && inRanges(ranges, pd.t1)) << "patch " << j << " " << show(ranges);
+        }
+    for (const Domain& r : ranges) length += r.t1 - r.t0;
+    EXPECT_NEAR(covered, length, 1e-12) << "point " << i << ": " << show(ranges);
     Curve moved = c;
     moved.points[i] += delta;
     ASSERT_FALSE(curveProblem(moved)) << *curveProblem(moved);
@@ -102,7 +119,7 @@ TEST(PointSupport, BSplineDefaultKnotsIsTheBasisSupport) {
     ASSERT_EQ(r.size(), 1u);
     EXPECT_EQ(r[0].t0, 3.0);
     EXPECT_EQ(r[0].t1, 7.0);
-    EXPECT_EQ(patchesWithin(CurvePatches(c), r), 4u);
+    EXPECT_EQ(patchesInside(c, r), 4u);
     EXPECT_EQ(patchCount(c), 9u);
     const std::vector<Domain> first = curvePointSupport(c, 0);  // the clamped end: span 0 only
     ASSERT_EQ(first.size(), 1u);
@@ -123,7 +140,7 @@ TEST(PointSupport, ClosedBSplineWrapsRoundTheLoop) {
     EXPECT_EQ(r[0].t1, 2.0);
     EXPECT_EQ(r[1].t0, 5.0);
     EXPECT_EQ(r[1].t1, 7.0);
-    EXPECT_EQ(patchesWithin(CurvePatches(c), r), 4u);  // p + 1 spans, two of them on each side of t = 0
+    EXPECT_EQ(patchesInside(c, r), 4u);  // p + 1 spans, two of them on each side of t = 0
     const std::vector<Domain> whole = curvePointSupport(bspline(4, 3, true), 2);
     ASSERT_EQ(whole.size(), 1u);
     EXPECT_EQ(whole[0].t0, 0.0);
@@ -131,8 +148,11 @@ TEST(PointSupport, ClosedBSplineWrapsRoundTheLoop) {
 }
 
 TEST(PointSupport, CustomKnotsAndNurbs) {
-    // An interior double knot, clamped ends.
-    expectEveryPoint(bspline(8, 3, false, {0, 0, 0, 0, 1, 1, 2.5, 4, 5, 5, 5, 5}));
+    // An interior double knot, clamped ends: P3 is on N_3 over [u_3, u_7] = [0, 4], the spans [0, 1], [1, 2.5], [2.5, 4].
+    const Curve doubled = bspline(8, 3, false, {0, 0, 0, 0, 1, 1, 2.5, 4, 5, 5, 5, 5});
+    expectEveryPoint(doubled);
+    EXPECT_EQ(patchesInside(doubled, curvePointSupport(doubled, 3)), 3u);
+    EXPECT_EQ(patchCount(doubled), 4u);
     // Unclamped: the domain [u_2, u_5] = [2, 5] cuts the first and last supports.
     const Curve unclamped = bspline(5, 2, false, {0, 1, 2, 3, 4, 5, 6, 7});
     expectEveryPoint(unclamped);

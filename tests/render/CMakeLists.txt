@@ -15,6 +15,7 @@ splinelab_test(render_tests
     overlays_test.cpp
     families_layers_test.cpp
     measure_layers_test.cpp
+    influence_layer_test.cpp
   LIBS splinelab_render splinelab_platform splinelab_png splinelab_io splinelab_gl)
 target_compile_definitions(render_tests PRIVATE SPLINELAB_EXE="$<TARGET_FILE:splinelab>")
 add_dependencies(render_tests splinelab)

@@ -10,11 +10,7 @@
 namespace splinelab {
 
 CurvePick pickCurve(const Document& doc, const std::string& which) {
-    for (size_t i = 0; i < doc.curves.size(); ++i)
-        if (doc.curves[i].name == which) return {i, {}};
-    size_t index = 0;
-    const auto [end, ec] = std::from_chars(which.data(), which.data() + which.size(), index);
-    if (ec == std::errc() && end == which.data() + which.size() && index < doc.curves.size()) return {index, {}};
+    if (const std::optional<size_t> index = findCurve(doc, which)) return {*index, {}};
     const size_t n = doc.curves.size();
     return {std::nullopt, "--curve " + printableInMessage(which) + ": no curve has that name" +
                               (n == 0 ? std::string(", and the document has no curves")

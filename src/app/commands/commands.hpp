@@ -44,6 +44,7 @@ struct RenderArgs {
     std::optional<ShownLayers> show;  // not given: the default layers
     Theme theme = Theme::Light;
     std::optional<double> combScale;  // not given: defaultCombScale of the document's view
+    std::optional<std::string> select;  // CURVE:POINT (pickPoint), drawn as the editor's selection
 };
 void addRenderOptions(CLI::App& cmd, RenderArgs& args);
 int runRender(const RenderArgs& args);

@@ -8,6 +8,7 @@
 #include "commands/options.hpp"
 #include "editor/headless_ui.hpp"
 #include "io/document.hpp"
+#include "io/message_text.hpp"
 #include "io/png.hpp"
 #include "platform/offscreen_context.hpp"
 #include "render/renderer.hpp"
@@ -63,6 +64,11 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& args) {
            "of |curvature| is a tenth of the view's shorter side)")
         ->type_name("S")
         ->check(positiveNumber("comb scale", "S > 0"));
+    cmd.add_option("--select", args.select,
+                   "Select point POINT (an index from 0) of curve CURVE (its name or index), as a click in the editor "
+                   "does: ringed, and the influence layer's subject")
+        ->type_name("CURVE:POINT")
+        ->check(CLI::Validator([](std::string& text) { return pointPickFormError(text); }, ""));
     addChoiceOption<Theme>(
         cmd, "--theme", args.theme, {{"light", Theme::Light}, {"dark", Theme::Dark}},
         [](const std::string& text) { return "expected light or dark, got '" + text + "'"; }, "light (default) or dark",
@@ -87,6 +93,15 @@ int runRender(const RenderArgs& args) {
     if (!loaded) return kExitBadInput;
     const Document& doc = *loaded;
     style.combScale = args.combScale ? *args.combScale : defaultCombScale(doc.curves, effectiveView(doc));
+    if (args.select) {
+        const PointPick pick = pickPoint(doc, *args.select);
+        if (!pick.error.empty()) {
+            reportError(args.doc + ": --select " + printableInMessage(*args.select) + ": " + pick.error);
+            return kExitBadInput;
+        }
+        style.selection.curve = static_cast<int>(pick.curve);
+        style.selection.points = {PointRef{static_cast<int>(pick.curve), static_cast<int>(pick.point), false}};
+    }
 
     std::string error;
     const std::unique_ptr<OffscreenContext> context = OffscreenContext::create(error);
