@@ -11,27 +11,13 @@
 #include <sys/stat.h>
 
 #include "editor/desktop_chooser.hpp"
+#include "editor_test_support.hpp"
 
 using namespace splinelab;
 
 namespace {
 
-class ScopedEnv {
-public:
-    ScopedEnv(const char* name, const char* value) : name_(name) {
-        if (const char* old = std::getenv(name)) old_ = old;
-        if (value) ::setenv(name, value, 1);
-        else ::unsetenv(name);
-    }
-    ~ScopedEnv() {
-        if (old_) ::setenv(name_, old_->c_str(), 1);
-        else ::unsetenv(name_);
-    }
-
-private:
-    const char* name_;
-    std::optional<std::string> old_;
-};
+using test::ScopedEnv;
 
 class Chooser : public ::testing::Test {
 protected:

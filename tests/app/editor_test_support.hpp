@@ -1,11 +1,15 @@
-// Helpers for editor tests: small documents with known pixel positions, and a temporary folder.
+// Helpers for editor tests: small documents with known pixel positions, a temporary folder, and an environment
+// variable set for one scope.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "editor/editor_state.hpp"
 
@@ -68,5 +72,26 @@ inline std::filesystem::path tempDir(const std::string& name) {
     std::filesystem::create_directories(dir);
     return dir;
 }
+
+// Sets (or, with nullptr, unsets) an environment variable for one scope, and gives it back its old value (or
+// unsets it again) when the scope ends.
+class ScopedEnv {
+public:
+    ScopedEnv(std::string name, const char* value) : name_(std::move(name)) {
+        if (const char* old = std::getenv(name_.c_str())) old_ = old;
+        if (value) ::setenv(name_.c_str(), value, 1);
+        else ::unsetenv(name_.c_str());
+    }
+    ~ScopedEnv() {
+        if (old_) ::setenv(name_.c_str(), old_->c_str(), 1);
+        else ::unsetenv(name_.c_str());
+    }
+    ScopedEnv(const ScopedEnv&) = delete;
+    ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+private:
+    std::string name_;
+    std::optional<std::string> old_;
+};
 
 }  // namespace splinelab::test

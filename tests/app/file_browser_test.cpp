@@ -75,12 +75,11 @@ TEST(FileBrowser, TypedPathsAreFoldersOrFilesFromTheShownFolder) {
     EXPECT_EQ(interpretTypedPath("new", dir, ".json").path, dir / "new.json");  // saving: the type's extension
     EXPECT_EQ(interpretTypedPath("new.csv", dir, ".json").path, dir / "new.csv");
     EXPECT_EQ(interpretTypedPath("new", dir).path, dir / "new");
-    const char* home = std::getenv("HOME");
-    setenv("HOME", dir.c_str(), 1);
-    EXPECT_EQ(interpretTypedPath("~", "/").path, dir);
-    EXPECT_EQ(interpretTypedPath("~/b.json", "/").path, dir / "b.json");
-    if (home) setenv("HOME", home, 1);
-    else unsetenv("HOME");
+    {
+        const test::ScopedEnv home("HOME", dir.c_str());
+        EXPECT_EQ(interpretTypedPath("~", "/").path, dir);
+        EXPECT_EQ(interpretTypedPath("~/b.json", "/").path, dir / "b.json");
+    }
     fs::remove_all(dir);
 }
 

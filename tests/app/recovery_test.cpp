@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "editor/recovery.hpp"
+#include "editor_test_support.hpp"
 #include "io_test_support.hpp"
 
 using namespace splinelab;
@@ -16,23 +17,7 @@ using namespace splinelab::iotest;
 
 namespace {
 
-// Sets (or, with nullptr, unsets) an environment variable for one scope.
-class ScopedEnv {
-public:
-    ScopedEnv(const char* name, const char* value) : name_(name) {
-        if (const char* old = std::getenv(name)) old_ = old;
-        if (value) ::setenv(name, value, 1);
-        else ::unsetenv(name);
-    }
-    ~ScopedEnv() {
-        if (old_) ::setenv(name_, old_->c_str(), 1);
-        else ::unsetenv(name_);
-    }
-
-private:
-    const char* name_;
-    std::optional<std::string> old_;
-};
+using test::ScopedEnv;
 
 Curve bezier(std::vector<Point> pts) {
     Curve c;

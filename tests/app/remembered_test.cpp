@@ -16,37 +16,24 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Sets an environment variable for the test's scope (nullptr: unset).
-struct EnvVar {
-    std::string name;
-    std::optional<std::string> before;
-    EnvVar(std::string n, const char* value) : name(std::move(n)) {
-        if (const char* b = std::getenv(name.c_str())) before = b;
-        if (value) setenv(name.c_str(), value, 1);
-        else unsetenv(name.c_str());
-    }
-    ~EnvVar() {
-        if (before) setenv(name.c_str(), before->c_str(), 1);
-        else unsetenv(name.c_str());
-    }
-};
+using test::ScopedEnv;
 
 TEST(Remembered, TheStateFolderFollowsXdgThenHome) {
-    EnvVar home("HOME", "/home/someone");
+    ScopedEnv home("HOME", "/home/someone");
     {
-        EnvVar state("XDG_STATE_HOME", "/var/state");
+        ScopedEnv state("XDG_STATE_HOME", "/var/state");
         EXPECT_EQ(stateFolder(), fs::path("/var/state/splinelab"));
         EXPECT_EQ(rememberedFile(), fs::path("/var/state/splinelab/remembered.json"));
         EXPECT_EQ(recoveryFolder(), fs::path("/var/state/splinelab/recovery"));  // one home for both
     }
     {
-        EnvVar state("XDG_STATE_HOME", "relative/state");  // relative values are ignored (the XDG spec)
+        ScopedEnv state("XDG_STATE_HOME", "relative/state");  // relative values are ignored (the XDG spec)
         EXPECT_EQ(rememberedFile(), fs::path("/home/someone/.local/state/splinelab/remembered.json"));
     }
     {
-        EnvVar state("XDG_STATE_HOME", nullptr);
+        ScopedEnv state("XDG_STATE_HOME", nullptr);
         EXPECT_EQ(stateFolder(), fs::path("/home/someone/.local/state/splinelab"));
-        EnvVar noHome("HOME", nullptr);
+        ScopedEnv noHome("HOME", nullptr);
         EXPECT_TRUE(rememberedFile().empty());
         EXPECT_FALSE(writeRemembered(rememberedFile(), {}).ok);
     }

@@ -127,6 +127,21 @@ void expectCachesAsFromScratch(EditorState& s, StrokeCache& cache, const std::st
         }
 }
 
+// After an edit (done: "inserted", "deleted") that made curve ci `edited` out of `before`: the document holds
+// edited, undo gives before back and redo edited again, and after each the pick index and the stroke cache answer
+// as fresh ones.
+void expectEditUndoRedo(EditorState& s, StrokeCache& cache, size_t ci, const Curve& before, const Curve& edited,
+                        const std::string& where, const char* done) {
+    ASSERT_TRUE(s.doc.curves[ci] == edited) << where;
+    expectCachesAsFromScratch(s, cache, where + " " + done);
+    ASSERT_TRUE(undo(s));
+    ASSERT_TRUE(s.doc.curves[ci] == before) << where;
+    expectCachesAsFromScratch(s, cache, where + " undone");
+    ASSERT_TRUE(redo(s));
+    ASSERT_TRUE(s.doc.curves[ci] == edited) << where;
+    expectCachesAsFromScratch(s, cache, where + " redone");
+}
+
 // Parameters near the start, in the middle and near the end of the curve's domain, off its joints.
 std::vector<double> insertParameters(const Curve& c) {
     const Domain d = curveDomain(c);
@@ -153,14 +168,7 @@ TEST(Splice, InsertUndoRedoEqualTheFullCopyEditAndAFreshIndexAndCache) {
             ASSERT_TRUE(full.curve) << where << ": " << full.message;
             ASSERT_TRUE(insertAt(s, 1, t)) << where;
             EXPECT_EQ(s.status.text.substr(0, 8), full.shapeChange ? std::string("new knot") : full.message.substr(0, 8));
-            ASSERT_TRUE(s.doc.curves[1] == *full.curve) << where;
-            expectCachesAsFromScratch(s, cache, where + " inserted");
-            ASSERT_TRUE(undo(s));
-            ASSERT_TRUE(s.doc.curves[1] == k.curve) << where;
-            expectCachesAsFromScratch(s, cache, where + " undone");
-            ASSERT_TRUE(redo(s));
-            ASSERT_TRUE(s.doc.curves[1] == *full.curve) << where;
-            expectCachesAsFromScratch(s, cache, where + " redone");
+            ASSERT_NO_FATAL_FAILURE(expectEditUndoRedo(s, cache, 1, k.curve, *full.curve, where, "inserted"));
         }
     }
 }
@@ -181,14 +189,7 @@ TEST(Splice, DeleteUndoRedoEqualTheFullCopyEditAndAFreshIndexAndCache) {
                 EXPECT_TRUE(s.doc.curves[0] == k.curve);
                 continue;
             }
-            ASSERT_TRUE(s.doc.curves[0] == *full.curve) << where;
-            expectCachesAsFromScratch(s, cache, where + " deleted");
-            ASSERT_TRUE(undo(s));
-            ASSERT_TRUE(s.doc.curves[0] == k.curve) << where;
-            expectCachesAsFromScratch(s, cache, where + " undone");
-            ASSERT_TRUE(redo(s));
-            ASSERT_TRUE(s.doc.curves[0] == *full.curve) << where;
-            expectCachesAsFromScratch(s, cache, where + " redone");
+            ASSERT_NO_FATAL_FAILURE(expectEditUndoRedo(s, cache, 0, k.curve, *full.curve, where, "deleted"));
         }
     }
 }
