@@ -335,6 +335,22 @@ bool exportWithOptions(EditorState& s, EditorUi& ui, const std::string& path) {
     return exportTo(s, path, ui.exportOptions.format, exportSamplingOf(ui.exportOptions));
 }
 
+// The Unsaved dialog's last row, for the tour's stops and for a document alike: discard the edits and go on with
+// the pending action, or Cancel (Escape too) and forget it.
+void discardOrCancel(EditorState& s, EditorUi& ui, const char* discard) {
+    if (ImGui::Button(discard)) {
+        ImGui::CloseCurrentPopup();
+        ui.dialog = EditorDialog::None;
+        runPending(s, ui);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+        ImGui::CloseCurrentPopup();
+        ui.dialog = EditorDialog::None;
+        ui.pending = PendingAction::None;
+    }
+}
+
 }  // namespace
 
 void drawFileDialogs(EditorState& s, EditorUi& ui) {
@@ -398,17 +414,7 @@ void drawFileDialogs(EditorState& s, EditorUi& ui) {
                         ui.dialog = EditorDialog::None;
                         runPending(s, ui);
                     }
-                    if (ImGui::Button("Discard all")) {
-                        ImGui::CloseCurrentPopup();
-                        ui.dialog = EditorDialog::None;
-                        runPending(s, ui);
-                    }
-                    ImGui::SameLine();
-                    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-                        ImGui::CloseCurrentPopup();
-                        ui.dialog = EditorDialog::None;
-                        ui.pending = PendingAction::None;
-                    }
+                    discardOrCancel(s, ui, "Discard all");
                     ImGui::EndPopup();
                     break;
                 }
@@ -422,17 +428,7 @@ void drawFileDialogs(EditorState& s, EditorUi& ui) {
                     }
                     ImGui::SameLine();
                 }
-                if (ImGui::Button("Discard changes")) {
-                    ImGui::CloseCurrentPopup();
-                    ui.dialog = EditorDialog::None;
-                    runPending(s, ui);
-                }
-                ImGui::SameLine();
-                if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-                    ImGui::CloseCurrentPopup();
-                    ui.dialog = EditorDialog::None;
-                    ui.pending = PendingAction::None;
-                }
+                discardOrCancel(s, ui, "Discard changes");
                 ImGui::EndPopup();
             }
             break;

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
@@ -120,6 +121,40 @@ void cell(const std::string& text) {
     ImGui::TextUnformatted(text.c_str());
 }
 
+// A column of a table: its header and its share of the width.
+struct TableColumn {
+    const char* name;
+    float weight;
+};
+
+// The basis's values at mu beside the points they weigh (Bernstein, Lagrange), a row per function: the point's
+// index in its plot colour, the cells extraCells(i) adds (none, or a node), the value, the point. columns names
+// them all in that order. Only the rows in sight are drawn, and the header stays above the scroll.
+template <class ExtraCells>
+void basisValuesTable(const char* id, std::initializer_list<TableColumn> columns, const Curve& c, const MuReadout& r,
+                      ExtraCells&& extraCells) {
+    const double scale = readingScale(c.points);
+    if (!beginTable(id, static_cast<int>(columns.size()), r.values.size())) return;
+    ImGui::TableSetupScrollFreeze(0, 1);
+    for (const TableColumn& col : columns) column(col.name, col.weight);
+    ImGui::TableHeadersRow();
+    ImGuiListClipper clip;
+    clip.Begin(static_cast<int>(r.values.size()));
+    while (clip.Step())
+        for (int k = clip.DisplayStart; k < clip.DisplayEnd; ++k) {
+            const size_t i = static_cast<size_t>(k);
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::PushStyleColor(ImGuiCol_Text, basisColour(i, r.values.size()));
+            ImGui::Text("%zu", r.indices[i]);
+            ImGui::PopStyleColor();
+            extraCells(i);
+            cell(value(r.values[i]));
+            cell(pointText(r.geometry[i], c.dim, scale));
+        }
+    ImGui::EndTable();
+}
+
 void sumLine(std::span<const double> values, const char* what) {
     double sum = 0;
     for (double v : values) sum += v;
@@ -137,28 +172,7 @@ void bernsteinSection(const Curve& c, const MuReadout& r) {
     ImGui::TextWrapped("Bernstein weights B_i,%d(mu): C(mu) = sum B_i,%d(mu) P_i", n, n);
     if (n <= kMaxPlotted)
         plotBasis("bernstein", static_cast<size_t>(n) + 1, r.localMu, 0, 1, [n](double x) { return bernsteinWeights(n, x); });
-    const double scale = readingScale(c.points);
-    if (beginTable("bernstein values", 3, r.values.size())) {
-        ImGui::TableSetupScrollFreeze(0, 1);
-        column("i", 0.6f);
-        column("B_i(mu)", 1.3f);
-        column("P_i", 3.0f);
-        ImGui::TableHeadersRow();
-        ImGuiListClipper clip;
-        clip.Begin(static_cast<int>(r.values.size()));
-        while (clip.Step())
-            for (int k = clip.DisplayStart; k < clip.DisplayEnd; ++k) {
-                const size_t i = static_cast<size_t>(k);
-                ImGui::TableNextRow();
-                ImGui::TableNextColumn();
-                ImGui::PushStyleColor(ImGuiCol_Text, basisColour(i, r.values.size()));
-                ImGui::Text("%zu", r.indices[i]);
-                ImGui::PopStyleColor();
-                cell(value(r.values[i]));
-                cell(pointText(r.geometry[i], c.dim, scale));
-            }
-        ImGui::EndTable();
-    }
+    basisValuesTable("bernstein values", {{"i", 0.6f}, {"B_i(mu)", 1.3f}, {"P_i", 3.0f}}, c, r, [](size_t) {});
     sumLine(r.values, "the weights");
 }
 
@@ -226,30 +240,8 @@ void lagrangeSection(const Curve& c, const MuReadout& r) {
         plotBasis("lagrange", static_cast<size_t>(n) + 1, r.localMu, std::max(lo, -2.0), std::min(hi, 3.0),
                   [n](double x) { return lagrangeBasis(n, x); });
     }
-    const double scale = readingScale(c.points);
-    if (beginTable("lagrange values", 4, r.values.size())) {
-        ImGui::TableSetupScrollFreeze(0, 1);
-        column("i", 0.5f);
-        column("node", 0.9f);
-        column("L_i(mu)", 1.2f);
-        column("P_i", 3.0f);
-        ImGui::TableHeadersRow();
-        ImGuiListClipper clip;
-        clip.Begin(static_cast<int>(r.values.size()));
-        while (clip.Step())
-            for (int k = clip.DisplayStart; k < clip.DisplayEnd; ++k) {
-                const size_t i = static_cast<size_t>(k);
-                ImGui::TableNextRow();
-                ImGui::TableNextColumn();
-                ImGui::PushStyleColor(ImGuiCol_Text, basisColour(i, r.values.size()));
-                ImGui::Text("%zu", i);
-                ImGui::PopStyleColor();
-                cell(value(static_cast<double>(i) / n));
-                cell(value(r.values[i]));
-                cell(pointText(r.geometry[i], c.dim, scale));
-            }
-        ImGui::EndTable();
-    }
+    basisValuesTable("lagrange values", {{"i", 0.5f}, {"node", 0.9f}, {"L_i(mu)", 1.2f}, {"P_i", 3.0f}}, c, r,
+                     [n](size_t i) { cell(value(static_cast<double>(i) / n)); });
     sumLine(r.values, "the L_i(mu)");
 }
 
