@@ -14,28 +14,9 @@ const char* kDoc = R"({"splinelab": 1, "curves": [
     {"kind": "bezier", "points": [[0, 0], [1, 2], [3, 2], [4, 0]]},
     {"kind": "hermite", "points": [[0, 0, 0], [1, 1, 1], [2, 0, 2]]}]})";
 
-class ExportCli : public ::testing::Test {
+class ExportCli : public CommandOnDocument {
 protected:
-    void SetUp() override {
-        docPath_ = (dir_ / "doc.json").string();
-        writeText(docPath_, kDoc);
-    }
-    RunResult run(const std::string& args) { return runShell(shellQuote(SPLINELAB_EXE) + " " + args, dir_.path()); }
-    std::string doc() const { return shellQuote(docPath_); }
-
-    // Exit 2, nothing on stdout, exactly one line on stderr that starts with "splinelab: " and contains what.
-    void expectBadInput(const RunResult& r, const std::string& what) {
-        EXPECT_EQ(r.status, 2) << r.err;
-        EXPECT_EQ(r.out, "");
-        EXPECT_EQ(r.err.rfind("splinelab: ", 0), 0u) << r.err;
-        ASSERT_FALSE(r.err.empty());
-        EXPECT_EQ(r.err.back(), '\n');
-        EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
-        EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
-    }
-
-    ScratchDir dir_;
-    std::string docPath_;
+    ExportCli() : CommandOnDocument(SPLINELAB_EXE, kDoc) {}
 };
 
 TEST_F(ExportCli, CsvToStdout) {

@@ -12,6 +12,7 @@
 #include <functional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <sys/wait.h>
@@ -223,6 +224,33 @@ inline RunResult runShell(const std::string& commandLine, const std::filesystem:
     std::filesystem::remove(errPath);
     return r;
 }
+
+// A command's refusal of bad input: exit status 2, nothing on stdout, and exactly one line on stderr that starts
+// with "splinelab: " and contains what.
+inline void expectBadInput(const RunResult& r, const std::string& what) {
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err.rfind("splinelab: ", 0), 0u) << r.err;
+    ASSERT_FALSE(r.err.empty());
+    EXPECT_EQ(r.err.back(), '\n');
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+}
+
+// A test of a command on doc.json, a document (text) in a scratch folder: run(args) runs the executable exe with
+// args in that folder; doc() is doc.json's path, quoted for the shell.
+class CommandOnDocument : public ::testing::Test {
+protected:
+    CommandOnDocument(std::string exe, const std::string& text) : exe_(std::move(exe)), docPath_((dir_ / "doc.json").string()) {
+        writeText(docPath_, text);
+    }
+    RunResult run(const std::string& args) { return runShell(shellQuote(exe_) + " " + args, dir_.path()); }
+    std::string doc() const { return shellQuote(docPath_); }
+
+    ScratchDir dir_;
+    std::string exe_;
+    std::string docPath_;
+};
 
 inline bool onPath(const std::string& tool) {
     return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0;

@@ -22,24 +22,9 @@ const char* kDoc = R"({"splinelab": 1, "curves": [
     {"name": "s", "kind": "bezier-spline", "points": [[0, 0], [1, 1], [2, 1], [3, 0], [4, -1], [5, -1], [6, 0]]},
     {"name": "2", "kind": "bezier", "points": [[0, 0], [1, 1], [0, 1], [1, 0]]}]})";
 
-class MeasureCli : public ::testing::Test {
+class MeasureCli : public CommandOnDocument {
 protected:
-    void SetUp() override {
-        docPath_ = (dir_ / "doc.json").string();
-        writeText(docPath_, kDoc);
-    }
-    RunResult run(const std::string& args) { return runShell(shellQuote(SPLINELAB_EXE) + " " + args, dir_.path()); }
-    std::string doc() const { return shellQuote(docPath_); }
-    void expectBadInput(const RunResult& r, const std::string& what) {
-        EXPECT_EQ(r.status, 2) << r.err;
-        EXPECT_EQ(r.out, "");
-        EXPECT_EQ(r.err.rfind("splinelab: ", 0), 0u) << r.err;
-        ASSERT_FALSE(r.err.empty());
-        EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
-        EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
-    }
-    ScratchDir dir_;
-    std::string docPath_;
+    MeasureCli() : CommandOnDocument(SPLINELAB_EXE, kDoc) {}
 };
 
 TEST_F(MeasureCli, JsonHasTheIssuesShapeAndTheMathematicsValues) {
