@@ -47,6 +47,36 @@ TEST(BundledTour, BadDescriptionsAreNamed) {
               std::string::npos);
 }
 
+TEST(BundledTour, SelectNamesAPointOfTheStopsDocument) {
+    auto two = [](std::string_view) -> std::optional<std::string_view> {
+        return R"({"splinelab": 1, "curves": [{"kind": "bezier", "points": [[0, 0], [1, 1]]},
+                                              {"name": "b:c", "kind": "bezier", "points": [[0, 0], [1, 1], [2, 0]]}]})";
+    };
+    auto stop = [&](const std::string& select) {
+        return parseTour(R"({"splinelab-tour": 1, "stops": [{"document": "x.json", "select": )" + select + "}]}", two);
+    };
+    const TourResult none = parseTour(R"({"splinelab-tour": 1, "stops": [{"document": "x.json"}]})", two);
+    ASSERT_TRUE(none.error.empty()) << none.error;
+    EXPECT_FALSE(none.stops[0].select);
+    const TourResult byIndex = stop(R"("0:1")"), byName = stop(R"("b:c:2")");
+    ASSERT_TRUE(byIndex.error.empty()) << byIndex.error;
+    EXPECT_EQ(byIndex.stops[0].select, (PointRef{0, 1, false}));
+    ASSERT_TRUE(byName.error.empty()) << byName.error;  // split at the last ':': the curve "b:c"
+    EXPECT_EQ(byName.stops[0].select, (PointRef{1, 2, false}));
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {"6", "tour.json: stops[0].select: expected a string CURVE:POINT"},
+        {R"("6")", "tour.json: stops[0].select: expected CURVE:POINT"},
+        {R"("0:-1")", "tour.json: stops[0].select: expected CURVE:POINT"},
+        {R"("0:2")", "tour.json: stops[0].select: curve 0 ('') has 2 points: 2 is not an index from 0 to 1"},
+        {R"("c:0")", "tour.json: stops[0].select: no curve has the name 'c', and it is not an index from 0 to 1"},
+    };
+    for (const auto& [select, message] : bad) {
+        const TourResult r = stop(select);
+        EXPECT_TRUE(r.stops.empty()) << select;
+        EXPECT_EQ(r.error.rfind(message, 0), 0u) << select << ": " << r.error;
+    }
+}
+
 // ---------------------------------------------------------------------------------------------------------
 // Beyond the lecture
 
@@ -125,6 +155,27 @@ TEST(BeyondTheLecture, MovingOneControlPointMovesOnlyPPlusOneSpans) {
     }
     EXPECT_EQ(spansThatMoved, p + 1);
     EXPECT_LT(static_cast<size_t>(p + 1), a.points.size() - static_cast<size_t>(p));  // fewer than all of them
+}
+
+TEST(BeyondTheLecture, TheLocalControlStopShowsTheMovedPointsSpans) {
+    const TourResult t = bundledTour();
+    const TourStop& local = stopOf(t, "beyond/12-bspline-local-control.json");
+    // The moved point of the second curve is selected, with the layer that highlights where the curve depends on it.
+    ASSERT_TRUE(local.select);
+    EXPECT_EQ(*local.select, (PointRef{1, 6, false}));
+    EXPECT_NE(local.document.curves[0].points[6], local.document.curves[1].points[6]);
+    EXPECT_TRUE(local.layers.influence);
+    EXPECT_TRUE(local.layers.curve && local.layers.points && local.layers.polygon);
+    // Showing the stop selects it; the other stops select nothing.
+    EditorState s = makeEditorState(Document{}, "", glm::ivec2(900, 600));
+    startTour(s, t.stops);
+    EXPECT_TRUE(s.style.selection.points.empty());
+    const int index = static_cast<int>(&local - t.stops.data());
+    ASSERT_TRUE(goToTourStop(s, index));
+    EXPECT_EQ(s.style.selection.points, (std::vector<PointRef>{PointRef{1, 6, false}}));
+    EXPECT_EQ(s.style.selection.curve, 1);
+    ASSERT_TRUE(goToTourStop(s, index + 1));
+    EXPECT_TRUE(s.style.selection.points.empty());
 }
 
 // The jump of the second derivative at t, from the two sides (finite differences of the exact first derivative).

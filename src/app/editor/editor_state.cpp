@@ -1321,6 +1321,10 @@ bool goToTourStop(EditorState& s, int index) {
     s.style.mu = t.mu;
     s.style.combScale = defaultCombScale(s.doc.curves, effectiveView(s.doc));
     clearSelection(s);
+    if (t.select && refExists(s.doc, *t.select)) {  // the stop's point, while the user's edits keep it
+        s.style.selection.curve = t.select->curve;
+        s.style.selection.points = {*t.select};
+    }
     s.style.selection.hovered.reset();
     fitView(s);
     setStatus(s, t.title);

@@ -109,6 +109,7 @@ struct TourStop {
     std::uint64_t savedId = 0;
     Layers layers;
     double mu = 0.5;
+    std::optional<PointRef> select;  // the point selected when the stop is shown (its "select": "CURVE:POINT")
 };
 
 struct StatusLine {

@@ -58,6 +58,12 @@ TourResult parseTour(std::string_view text, const BundledLookup& lookup) {
         LoadResult loaded = parseDocument(*docText, stop.sourceName);
         if (!loaded.document) return {{}, loaded.error};
         stop.document = std::move(*loaded.document);
+        if (s.contains("select")) {
+            if (!s["select"].is_string()) return {{}, place + ".select: expected a string CURVE:POINT"};
+            const PointPick pick = pickPoint(stop.document, s["select"].get<std::string>());
+            if (!pick.error.empty()) return {{}, place + ".select: " + pick.error};
+            stop.select = PointRef{static_cast<int>(pick.curve), static_cast<int>(pick.point), false};
+        }
         r.stops.push_back(std::move(stop));
     }
     if (r.stops.empty()) return {{}, "tour.json: no stops"};

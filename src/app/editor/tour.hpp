@@ -19,8 +19,9 @@ struct TourResult {
     std::string error;  // empty on success; "tour.json: stops[3].document: ..." otherwise
 };
 
-// {"splinelab-tour": 1, "stops": [{"document", "part", "title", "text", "show": "curve,points,...", "mu": 0.25}]}
-// ("part": the stops after the lecture's are "Beyond the lecture"; optional).
+// {"splinelab-tour": 1, "stops": [{"document", "part", "title", "text", "show": "curve,points,...", "mu": 0.25,
+// "select": "0:6"}]} ("part": the stops after the lecture's are "Beyond the lecture"; optional; "select": the point
+// selected when the stop is shown, CURVE:POINT as render --select takes it (pickPoint), optional).
 // Every named document must load; a stop whose document fails is an error (bundled data is ours to keep right).
 TourResult parseTour(std::string_view text, const BundledLookup& lookup);
 
