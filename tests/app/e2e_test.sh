@@ -9,20 +9,9 @@
 set -eu
 EXE=$1
 WORK=$2
-if [ -z "${DISPLAY:-}" ]; then
-  echo "SKIPPED: DISPLAY is not set; scripts/test.sh runs the tests under Xvfb (or run: xvfb-run ctest -R editor_e2e)"
-  exit 77
-fi
-for tool in xdotool import compare convert python3; do
-  command -v $tool >/dev/null || { echo "SKIPPED: $tool is missing (run scripts/setup-debian.sh)"; exit 77; }
-done
-
-rm -rf "$WORK"
-mkdir -p "$WORK"
-# The editor keeps recovery copies of unsaved edits in the XDG state folder: here, not in the user's.
-export XDG_STATE_HOME="$WORK/state"
-export SPLINELAB_TEST_REPORT="$WORK/layout-report.json"
 . "$(dirname "$0")/e2e_canvas.sh"
+e2e_require xdotool import compare convert python3
+e2e_work
 DOC="$WORK/e2e-doc.json"
 # The view [0, 16] x [0, 10] in an 800 x 500 canvas at (OX, OY): 50 px per unit, so world (x, y) is at canvas
 # pixel (column, row) = ((x - 0) / 16 * 800, (10 - y) / 10 * 500) = (50 x, 50 (10 - y)), and a drag by

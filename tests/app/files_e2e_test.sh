@@ -8,18 +8,10 @@
 set -eu
 EXE=$1
 WORK=$2
-if [ -z "${DISPLAY:-}" ]; then
-  echo "SKIPPED: DISPLAY is not set; scripts/test.sh runs the tests under Xvfb"
-  exit 77
-fi
-for tool in xdotool python3 cmp; do
-  command -v $tool >/dev/null || { echo "SKIPPED: $tool is missing (run scripts/setup-debian.sh)"; exit 77; }
-done
-
-rm -rf "$WORK"
+. "$(dirname "$0")/e2e_canvas.sh"
+e2e_require xdotool python3 cmp
+e2e_work
 mkdir -p "$WORK/docs/sub"
-export XDG_STATE_HOME="$WORK/state"
-export SPLINELAB_TEST_REPORT="$WORK/layout-report.json"
 export SPLINELAB_FILE_CHOOSER=builtin
 cat > "$WORK/docs/first.json" <<'JSON'
 {"splinelab": 1, "view": {"min": [0, 0], "max": [16, 10]},

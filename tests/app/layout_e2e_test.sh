@@ -12,17 +12,10 @@ EXE=$1
 WORK=$2
 HERE=$(cd "$(dirname "$0")" && pwd)
 ASSETS="$HERE/../../assets"
-if [ -z "${DISPLAY:-}" ]; then
-  echo "SKIPPED: DISPLAY is not set; scripts/test.sh runs the tests under Xvfb"
-  exit 77
-fi
-for tool in xdotool import python3; do
-  command -v $tool >/dev/null || { echo "SKIPPED: $tool is missing (run scripts/setup-debian.sh)"; exit 77; }
-done
-rm -rf "$WORK"
-mkdir -p "$WORK"
-export XDG_STATE_HOME="$WORK/state" HOME="$WORK"
-export SPLINELAB_TEST_REPORT="$WORK/layout-report.json"
+. "$(dirname "$0")/e2e_canvas.sh"
+e2e_require xdotool import python3
+e2e_work
+export HOME="$WORK"
 PID=""
 cleanup() { if [ -n "$PID" ]; then kill "$PID" 2>/dev/null || true; fi; }
 trap cleanup EXIT INT TERM

@@ -8,28 +8,12 @@
 set -eu
 EXE=$1
 WORK=$2
-if [ -z "${DISPLAY:-}" ]; then
-  echo "SKIPPED: DISPLAY is not set; scripts/test.sh runs the tests under Xvfb (or run: xvfb-run ctest -R recovery_e2e)"
-  exit 77
-fi
-for tool in xdotool python3 cmp; do
-  command -v $tool >/dev/null || { echo "SKIPPED: $tool is missing (run scripts/setup-debian.sh)"; exit 77; }
-done
-
-# Under AddressSanitizer: Mesa's swrast_dri.so is unloaded when GLFW terminates, and memory its globals held
-# then looks leaked, in frames that can no longer be named (so tests/sanitizer/lsan.supp cannot match them).
-# Keeping the driver loaded in the editor's process lets LeakSanitizer judge the editor's own memory at a
-# clean quit. Empty for a normal build.
-GL_PRELOAD=""
-asan_runtime=$(ldd "$EXE" 2>/dev/null | awk '/libasan/ {print $3}')
-gl_driver=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -1)
-if [ -n "$asan_runtime" ] && [ -n "$gl_driver" ]; then GL_PRELOAD="LD_PRELOAD=$asan_runtime $gl_driver"; fi
-
-rm -rf "$WORK"
-mkdir -p "$WORK/state" "$WORK/home"
-export XDG_STATE_HOME="$WORK/state" HOME="$WORK/home"
-export SPLINELAB_TEST_REPORT="$WORK/layout-report.json"
 . "$(dirname "$0")/e2e_canvas.sh"
+e2e_require xdotool python3 cmp
+e2e_gl_preload "$EXE"
+e2e_work
+mkdir -p "$WORK/home"
+export HOME="$WORK/home"
 RECOVERY="$WORK/state/splinelab/recovery"
 DOC="$WORK/recovery-doc.json"
 # The view [0, 16] x [0, 10] in an 800 x 500 canvas: world (x, y) is at canvas pixel (50 x, 50 (10 - y)).

@@ -6,19 +6,9 @@
 set -eu
 EXE=$1
 WORK=$2
-if [ -z "${DISPLAY:-}" ]; then
-  echo "SKIPPED: DISPLAY is not set; scripts/test.sh runs the tests under Xvfb"
-  exit 77
-fi
-for tool in xdotool python3; do
-  command -v $tool >/dev/null || { echo "SKIPPED: $tool is missing (run scripts/setup-debian.sh)"; exit 77; }
-done
-
-rm -rf "$WORK"
-mkdir -p "$WORK"
-export XDG_STATE_HOME="$WORK/state"
-export SPLINELAB_TEST_REPORT="$WORK/layout-report.json"
 . "$(dirname "$0")/e2e_canvas.sh"
+e2e_require xdotool python3
+e2e_work
 DOC="$WORK/selection-doc.json"
 # The view [0, 16] x [0, 10] in an 800 x 500 canvas: 50 px per unit, world (x, y) at canvas pixel (50 x, 50 (10 - y)).
 cat > "$DOC" <<'JSON'

@@ -9,23 +9,12 @@
 set -eu
 EXE=$1
 WORK=$2
-if [ -z "${DISPLAY:-}" ]; then
-  echo "SKIPPED: DISPLAY is not set; scripts/test.sh runs the tests under Xvfb"
-  exit 77
-fi
-for tool in xdotool python3; do
-  command -v $tool >/dev/null || { echo "SKIPPED: $tool is missing (run scripts/setup-debian.sh)"; exit 77; }
-done
-
-GL_PRELOAD=""  # as in recovery_e2e_test.sh: under AddressSanitizer keep Mesa's driver loaded
-asan_runtime=$(ldd "$EXE" 2>/dev/null | awk '/libasan/ {print $3}')
-gl_driver=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -1)
-if [ -n "$asan_runtime" ] && [ -n "$gl_driver" ]; then GL_PRELOAD="LD_PRELOAD=$asan_runtime $gl_driver"; fi
-
-rm -rf "$WORK"
-mkdir -p "$WORK/state" "$WORK/home"
-export XDG_STATE_HOME="$WORK/state" HOME="$WORK/home"
-export SPLINELAB_TEST_REPORT="$WORK/layout-report.json"
+. "$(dirname "$0")/e2e_canvas.sh"
+e2e_require xdotool python3
+e2e_gl_preload "$EXE"
+e2e_work
+mkdir -p "$WORK/home"
+export HOME="$WORK/home"
 RECOVERY="$WORK/state/splinelab/recovery"
 
 PID=""
