@@ -483,12 +483,16 @@ std::string shortNumber(double v) {
 
 }  // namespace
 
-std::optional<PointInfluence> pointInfluence(std::span<const Curve> curves, const Selection& selection) {
+std::optional<PointInfluence> pointInfluence(std::span<const Curve> curves, const Selection& selection,
+                                             std::span<const char> shown) {
     for (auto it = selection.points.rbegin(); it != selection.points.rend(); ++it) {
         const PointRef& ref = *it;
         if (ref.handle || ref.curve < 0 || ref.curve >= static_cast<int>(curves.size())) continue;
         const Curve& c = curves[static_cast<size_t>(ref.curve)];
-        if (c.hidden || ref.index < 0 || ref.index >= static_cast<int>(c.points.size()) || curveProblem(c)) continue;
+        if (ref.index < 0 || ref.index >= static_cast<int>(c.points.size())) continue;
+        const bool drawn = shown.size() == curves.size() ? shown[static_cast<size_t>(ref.curve)] != 0
+                                                         : !c.hidden && !curveProblem(c);
+        if (!drawn) continue;
         PointInfluence in;
         in.curve = ref.curve;
         in.index = ref.index;
@@ -879,7 +883,7 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
     // Under the curves: the highlighter over the patches the selected point moves, and a tick across the curve at
     // each end of that range inside the domain.
     const std::optional<PointInfluence> influence =
-        L.influence ? pointInfluence(curves, style.selection) : std::optional<PointInfluence>();
+        L.influence ? pointInfluence(curves, style.selection, shown) : std::optional<PointInfluence>();
     if (influence) {
         const Curve& c = curves[static_cast<size_t>(influence->curve)];
         const float haloWidth = style.lineWidthPx + kInfluenceHaloPx;

@@ -237,7 +237,10 @@ struct PointInfluence {
     std::string readout;
 };
 // Of the selection's last point that is not a Hermite handle, on a shown valid curve; nullopt when there is none.
-std::optional<PointInfluence> pointInfluence(std::span<const Curve> curves, const Selection& selection);
+// shown, when given (one per curve), says which curves are shown and valid (the scene knows it from its stroke cache:
+// no O(points) check per frame); otherwise that is checked here.
+std::optional<PointInfluence> pointInfluence(std::span<const Curve> curves, const Selection& selection,
+                                             std::span<const char> shown = {});
 // The readout's place: a corner of the canvas, kInfluenceInsetPx in, the first of top-left, top-right, bottom-left,
 // bottom-right whose plate (a capsule round the text, kInfluencePlatePx + half the text height beyond it, in the background colour) keeps
 // clear of the selected point's ring; top-left when none does. kInfluenceTextPx high, smaller when the canvas is too

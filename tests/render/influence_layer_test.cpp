@@ -154,6 +154,9 @@ TEST(InfluenceLayer, ReadoutsOfOtherKindsAndNoSubject) {
     std::vector<Curve> hidden = curves;
     hidden[0].hidden = true;
     EXPECT_FALSE(pointInfluence(hidden, selecting(0, 1).selection));
+    // What the scene says is shown and valid is taken as it is.
+    EXPECT_FALSE(pointInfluence(curves, selecting(0, 2).selection, std::vector<char>{0, 1, 1, 1}));
+    EXPECT_TRUE(pointInfluence(hidden, selecting(0, 2).selection, std::vector<char>{1, 1, 1, 1}));
     const ViewTransform view = ViewTransform::fit({{-1, -1}, {5, 3}}, {600, 400});
     EXPECT_FALSE(batchOfColour(buildSceneGeometry(hidden, view, selecting(0, 1)), paletteFor(Theme::Light).influence));
 }
