@@ -9,6 +9,10 @@
 //                 and glFinish. Zoomed view only: a fitted view of 10^6 points rasterises 10^6 markers.
 //   Pick          PointIndex::pick at pixels on and near points, and PickScan, pickPoint's linear scan, for scale.
 //   PickCurve     pickCurve at the same pixels: a click off the points.
+//   Readout       one hover frame's cursor readout (cursorReadout: the pick, then the facts at t with the arc length
+//                 from the start) at pixels on the curve; ReadoutWhole the same done as before the editor kept the
+//                 arc-length table per curve version (piecedCurve and ArcLength of the whole curve every frame);
+//                 ReadoutCompare what comparing the whole curve with the table's copy would cost per frame.
 //   InsertPoint, DeletePoint  an insertion or deletion in the middle and its undo, with the stroke cache's
 //                 updates (see BM_Edit); InsertPointFullCopy the same insertion done as before splices.
 // Run: see docs/editing-at-scale.md (the table there comes from one run of this program).
@@ -20,7 +24,9 @@
 #include <memory>
 #include <random>
 
+#include "curves/arc_length.hpp"
 #include "curves/patches.hpp"
+#include "editor/cursor_readout.hpp"
 #include "editor/curve_edits.hpp"
 #include "editor/editor_state.hpp"
 #include "editor/picking.hpp"
@@ -259,6 +265,54 @@ void BM_PickCurve(benchmark::State& st) {
     st.counters["points"] = f.points;
 }
 
+// Pixels on the curve (within 2 px) in the zoomed view: the curve at parameters about the middle of its domain.
+std::vector<glm::dvec2> curvePixels(const EditorState& s, int points) {
+    std::mt19937_64 gen(11);
+    const Curve& c = s.doc.curves[0];
+    const Domain d = curveDomain(c);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<glm::dvec2> out;
+    for (int k = 0; k < 1024; ++k) {
+        const double t = d.t0 + (d.t1 - d.t0) * (0.5 + u(gen) * 60.0 / points);
+        out.push_back(s.view.worldToPixel(curveEval(c, t)) + glm::dvec2(2 * u(gen), 2 * u(gen)));
+    }
+    return out;
+}
+
+enum ReadoutKind : int { kReadoutCached = 0, kReadoutWhole = 1, kReadoutCompare = 2 };
+
+void BM_Readout(benchmark::State& st) {
+    Fixture& f = fixture(static_cast<Kind>(st.range(0)), static_cast<int>(st.range(1)));
+    setView(f, kZoomed);
+    EditorState& s = f.state;
+    if (s.drag) pointerUp(s);
+    const auto how = static_cast<ReadoutKind>(st.range(2));
+    const std::vector<glm::dvec2> pixels = curvePixels(s, f.points);
+    s.readoutLengths.of(s.doc.curves, 0);  // the table of this version, made once (as the first hover frame would)
+    const int builds = s.readoutLengths.builds();
+    size_t k = 0, hits = 0;
+    for (auto _ : st) {
+        s.cursorPixel = pixels[k++ & 1023];
+        if (how == kReadoutCached) {
+            const auto r = cursorReadout(s);
+            hits += r.has_value();
+            benchmark::DoNotOptimize(r);
+        } else if (how == kReadoutWhole) {
+            const auto hit = s.pickIndex.pickCurve(s.doc.curves, s.view, *s.cursorPixel, s.pick.radiusPx, s.style.selection.curve);
+            if (!hit) continue;
+            ++hits;
+            const PiecedCurve pc = piecedCurve(s.doc.curves[static_cast<size_t>(hit->curve)]);
+            benchmark::DoNotOptimize(curveFactsAt(pc, ArcLength(pc), hit->t));
+        } else {
+            const CurveLengthCache::Table& table = s.readoutLengths.of(s.doc.curves, 0);
+            hits += table.curve == s.doc.curves[0];
+        }
+    }
+    st.counters["hit rate"] = static_cast<double>(hits) / std::max<size_t>(k, 1);
+    st.counters["tables made"] = s.readoutLengths.builds() - builds;
+    st.counters["points"] = f.points;
+}
+
 // An insertion (double-click on the curve) or deletion (Delete on a knot or joint) in the middle of the curve, in
 // the zoomed view, then its undo, each followed by the stroke cache's update: the editor's whole cost of the edit
 // and of taking it back. kFullCopy: the same insertion the way it was done before splices (insertPointAt on a
@@ -339,6 +393,12 @@ void registerAll() {
                     ->Args({kind, points, v})->Unit(benchmark::kMicrosecond);
             benchmark::RegisterBenchmark(("DragFrame/" + name + "/zoomed").c_str(), BM_DragFrame)
                 ->Args({kind, points, kZoomed})->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+            if (kind == kBSpline && points != 1000000)
+                for (int how : {kReadoutCached, kReadoutWhole, kReadoutCompare}) {
+                    const char* what[] = {"Readout", "ReadoutWhole", "ReadoutCompare"};
+                    benchmark::RegisterBenchmark((std::string(what[how]) + "/" + name + "/zoomed").c_str(), BM_Readout)
+                        ->Args({kind, points, how})->Unit(benchmark::kMicrosecond);
+                }
             if (kind == kNurbs || kind == kOwnKnots) {
                 benchmark::RegisterBenchmark(("PickCurve/" + name + "/zoomed").c_str(), BM_PickCurve<true>)
                     ->Args({kind, points, kZoomed})->Unit(benchmark::kMicrosecond);
@@ -362,6 +422,12 @@ void registerAll() {
             benchmark::RegisterBenchmark(("DragFrame/" + std::string(name) + "/" + view).c_str(), BM_DragFrame)
                 ->Args({d.kind, d.points, v})->Unit(benchmark::kMicrosecond)->MinTime(0.5);
         }
+        if (d.points != 1000000 && d.kind == kHermite)
+            for (int how : {kReadoutCached, kReadoutWhole, kReadoutCompare}) {
+                const char* what[] = {"Readout", "ReadoutWhole", "ReadoutCompare"};
+                benchmark::RegisterBenchmark((std::string(what[how]) + "/" + name + "/zoomed").c_str(), BM_Readout)
+                    ->Args({d.kind, d.points, how})->Unit(benchmark::kMicrosecond);
+            }
         benchmark::RegisterBenchmark(("PickScan/" + std::string(name) + "/zoomed").c_str(), BM_PickScan)
             ->Args({d.kind, d.points})->Unit(benchmark::kMicrosecond)->MinTime(0.2);
         if (d.points != 1000 && d.points != 1000000) continue;

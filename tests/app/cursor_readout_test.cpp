@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 #include "editor/cursor_readout.hpp"
 #include "editor_test_support.hpp"
 
@@ -86,6 +88,123 @@ TEST(CursorReadout, OnALongNurbsItPicksAsTheWholeSearchDoes) {
         EXPECT_NEAR(r->facts.t, want->t, 1e-9 * d.t1) << k;
     }
     EXPECT_GT(hits, 30);
+}
+
+// A straight bezier-spline along the direction (0.6, 0.8) from A, its control points at uneven distances (the speed
+// varies, the path does not turn back): the arc length from the start to any point of it is the distance from the
+// curve's first point. Edits that move that first point or renumber the patches change the length at a t: a table
+// kept from before would read the old curve's length there.
+constexpr double kLineX = 250, kLineY = 60;
+const Point kDir(0.6, 0.8, 0.0);
+Point onLine(double s) { return Point(kLineX, kLineY, 0.0) + s * kDir; }
+Curve straightSpline(int patches) {
+    std::vector<Point> P;
+    for (int k = 0; k <= 3 * patches; ++k) P.push_back(onLine(1.5 * k + 0.4 * std::sin(k)));
+    return makeCurve(CurveKind::BezierSpline, P, "line");
+}
+
+// The readout with the cursor on the line at distance d from A: the facts, and the arc length it must show.
+void expectLengthIsTheDistance(EditorState& s, double d, const std::string& when) {
+    s.cursorPixel = s.view.worldToPixel(onLine(d));
+    const auto r = cursorReadout(s);
+    ASSERT_TRUE(r) << when;
+    const Point first = s.doc.curves[static_cast<size_t>(r->curve)].points.front();
+    EXPECT_LT(glm::length(glm::dvec2(r->facts.point - onLine(d))), 1.0) << when << ": the point under the cursor";
+    const double want = glm::length(glm::dvec3(r->facts.point - first));
+    EXPECT_NEAR(r->facts.arcLength, want, 1e-9 * want) << when;
+}
+
+TEST(CursorReadout, ArcLengthOfAStraightSplineIsTheDistanceBeforeAndAfterEdits) {
+    EditorState s = stateWith({straightSpline(100)});
+    const double total = 1.5 * 300 + 0.4 * std::sin(300.0);
+    expectLengthIsTheDistance(s, 0.37 * total, "before");
+    expectLengthIsTheDistance(s, 0.81 * total, "before, elsewhere");
+    EXPECT_EQ(s.readoutLengths.builds(), 1) << "hover frames of one version share one table";
+
+    // Drag the first joint 20 back along the line (it carries its handle): every length from the start grows by 20.
+    const glm::dvec2 at = s.view.worldToPixel(s.doc.curves[0].points[0]);
+    pointerDown(s, at, {});
+    ASSERT_TRUE(s.drag);
+    pointerMove(s, at + glm::dvec2(s.view.worldToPixel(onLine(-20)) - s.view.worldToPixel(onLine(0))), {});
+    pointerUp(s);
+    ASSERT_NEAR(glm::length(glm::dvec3(s.doc.curves[0].points[0] - onLine(-20))), 0.0, 1e-9);
+    expectLengthIsTheDistance(s, 0.37 * total, "after the drag");
+    undo(s);
+    expectLengthIsTheDistance(s, 0.37 * total, "after the drag's undo");
+
+    // Insert a joint in the middle (the shape kept, the later patches renumbered), then delete one.
+    ASSERT_TRUE(insertAt(s, 0, 40.5));
+    expectLengthIsTheDistance(s, 0.81 * total, "after the insertion");
+    s.style.selection.points = {PointRef{0, 3 * 70, false}};
+    ASSERT_TRUE(deleteSelection(s));
+    expectLengthIsTheDistance(s, 0.81 * total, "after the deletion");
+    expectLengthIsTheDistance(s, 0.2 * total, "after the deletion, before it");
+    undo(s);
+    expectLengthIsTheDistance(s, 0.81 * total, "after the deletion's undo");
+    undo(s);
+    expectLengthIsTheDistance(s, 0.81 * total, "after the insertion's undo");
+    redo(s);
+    expectLengthIsTheDistance(s, 0.81 * total, "after the insertion's redo");
+
+    // A numeric edit of the first point, along the line: the length at the same place grows by 10.
+    ASSERT_TRUE(setPoint(s, PointRef{0, 0, false}, onLine(-10)));
+    expectLengthIsTheDistance(s, 0.5 * total, "after a typed point");
+}
+
+// An edit of another curve keeps the table; one that renumbers the curves keeps it for its curve's new index.
+TEST(CursorReadout, TheTableIsKeptUntilAnEditReachesItsCurve) {
+    const Curve other = makeCurve(CurveKind::Bezier, {Point(20, 580, 0), Point(60, 590, 0), Point(100, 580, 0)});
+    EditorState s = stateWith({straightSpline(30), other});
+    const double total = 1.5 * 90 + 0.4 * std::sin(90.0);
+    expectLengthIsTheDistance(s, 0.5 * total, "first");
+    ASSERT_EQ(s.readoutLengths.builds(), 1);
+    ASSERT_TRUE(setPoint(s, PointRef{1, 1, false}, Point(60, 570, 0)));
+    expectLengthIsTheDistance(s, 0.6 * total, "after an edit of the other curve");
+    EXPECT_EQ(s.readoutLengths.builds(), 1);
+    ASSERT_TRUE(removeCurve(s, 1));
+    expectLengthIsTheDistance(s, 0.6 * total, "after the other curve was removed");
+    EXPECT_EQ(s.readoutLengths.builds(), 1);
+    undo(s);  // the other curve back at index 1
+    expectLengthIsTheDistance(s, 0.6 * total, "after the removal's undo");
+    ASSERT_TRUE(setPoint(s, PointRef{0, 0, false}, onLine(-5)));
+    expectLengthIsTheDistance(s, 0.6 * total, "after an edit of this curve");
+    EXPECT_GE(s.readoutLengths.builds(), 2);
+}
+
+// The NURBS circle of radius r about c (nine control points, weights 1 and sqrt(2)/2, double interior knots): the
+// arc length from the start (c + (r, 0)) to the point at angle a is r a. Replacing the curve by a circle of another
+// radius, and undoing it, must each show their own circle's length.
+Curve nurbsCircle(Point c, double r) {
+    const double w = std::sqrt(0.5);
+    Curve k = makeCurve(CurveKind::BSpline, {c + Point(r, 0, 0), c + Point(r, r, 0), c + Point(0, r, 0), c + Point(-r, r, 0),
+                                             c + Point(-r, 0, 0), c + Point(-r, -r, 0), c + Point(0, -r, 0),
+                                             c + Point(r, -r, 0), c + Point(r, 0, 0)});
+    k.degree = 2;
+    k.knots = {0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4};
+    k.weights = {1, w, 1, w, 1, w, 1, w, 1};
+    return k;
+}
+
+void expectCircleArc(EditorState& s, Point c, double r, double angle, const std::string& when) {
+    s.cursorPixel = s.view.worldToPixel(c + r * Point(std::cos(angle), std::sin(angle), 0));
+    const auto r0 = cursorReadout(s);
+    ASSERT_TRUE(r0) << when;
+    const glm::dvec2 v(r0->facts.point - c);
+    ASSERT_NEAR(glm::length(v), r, 1e-9 * r) << when << ": on the circle";
+    double a = std::atan2(v.y, v.x);
+    if (a < 0) a += 2 * M_PI;
+    EXPECT_NEAR(r0->facts.arcLength, r * a, 1e-9 * r * a) << when << " at angle " << angle;
+}
+
+TEST(CursorReadout, ArcLengthOfANurbsCircleIsRadiusTimesAngle) {
+    const Point c(400, 300, 0);
+    EditorState s = stateWith({nurbsCircle(c, 150)});
+    ASSERT_FALSE(curveProblem(s.doc.curves[0]).has_value()) << *curveProblem(s.doc.curves[0]);
+    for (double a : {0.3, 2.0, 4.5}) expectCircleArc(s, c, 150, a, "r 150");
+    ASSERT_TRUE(replaceCurve(s, 0, nurbsCircle(c, 100), "smaller"));
+    for (double a : {0.3, 2.0, 4.5}) expectCircleArc(s, c, 100, a, "r 100");
+    undo(s);
+    for (double a : {0.3, 2.0, 4.5}) expectCircleArc(s, c, 150, a, "r 150 again");
 }
 
 }  // namespace

@@ -50,6 +50,7 @@ add_library(splinelab_editor STATIC
   desktop_chooser.cpp
   shortcuts.cpp
   cursor_readout.cpp
+  curve_length_cache.cpp
   mu_readout.cpp
   kind_choice.cpp
   layout.cpp

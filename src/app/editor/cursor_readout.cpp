@@ -4,17 +4,16 @@
 #include <cmath>
 #include <cstdio>
 
-#include "curves/arc_length.hpp"
-#include "curves/pieced_curve.hpp"
 #include "editor/picking.hpp"
 
 namespace splinelab {
 
 namespace {
 
-CursorReadout readoutOf(const Curve& c, int index, double t) {
-    const PiecedCurve pc = piecedCurve(c);
-    return CursorReadout{index, curveFactsAt(pc, ArcLength(pc), t)};
+// The arc-length table is the state's, kept per version of the curve: a frame integrates one piece, not the curve.
+CursorReadout readoutOf(const EditorState& s, int index, double t) {
+    const CurveLengthCache::Table& table = s.readoutLengths.of(s.doc.curves, index);
+    return CursorReadout{index, curveFactsAt(table.pieces, table.length, t)};
 }
 
 std::string number(double v) {
@@ -33,12 +32,12 @@ std::optional<CursorReadout> curveReadoutAt(const EditorState& s, glm::dvec2 pix
     // The editor's index answers as pickCurve does, searching only the chunks near the pixel.
     const auto hit = s.pickIndex.pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve);
     if (!hit) return std::nullopt;
-    return readoutOf(s.doc.curves[static_cast<size_t>(hit->curve)], hit->curve, hit->t);
+    return readoutOf(s, hit->curve, hit->t);
 }
 
 std::optional<CursorReadout> cursorReadout(const EditorState& s) {
     if (s.curveDrag && s.curveDrag->curve >= 0 && s.curveDrag->curve < static_cast<int>(s.doc.curves.size()))
-        return readoutOf(s.doc.curves[static_cast<size_t>(s.curveDrag->curve)], s.curveDrag->curve, s.curveDrag->t);
+        return readoutOf(s, s.curveDrag->curve, s.curveDrag->t);
     if (!s.cursorPixel) return std::nullopt;
     return curveReadoutAt(s, *s.cursorPixel);
 }

@@ -18,8 +18,8 @@ struct CursorReadout {
 };
 
 // The visible curve under pixel (pickCurve within the pick radius, the selected curve first) and its facts at the
-// picked t; nullopt when no curve is that close. Integrates that curve's arc length: O(its patches), so call it when
-// the cursor moves, not per frame.
+// picked t; nullopt when no curve is that close. The arc length comes from the state's table of that curve
+// (readoutLengths): O(its patches) once per version of the curve, then O(one piece) per call.
 std::optional<CursorReadout> curveReadoutAt(const EditorState& s, glm::dvec2 pixel);
 // At the cursor (s.cursorPixel); while the curve itself is dragged, the grabbed curve at its grabbed t (the point
 // under the cursor, as it moves).

@@ -18,6 +18,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "editor/curve_length_cache.hpp"
 #include "editor/history.hpp"
 #include "editor/picking.hpp"
 #include "editor/point_index.hpp"
@@ -146,6 +147,9 @@ struct EditorState {
     // edits collects them for the renderer, which the window hands to Renderer::draw and then clears.
     PointIndex pickIndex;
     SceneEdits edits;
+    // The cursor readout's arc-length table (cursor_readout.hpp), made when the readout first needs it and kept
+    // until noteEdit reports an edit of its curve: mutable, as the readout is asked of a const state every frame.
+    mutable CurveLengthCache readoutLengths;
 
     bool dirty() const { return history.currentId() != savedId; }
 };

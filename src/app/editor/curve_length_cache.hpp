@@ -1,0 +1,43 @@
+// The arc-length table of the curve the cursor readout measured last, kept until an edit reaches that curve: a
+// hover frame then costs the pick and one piece's integral, and the whole curve is integrated once per version of
+// it, not once per frame (10^5 hermite knots: tens of ms).
+#pragma once
+
+#include <memory>
+#include <span>
+
+#include "curves/arc_length.hpp"
+#include "curves/curve.hpp"
+#include "curves/pieced_curve.hpp"
+#include "scene/scene_edits.hpp"
+
+namespace splinelab {
+
+class CurveLengthCache {
+public:
+    struct Table {
+        Curve curve;     // the version measured: the pieces refer to this copy, never to the document
+        PiecedCurve pieces;
+        ArcLength length;
+        explicit Table(const Curve& c);
+        Table(const Table&) = delete;
+        Table& operator=(const Table&) = delete;
+    };
+    // The table of curves[index] (a valid index): the kept one when no edit reached that curve since it was made,
+    // else made afresh (O(the curve)). Edits the cache was not told of (apply) are caught when they change the
+    // curve's kind, flags or counts; a moved point it was not told of is not (the editor tells it every edit).
+    const Table& of(std::span<const Curve> curves, int index);
+    // Follows one edit already made to the document (SceneEdits' contract): an edit of the kept curve, or one that
+    // renumbers the curves, forgets the table; an edit of another curve keeps it. O(1).
+    void apply(const SceneEdit& e);
+    void clear() { table_.reset(); index_ = -1; }
+    int curve() const { return table_ ? index_ : -1; }  // the curve whose table is kept, -1: none
+    int builds() const { return builds_; }              // tables made so far (for tests and benchmarks)
+
+private:
+    std::shared_ptr<const Table> table_;  // shared by copies of the editor state: it is never changed
+    int index_ = -1;
+    int builds_ = 0;
+};
+
+}  // namespace splinelab
