@@ -79,32 +79,33 @@ void forwardDeferredReleases(GLFWwindow* w) {
     for (const GlfwChain::Release& r : releases) ImGui_ImplGlfw_KeyCallback(w, r.key, r.scancode, GLFW_RELEASE, r.mods);
 }
 
-void applyTheme(UiTheme theme) {
-    if (theme == UiTheme::Dark) ImGui::StyleColorsDark();
-    else ImGui::StyleColorsLight();
-    // Outlined frames: the light theme's fields and unchosen radio circles are white on a white dialog otherwise.
-    ImGui::GetStyle().FrameBorderSize = 1;
-}
-
 bool fileExists(const char* path) {
     std::FILE* f = std::fopen(path, "rb");
     if (f) std::fclose(f);
     return f != nullptr;
 }
 
-void createContext(UiTheme theme) {
+void createContext() {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // no imgui.ini in the user's folder
     io.LogFilename = nullptr;
-    applyTheme(theme);
 }
 
 }  // namespace
 
+void buildUiStyle(ImGuiStyle& out, UiTheme theme, float scale) {
+    ImGuiStyle style;  // Dear ImGui's defaults: ScaleAllSizes multiplies what it is given, so it is given these
+    if (theme == UiTheme::Dark) ImGui::StyleColorsDark(&style);
+    else ImGui::StyleColorsLight(&style);
+    style.FrameBorderSize = 1;
+    style.ScaleAllSizes(scale);
+    out = style;
+}
+
 std::unique_ptr<UiContext> UiContext::forWindow(Window& window, UiTheme theme, float fontPixels) {
-    createContext(theme);
+    createContext();
     GLFWwindow* w = window.glfwHandle();
     ImGui_ImplGlfw_InitForOpenGL(w, false);  // false: the callbacks are chained here, around the deferral
     ImGui_ImplOpenGL3_Init(kGlslVersion);
@@ -117,20 +118,23 @@ std::unique_ptr<UiContext> UiContext::forWindow(Window& window, UiTheme theme, f
     chain.cursorEnter = glfwSetCursorEnterCallback(w, onCursorEnter);
     std::unique_ptr<UiContext> ui(new UiContext);
     ui->window_ = &window;
+    ui->theme_ = theme;
     ui->wantedPixels_ = fontPixels;
-    ui->applyFont();
+    ui->applyScale();
     return ui;
 }
 
-std::unique_ptr<UiContext> UiContext::offscreen(glm::ivec2 displaySize, UiTheme theme, float fontPixels) {
-    createContext(theme);
+std::unique_ptr<UiContext> UiContext::offscreen(glm::ivec2 displaySize, UiTheme theme, float fontPixels, float contentScale) {
+    createContext();
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(displaySize.x), static_cast<float>(displaySize.y));
     io.DeltaTime = 1.0f / 60.0f;
     ImGui_ImplOpenGL3_Init(kGlslVersion);
     std::unique_ptr<UiContext> ui(new UiContext);
+    ui->theme_ = theme;
     ui->wantedPixels_ = fontPixels;
-    ui->applyFont();
+    if (std::isfinite(contentScale) && contentScale > 0) ui->contentScale_ = std::clamp(contentScale, 0.5f, 4.0f);
+    ui->applyScale();
     return ui;
 }
 
@@ -150,19 +154,29 @@ UiContext::~UiContext() {
     ImGui::DestroyContext();
 }
 
-void UiContext::setTheme(UiTheme theme) { applyTheme(theme); }
+void UiContext::setTheme(UiTheme theme) { theme_ = theme; }
 
 void UiContext::setFontPixels(float pixels) { wantedPixels_ = pixels; }
 
-void UiContext::applyFont() {
+void UiContext::applyScale() {
     if (window_) {
         float sx = 1, sy = 1;
         glfwGetWindowContentScale(window_->glfwHandle(), &sx, &sy);
         if (std::isfinite(sy) && sy > 0) contentScale_ = std::clamp(sy, 0.5f, 4.0f);
+        const double fb = window_->framebufferScale().y;  // 1 while minimised
+        if (std::isfinite(fb) && fb > 0) framebufferScale_ = std::clamp(static_cast<float>(fb), 1.0f, 4.0f);
     }
+    uiScale_ = std::clamp(contentScale_ / framebufferScale_, 0.5f, 4.0f);
+    if (uiScale_ != styledScale_ || theme_ != styledTheme_) {
+        buildUiStyle(ImGui::GetStyle(), theme_, uiScale_);
+        styledScale_ = uiScale_;
+        styledTheme_ = theme_;
+    }
+    ImGuiIO& io = ImGui::GetIO();
+    // The atlas has a pixel per framebuffer pixel; drawn at 1 / framebufferScale_ per screen coordinate.
+    io.FontGlobalScale = 1 / framebufferScale_;
     const float pixels = std::round(wantedPixels_ * contentScale_);
     if (pixels == appliedPixels_) return;
-    ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
     static bool reportedMissing = false;
     trueType_ = fileExists(kUiFontPath);
@@ -187,7 +201,7 @@ void UiContext::applyFont() {
 }
 
 void UiContext::beginFrame() {
-    applyFont();  // between frames, never while one is drawn
+    applyScale();  // between frames, never while one is drawn
     ImGui_ImplOpenGL3_NewFrame();
     if (window_) ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();

@@ -7,6 +7,8 @@
 
 #include <glm/vec2.hpp>
 
+struct ImGuiStyle;
+
 namespace splinelab {
 
 class Window;
@@ -18,17 +20,26 @@ enum class UiTheme { Light, Dark };  // Dear ImGui's own light and dark colours,
 inline constexpr const char* kUiFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 inline constexpr float kUiFontDefaultPixels = 16;
 
+// Dear ImGui's style for a theme at a UI scale, built anew from a pristine ImGuiStyle: the theme's colours, frames
+// outlined (FrameBorderSize 1: the light theme's fields and unchosen radio circles are white on a white dialog
+// otherwise), then ScaleAllSizes(scale) (padding, spacing, rounding, scrollbar and grab sizes; borders stay 1).
+// Never scaled twice: the same theme and scale give the same style whatever style came before.
+void buildUiStyle(ImGuiStyle& out, UiTheme theme, float scale);
+
 // One per process at a time (Dear ImGui's context is global). Needs the GL context it draws with current,
 // from creation to destruction.
 class UiContext {
 public:
     // Reads the window's input through Dear ImGui's GLFW backend (beside the window's own event queue, which
-    // still gets every event) and draws into the window's framebuffer. The window must outlive it. The font is
-    // fontPixels times the monitor's content scale (glfwGetWindowContentScale), followed as the window moves.
+    // still gets every event) and draws into the window's framebuffer. The window must outlive it. The UI follows
+    // the monitor's content scale (glfwGetWindowContentScale, from Xft.dpi on X11) as the window moves: the font's
+    // atlas is fontPixels times it, and uiScale() says how much larger than at scale 1 the UI is in screen
+    // coordinates.
     static std::unique_ptr<UiContext> forWindow(Window& window, UiTheme theme, float fontPixels = kUiFontDefaultPixels);
-    // Draws offscreen a displaySize picture (pixels, scale 1) at 60 frames a second, with no input, in the same
-    // font as a window on a monitor of scale 1.
-    static std::unique_ptr<UiContext> offscreen(glm::ivec2 displaySize, UiTheme theme, float fontPixels = kUiFontDefaultPixels);
+    // Draws offscreen a displaySize picture (pixels, one per screen coordinate) at 60 frames a second, with no
+    // input, as a window on a monitor of this content scale draws it (1: the usual monitor).
+    static std::unique_ptr<UiContext> offscreen(glm::ivec2 displaySize, UiTheme theme, float fontPixels = kUiFontDefaultPixels,
+                                                float contentScale = 1);
     ~UiContext();  // shuts the backends down and destroys Dear ImGui's context
     UiContext(const UiContext&) = delete;
     UiContext& operator=(const UiContext&) = delete;
@@ -36,7 +47,12 @@ public:
     void setTheme(UiTheme theme);  // takes effect from the next frame
     // The font's size before the content scale (View > Font size); the atlas is rebuilt before the next frame.
     void setFontPixels(float pixels);
-    float fontPixels() const { return appliedPixels_; }       // the size drawn: setFontPixels x content scale
+    float fontPixels() const { return appliedPixels_; }       // the atlas's size: setFontPixels x content scale
+    // How much larger the UI is in screen coordinates than at content scale 1: the content scale over the
+    // framebuffer's pixels per screen coordinate. On X11 and Windows (screen coordinates are pixels) it is the
+    // content scale; on macOS and Wayland, whose screen coordinates are already scaled, 1. The style's sizes and
+    // the font are this times their scale-1 sizes, and the editor's layout scales by it. Set by beginFrame.
+    float uiScale() const { return uiScale_; }
     bool fontIsTrueType() const { return trueType_; }        // false: the built-in fallback
     void beginFrame();             // starts a frame: ImGui:: calls may follow
     void endFrame();               // ends it (ImGui::Render): its draw data waits for draw()
@@ -47,11 +63,16 @@ public:
 
 private:
     UiContext() = default;
-    void applyFont();  // between frames: rebuilds the atlas when the wanted size changed
+    void applyScale();  // between frames: the style and the font atlas again when the scale, theme or size changed
     Window* window_ = nullptr;  // nullptr: offscreen
     float wantedPixels_ = kUiFontDefaultPixels;
     float appliedPixels_ = 0;
-    float contentScale_ = 1;
+    float contentScale_ = 1;     // the monitor's (offscreen: as asked)
+    float framebufferScale_ = 1; // framebuffer pixels per screen coordinate
+    float uiScale_ = 1;
+    UiTheme theme_ = UiTheme::Light;
+    float styledScale_ = 0;      // the uiScale_ and theme the style was built for (0: not yet)
+    UiTheme styledTheme_ = UiTheme::Light;
     bool trueType_ = false;
 };
 

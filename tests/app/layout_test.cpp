@@ -38,18 +38,44 @@ TEST(EditorLayout, HiddenSidebarGivesTheCanvasTheWholeWidth) {
 
 TEST(EditorLayout, DraggingTheEdgeSetsTheWidthWithinLimits) {
     EditorLayout layout;
-    dragSidebarEdge(layout, 1000, 1600);  // the edge to column 1000: the sidebar is 600 wide
+    dragSidebarEdge(layout, 1000, 1600, 1);  // the edge to column 1000: the sidebar is 600 wide
     EXPECT_DOUBLE_EQ(layout.sidebarWidth, 600);
     EXPECT_EQ(layoutWindow(layout, kBars, {1600, 1000}).canvas.max.x, 1000);
-    dragSidebarEdge(layout, 1590, 1600);  // too narrow: the least width
+    dragSidebarEdge(layout, 1590, 1600, 1);  // too narrow: the least width
     EXPECT_DOUBLE_EQ(layout.sidebarWidth, kSidebarMinWidth);
-    dragSidebarEdge(layout, 10, 1600);  // too wide: the canvas keeps its least share of the width
+    dragSidebarEdge(layout, 10, 1600, 1);  // too wide: the canvas keeps its least share of the width
     EXPECT_DOUBLE_EQ(layout.sidebarWidth, 1600 * (1 - kCanvasMinShare));
     // A wide sidebar in a window made smaller: shown narrower, the canvas keeps its least width.
     layout.sidebarWidth = 800;
-    EXPECT_DOUBLE_EQ(shownSidebarWidth(layout, 900), 900 * (1 - kCanvasMinShare));
-    EXPECT_DOUBLE_EQ(shownSidebarWidth(layout, 400), 400 * (1 - kCanvasMinShare));  // below its least: the canvas wins
-    EXPECT_DOUBLE_EQ(shownSidebarWidth(layout, 100), 0);  // a tiny window: all canvas
+    EXPECT_DOUBLE_EQ(shownSidebarWidth(layout, 900, 1), 900 * (1 - kCanvasMinShare));
+    EXPECT_DOUBLE_EQ(shownSidebarWidth(layout, 400, 1), 400 * (1 - kCanvasMinShare));  // below its least: the canvas wins
+    EXPECT_DOUBLE_EQ(shownSidebarWidth(layout, 100, 1), 0);  // a tiny window: all canvas
+}
+
+// A UI at scale 2 (Xft.dpi 192 on X11): the sidebar's widths and its edge's grip are twice scale 1's in screen
+// coordinates, within the same limits of the window; a dragged width is kept at scale 1.
+TEST(EditorLayout, AtScaleTwoTheSidebarIsTwiceAsWideWithinTheWindow) {
+    const LayoutMetrics bars2{38, 42, 2};
+    const LayoutRects r = layoutWindow(EditorLayout{}, bars2, {2800, 1800});
+    EXPECT_EQ(r.sidebar, (ScreenRect{{2800 - 2 * 340, 38}, {2800, 1800 - 42}}));
+    EXPECT_EQ(r.sidebarEdge, (ScreenRect{{2800 - 2 * 340, 38}, {2800 - 2 * 340 + 2 * 6, 1800 - 42}}));
+    EditorLayout layout;
+    for (const double window : {1600.0, 2000.0, 2800.0})  // wide enough for both: exactly twice
+        EXPECT_DOUBLE_EQ(shownSidebarWidth(layout, window, 2), 2 * shownSidebarWidth(layout, window, 1)) << window;
+    // 1000 wide: 680 would leave the canvas 320 < 0.55 x 1000; the canvas keeps 550, the sidebar 450.
+    EXPECT_DOUBLE_EQ(shownSidebarWidth(layout, 1000, 2), 450);
+    // 700 wide: the canvas's least width, 2 x 200 = 400, beats 0.55 x 700 = 385: the sidebar gets 300 (at scale 1
+    // the share wins: 315).
+    EXPECT_DOUBLE_EQ(shownSidebarWidth(layout, 700, 2), 300);
+    EXPECT_DOUBLE_EQ(shownSidebarWidth(layout, 700, 1), 315);
+    EXPECT_DOUBLE_EQ(shownSidebarWidth(layout, 300, 2), 0);  // 300 - 400 < 0: all canvas
+    // The least width is 2 x 220: a drag to 100 px from the right edge keeps 440, stored as 220 at scale 1.
+    dragSidebarEdge(layout, 2700, 2800, 2);
+    EXPECT_DOUBLE_EQ(layout.sidebarWidth, kSidebarMinWidth);
+    EXPECT_DOUBLE_EQ(shownSidebarWidth(layout, 2800, 2), 440);
+    dragSidebarEdge(layout, 2000, 2800, 2);  // 800 px at scale 2: 400 at scale 1, 400 px on a scale-1 monitor
+    EXPECT_DOUBLE_EQ(layout.sidebarWidth, 400);
+    EXPECT_DOUBLE_EQ(shownSidebarWidth(layout, 2800, 1), 400);
 }
 
 TEST(EditorLayout, CanvasPixelsScaleAndRound) {

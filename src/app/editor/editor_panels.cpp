@@ -528,8 +528,8 @@ void sidebarEdge(EditorUi& ui) {
     const ImGuiIO& io = ImGui::GetIO();
     if (ImGui::IsItemActivated()) ui.edgeGrab = io.MousePos.x - r.min.x;
     if (ImGui::IsItemActive()) {
-        dragSidebarEdge(ui.layout, io.MousePos.x - ui.edgeGrab, io.DisplaySize.x);
-        ui.rects = layoutWindow(ui.layout, {ui.rects.menuBar.size().y, ui.rects.statusBar.size().y},
+        dragSidebarEdge(ui.layout, io.MousePos.x - ui.edgeGrab, io.DisplaySize.x, ui.uiScale);
+        ui.rects = layoutWindow(ui.layout, {ui.rects.menuBar.size().y, ui.rects.statusBar.size().y, ui.uiScale},
                                 {io.DisplaySize.x, io.DisplaySize.y});
     }
     if (ImGui::IsItemHovered() || ImGui::IsItemActive()) {
@@ -604,7 +604,7 @@ void statusBar(const EditorState& s, EditorUi& ui) {
 void layoutEditorWindow(EditorUi& ui) {
     const ImGuiIO& io = ImGui::GetIO();
     const double bar = ImGui::GetFrameHeight();  // Dear ImGui's main menu bar is one frame high; so is the status bar
-    ui.rects = layoutWindow(ui.layout, {bar, bar}, {io.DisplaySize.x, io.DisplaySize.y});
+    ui.rects = layoutWindow(ui.layout, {bar, bar, ui.uiScale}, {io.DisplaySize.x, io.DisplaySize.y});
 }
 
 PixelRect editorCanvas(const EditorUi& ui, glm::dvec2 framebufferScale) { return canvasPixels(ui.rects.canvas, framebufferScale); }

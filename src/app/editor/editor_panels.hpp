@@ -31,6 +31,7 @@ struct EditorUi {
     EditorLayout layout;          // the sidebar's width and visibility (Tab)
     LayoutRects rects;            // this frame's layout (layoutEditorWindow), in screen coordinates
     double edgeGrab = 0;          // where on the sidebar's edge a drag took hold of it
+    double uiScale = 1;           // UiContext::uiScale(), set by the window each frame: the layout's and panels' scale
     // The status bar's readout of the curve under the cursor (cursor_readout.hpp), made again only when the cursor,
     // the view or the document changed: it integrates the curve's length.
     std::optional<glm::dvec2> readoutPixel;

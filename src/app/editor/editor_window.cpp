@@ -49,7 +49,7 @@ std::string layoutReport(const EditorState& s, const EditorUi& ui, glm::dvec2 sc
         out << "[" << r.min.x << ", " << r.min.y << ", " << r.max.x << ", " << r.max.y << "]";
     };
     out << "{\"window\": [" << ui.rects.statusBar.max.x << ", " << ui.rects.statusBar.max.y << "], \"scale\": [" << scale.x
-        << ", " << scale.y << "],\n \"canvas\": ";
+        << ", " << scale.y << "], \"uiScale\": " << ui.uiScale << ",\n \"canvas\": ";
     rect(ui.rects.canvas);
     out << ", \"menu\": ";
     rect(ui.rects.menuBar);
@@ -171,6 +171,7 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
 
         imgui->setFontPixels(uiFontPixels(ui.remembered.fontSize));  // View > Font size: from this frame
         imgui->beginFrame();
+        ui.uiScale = imgui->uiScale();  // the monitor's, followed as the window moves
         layoutEditorWindow(ui);
         setCanvas(s, editorCanvas(ui, frame.scale));  // the input below lands in this frame's canvas
         const UiCapture capture{imgui->wantsMouse(), imgui->wantsText()};

@@ -6,9 +6,9 @@
 
 namespace splinelab {
 
-double shownSidebarWidth(const EditorLayout& layout, double windowWidth) {
-    const double most = std::max(0.0, windowWidth - std::max(kCanvasMinWidth, kCanvasMinShare * windowWidth));
-    return std::clamp(std::min(std::max(layout.sidebarWidth, kSidebarMinWidth), most), 0.0, std::max(windowWidth, 0.0));
+double shownSidebarWidth(const EditorLayout& layout, double windowWidth, double scale) {
+    const double most = std::max(0.0, windowWidth - std::max(kCanvasMinWidth * scale, kCanvasMinShare * windowWidth));
+    return std::clamp(std::min(std::max(layout.sidebarWidth, kSidebarMinWidth) * scale, most), 0.0, std::max(windowWidth, 0.0));
 }
 
 LayoutRects layoutWindow(const EditorLayout& layout, const LayoutMetrics& metrics, glm::dvec2 windowSize) {
@@ -18,20 +18,21 @@ LayoutRects layoutWindow(const EditorLayout& layout, const LayoutMetrics& metric
     LayoutRects r;
     r.menuBar = {{0, 0}, {W, top}};
     r.statusBar = {{0, bottom}, {W, H}};
-    const double side = layout.sidebarVisible ? shownSidebarWidth(layout, W) : 0;
+    const double side = layout.sidebarVisible ? shownSidebarWidth(layout, W, metrics.scale) : 0;
     r.canvas = {{0, top}, {W - side, bottom}};
     if (side > 0) {
         r.sidebar = {{W - side, top}, {W, bottom}};
-        r.sidebarEdge = {{W - side, top}, {std::min(W, W - side + kSidebarEdgeGrip), bottom}};
+        r.sidebarEdge = {{W - side, top}, {std::min(W, W - side + kSidebarEdgeGrip * metrics.scale), bottom}};
     } else {
         r.sidebar = r.sidebarEdge = {{W, top}, {W, top}};
     }
     return r;
 }
 
-void dragSidebarEdge(EditorLayout& layout, double x, double windowWidth) {
-    layout.sidebarWidth = windowWidth - x;
-    layout.sidebarWidth = shownSidebarWidth(layout, windowWidth);
+void dragSidebarEdge(EditorLayout& layout, double x, double windowWidth, double scale) {
+    if (!(scale > 0)) scale = 1;
+    layout.sidebarWidth = (windowWidth - x) / scale;
+    layout.sidebarWidth = shownSidebarWidth(layout, windowWidth, scale) / scale;
 }
 
 PixelRect canvasPixels(const ScreenRect& canvas, glm::dvec2 scale) {
