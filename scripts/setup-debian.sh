@@ -8,7 +8,7 @@ PACKAGES="build-essential cmake ninja-build pkg-config git
   libcairo2-dev libagg-dev librsvg2-bin hyperfine
   clang libclang-rt-14-dev valgrind
   fonts-dejavu-core
-  xvfb xdotool x11-apps imagemagick
+  xvfb xdotool x11-apps x11-xserver-utils imagemagick
   desktop-file-utils shared-mime-info libglib2.0-bin"
 SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi

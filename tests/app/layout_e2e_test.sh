@@ -5,7 +5,8 @@
 # canvas tile the window; every point marker (knots, control points, gradient handles) lies inside the canvas,
 # so under no panel; and where the document has a view, each marker is where render's rule puts it in the
 # canvas (the view box fitted with its aspect kept, centred), computed here from the document itself. A
-# screenshot of each window is kept in WORK_DIR to look at.
+# screenshot of each window is kept in WORK_DIR to look at. Then the same at content scale 2 (Xft.dpi 192, set
+# with xrdb): the window, the bars and the sidebar twice their scale-1 sizes.
 # Usage: layout_e2e_test.sh SPLINELAB_TEST_EXECUTABLE WORK_DIR. Exit 77 (skipped) when there is no display.
 set -eu
 EXE=$1
@@ -17,7 +18,11 @@ e2e_require xdotool import python3
 e2e_work
 export HOME="$WORK"
 PID=""
-cleanup() { if [ -n "$PID" ]; then kill "$PID" 2>/dev/null || true; fi; }
+KEEPER=""
+cleanup() {
+  if [ -n "$PID" ]; then kill "$PID" 2>/dev/null || true; fi
+  if [ -n "$KEEPER" ]; then xrdb -remove 2>/dev/null || true; kill "$KEEPER" 2>/dev/null || true; fi
+}
 trap cleanup EXIT INT TERM
 fail() { echo "FAIL: $*"; exit 1; }
 
@@ -113,5 +118,43 @@ for size in 900x600 1600x1000; do
     stop
   done
 done
+# A HiDPI monitor on X11: Xft.dpi 192 makes GLFW's content scale 2. GLFW then opens the window twice the size
+# asked for (GLFW_SCALE_TO_MONITOR), in screen coordinates that are still pixels, and the UI is twice scale 1's:
+# the menu and status bars (the font and Dear ImGui's padding) and the sidebar (2 x 340, which a 1560 px window
+# has room for: 1560 - 0.55 x 1560 = 702).
+if command -v xrdb >/dev/null; then
+  doc="$ASSETS/examples/every-kind-2d.json"
+  start 780x480 "$doc"
+  check "780x480 at scale 1" "$doc"
+  cp "$SPLINELAB_TEST_REPORT" "$WORK/scale-1.json"
+  stop
+  xdotool sleep 600 &  # a client that stays connected: Xvfb forgets the resources when its last client leaves
+  KEEPER=$!
+  sleep 0.3
+  echo "Xft.dpi: 192" | xrdb -nocpp -merge
+  start 780x480 "$doc"
+  check "780x480 at scale 2" "$doc"
+  import -window "$WID" "$WORK/scale-2.png"
+  stop
+  xrdb -remove
+  kill "$KEEPER"
+  KEEPER=""
+  python3 - "$WORK/scale-1.json" "$SPLINELAB_TEST_REPORT" <<'PY' || fail "the UI at content scale 2"
+import json, sys
+one, two = (json.load(open(p)) for p in sys.argv[1:3])
+height = lambda r, k: r[k][3] - r[k][1]
+width = lambda r, k: r[k][2] - r[k][0]
+assert one["uiScale"] == 1 and two["uiScale"] == 2, ("the UI's scale", one["uiScale"], two["uiScale"])
+assert one["window"] == [780, 480] and two["window"] == [1560, 960], ("the window", one["window"], two["window"])
+assert two["scale"] == [1, 1], ("X11: one framebuffer pixel per screen coordinate", two["scale"])
+assert width(one, "sidebar") == 340 and width(two, "sidebar") == 680, ("the sidebar", one["sidebar"], two["sidebar"])
+for bar in ("menu", "status"):
+    assert height(two, bar) == 2 * height(one, bar), (bar, one[bar], two[bar])
+print("ok: at content scale 2 the window is %s, the sidebar %g wide, the menu bar %g high (scale 1: %s, %g, %g)"
+      % (two["window"], width(two, "sidebar"), height(two, "menu"), one["window"], width(one, "sidebar"), height(one, "menu")))
+PY
+else
+  echo "  (no xrdb: the content-scale-2 check is skipped; Debian: x11-xserver-utils)"
+fi
 trap - EXIT INT TERM
 echo "PASS"

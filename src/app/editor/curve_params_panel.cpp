@@ -107,7 +107,7 @@ void bsplineParams(EditorState& s, int ci) {
     const Curve& c = s.doc.curves[static_cast<size_t>(ci)];
     int degree = c.degree;
     const int most = maxDegreeFor(c);
-    ImGui::SetNextItemWidth(120);
+    ImGui::SetNextItemWidth(7.5f * ImGui::GetFontSize());  // 120 px at the default 16 px font, scale 1
     if (ImGui::InputInt("degree", &degree, 1, 1, ImGuiInputTextFlags_EnterReturnsTrue)) {
         degree = std::clamp(degree, 1, most);  // kept valid against the point count
         setCurveDegree(s, ci, degree);

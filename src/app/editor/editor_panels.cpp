@@ -321,7 +321,7 @@ void pointsPanel(EditorState& s, int ci) {
             v[0] = p.x, v[1] = p.y, v[2] = p.z;
             char label[32];
             std::snprintf(label, sizeof label, handle ? "P'%d" : "P%d", i);
-            if (ImGui::Selectable(label, selected, 0, ImVec2(44, 0))) s.style.selection.points = {ref};
+            if (ImGui::Selectable(label, selected, 0, ImVec2(2.75f * ImGui::GetFontSize(), 0))) s.style.selection.points = {ref};  // 44 px at 16
             ImGui::SameLine();
             const bool joint = c.kind == CurveKind::BezierSpline && i % 3 == 0;
             const bool weighted = c.kind == CurveKind::BSpline;  // the weight column (NURBS)
@@ -535,7 +535,7 @@ void sidebarEdge(EditorUi& ui) {
     if (ImGui::IsItemHovered() || ImGui::IsItemActive()) {
         ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
         const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-        ImGui::GetWindowDrawList()->AddRectFilled(a, ImVec2(a.x + 2, b.y), ImGui::GetColorU32(ImGuiCol_SeparatorHovered));
+        ImGui::GetWindowDrawList()->AddRectFilled(a, ImVec2(a.x + 2 * static_cast<float>(ui.uiScale), b.y), ImGui::GetColorU32(ImGuiCol_SeparatorHovered));
     }
     ImGui::End();
 }
@@ -584,7 +584,7 @@ void statusBar(const EditorState& s, EditorUi& ui) {
     const float readoutWidth = readout.empty() ? 0 : ImGui::CalcTextSize(readout.c_str()).x;
     if (s.status.error) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.84f, 0.19f, 0.15f, 1));
     ImGui::PushClipRect(ImGui::GetCursorScreenPos(),
-                        ImVec2(ImGui::GetWindowPos().x + right - readoutWidth - 16, ImGui::GetWindowPos().y + ImGui::GetWindowHeight()), true);
+                        ImVec2(ImGui::GetWindowPos().x + right - readoutWidth - ImGui::GetFontSize(), ImGui::GetWindowPos().y + ImGui::GetWindowHeight()), true);
     ImGui::TextUnformatted(s.status.text.c_str());
     ImGui::PopClipRect();
     if (s.status.error) ImGui::PopStyleColor();

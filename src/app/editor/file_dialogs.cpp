@@ -406,7 +406,7 @@ void drawFileDialogs(EditorState& s, EditorUi& ui) {
                         ImGui::PopID();
                     }
                     if (ui.folderField.empty()) ui.folderField = (std::filesystem::current_path() / "splinelab-tour").string();
-                    ImGui::SetNextItemWidth(360);
+                    ImGui::SetNextItemWidth(22.5f * ImGui::GetFontSize());  // 360 px at 16 px, scale 1
                     ImGui::InputText("##folder", &ui.folderField);
                     ImGui::SameLine();
                     if (ImGui::Button("Save all into this folder") && saveEditedTourStopsInto(s, ui.folderField)) {

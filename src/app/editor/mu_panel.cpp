@@ -34,7 +34,7 @@ namespace {
 
 constexpr int kValueDigits = 5;     // significant digits of a basis value in [0, 1]: 0.1406
 constexpr int kCoordDigits = 5;     // of a coordinate, relative to the curve's size
-constexpr float kPlotHeight = 110;
+constexpr float kPlotHeightEm = 6.875f;  // in ems (the font's size): 110 px at the default 16 px, scale 1
 constexpr int kMaxPlotted = 64;     // basis functions drawn; beyond, the values alone
 constexpr size_t kTableRows = 8;    // rows shown before a table scrolls
 
@@ -64,9 +64,9 @@ struct PlotFrame {
     double xAt(float px) const { return x0 + (x1 - x0) * (static_cast<double>(px) - origin.x - 4) / std::max(1.0f, size.x - 8); }
 };
 
-PlotFrame plotFrame(const char* id, double x0, double x1, double y0, double y1, float height = kPlotHeight) {
+PlotFrame plotFrame(const char* id, double x0, double x1, double y0, double y1) {
     PlotFrame f;
-    f.size = ImVec2(std::max(40.0f, ImGui::GetContentRegionAvail().x), height);
+    f.size = ImVec2(std::max(40.0f, ImGui::GetContentRegionAvail().x), kPlotHeightEm * ImGui::GetFontSize());
     f.origin = ImGui::GetCursorScreenPos();
     f.x0 = x0, f.x1 = x1, f.y0 = y0, f.y1 = y1;
     ImGui::InvisibleButton(id, f.size);
@@ -494,10 +494,12 @@ void bsplineSection(EditorState& s, MuPanelUi& ui, int ci, const MuReadout& r) {
 void muPanel(EditorState& s, MuPanelUi& ui) {
     if (!ImGui::CollapsingHeader("mu and the basis at mu", ImGuiTreeNodeFlags_DefaultOpen)) return;
     const double lo = 0, hi = 1;
-    ImGui::SetNextItemWidth(-70);
+    // In ems, as the font grows with the monitor's scale and View > Font size: 60 and 70 px at 16 px, scale 1.
+    const float em = ImGui::GetFontSize(), button = 3.75f * em;
+    ImGui::SetNextItemWidth(-4.375f * em);
     ImGui::SliderScalar("##mu", ImGuiDataType_Double, &s.style.mu, &lo, &hi, "mu = %.3f");
     ImGui::SameLine();
-    if (ImGui::Button(s.playing ? "Pause" : "Play", ImVec2(60, 0))) {
+    if (ImGui::Button(s.playing ? "Pause" : "Play", ImVec2(button, 0))) {
         s.playing = !s.playing;
         if (s.playing) s.style.layers.construction = true;
     }
