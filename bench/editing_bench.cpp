@@ -13,6 +13,9 @@
 //                 from the start) at pixels on the curve; ReadoutWhole the same done as before the editor kept the
 //                 arc-length table per curve version (piecedCurve and ArcLength of the whole curve every frame);
 //                 ReadoutCompare what comparing the whole curve with the table's copy would cost per frame.
+//   ReadoutEdit   a drag step of the knot or control point in the middle (pointerMove, as DragStep), then the
+//                 readout at a pixel on the curve, its kept table refreshed in place by the step's edit;
+//                 ReadoutEditWhole the same with the table made afresh (as for every version before the refresh).
 //   InsertPoint, DeletePoint  an insertion or deletion in the middle and its undo, with the stroke cache's
 //                 updates (see BM_Edit); InsertPointFullCopy the same insertion done as before splices.
 // Run: see docs/editing-at-scale.md (the table there comes from one run of this program).
@@ -279,7 +282,7 @@ std::vector<glm::dvec2> curvePixels(const EditorState& s, int points) {
     return out;
 }
 
-enum ReadoutKind : int { kReadoutCached = 0, kReadoutWhole = 1, kReadoutCompare = 2 };
+enum ReadoutKind : int { kReadoutCached = 0, kReadoutWhole = 1, kReadoutCompare = 2, kReadoutEdit = 3, kReadoutEditWhole = 4 };
 
 void BM_Readout(benchmark::State& st) {
     Fixture& f = fixture(static_cast<Kind>(st.range(0)), static_cast<int>(st.range(1)));
@@ -288,12 +291,29 @@ void BM_Readout(benchmark::State& st) {
     if (s.drag) pointerUp(s);
     const auto how = static_cast<ReadoutKind>(st.range(2));
     const std::vector<glm::dvec2> pixels = curvePixels(s, f.points);
+    if (how == kReadoutEdit || how == kReadoutEditWhole) {
+        beginKnotDrag(f);
+        if (!s.drag) {
+            st.SkipWithError("no knot under the pointer");
+            return;
+        }
+    }
     s.readoutLengths.of(s.doc.curves, 0);  // the table of this version, made once (as the first hover frame would)
     const int builds = s.readoutLengths.builds();
     size_t k = 0, hits = 0;
     for (auto _ : st) {
         s.cursorPixel = pixels[k++ & 1023];
-        if (how == kReadoutCached) {
+        if (how == kReadoutEdit || how == kReadoutEditWhole) {
+            const glm::dvec2 start = s.drag->startPixel;
+            const double step = static_cast<double>(k);
+            pointerMove(s, start + glm::dvec2(std::fmod(step * 3.0, 40.0) - 20, std::fmod(step * 7.0, 30.0) - 15), {});
+            s.edits.clear();
+            s.cursorPixel = pixels[k & 1023];
+            if (how == kReadoutEditWhole) s.readoutLengths.clear();
+            const auto r = cursorReadout(s);
+            hits += r.has_value();
+            benchmark::DoNotOptimize(r);
+        } else if (how == kReadoutCached) {
             const auto r = cursorReadout(s);
             hits += r.has_value();
             benchmark::DoNotOptimize(r);
@@ -310,6 +330,10 @@ void BM_Readout(benchmark::State& st) {
     }
     st.counters["hit rate"] = static_cast<double>(hits) / std::max<size_t>(k, 1);
     st.counters["tables made"] = s.readoutLengths.builds() - builds;
+    if (how == kReadoutEdit || how == kReadoutEditWhole) {
+        cancelDrag(s);
+        s.edits.clear();
+    }
     st.counters["points"] = f.points;
 }
 
@@ -394,8 +418,8 @@ void registerAll() {
             benchmark::RegisterBenchmark(("DragFrame/" + name + "/zoomed").c_str(), BM_DragFrame)
                 ->Args({kind, points, kZoomed})->Unit(benchmark::kMicrosecond)->MinTime(0.5);
             if (kind == kBSpline && points != 1000000)
-                for (int how : {kReadoutCached, kReadoutWhole, kReadoutCompare}) {
-                    const char* what[] = {"Readout", "ReadoutWhole", "ReadoutCompare"};
+                for (int how : {kReadoutCached, kReadoutWhole, kReadoutCompare, kReadoutEdit, kReadoutEditWhole}) {
+                    const char* what[] = {"Readout", "ReadoutWhole", "ReadoutCompare", "ReadoutEdit", "ReadoutEditWhole"};
                     benchmark::RegisterBenchmark((std::string(what[how]) + "/" + name + "/zoomed").c_str(), BM_Readout)
                         ->Args({kind, points, how})->Unit(benchmark::kMicrosecond);
                 }
@@ -423,8 +447,8 @@ void registerAll() {
                 ->Args({d.kind, d.points, v})->Unit(benchmark::kMicrosecond)->MinTime(0.5);
         }
         if (d.points != 1000000 && d.kind == kHermite)
-            for (int how : {kReadoutCached, kReadoutWhole, kReadoutCompare}) {
-                const char* what[] = {"Readout", "ReadoutWhole", "ReadoutCompare"};
+            for (int how : {kReadoutCached, kReadoutWhole, kReadoutCompare, kReadoutEdit, kReadoutEditWhole}) {
+                const char* what[] = {"Readout", "ReadoutWhole", "ReadoutCompare", "ReadoutEdit", "ReadoutEditWhole"};
                 benchmark::RegisterBenchmark((std::string(what[how]) + "/" + name + "/zoomed").c_str(), BM_Readout)
                     ->Args({d.kind, d.points, how})->Unit(benchmark::kMicrosecond);
             }

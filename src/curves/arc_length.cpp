@@ -79,12 +79,28 @@ ArcLength::ArcLength(const PiecedCurve& pc) : pc_(pc) {
     }
     curIndex_ = static_cast<size_t>(-1);
     rate_ = kArcLengthRelTol * lower / std::max(t1_ - t0_, 1e-300);
+    len_.reserve(pc_.count);
     double sum = 0.0;
     for (size_t i = 0; i < pc_.count; ++i) {
         select(i);
-        sum += integrate(cur_.t0, cur_.t1);
+        len_.push_back(integrate(cur_.t0, cur_.t1));
+        sum += len_.back();
         cum_.push_back(sum);
     }
+}
+
+void ArcLength::refreshPieces(std::span<const std::pair<size_t, size_t>> ranges) {
+    curIndex_ = static_cast<size_t>(-1);  // the selected piece's control points may have moved
+    size_t first = len_.size();
+    for (const auto& [from, end] : ranges)
+        for (size_t i = from; i < std::min(end, len_.size()); ++i) {
+            select(i);
+            len_[i] = integrate(cur_.t0, cur_.t1);
+            first = std::min(first, i);
+        }
+    curIndex_ = static_cast<size_t>(-1);
+    double sum = first > 0 && first < len_.size() ? cum_[first - 1] : 0.0;
+    for (size_t i = first; i < len_.size(); ++i) cum_[i] = sum += len_[i];
 }
 
 double ArcLength::gauss(double a, double b) const {

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include "curves/pieced_curve.hpp"
@@ -23,6 +25,12 @@ public:
     double total() const { return cum_.empty() ? 0.0 : cum_.back(); }
     double at(double t) const;         // arc length from the start of the domain to t (clamped to the domain)
     double paramAt(double s) const;    // the t whose arc length is s (clamped to [0, total]): Newton, bisection-safe
+    // The pieces [first, end) of each range changed, not their count nor their parameter intervals (a point moved
+    // in a curve of local patches): integrates those again and sums the lengths from the first of them anew.
+    // O(pieces changed) of integration plus O(pieces after) additions. The absolute share of the tolerance stays
+    // the one the table was made with.
+    void refreshPieces(std::span<const std::pair<size_t, size_t>> ranges);
+    size_t pieceCount() const { return cum_.size(); }
     double t0() const { return t0_; }
     double t1() const { return t1_; }
 
@@ -33,7 +41,8 @@ private:
     size_t locate(double t) const;                   // the piece holding t
     void select(size_t i) const;
     PiecedCurve pc_;
-    std::vector<double> cum_;          // cum_[i]: length up to the end of piece i
+    std::vector<double> len_;          // len_[i]: length of piece i
+    std::vector<double> cum_;          // cum_[i]: length up to the end of piece i, the sum of len_ in order
     double t0_ = 0, t1_ = 0;
     double rate_ = 0;                  // the absolute tolerance per unit of t
     mutable MeasurePiece cur_;

@@ -97,9 +97,9 @@ TEST(CursorReadout, OnALongNurbsItPicksAsTheWholeSearchDoes) {
 constexpr double kLineX = 250, kLineY = 60;
 const Point kDir(0.6, 0.8, 0.0);
 Point onLine(double s) { return Point(kLineX, kLineY, 0.0) + s * kDir; }
-Curve straightSpline(int patches) {
+Curve straightSpline(int patches, double step = 1.5) {
     std::vector<Point> P;
-    for (int k = 0; k <= 3 * patches; ++k) P.push_back(onLine(1.5 * k + 0.4 * std::sin(k)));
+    for (int k = 0; k <= 3 * patches; ++k) P.push_back(onLine(step * (k + 0.25 * std::sin(k))));
     return makeCurve(CurveKind::BezierSpline, P, "line");
 }
 
@@ -116,7 +116,7 @@ void expectLengthIsTheDistance(EditorState& s, double d, const std::string& when
 
 TEST(CursorReadout, ArcLengthOfAStraightSplineIsTheDistanceBeforeAndAfterEdits) {
     EditorState s = stateWith({straightSpline(100)});
-    const double total = 1.5 * 300 + 0.4 * std::sin(300.0);
+    const double total = 1.5 * (300 + 0.25 * std::sin(300.0));
     expectLengthIsTheDistance(s, 0.37 * total, "before");
     expectLengthIsTheDistance(s, 0.81 * total, "before, elsewhere");
     EXPECT_EQ(s.readoutLengths.builds(), 1) << "hover frames of one version share one table";
@@ -155,7 +155,7 @@ TEST(CursorReadout, ArcLengthOfAStraightSplineIsTheDistanceBeforeAndAfterEdits) 
 TEST(CursorReadout, TheTableIsKeptUntilAnEditReachesItsCurve) {
     const Curve other = makeCurve(CurveKind::Bezier, {Point(20, 580, 0), Point(60, 590, 0), Point(100, 580, 0)});
     EditorState s = stateWith({straightSpline(30), other});
-    const double total = 1.5 * 90 + 0.4 * std::sin(90.0);
+    const double total = 1.5 * (90 + 0.25 * std::sin(90.0));
     expectLengthIsTheDistance(s, 0.5 * total, "first");
     ASSERT_EQ(s.readoutLengths.builds(), 1);
     ASSERT_TRUE(setPoint(s, PointRef{1, 1, false}, Point(60, 570, 0)));
@@ -205,6 +205,33 @@ TEST(CursorReadout, ArcLengthOfANurbsCircleIsRadiusTimesAngle) {
     for (double a : {0.3, 2.0, 4.5}) expectCircleArc(s, c, 100, a, "r 100");
     undo(s);
     for (double a : {0.3, 2.0, 4.5}) expectCircleArc(s, c, 150, a, "r 150 again");
+}
+
+// Dragging the curve itself moves its grabbed patch's handles, and the readout follows the grabbed t on every step:
+// the table is refreshed in place (no new one per step), and its length is still the distance from the first point.
+TEST(CursorReadout, ACurveDragRefreshesTheTableInPlace) {
+    EditorState s = stateWith({straightSpline(6, 30)});
+    const Curve& c = s.doc.curves[0];
+    const Point grab = 0.5 * (c.points[7] + c.points[8]);  // between patch 2's handles: no point within the radius
+    s.cursorPixel = s.view.worldToPixel(grab);
+    ASSERT_TRUE(cursorReadout(s));
+    ASSERT_EQ(s.readoutLengths.builds(), 1);
+    pointerDown(s, s.view.worldToPixel(grab), {});
+    ASSERT_TRUE(s.curveDrag) << "the curve itself grabbed";
+    for (int step = 1; step <= 4; ++step) {  // along the line: the handles stay on it, in order
+        const glm::dvec2 to = s.view.worldToPixel(grab + (1.5 * step) * kDir);
+        pointerMove(s, to, {});
+        const auto r = cursorReadout(s);
+        ASSERT_TRUE(r);
+        EXPECT_LT(glm::length(glm::dvec2(r->facts.point - (grab + (1.5 * step) * kDir))), 1e-6) << step;
+        const double want = glm::length(glm::dvec3(r->facts.point - c.points[0]));
+        EXPECT_NEAR(r->facts.arcLength, want, 1e-9 * want) << "step " << step;
+    }
+    EXPECT_EQ(s.readoutLengths.builds(), 1) << "each step refreshed the kept table";
+    pointerUp(s);
+    undo(s);
+    expectLengthIsTheDistance(s, glm::length(glm::dvec3(grab - c.points[0])), "after the drag's undo");
+    EXPECT_EQ(s.readoutLengths.builds(), 1);
 }
 
 }  // namespace

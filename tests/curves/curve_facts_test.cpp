@@ -85,5 +85,31 @@ TEST(CurveFacts, ACircleHasCurvatureOneOverRadiusAndACuspNone) {
     EXPECT_EQ(f.tangent, Point(0.0));
 }
 
+// A table refreshed after its curve's points moved measures the new curve: a bezier-spline along the line y = x,
+// its control points unevenly spaced, so that the length from the start to (s, s) is sqrt(2) s. Moving a patch's
+// handles along the line changes its speed, not its length; moving the last joint lengthens the last piece.
+TEST(CurveFacts, ARefreshedTableMeasuresTheMovedPieces) {
+    Curve c;
+    c.kind = CurveKind::BezierSpline;
+    for (int k = 0; k <= 3 * 50; ++k) {
+        const double s = k + 0.3 * std::sin(k);  // uneven spacing: the speed varies along the line
+        c.points.push_back(Point(s, s, 0.0));
+    }
+    const PiecedCurve pc = piecedCurve(c);
+    ArcLength length(pc);
+    EXPECT_NEAR(length.total(), std::sqrt(2.0) * c.points.back().x, 1e-9);
+    // Patch 20's handles and patch 49's end move along the line; only those pieces are integrated again.
+    c.points[61] = Point(60.5, 60.5, 0.0);
+    c.points[62] = Point(61.9, 61.9, 0.0);
+    c.points[150] = c.points[149] + Point(7.0, 7.0, 0.0);
+    const std::pair<size_t, size_t> ranges[] = {{20, 21}, {49, 50}};
+    length.refreshPieces(ranges);
+    EXPECT_NEAR(length.total(), std::sqrt(2.0) * c.points.back().x, 1e-9);
+    for (double t : {20.4, 35.5, 49.5}) {
+        const Point p = curvePointAt(pc, t);
+        EXPECT_NEAR(length.at(t), std::sqrt(2.0) * p.x, 1e-9) << t;
+    }
+}
+
 }  // namespace
 }  // namespace splinelab

@@ -27,15 +27,21 @@ public:
     // else made afresh (O(the curve)). Edits the cache was not told of (apply) are caught when they change the
     // curve's kind, flags or counts; a moved point it was not told of is not (the editor tells it every edit).
     const Table& of(std::span<const Curve> curves, int index);
-    // Follows one edit already made to the document (SceneEdits' contract): an edit of the kept curve, or one that
-    // renumbers the curves, forgets the table; an edit of another curve keeps it. O(1).
-    void apply(const SceneEdit& e);
+    // Follows one edit already made to curves (SceneEdits' contract). Points moved in the kept curve of local
+    // patches (hasLocalPatches; a drag step) are copied into the table's curve and the pieces that depend on them
+    // (curvePointSupport) integrated again: O(points moved) integrals, plus O(pieces) additions. Any other edit of
+    // the kept curve forgets the table; an edit of another curve keeps it, one that renumbers the curves moves it.
+    void apply(std::span<const Curve> curves, const SceneEdit& e);
     void clear() { table_.reset(); index_ = -1; }
     int curve() const { return table_ ? index_ : -1; }  // the curve whose table is kept, -1: none
     int builds() const { return builds_; }              // tables made so far (for tests and benchmarks)
+    // Refresh a few points at most in place, else make the table afresh when it is next asked for.
+    static constexpr int kMaxRefreshedPoints = 64;
 
 private:
-    std::shared_ptr<const Table> table_;  // shared by copies of the editor state: it is never changed
+    bool refresh(const Curve& c, int first, int last);
+    // Shared by copies of the editor state; changed in place only while this cache is its one owner.
+    std::shared_ptr<Table> table_;
     int index_ = -1;
     int builds_ = 0;
 };
