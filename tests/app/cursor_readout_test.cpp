@@ -234,5 +234,20 @@ TEST(CursorReadout, ACurveDragRefreshesTheTableInPlace) {
     EXPECT_EQ(s.readoutLengths.builds(), 1);
 }
 
+// Moving every point (Ctrl+A, then an arrow key) is more than the table refreshes in place: it is made afresh, once.
+TEST(CursorReadout, MovingEveryPointMakesTheTableAfresh) {
+    EditorState s = stateWith({straightSpline(100)});
+    const double total = 1.5 * (300 + 0.25 * std::sin(300.0));
+    expectLengthIsTheDistance(s, 0.5 * total, "before");
+    selectAll(s);
+    ASSERT_TRUE(nudgeSelection(s, glm::dvec2(3, 0)));
+    s.cursorPixel = s.view.worldToPixel(onLine(0.5 * total)) + glm::dvec2(3, 0);
+    const auto r = cursorReadout(s);
+    ASSERT_TRUE(r);
+    const double want = glm::length(glm::dvec3(r->facts.point - s.doc.curves[0].points[0]));
+    EXPECT_NEAR(r->facts.arcLength, want, 1e-9 * want);
+    EXPECT_EQ(s.readoutLengths.builds(), 2);
+}
+
 }  // namespace
 }  // namespace splinelab

@@ -23,6 +23,9 @@ CurveLengthCache::Table::Table(const Curve& c) : curve(c), pieces(piecedCurve(cu
 
 const CurveLengthCache::Table& CurveLengthCache::of(std::span<const Curve> curves, int index) {
     const Curve& c = curves[static_cast<size_t>(index)];
+    if (table_ && index_ == index && !moved_.empty() && !refresh(c)) table_.reset();
+    moved_.clear();
+    movedCount_ = 0;
     if (!table_ || index_ != index || !sameShapeOfData(table_->curve, c)) {
         table_ = std::make_shared<Table>(c);
         index_ = index;
@@ -31,22 +34,24 @@ const CurveLengthCache::Table& CurveLengthCache::of(std::span<const Curve> curve
     return *table_;
 }
 
-bool CurveLengthCache::refresh(const Curve& c, int first, int last) {
+bool CurveLengthCache::refresh(const Curve& c) {
     Table& t = *table_;
-    if (table_.use_count() != 1 || !hasLocalPatches(c) || !sameShapeOfData(t.curve, c) || first < 0 ||
-        last >= static_cast<int>(c.points.size()) || last - first + 1 > kMaxRefreshedPoints)
-        return false;
-    const auto from = static_cast<size_t>(first), to = static_cast<size_t>(last) + 1;
-    std::copy(c.points.begin() + first, c.points.begin() + last + 1, t.curve.points.begin() + first);
-    if (!c.tangents.empty()) std::copy(c.tangents.begin() + first, c.tangents.begin() + last + 1, t.curve.tangents.begin() + first);
-    if (!c.weights.empty()) std::copy(c.weights.begin() + first, c.weights.begin() + last + 1, t.curve.weights.begin() + first);
-    // The pieces are the patches, read from the copy as asked: only their lengths need integrating again. A
-    // support's ends are joints; pieceHolding gives the piece that ends at one, an extra piece integrated.
+    if (table_.use_count() != 1 || !hasLocalPatches(c) || !sameShapeOfData(t.curve, c)) return false;
+    // Overlapping supports of neighbouring points: each piece once. A support's ends are joints; pieceHolding gives
+    // the piece that ends at one, an extra piece integrated.
     std::vector<std::pair<size_t, size_t>> ranges;
-    for (size_t i = from; i < to; ++i)
-        for (const Domain& d : curvePointSupport(t.curve, i))
-            ranges.emplace_back(pieceHolding(t.pieces, d.t0), pieceHolding(t.pieces, d.t1) + 1);
-    // Overlapping supports of neighbouring points: each piece once.
+    for (const auto& [first, last] : moved_) {
+        if (first < 0 || last >= static_cast<int>(c.points.size())) return false;
+        std::copy(c.points.begin() + first, c.points.begin() + last + 1, t.curve.points.begin() + first);
+        if (!c.tangents.empty())
+            std::copy(c.tangents.begin() + first, c.tangents.begin() + last + 1, t.curve.tangents.begin() + first);
+        if (!c.weights.empty())
+            std::copy(c.weights.begin() + first, c.weights.begin() + last + 1, t.curve.weights.begin() + first);
+    }
+    for (const auto& [first, last] : moved_)
+        for (int i = first; i <= last; ++i)
+            for (const Domain& d : curvePointSupport(t.curve, static_cast<size_t>(i)))
+                ranges.emplace_back(pieceHolding(t.pieces, d.t0), pieceHolding(t.pieces, d.t1) + 1);
     std::sort(ranges.begin(), ranges.end());
     std::vector<std::pair<size_t, size_t>> merged;
     for (const auto& r : ranges)
@@ -56,13 +61,19 @@ bool CurveLengthCache::refresh(const Curve& c, int first, int last) {
     return true;
 }
 
-void CurveLengthCache::apply(std::span<const Curve> curves, const SceneEdit& e) {
+void CurveLengthCache::apply(const SceneEdit& e) {
     if (!table_) return;
     switch (e.kind) {
         case SceneEdit::Kind::Points:
-            if (e.curve == index_ && (e.curve >= static_cast<int>(curves.size()) ||
-                                      !refresh(curves[static_cast<size_t>(e.curve)], e.first, e.last)))
-                clear();
+            if (e.curve != index_) return;
+            if (!moved_.empty() && e.first <= moved_.back().second + 1 && e.last >= moved_.back().first - 1) {
+                movedCount_ -= moved_.back().second - moved_.back().first + 1;
+                moved_.back() = {std::min(e.first, moved_.back().first), std::max(e.last, moved_.back().second)};
+            } else {
+                moved_.emplace_back(e.first, e.last);
+            }
+            movedCount_ += moved_.back().second - moved_.back().first + 1;
+            if (movedCount_ > kMaxRefreshedPoints) clear();
             return;
         case SceneEdit::Kind::Spliced:
         case SceneEdit::Kind::Curve:

@@ -5,6 +5,8 @@
 
 #include <memory>
 #include <span>
+#include <utility>
+#include <vector>
 
 #include "curves/arc_length.hpp"
 #include "curves/curve.hpp"
@@ -24,22 +26,31 @@ public:
         Table& operator=(const Table&) = delete;
     };
     // The table of curves[index] (a valid index): the kept one when no edit reached that curve since it was made,
-    // else made afresh (O(the curve)). Edits the cache was not told of (apply) are caught when they change the
-    // curve's kind, flags or counts; a moved point it was not told of is not (the editor tells it every edit).
+    // else made afresh (O(the curve)). Points moved since (apply) in a curve of local patches (hasLocalPatches; a
+    // drag step), at most kMaxRefreshedPoints of them, are copied into the table's curve here and the pieces that
+    // depend on them (curvePointSupport) integrated again: O(points moved) integrals plus O(pieces) additions.
+    // Edits the cache was not told of are caught when they change the curve's kind, flags or counts; a moved point
+    // it was not told of is not (the editor tells it every edit).
     const Table& of(std::span<const Curve> curves, int index);
-    // Follows one edit already made to curves (SceneEdits' contract). Points moved in the kept curve of local
-    // patches (hasLocalPatches; a drag step) are copied into the table's curve and the pieces that depend on them
-    // (curvePointSupport) integrated again: O(points moved) integrals, plus O(pieces) additions. Any other edit of
-    // the kept curve forgets the table; an edit of another curve keeps it, one that renumbers the curves moves it.
-    void apply(std::span<const Curve> curves, const SceneEdit& e);
-    void clear() { table_.reset(); index_ = -1; }
+    // Follows one edit already made to the document (SceneEdits' contract), in O(1): points moved in the kept curve
+    // are noted for the next `of`; any other edit of the kept curve, or more moved points than kMaxRefreshedPoints,
+    // forgets the table; an edit of another curve keeps it, one that renumbers the curves moves it.
+    void apply(const SceneEdit& e);
+    void clear() {
+        table_.reset();
+        index_ = -1;
+        moved_.clear();
+        movedCount_ = 0;
+    }
     int curve() const { return table_ ? index_ : -1; }  // the curve whose table is kept, -1: none
     int builds() const { return builds_; }              // tables made so far (for tests and benchmarks)
     // Refresh a few points at most in place, else make the table afresh when it is next asked for.
     static constexpr int kMaxRefreshedPoints = 64;
 
 private:
-    bool refresh(const Curve& c, int first, int last);
+    bool refresh(const Curve& c);  // the moved points into the table, false when it cannot be refreshed
+    std::vector<std::pair<int, int>> moved_;  // point ranges [first, last] moved since the table was made or refreshed
+    int movedCount_ = 0;
     // Shared by copies of the editor state; changed in place only while this cache is its one owner.
     std::shared_ptr<Table> table_;
     int index_ = -1;

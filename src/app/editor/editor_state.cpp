@@ -119,7 +119,7 @@ EditorState makeEditorState(Document doc, std::string path, PixelRect canvas) {
 
 void noteEdit(EditorState& s, const SceneEdit& e) {
     s.pickIndex.apply(s.doc.curves, e);
-    s.readoutLengths.apply(s.doc.curves, e);
+    s.readoutLengths.apply(e);
     s.edits.append(e);
 }
 
