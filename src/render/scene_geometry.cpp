@@ -497,10 +497,16 @@ std::optional<PointInfluence> pointInfluence(std::span<const Curve> curves, cons
         in.curve = ref.curve;
         in.index = ref.index;
         in.ranges = curvePointSupport(c, static_cast<size_t>(ref.index));
-        const CurvePatches patches(c);
-        in.patches = patchesWithin(patches, in.ranges);
+        const Domain domain = curveDomain(c);
+        if (in.ranges.size() == 1 && in.ranges[0].t0 <= domain.t0 && in.ranges[0].t1 >= domain.t1) {
+            in.patchCount = patchCount(c);  // the whole curve: no patches made (a natural cubic's would be solved)
+            if (in.patchCount > 0) in.patches = {{0, in.patchCount}};
+        } else {
+            const CurvePatches patches(c);
+            in.patches = patchesWithin(patches, in.ranges);
+            in.patchCount = patches.count();
+        }
         for (const PatchRange& r : in.patches) in.patchesInside += r.last - r.first;
-        in.patchCount = patches.count();
         const std::string name = "P" + std::to_string(ref.index);
         if (in.ranges.empty()) {
             in.readout = name + " does not move the curve";
@@ -888,14 +894,19 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         const Curve& c = curves[static_cast<size_t>(influence->curve)];
         const float haloWidth = style.lineWidthPx + kInfluenceHaloPx;
         StrokeBatch halo{{pal.influence, haloWidth}, {}}, ticks{{pal.ink, 2}, {}};
-        const CurvePatches patches(c);
+        // The whole curve (a natural cubic's, a Bezier's point): its stroke as the renderer keeps it, drawn wider in
+        // the highlighter's colour, rather than the curve flattened again (and a natural cubic solved) every frame.
+        const bool whole = influence->patches.size() == 1 && influence->patches[0].first == 0 &&
+                           influence->patches[0].last == influence->patchCount;
+        if (whole) items.push_back(CurveStrokeRef{influence->curve, {pal.influence, haloWidth}});
+        const std::optional<CurvePatches> patches = whole ? std::nullopt : std::optional<CurvePatches>(std::in_place, c);
         const glm::dvec2 lo = glm::dvec2(view.origin), hi = lo + glm::dvec2(view.size);
         const PatchFlattening how{style.tolerancePx, view.toPixels(), Box2{lo - 64.0, hi + 64.0}};
         std::vector<glm::dvec2> run;
-        for (const PatchRange& pr : influence->patches) {
+        for (const PatchRange& pr : whole ? std::vector<PatchRange>{} : influence->patches) {
             run.clear();
             flattenPatches(
-                patches, how,
+                *patches, how,
                 [&](const FlatPatch& fp) {
                     for (const FlatVertex& v : fp.vertices)
                         if (run.empty() || run.back() != glm::dvec2(v.p.x, v.p.y)) run.push_back({v.p.x, v.p.y});

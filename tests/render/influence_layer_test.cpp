@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include <glm/geometric.hpp>
 
@@ -227,6 +228,64 @@ TEST(InfluenceLayer, RenderSelectDrawsTheHighlighterOverTheSupport) {
     }
     EXPECT_GT(inside, 500);
     EXPECT_GT(outside, 800);
+}
+
+TEST(InfluenceLayer, AWholeCurvesHighlighterIsItsKeptStroke) {
+    // A natural cubic depends on every knot everywhere: the highlighter is the curve's own stroke (kept by the
+    // renderer), drawn wider, not the curve flattened again each frame; in the picture it runs along all of it.
+    Curve natural;
+    natural.kind = CurveKind::NaturalCubic;
+    for (int i = 0; i < 9; ++i) natural.points.push_back(Point(i, i % 2 ? 3.0 : 1.0, 0));
+    const std::vector<Curve> curves{natural};
+    const ViewTransform view = ViewTransform::fit({{-1, -1}, {9, 5}}, kSize);
+    const SceneStyle style = selecting(0, 3);
+    const Rgba h = paletteFor(Theme::Light).influence;
+    const SceneGeometry g = buildSceneGeometry(curves, view, style);
+    EXPECT_FALSE(batchOfColour(g, h)) << "no flattened copy";
+    int refs = 0;
+    for (const DrawItem& item : g.items)
+        if (const auto* r = std::get_if<CurveStrokeRef>(&item); r && r->style.colour == h) {
+            ++refs;
+            EXPECT_EQ(r->curve, 0);
+            EXPECT_EQ(r->style.widthPx, style.lineWidthPx + kInfluenceHaloPx);
+        }
+    EXPECT_EQ(refs, 1);
+    EXPECT_EQ(pointInfluence(curves, style.selection)->readout, "P3 moves t in [0, 8]: all 8 pieces");
+
+    const fs::path dir = fs::path(test::buildPath("influence-whole/x")).parent_path();
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string in = (dir / "natural.json").string(), out = (dir / "natural.png").string();
+    {
+        std::ofstream f(in);
+        f << R"({"splinelab": 1, "view": {"min": [-1, -1], "max": [9, 5]}, "curves": [{"kind": "natural-cubic", "points": [)";
+        for (size_t i = 0; i < natural.points.size(); ++i)
+            f << (i ? ", " : "") << "[" << natural.points[i].x << ", " << natural.points[i].y << "]";
+        f << "]}]}";
+    }
+    ASSERT_EQ(test::runSplinelab("render '" + in + "' -o '" + out + "' --size 900x600 --show curve,influence --select 0:3"), 0);
+    const PngReadResult png = readPng(out);
+    ASSERT_TRUE(png.error.empty()) << png.error;
+    auto highlighted = [&](glm::dvec2 q) {
+        const std::uint8_t* px = test::pixel(png.image, static_cast<int>(q.x), static_cast<int>(q.y));
+        int d = 0;
+        for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(px[k]) - int(std::lround((h[k] * h.a + (1 - h.a)) * 255))));
+        return d <= 40;
+    };
+    const double off = (style.lineWidthPx + 1.5) / 2 + 2.5;
+    int probes = 0;
+    for (int k = 5; k <= 795; ++k) {
+        const double t = 8.0 * k / 800;
+        const Point d = curveDeriv(natural, t);
+        glm::dvec2 n{-d.y, -d.x};
+        n /= glm::length(n);
+        const glm::dvec2 q = view.worldToPixel(curveEval(natural, t));
+        for (const double side : {-1.0, 1.0}) {
+            ++probes;
+            EXPECT_TRUE(highlighted(q + side * off * n)) << "t = " << t;
+        }
+    }
+    EXPECT_GT(probes, 1500);
 }
 
 TEST(InfluenceLayer, SelectRefusesBadValuesWithOneLocatedLine) {
