@@ -41,7 +41,11 @@ valgrind --error-exitcode=9 --quiet "$BUILD/tests/curves/curves_tests" --gtest_f
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and test ($BUILD-asan)"
 cmake -S . -B "$BUILD-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSPLINELAB_SANITIZE=ON -DSPLINELAB_BENCH=OFF -DSPLINELAB_WERROR=ON
 cmake --build "$BUILD-asan" -j "$JOBS"
-ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1" \
+# intercept_tls_get_addr=0: the sanitizer runtime of GCC 12 (Debian 12) takes a dynamic TLS block (Mesa's, loaded
+# with dlopen) whose start happens to lie 16 bytes into a page for a pre-2.25 glibc header and reads a bogus range
+# from it, and LeakSanitizer's tracer then dies on exit (SIGSEGV, "Tracer caught signal 11"), whatever the program
+# did: it struck `render` of one lecture figure, every time, on an unchanged code path. Fixed upstream in GCC 14.
+ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:intercept_tls_get_addr=0" \
 LSAN_OPTIONS="suppressions=$(pwd)/tests/sanitizer/lsan.supp:print_suppressions=0" \
 UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
   ctest --test-dir "$BUILD-asan" --output-on-failure -j 2 --timeout 900
