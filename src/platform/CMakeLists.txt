@@ -27,6 +27,8 @@ add_library(splinelab_platform STATIC
   offscreen_context.cpp
   window.cpp
   glfw_input.cpp
+  input_frames.cpp
+  last_resort.cpp
   ui_context.cpp
 )
 splinelab_include_root(splinelab_platform platform)

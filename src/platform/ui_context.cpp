@@ -10,6 +10,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -22,46 +23,17 @@ namespace {
 
 constexpr const char* kGlslVersion = "#version 330 core";
 
-// Dear ImGui's GLFW backend sees each input callback first, then the window's own (which queues the event
-// for the application). One chain per process, as there is one Dear ImGui context.
+// Dear ImGui's GLFW backend gets focus and cursor-enter from GLFW's callbacks, chained in front of the window's own.
+// Keys, characters, buttons and the wheel reach Dear ImGui from the window's frames instead (feedEvents), so that it
+// sees exactly the events the application sees in that frame, all before NewFrame: the modifiers it is given always
+// agree with the keys (a Shift changed in mid-frame fails an assertion in InputTextEx), and a tap pressed and
+// released within one frame is never lost (the window gives each change a frame of its own: input_frames.hpp).
 struct GlfwChain {
-    GLFWmousebuttonfun mouseButton = nullptr;
-    GLFWscrollfun scroll = nullptr;
-    GLFWkeyfun key = nullptr;
-    GLFWcharfun character = nullptr;
     GLFWwindowfocusfun focus = nullptr;
     GLFWcursorenterfun cursorEnter = nullptr;
-    // Dear ImGui 1.86 reads key state once per frame: a key pressed and released within one frame would never
-    // be seen down. Such releases reach ImGui only after the next NewFrame (see forwardDeferredReleases).
-    std::vector<int> pressedThisFrame;
-    struct Release {
-        int key, scancode, mods;
-    };
-    std::vector<Release> deferredReleases;
 };
 GlfwChain chain;
 
-void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
-    ImGui_ImplGlfw_MouseButtonCallback(w, button, action, mods);
-    if (chain.mouseButton) chain.mouseButton(w, button, action, mods);
-}
-void onScroll(GLFWwindow* w, double dx, double dy) {
-    ImGui_ImplGlfw_ScrollCallback(w, dx, dy);
-    if (chain.scroll) chain.scroll(w, dx, dy);
-}
-void onKey(GLFWwindow* w, int key, int scancode, int action, int mods) {
-    std::vector<int>& pressed = chain.pressedThisFrame;
-    if (action == GLFW_PRESS) pressed.push_back(key);
-    if (action == GLFW_RELEASE && std::find(pressed.begin(), pressed.end(), key) != pressed.end())
-        chain.deferredReleases.push_back({key, scancode, mods});
-    else
-        ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
-    if (chain.key) chain.key(w, key, scancode, action, mods);
-}
-void onChar(GLFWwindow* w, unsigned c) {
-    ImGui_ImplGlfw_CharCallback(w, c);
-    if (chain.character) chain.character(w, c);
-}
 void onFocus(GLFWwindow* w, int focused) {
     ImGui_ImplGlfw_WindowFocusCallback(w, focused);
     if (chain.focus) chain.focus(w, focused);
@@ -71,13 +43,43 @@ void onCursorEnter(GLFWwindow* w, int entered) {
     if (chain.cursorEnter) chain.cursorEnter(w, entered);
 }
 
-// After ImGui::NewFrame has seen this frame's presses.
-void forwardDeferredReleases(GLFWwindow* w) {
-    chain.pressedThisFrame.clear();
-    std::vector<GlfwChain::Release> releases = std::move(chain.deferredReleases);
-    chain.deferredReleases.clear();
-    for (const GlfwChain::Release& r : releases) ImGui_ImplGlfw_KeyCallback(w, r.key, r.scancode, GLFW_RELEASE, r.mods);
+int imguiButton(MouseButton b) {
+    switch (b) {
+        case MouseButton::Left: return ImGuiMouseButton_Left;
+        case MouseButton::Right: return ImGuiMouseButton_Right;
+        case MouseButton::Middle: return ImGuiMouseButton_Middle;
+        case MouseButton::Other: return -1;
+    }
+    return -1;
 }
+
+// Dear ImGui reads keys through io.KeyMap into io.KeysDown; indexed here by the platform's own Key codes.
+void mapKeys(ImGuiIO& io) {
+    auto map = [&io](ImGuiKey_ k, Key key) { io.KeyMap[k] = static_cast<int>(key); };
+    map(ImGuiKey_Tab, Key::Tab);
+    map(ImGuiKey_LeftArrow, Key::Left);
+    map(ImGuiKey_RightArrow, Key::Right);
+    map(ImGuiKey_UpArrow, Key::Up);
+    map(ImGuiKey_DownArrow, Key::Down);
+    map(ImGuiKey_PageUp, Key::PageUp);
+    map(ImGuiKey_PageDown, Key::PageDown);
+    map(ImGuiKey_Home, Key::Home);
+    map(ImGuiKey_End, Key::End);
+    map(ImGuiKey_Insert, Key::Insert);
+    map(ImGuiKey_Delete, Key::Delete);
+    map(ImGuiKey_Backspace, Key::Backspace);
+    map(ImGuiKey_Space, Key::Space);
+    map(ImGuiKey_Enter, Key::Enter);
+    map(ImGuiKey_Escape, Key::Escape);
+    map(ImGuiKey_KeyPadEnter, Key::KeypadEnter);
+    map(ImGuiKey_A, Key::A);
+    map(ImGuiKey_C, Key::C);
+    map(ImGuiKey_V, Key::V);
+    map(ImGuiKey_X, Key::X);
+    map(ImGuiKey_Y, Key::Y);
+    map(ImGuiKey_Z, Key::Z);
+}
+static_assert(static_cast<int>(Key::Menu) < 512, "io.KeysDown has 512 entries");
 
 bool fileExists(const char* path) {
     std::FILE* f = std::fopen(path, "rb");
@@ -107,17 +109,15 @@ void buildUiStyle(ImGuiStyle& out, UiTheme theme, float scale) {
 std::unique_ptr<UiContext> UiContext::forWindow(Window& window, UiTheme theme, float fontPixels) {
     createContext();
     GLFWwindow* w = window.glfwHandle();
-    ImGui_ImplGlfw_InitForOpenGL(w, false);  // false: the callbacks are chained here, around the deferral
+    ImGui_ImplGlfw_InitForOpenGL(w, false);  // false: input comes from the window's frames (feedEvents)
     ImGui_ImplOpenGL3_Init(kGlslVersion);
+    mapKeys(ImGui::GetIO());
     chain = GlfwChain{};
-    chain.mouseButton = glfwSetMouseButtonCallback(w, onMouseButton);
-    chain.scroll = glfwSetScrollCallback(w, onScroll);
-    chain.key = glfwSetKeyCallback(w, onKey);
-    chain.character = glfwSetCharCallback(w, onChar);
     chain.focus = glfwSetWindowFocusCallback(w, onFocus);
     chain.cursorEnter = glfwSetCursorEnterCallback(w, onCursorEnter);
     std::unique_ptr<UiContext> ui(new UiContext);
     ui->window_ = &window;
+    ui->cursor_ = window.cursor();
     ui->theme_ = theme;
     ui->wantedPixels_ = fontPixels;
     ui->applyScale();
@@ -130,6 +130,7 @@ std::unique_ptr<UiContext> UiContext::offscreen(glm::ivec2 displaySize, UiTheme 
     io.DisplaySize = ImVec2(static_cast<float>(displaySize.x), static_cast<float>(displaySize.y));
     io.DeltaTime = 1.0f / 60.0f;
     ImGui_ImplOpenGL3_Init(kGlslVersion);
+    mapKeys(io);
     std::unique_ptr<UiContext> ui(new UiContext);
     ui->theme_ = theme;
     ui->wantedPixels_ = fontPixels;
@@ -142,10 +143,6 @@ UiContext::~UiContext() {
     ImGui_ImplOpenGL3_Shutdown();
     if (window_) {
         GLFWwindow* w = window_->glfwHandle();
-        glfwSetMouseButtonCallback(w, chain.mouseButton);
-        glfwSetScrollCallback(w, chain.scroll);
-        glfwSetKeyCallback(w, chain.key);
-        glfwSetCharCallback(w, chain.character);
         glfwSetWindowFocusCallback(w, chain.focus);
         glfwSetCursorEnterCallback(w, chain.cursorEnter);
         chain = GlfwChain{};
@@ -200,12 +197,52 @@ void UiContext::applyScale() {
     appliedPixels_ = pixels;
 }
 
-void UiContext::beginFrame() {
+void UiContext::beginFrame(const std::vector<InputEvent>& events) {
     applyScale();  // between frames, never while one is drawn
     ImGui_ImplOpenGL3_NewFrame();
-    if (window_) ImGui_ImplGlfw_NewFrame();
+    if (window_) ImGui_ImplGlfw_NewFrame();  // display size, time, cursor shape; its polled mouse is replaced below
+    feedEvents(events);
     ImGui::NewFrame();
-    if (window_) forwardDeferredReleases(window_->glfwHandle());
+}
+
+void UiContext::feedEvents(const std::vector<InputEvent>& events) {
+    ImGuiIO& io = ImGui::GetIO();
+    for (const InputEvent& e : events) {
+        switch (e.type) {
+            case InputEvent::Type::Key:
+                if (e.action != KeyAction::Repeat && e.key != Key::Unknown)
+                    keysDown_[static_cast<std::size_t>(e.key)] = e.action == KeyAction::Press;
+                break;
+            case InputEvent::Type::Char:
+                if (e.codepoint > 0) io.AddInputCharacter(e.codepoint);
+                break;
+            case InputEvent::Type::MouseButton:
+                if (const int b = imguiButton(e.button); b >= 0) buttonsDown_[static_cast<std::size_t>(b)] = e.action == KeyAction::Press;
+                cursor_ = e.cursor;
+                break;
+            case InputEvent::Type::CursorMove:
+                cursor_ = e.cursor;
+                break;
+            case InputEvent::Type::Scroll:
+                io.MouseWheelH += static_cast<float>(e.scroll.x);
+                io.MouseWheel += static_cast<float>(e.scroll.y);
+                break;
+            case InputEvent::Type::Drop:
+                break;
+        }
+    }
+    for (std::size_t k = 0; k < keysDown_.size(); ++k) io.KeysDown[k] = keysDown_[k];
+    auto held = [this](Key left, Key right) {
+        return keysDown_[static_cast<std::size_t>(left)] || keysDown_[static_cast<std::size_t>(right)];
+    };
+    io.KeyCtrl = held(Key::LeftControl, Key::RightControl);
+    io.KeyShift = held(Key::LeftShift, Key::RightShift);
+    io.KeyAlt = held(Key::LeftAlt, Key::RightAlt);
+    io.KeySuper = held(Key::LeftSuper, Key::RightSuper);
+    for (std::size_t b = 0; b < buttonsDown_.size(); ++b) io.MouseDown[b] = buttonsDown_[b];
+    // The backend leaves the position unknown while the cursor is outside an unfocused window; otherwise the
+    // position is where this frame's events left it, not where the cursor is by now.
+    if (!window_ || io.MousePos.x != -FLT_MAX) io.MousePos = ImVec2(static_cast<float>(cursor_.x), static_cast<float>(cursor_.y));
 }
 
 void UiContext::endFrame() { ImGui::Render(); }

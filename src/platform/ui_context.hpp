@@ -3,9 +3,13 @@
 // the application calls ImGui:: itself; it never touches the backends.
 #pragma once
 
+#include <array>
 #include <memory>
+#include <vector>
 
 #include <glm/vec2.hpp>
+
+#include "platform/input.hpp"
 
 struct ImGuiStyle;
 
@@ -54,7 +58,9 @@ public:
     // the font are this times their scale-1 sizes, and the editor's layout scales by it. Set by beginFrame.
     float uiScale() const { return uiScale_; }
     bool fontIsTrueType() const { return trueType_; }        // false: the built-in fallback
-    void beginFrame();             // starts a frame: ImGui:: calls may follow
+    // Starts a frame: ImGui:: calls may follow. The UI takes its input from events: a window's, the window frame's
+    // (WindowFrame::events, the same the application handles in that frame); offscreen, a test's.
+    void beginFrame(const std::vector<InputEvent>& events = {});
     void endFrame();               // ends it (ImGui::Render): its draw data waits for draw()
     bool wantsMouse() const;       // this frame: the mouse is over a Dear ImGui window (or dragging in one)
     bool wantsText() const;        // this frame: a text field has the keyboard
@@ -64,6 +70,10 @@ public:
 private:
     UiContext() = default;
     void applyScale();  // between frames: the style and the font atlas again when the scale, theme or size changed
+    void feedEvents(const std::vector<InputEvent>& events);  // before NewFrame: keys, characters, buttons, wheel
+    std::array<bool, 512> keysDown_{};     // by Key, as the events left them (io.KeysDown's size)
+    std::array<bool, 5> buttonsDown_{};    // by ImGuiMouseButton
+    glm::dvec2 cursor_{-3.4e38, -3.4e38};  // screen coordinates, as the events left them (-FLT_MAX: none yet)
     Window* window_ = nullptr;  // nullptr: offscreen
     float wantedPixels_ = kUiFontDefaultPixels;
     float appliedPixels_ = 0;

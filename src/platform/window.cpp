@@ -6,8 +6,13 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <cstddef>
+#include <iterator>
+#include <vector>
+
 #include "platform/glfw_input.hpp"
 #include "platform/glfw_library.hpp"
+#include "platform/input_frames.hpp"
 
 namespace splinelab {
 
@@ -119,11 +124,15 @@ Window::~Window() {
 }
 
 WindowFrame Window::beginFrame(double waitSeconds) {
-    if (waitSeconds > 0) glfwWaitEventsTimeout(waitSeconds);
+    // Input still queued from a burst is the next frame's: take it now, and wait for nothing.
+    if (waitSeconds > 0 && events_->queue.empty()) glfwWaitEventsTimeout(waitSeconds);
     else glfwPollEvents();
     WindowFrame frame;
-    frame.events = std::move(events_->queue);
-    events_->queue.clear();
+    std::vector<InputEvent>& queue = events_->queue;
+    const auto take = static_cast<std::ptrdiff_t>(eventsForOneFrame(queue));
+    frame.events.assign(std::make_move_iterator(queue.begin()), std::make_move_iterator(queue.begin() + take));
+    queue.erase(queue.begin(), queue.begin() + take);
+    frame.inputPending = !queue.empty();
     if (glfwWindowShouldClose(window_)) {
         glfwSetWindowShouldClose(window_, GLFW_FALSE);
         frame.closeRequested = true;

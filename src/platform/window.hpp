@@ -24,7 +24,10 @@ struct WindowOptions {
 
 // What one turn of the main loop gets from the window.
 struct WindowFrame {
-    std::vector<InputEvent> events;     // everything since the last beginFrame, oldest first
+    // The oldest queued events, as many as one frame can show in order (platform/input_frames.hpp); the rest wait
+    // for the next frames, which then do not wait for input (inputPending).
+    std::vector<InputEvent> events;
+    bool inputPending = false;          // events are queued beyond these: draw the next frame at once
     bool closeRequested = false;        // the user asked to close the window; it stays open until destroyed
     glm::ivec2 framebufferSize{0, 0};   // pixels to draw into (framebuffer 0); (0, 0) while minimised
     glm::dvec2 scale{1, 1};             // framebuffer pixels per screen coordinate (2 on a typical high-DPI screen)

@@ -15,6 +15,7 @@ e2e_work
 mkdir -p "$WORK/home"
 export HOME="$WORK/home"
 RECOVERY="$WORK/state/splinelab/recovery"
+export LOG="$WORK/editor.log" PIDFILE="$WORK/zombie.pid"
 DOC="$WORK/recovery-doc.json"
 # The view [0, 16] x [0, 10] in an 800 x 500 canvas: world (x, y) is at canvas pixel (50 x, 50 (10 - y)).
 cat > "$DOC" <<'JSON'
@@ -65,7 +66,7 @@ drag() {  # drag FROM_X FROM_Y TO_X TO_Y in window pixels, in small steps
   xdotool mouseup 1
   pause
 }
-copies() { ls "$RECOVERY" 2>/dev/null | wc -l; }
+copies() { ls "$RECOVERY" 2>/dev/null | grep -c '\.json$' || true; }  # the copies, not their .lock files
 check() {  # check X1 Y1 X2 Y2: the saved knots 1 and 2
   python3 - "$DOC" "$@" <<'PY' || fail "the saved document"
 import json, sys
@@ -139,7 +140,45 @@ status=0; wait "$PID" || status=$?
 PID=""
 [ $status = 0 ] || fail "the editor exited with status $status on a clean quit"
 [ -f "$RECOVERY/$name" ] || fail "a clean quit deleted the damaged copy"
+rm -f "$RECOVERY/$name"
+
+# 5. SIGKILL and a restart at once, while the killed editor is still a zombie (its parent has not reaped it): the
+# copy is offered (a pid check took the zombie for a running editor, offered nothing, and the first edit of the
+# new editor wrote over the copy for good).
+rm -f "$SPLINELAB_TEST_REPORT"
+sh -c '"$@" >>"$LOG" 2>&1 & echo $! >"$PIDFILE"; exec sleep 600' sh env ${GL_PRELOAD:+"$GL_PRELOAD"} "$EXE" "$DOC" \
+  --window 800x500 &
+PARENT=$!
+cleanup() { if [ -n "$PID" ]; then kill -9 "$PID" 2>/dev/null || true; fi; kill "$PARENT" 2>/dev/null || true; }
+i=0
+while [ ! -s "$WORK/zombie.pid" ]; do i=$((i + 1)); [ $i -lt 50 ] || fail "no pid"; pause 0.1; done
+ZOMBIE=$(cat "$WORK/zombie.pid")
+WID=$(xdotool search --sync --name 'recovery-doc.json' | head -1)
+pause 1
+OX=0 OY=0
+at 400 250
+hideSidebar
+drag 420 110 400 100  # knot (8.4, 7.8) -> (8, 8)
+pause 1.6
+[ "$(copies)" = 1 ] || fail "no recovery copy before the kill"
+kill -9 "$ZOMBIE"
+i=0
+until [ "$(sed 's/.*) //' "/proc/$ZOMBIE/stat" 2>/dev/null | cut -c1)" = Z ]; do
+  i=$((i + 1)); [ $i -lt 100 ] || fail "the killed editor is not a zombie"; sleep 0.01
+done
+start
+[ "$(sed 's/.*) //' "/proc/$ZOMBIE/stat" 2>/dev/null | cut -c1)" = Z ] || fail "the zombie was reaped: the test proves nothing"
+case "$(title)" in *'*'*) fail "recovered before the user answered: $(title)";; esac
+xdotool key Return
+pause 0.6
+case "$(title)" in *'*'*) ;; *) fail "no recovery was offered after a SIGKILL and an immediate restart: $(title)";; esac
+xdotool key ctrl+s
+pause 0.8
+check 8 8 12.4 2.4
+echo "ok: the copy of an editor killed a moment ago (still a zombie) is offered and restored"
+kill "$PARENT" 2>/dev/null || true
 grep -E "AddressSanitizer|runtime error|LeakSanitizer" "$WORK/editor.log" && fail "sanitizer report"
 
 trap - EXIT INT TERM
+kill "$PID" 2>/dev/null || true
 echo "PASS"

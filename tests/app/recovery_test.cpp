@@ -4,6 +4,11 @@
 
 #include <regex>
 
+#include <csignal>
+#include <fstream>
+#include <string>
+
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -176,6 +181,67 @@ TEST(FindRecovery, OffersACopyLeftByAnEditorThatIsGone) {
     EXPECT_EQ(r.offer->file, dir / recoveryFileName("/data/doc.json"));
 }
 
+// A child editor that keeps the copy of doc at folder (its lock, its pid in the header, a name like the editor's),
+// then waits to be killed. Returns its pid once the copy is written.
+pid_t startKeepingEditor(const std::filesystem::path& folder, RecoveryCopy c) {
+    int ready[2];
+    if (::pipe(ready) != 0) return -1;
+    const pid_t child = ::fork();
+    if (child == 0) {
+        ::close(ready[0]);
+        ::prctl(PR_SET_NAME, "splinelab");  // what /proc/PID/comm says of a real editor
+        std::filesystem::create_directories(folder);
+        const std::shared_ptr<RecoveryLock> lock = RecoveryLock::acquire(folder / recoveryFileName(c.documentPath));
+        c.pid = ::getpid();
+        const bool ok = lock && writeRecovery(folder, c).ok;
+        const char byte = ok ? '1' : '0';
+        if (::write(ready[1], &byte, 1) != 1) ::_exit(1);
+        for (;;) ::pause();
+    }
+    ::close(ready[1]);
+    char byte = 0;
+    const bool ok = ::read(ready[0], &byte, 1) == 1 && byte == '1';
+    ::close(ready[0]);
+    return ok ? child : -1;
+}
+
+char processState(pid_t pid) {  // the third field of /proc/PID/stat: R, S, Z, ...
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string line;
+    std::getline(stat, line);
+    const std::size_t close = line.rfind(')');
+    return close == std::string::npos || close + 2 >= line.size() ? '?' : line[close + 2];
+}
+
+TEST(FindRecovery, NotACopyKeptByAnEditorThatIsRunning) {
+    ScratchDir dir;
+    const pid_t child = startKeepingEditor(dir.path(), copyOf(sample(), "/data/doc.json"));
+    ASSERT_GT(child, 0);
+    const RecoveryLookup r = findRecovery(dir.path(), "/data/doc.json", Document{});
+    EXPECT_FALSE(r.offer) << "the running editor's copy is its own";
+    ::kill(child, SIGKILL);
+    ::waitpid(child, nullptr, 0);
+    EXPECT_TRUE(findRecovery(dir.path(), "/data/doc.json", Document{}).offer) << "and a crash's leftover once it is gone";
+}
+
+TEST(FindRecovery, OffersTheCopyOfAnEditorKilledButNotYetReaped) {
+    // SIGKILL, then a restart within half a second: the killed editor is a zombie (its pid answers kill(pid, 0), its
+    // comm still says splinelab), but its descriptors, and so its lock, are gone.
+    ScratchDir dir;
+    const RecoveryCopy c = copyOf(sample(), "/data/doc.json");
+    const pid_t child = startKeepingEditor(dir.path(), c);
+    ASSERT_GT(child, 0);
+    ::kill(child, SIGKILL);
+    for (int i = 0; i < 500 && processState(child) != 'Z'; ++i) ::usleep(2000);
+    ASSERT_EQ(processState(child), 'Z') << "the test needs the killed editor unreaped";
+    const RecoveryLookup r = findRecovery(dir.path(), "/data/doc.json", Document{});
+    ::waitpid(child, nullptr, 0);
+    ASSERT_TRUE(r.offer) << "a zombie keeps no copy";
+    EXPECT_EQ(r.offer->copy.document, c.document);
+    EXPECT_TRUE(r.offer->lock) << "held while offered: no other editor offers or writes it meanwhile";
+    EXPECT_FALSE(RecoveryLock::acquire(r.offer->file));
+}
+
 TEST(FindRecovery, NotACopyWrittenForAnotherPath) {
     ScratchDir dir;
     // As if two paths hashed to one name: the header's path decides.
@@ -192,7 +258,7 @@ TEST(FindRecovery, ACopyEqualToTheOpenDocumentIsRemoved) {
 }
 
 TEST(FindRecovery, TheQuestionNamesTheFileAndTheTime) {
-    RecoveryOffer offer{"x", copyOf(sample(), "/data/doc.json")};
+    RecoveryOffer offer{"x", copyOf(sample(), "/data/doc.json"), -1, nullptr};
     const std::string q = recoveryQuestion(offer);
     EXPECT_TRUE(std::regex_match(q, std::regex("Recover unsaved changes to doc\\.json from \\d{4}-\\d\\d-\\d\\d \\d\\d:\\d\\d:\\d\\d\\?"))) << q;
     offer.copy.documentPath.clear();
@@ -305,6 +371,47 @@ TEST_F(Keeper, ACopyInTheDocumentsOwnFolderLeavesTheDocumentAlone) {
 }
 
 // ---- Giving a copy back ----
+
+TEST_F(Keeper, NeverWritesOverACopyThatWasNotOfferedAndRefused) {
+    // A copy an earlier session left, not offered to this editor (it was started before the crash).
+    Document earlier = sample();
+    earlier.curves[0].points[1].x = 77;
+    ASSERT_TRUE(writeRecovery(dir_ / "recovery", copyOf(earlier, docPath_)).ok);
+    edit(5);
+    keeper_.update(s_, 100);
+    EXPECT_EQ(copiedX(), 77) << "the earlier copy is kept";
+    EXPECT_TRUE(s_.status.error);
+    EXPECT_NE(s_.status.text.find("kept the recovery copy an earlier session left"), std::string::npos) << s_.status.text;
+    // Offered and accepted, it is this editor's to write over.
+    const RecoveryLookup found = findRecovery(dir_ / "recovery", docPath_, sample());
+    ASSERT_TRUE(found.offer);
+    keeper_.adopt({*found.offer});
+    keeper_.update(s_, 200);
+    EXPECT_EQ(copiedX(), 5);
+}
+
+TEST_F(Keeper, ARunningEditorsCopyIsNeverWrittenOver) {
+    Document other = sample();
+    other.curves[0].points[1].x = 66;
+    const pid_t child = startKeepingEditor(dir_ / "recovery", copyOf(other, docPath_));
+    ASSERT_GT(child, 0);
+    edit(5);
+    keeper_.update(s_, 100);
+    EXPECT_EQ(copiedX(), 66);
+    EXPECT_NE(s_.status.text.find("another splinelab that is running keeps the recovery copy"), std::string::npos)
+        << s_.status.text;
+    ::kill(child, SIGKILL);
+    ::waitpid(child, nullptr, 0);
+}
+
+TEST_F(Keeper, ACleanQuitLeavesNoLockBehind) {
+    edit(5);
+    keeper_.update(s_, 100);
+    ASSERT_TRUE(std::filesystem::exists(recoveryLockFile(copyFile())));
+    EXPECT_FALSE(RecoveryLock::acquire(copyFile())) << "held while the copy is kept";
+    keeper_.discard();
+    EXPECT_TRUE(std::filesystem::is_empty(dir_ / "recovery"));
+}
 
 TEST_F(Keeper, ApplyRecoveryIsOneUndoStepAndLeavesTheFileAlone) {
     Document recovered = sample();
@@ -451,8 +558,8 @@ TEST_F(TourKeeper, ACrashedTourOffersEveryStopBackIntoItsOwnStop) {
     keeper_.update(s_, 100);
     editStop(2, 4);
     keeper_.update(s_, 200);
-    // A new editor on the bundled tour, as after a crash (the copies name this process, which is not a
-    // running editor other than us).
+    // A new editor on the bundled tour, as after a crash: the crashed editor's locks went with it.
+    keeper_ = RecoveryKeeper(dir_ / "recovery", 1.0);
     TourKeeper::SetUp();
     goToTourStop(s_, 1);
     const RecoveryOffers found = findRecoveries(dir_ / "recovery", s_, "");

@@ -25,6 +25,7 @@
 #include "editor/editor_state.hpp"
 #include "editor/recovery.hpp"
 #include "editor/remembered.hpp"
+#include "platform/last_resort.hpp"
 #include "platform/ui_context.hpp"
 #include "platform/window.hpp"
 #include "render/renderer.hpp"
@@ -111,6 +112,11 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
     if (std::error_code ec; !docPath.empty() && std::filesystem::is_regular_file(docPath, ec)) rememberFile(ui, docPath);
     RecoveryOffers recovery = findRecoveries(keeper.folder(), s, docPath);  // with the tour, one per edited stop
     if (!recovery.warning.empty()) setStatus(s, recovery.warning, true);
+    // The offers' copies are this editor's from now: the dialog allows no edit before it is answered, and a refused
+    // copy is removed, so the keeper writes over only what was offered.
+    keeper.adopt(recovery.offers);
+    // A library's failed assertion (Dear ImGui's are on in Debian's build) ends the program only after this.
+    const LastResort lastResort([&keeper, &s] { keeper.flush(s); });
     if (!recovery.offers.empty() && acceptRecovery) {
         applyRecoveries(s, recovery.offers);
     } else if (!recovery.offers.empty()) {
@@ -170,7 +176,7 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
         s.pick.radiusPx = kPickRadius * frame.scale.x;
 
         imgui->setFontPixels(uiFontPixels(ui.remembered.fontSize));  // View > Font size: from this frame
-        imgui->beginFrame();
+        imgui->beginFrame(frame.events);  // Dear ImGui sees this frame's events, as the canvas does
         ui.uiScale = imgui->uiScale();  // the monitor's, followed as the window moves
         layoutEditorWindow(ui);
         setCanvas(s, editorCanvas(ui, frame.scale));  // the input below lands in this frame's canvas

@@ -3,13 +3,16 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -127,11 +130,66 @@ void removeRecovery(const std::filesystem::path& file) {
     std::filesystem::remove(file, ec);
 }
 
+std::filesystem::path recoveryLockFile(const std::filesystem::path& copy) {
+    std::filesystem::path p = copy;
+    p += ".lock";
+    return p;
+}
+
+std::shared_ptr<RecoveryLock> RecoveryLock::acquire(const std::filesystem::path& copy, std::string* error) {
+    const std::filesystem::path path = recoveryLockFile(copy);
+    // A holder removes the lock file before it lets go, so a lock won on a file that is no longer at the path
+    // is a lock on nothing: try the path again.
+    for (int attempt = 0; attempt < 8; ++attempt) {
+        const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0600);
+        if (fd < 0) {
+            if (error) *error = "cannot create " + path.string() + ": " + std::strerror(errno);
+            return nullptr;
+        }
+        if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+            ::close(fd);
+            return nullptr;  // a running editor keeps this copy
+        }
+        struct stat held{}, named{};
+        if (::fstat(fd, &held) == 0 && ::stat(path.c_str(), &named) == 0 && held.st_dev == named.st_dev &&
+            held.st_ino == named.st_ino)
+            return std::shared_ptr<RecoveryLock>(new RecoveryLock(path, fd));
+        ::close(fd);
+    }
+    return nullptr;
+}
+
+RecoveryLock::~RecoveryLock() {
+    ::unlink(path_.c_str());  // while still held: whoever opens the path next makes a new lock file
+    ::close(fd_);
+}
+
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] Keeping a copy while the user edits
 // ---------------------------------------------------------------------------------------------------------
 
 bool RecoveryKeeper::write(EditorState& s, const std::string& key, const Document& doc, std::uint64_t id) {
+    const std::filesystem::path file = folder_ / recoveryFileName(key);
+    if (!locks_.count(file)) {
+        auto fail = [&](const std::string& why) {
+            if (!reportedFailure_) setStatus(s, why, true);
+            reportedFailure_ = true;
+            return false;
+        };
+        std::error_code ec;
+        std::filesystem::create_directories(folder_, ec);
+        if (ec) return fail("cannot keep a recovery copy of the unsaved changes: cannot create the recovery folder " +
+                            folder_.string() + ": " + ec.message());
+        ::chmod(folder_.c_str(), 0700);
+        std::string why;
+        std::shared_ptr<RecoveryLock> lock = RecoveryLock::acquire(file, &why);
+        if (!lock && !why.empty()) return fail("cannot keep a recovery copy of the unsaved changes: " + why);
+        if (!lock) return fail("another splinelab that is running keeps the recovery copy of this document: this editor keeps none");
+        if (std::filesystem::exists(std::filesystem::symlink_status(file, ec)) && !written_.count(file))
+            return fail("kept the recovery copy an earlier session left (" + file.string() +
+                        "): open the document again to be offered it; until then these changes have no copy");
+        locks_[file] = std::move(lock);
+    }
     RecoveryCopy copy;
     copy.documentPath = key;
     copy.savedAt = static_cast<std::int64_t>(std::time(nullptr));
@@ -144,8 +202,18 @@ bool RecoveryKeeper::write(EditorState& s, const std::string& key, const Documen
         return false;
     }
     reportedFailure_ = false;
-    written_[folder_ / recoveryFileName(key)] = Written{key, id};
+    written_[file] = Written{key, id};
     return true;
+}
+
+void RecoveryKeeper::flush(EditorState& s) { update(s, std::numeric_limits<double>::infinity()); }
+
+void RecoveryKeeper::adopt(const std::vector<RecoveryOffer>& offers) {
+    for (const RecoveryOffer& o : offers) {
+        if (!o.lock) continue;
+        locks_[o.file] = o.lock;
+        written_.emplace(o.file, Written{o.copy.documentPath, 0});  // id 0: behind any edit, so the next one writes
+    }
 }
 
 void RecoveryKeeper::update(EditorState& s, double nowSeconds) {
@@ -174,6 +242,7 @@ void RecoveryKeeper::update(EditorState& s, double nowSeconds) {
             continue;
         }
         removeRecovery(it->first);
+        locks_.erase(it->first);
         it = written_.erase(it);
     }
     if (!s.dirty()) return;
@@ -198,25 +267,12 @@ std::vector<std::filesystem::path> RecoveryKeeper::files() const {
 void RecoveryKeeper::discard() {
     for (const auto& [file, what] : written_) removeRecovery(file);
     written_.clear();
+    locks_.clear();
 }
 
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] Offering it back
 // ---------------------------------------------------------------------------------------------------------
-
-namespace {
-
-// Another editor that is running now holds this document: its copy is not a crash's leftover.
-bool writtenByARunningEditor(std::int64_t pid) {
-    if (pid <= 0 || pid == static_cast<std::int64_t>(::getpid())) return false;
-    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return false;
-    std::ifstream comm("/proc/" + std::to_string(pid) + "/comm");
-    std::string name;
-    std::getline(comm, name);
-    return name.rfind("splinelab", 0) == 0;
-}
-
-}  // namespace
 
 RecoveryLookup findRecovery(const std::filesystem::path& folder, const std::string& documentPath, const Document& open) {
     RecoveryLookup r;
@@ -230,12 +286,13 @@ RecoveryLookup findRecovery(const std::filesystem::path& folder, const std::stri
         return r;
     }
     if (read.copy->documentPath != absoluteDocumentPath(documentPath)) return r;
-    if (writtenByARunningEditor(read.copy->pid)) return r;
+    std::shared_ptr<RecoveryLock> lock = RecoveryLock::acquire(file);
+    if (!lock) return r;  // kept by an editor that is running: not a crash's leftover
     if (read.copy->document == open) {
         removeRecovery(file);
         return r;
     }
-    r.offer = RecoveryOffer{file, std::move(*read.copy)};
+    r.offer = RecoveryOffer{file, std::move(*read.copy), -1, std::move(lock)};
     return r;
 }
 

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -62,6 +63,26 @@ RecoveryReadResult readRecovery(const std::filesystem::path& file);
 WriteResult writeRecovery(const std::filesystem::path& folder, const RecoveryCopy& copy);
 void removeRecovery(const std::filesystem::path& file);  // a missing file is fine
 
+// Who keeps a copy: the editor holding an exclusive flock on "<copy>.lock" beside it. The kernel releases the lock
+// when the holder's descriptor closes, so a killed editor lets go at once, even while it is still a zombie (a pid
+// test takes a zombie for a live editor). Released (and the lock file removed) when the RecoveryLock goes.
+class RecoveryLock {
+public:
+    // The lock for copy, or nullptr when a running editor holds it, or when the lock file cannot be made (then
+    // error, if given, says why; it stays empty when another editor holds the lock).
+    static std::shared_ptr<RecoveryLock> acquire(const std::filesystem::path& copy, std::string* error = nullptr);
+    ~RecoveryLock();
+    RecoveryLock(const RecoveryLock&) = delete;
+    RecoveryLock& operator=(const RecoveryLock&) = delete;
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    RecoveryLock(std::filesystem::path path, int fd) : path_(std::move(path)), fd_(fd) {}
+    std::filesystem::path path_;
+    int fd_ = -1;
+};
+std::filesystem::path recoveryLockFile(const std::filesystem::path& copy);  // "<copy>.lock"
+
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] Keeping a copy while the user edits
 // ---------------------------------------------------------------------------------------------------------
@@ -74,6 +95,8 @@ inline constexpr double kRecoveryThrottleSeconds = 1.0;
 // undone to the saved state) or when the document's file changed (Save as, Open). With the tour open,
 // every edited stop keeps its own copy (a stop not shown is written at once if its copy is behind), and a
 // stop's copy goes when the stop is saved, undone to its saved state, or the tour is left.
+struct RecoveryOffer;
+
 class RecoveryKeeper {
 public:
     explicit RecoveryKeeper(std::filesystem::path folder, double throttleSeconds = kRecoveryThrottleSeconds)
@@ -81,6 +104,11 @@ public:
 
     void update(EditorState& s, double nowSeconds);  // a failed write sets the status once (error), is retried
     void discard();                                  // a clean quit, or the user discarded the changes
+    // Every copy that is behind written now, throttle or not: the program is about to end (platform/last_resort.hpp).
+    void flush(EditorState& s);
+    // The accepted offers' copies become this editor's to write over (and their locks its own). A copy that is
+    // neither this editor's nor adopted is never written over: it was not offered and refused.
+    void adopt(const std::vector<RecoveryOffer>& offers);
     const std::filesystem::path& folder() const { return folder_; }
     std::optional<std::filesystem::path> currentFile() const;  // the shown document's copy on disk, if any
     std::vector<std::filesystem::path> files() const;          // every copy this editor keeps, sorted
@@ -94,6 +122,7 @@ private:
     std::filesystem::path folder_;
     double throttle_;
     std::map<std::filesystem::path, Written> written_;  // file -> what it holds
+    std::map<std::filesystem::path, std::shared_ptr<RecoveryLock>> locks_;  // the copies this editor keeps
     std::optional<std::filesystem::path> current_;      // the shown document's file
     double lastWrite_ = -1e300;
     bool reportedFailure_ = false;
@@ -107,6 +136,9 @@ struct RecoveryOffer {
     std::filesystem::path file;
     RecoveryCopy copy;
     int tourStop = -1;  // the stop of the open tour the copy belongs to; -1: the open document
+    // Held from the moment the copy is found: no other editor offers it or writes over it meanwhile. The
+    // keeper adopts it when the offer is accepted; a refused offer's copy is removed and the lock goes with it.
+    std::shared_ptr<RecoveryLock> lock;
 };
 struct RecoveryLookup {
     std::optional<RecoveryOffer> offer;
@@ -120,8 +152,8 @@ struct RecoveryOffers {
 };
 
 // The copy for documentPath (empty: untitled), if there is one to offer: not when it is damaged (then a
-// warning), written for another path (a hash collision), written by an editor that is still running, or
-// equal to what is open (nothing to recover; such a copy is removed).
+// warning), written for another path (a hash collision), kept by an editor that is still running (it holds the
+// copy's RecoveryLock), or equal to what is open (nothing to recover; such a copy is removed).
 RecoveryLookup findRecovery(const std::filesystem::path& folder, const std::string& documentPath, const Document& open);
 
 RecoveryOffers findRecoveries(const std::filesystem::path& folder, const EditorState& s, const std::string& documentPath);
