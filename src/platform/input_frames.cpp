@@ -55,6 +55,10 @@ std::size_t eventsForOneFrame(const std::vector<InputEvent>& queue) {
                 keysChanged.push_back(e.key);
                 actionPressed = actionPressed || action;
                 keyboard = true;
+                // What a key press did (Tab moved the focus, Enter ended an edit) takes effect in the next frame,
+                // and a text field ignores the characters of the frame it is activated in: its release ends the
+                // frame, so that the characters after it reach the field it led to.
+                if (!press && isTextActionKey(e.key, e.mods)) return n + 1;
                 break;
             }
             case InputEvent::Type::Char:

@@ -16,7 +16,9 @@ namespace splinelab {
 //   Dear ImGui applies a frame's characters before its keys), and no such press, nor a Ctrl, Alt or Super press
 //   (which makes a text field ignore characters), follows a typed character;
 // - keyboard and mouse buttons do not mix (a click that ends a text field's edit comes after the typing);
-// - the cursor does not move after a button changed (a press is seen where it happened).
+// - the cursor does not move after a button changed (a press is seen where it happened);
+// - nothing follows the release of such a key (Tab moves the focus a frame later, and a text field drops the
+//   characters of the frame that activates it).
 // Key repeats, scrolls and drops never end a frame. The application gets the same frames, so what it sees and
 // what Dear ImGui sees agree event for event.
 std::size_t eventsForOneFrame(const std::vector<InputEvent>& queue);

@@ -102,6 +102,8 @@ import json, os, sys
 folder, moved = sys.argv[1], [l.split() for l in open(sys.argv[2])]
 copies = {}
 for name in os.listdir(folder):
+    if not name.endswith(".json"):
+        continue  # a killed editor's .lock files stay (empty; the kernel released their locks)
     header, doc = open(os.path.join(folder, name)).read().split("\n", 1)
     key = json.loads(header)["document"]
     assert key.startswith("tour:"), key
@@ -126,6 +128,6 @@ for stop in 0 1 2; do
 done
 case "$(xdotool getwindowname "$WID")" in *'*'*) ;; *) fail "the recovered stop is not marked unsaved";; esac
 pause 1.6
-[ "$(ls "$RECOVERY" | wc -l)" = 3 ] || fail "the recovered stops should keep their copies until saved: $(ls "$RECOVERY")"
+[ "$(ls "$RECOVERY" | grep -c '\.json$')" = 3 ] || fail "the recovered stops should keep their copies until saved: $(ls "$RECOVERY")"
 crash
 echo "ok: tour recovery"

@@ -104,6 +104,41 @@ std::string typeIntoField(const std::string& initial, const std::vector<std::vec
     return buffer;
 }
 
+// Two fields, the first given the keyboard; events cut into frames; returns both fields' texts joined by '|'.
+std::string typeIntoTwoFields(const std::vector<InputEvent>& queue) {
+    std::string error;
+    const std::unique_ptr<OffscreenContext> gl = OffscreenContext::create(error);
+    EXPECT_TRUE(gl) << error;
+    if (!gl) return "";
+    const std::unique_ptr<UiContext> ui = UiContext::offscreen({400, 200}, UiTheme::Light);
+    char first[64] = "/tmp/a.csv", second[64] = "100";
+    auto frame = [&](const std::vector<InputEvent>& events, bool focus) {
+        ui->beginFrame(events);
+        ImGui::SetNextWindowPos(ImVec2(0, 0));
+        ImGui::SetNextWindowSize(ImVec2(400, 200));
+        ImGui::Begin("fields", nullptr, ImGuiWindowFlags_NoDecoration);
+        if (focus) ImGui::SetKeyboardFocusHere();
+        ImGui::InputText("##first", first, sizeof first);
+        ImGui::InputText("##second", second, sizeof second);
+        ImGui::End();
+        ui->endFrame();
+    };
+    frame({}, true);
+    frame({}, false);
+    for (const auto& f : cutIntoFrames(queue)) frame(f, false);
+    for (int i = 0; i < 3; ++i) frame({}, false);
+    return std::string(first) + "|" + second;
+}
+
+TEST(InputFrames, TypingRightAfterTabReachesTheNextField) {
+    // Tab moves the keyboard a frame later, and a field ignores the characters of the frame it is activated in:
+    // "37" typed at once after Tab went nowhere but its "7".
+    std::vector<InputEvent> q;
+    tap(q, Key::Tab);
+    type(q, "37");
+    EXPECT_EQ(typeIntoTwoFields(q), "/tmp/a.csv|37");
+}
+
 TEST(InputFrames, EveryKeyChangesAtMostOnceAFrameAndNothingIsLostOrReordered) {
     std::vector<InputEvent> q;
     tap(q, Key::End);
