@@ -17,3 +17,8 @@ foreach(area curves io render platform app)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# Issue 20, layer rules a test enforces: every #include under src/ against the layer table (tests/layers.py,
+# which the README's table is made from). It reads the source tree as it is, so it needs no build.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layers COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layers.py ${PROJECT_SOURCE_DIR})

@@ -4,7 +4,7 @@ add_subdirectory(editor)
 add_subdirectory(commands)
 add_executable(splinelab main.cpp)
 target_compile_definitions(splinelab PRIVATE SPLINELAB_VERSION="${PROJECT_VERSION}")
-target_link_libraries(splinelab PRIVATE splinelab_commands CLI11::CLI11)
+target_link_libraries(splinelab PRIVATE splinelab_commands)
 # At the top of the build folder, where the README's first command (./build/splinelab) finds it.
 set_target_properties(splinelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
@@ -13,4 +13,4 @@ set_target_properties(splinelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 add_executable(splinelab-test main.cpp)
 target_compile_definitions(splinelab-test PRIVATE SPLINELAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(splinelab-test PRIVATE splinelab_io_test_seams splinelab_editor_window_test_seams
-                                             splinelab_commands CLI11::CLI11)
+                                             splinelab_commands)

@@ -9,6 +9,8 @@ add_library(splinelab_io STATIC
   export_svg.cpp
   json_text.cpp
   measure_report.cpp
+  tour_file.cpp
+  remembered_file.cpp
 )
 splinelab_include_root(splinelab_io io)
 target_link_libraries(splinelab_io PUBLIC splinelab_curves nlohmann_json::nlohmann_json)

@@ -7,7 +7,7 @@
 #include <future>
 #include <thread>
 
-#include "editor/measure_panel.hpp"
+#include "editor/ui/measure_panel.hpp"
 #include "io/number_format.hpp"
 
 using namespace splinelab;

@@ -2,6 +2,7 @@
 # CLI11 app and runs from the parsed values; main only dispatches.
 add_library(splinelab_commands STATIC
   commands.cpp
+  command_line.cpp
   options.cpp
   editor_command.cpp
   export_command.cpp

@@ -96,4 +96,8 @@ std::optional<std::vector<size_t>> curvesOrReport(const Document& doc, const std
 // ("cannot write <what> to standard output", or the file's error).
 bool writeOutputOrReport(const std::string& output, std::string_view text, const char* what);
 
+// The whole command line: parses argv (--help, --version, a subcommand or the editor) and runs what it names;
+// returns the exit status. version: "0.1.0", as --version prints it.
+int runCommandLine(int argc, char** argv, std::string_view version);
+
 }  // namespace splinelab

@@ -70,11 +70,11 @@ target_link_libraries(splinelab_editor PUBLIC splinelab_io splinelab_render spli
 add_library(splinelab_editor_window STATIC
   editor_window.cpp
   canvas_input.cpp
-  editor_panels.cpp
-  mu_panel.cpp
-  file_dialogs.cpp
-  curve_params_panel.cpp
-  measure_panel.cpp
+  ui/editor_panels.cpp
+  ui/mu_panel.cpp
+  ui/file_dialogs.cpp
+  ui/curve_params_panel.cpp
+  ui/measure_panel.cpp
   headless_ui.cpp
 )
 target_link_libraries(splinelab_editor_window

@@ -9,7 +9,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "editor/file_dialogs.hpp"
+#include "editor/ui/file_dialogs.hpp"
 
 namespace splinelab {
 

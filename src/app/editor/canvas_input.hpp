@@ -4,7 +4,7 @@
 
 #include <glm/vec2.hpp>
 
-#include "editor/editor_panels.hpp"
+#include "editor/ui/editor_panels.hpp"
 #include "editor/editor_state.hpp"
 #include "platform/input.hpp"
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "curves/curve.hpp"
-#include "render/scene_style.hpp"
+#include "scene/point_ref.hpp"
 
 namespace splinelab {
 

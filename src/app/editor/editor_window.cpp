@@ -20,8 +20,8 @@
 #endif
 
 #include "editor/canvas_input.hpp"
-#include "editor/editor_panels.hpp"
-#include "editor/file_dialogs.hpp"
+#include "editor/ui/editor_panels.hpp"
+#include "editor/ui/file_dialogs.hpp"
 #include "editor/editor_state.hpp"
 #include "editor/recovery.hpp"
 #include "editor/remembered.hpp"

@@ -2,7 +2,7 @@
 // drawn by the same code as the window through an offscreen Dear ImGui (src/platform), with no interaction.
 #include "editor/headless_ui.hpp"
 
-#include "editor/editor_panels.hpp"
+#include "editor/ui/editor_panels.hpp"
 #include "platform/ui_context.hpp"
 
 namespace splinelab {

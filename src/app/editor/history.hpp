@@ -11,7 +11,7 @@
 
 #include "editor/curve_edits.hpp"
 #include "io/document.hpp"
-#include "render/scene_style.hpp"
+#include "scene/point_ref.hpp"
 
 namespace splinelab {
 

@@ -9,8 +9,8 @@
 
 #include "curves/curve.hpp"
 #include "curves/patches.hpp"
-#include "render/scene_style.hpp"
 #include "render/view_transform.hpp"
+#include "scene/point_ref.hpp"
 
 namespace splinelab {
 

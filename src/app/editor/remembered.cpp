@@ -1,15 +1,13 @@
-// The remembered recent files, last folder and font size: their file format and the recent list's rules.
+// The remembered recent files, last folder and font size: the recent list's rules (the file's JSON: io/remembered_file.hpp).
 #include "editor/remembered.hpp"
 
 #include <algorithm>
 #include <fstream>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "editor/recovery.hpp"
 #include "editor/state_folder.hpp"
-#include "io/bounded_json.hpp"
+#include "io/remembered_file.hpp"
 
 namespace splinelab {
 
@@ -37,36 +35,21 @@ std::filesystem::path rememberedFile() {
 }
 
 std::string serializeRemembered(const Remembered& r) {
-    nlohmann::ordered_json j;
-    j["splinelab-remembered"] = kRememberedVersion;
-    j["recent"] = r.recent;
-    j["folder"] = r.folder;
-    j["font_size"] = std::string(fontSizeName(r.fontSize));
-    return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+    return writeRememberedJson({r.recent, r.folder, std::string(fontSizeName(r.fontSize))}, kRememberedVersion);
 }
 
 Remembered parseRemembered(std::string_view text) {
     Remembered r;
-    const BoundedJsonResult parsed = parseBoundedJson(text, 4);
-    if (!parsed.value || !parsed.value->is_object()) return r;
-    const nlohmann::json& j = *parsed.value;
-    const auto version = j.find("splinelab-remembered");
-    if (version == j.end() || !version->is_number_integer() || version->get<long long>() != kRememberedVersion) return r;
-    if (const auto recent = j.find("recent"); recent != j.end() && recent->is_array())
-        for (const nlohmann::json& e : *recent) {
-            if (!e.is_string()) continue;
-            const std::string path = e.get<std::string>();
-            if (!std::filesystem::path(path).is_absolute()) continue;
-            if (std::find(r.recent.begin(), r.recent.end(), path) != r.recent.end()) continue;
-            if (r.recent.size() < kMaxRecentFiles) r.recent.push_back(path);
-        }
-    if (const auto folder = j.find("folder"); folder != j.end() && folder->is_string()) {
-        const std::string f = folder->get<std::string>();
-        if (std::filesystem::path(f).is_absolute()) r.folder = f;
+    const std::optional<RememberedFields> fields = readRememberedJson(text, kRememberedVersion);
+    if (!fields) return r;
+    for (const std::string& path : fields->recent) {
+        if (!std::filesystem::path(path).is_absolute()) continue;
+        if (std::find(r.recent.begin(), r.recent.end(), path) != r.recent.end()) continue;
+        if (r.recent.size() < kMaxRecentFiles) r.recent.push_back(path);
     }
-    if (const auto size = j.find("font_size"); size != j.end() && size->is_string())
-        for (FontSize s : kAllFontSizes)
-            if (size->get<std::string>() == fontSizeName(s)) r.fontSize = s;
+    if (std::filesystem::path(fields->folder).is_absolute()) r.folder = fields->folder;
+    for (FontSize s : kAllFontSizes)
+        if (fields->fontSize == fontSizeName(s)) r.fontSize = s;
     return r;
 }
 

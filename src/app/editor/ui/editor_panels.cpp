@@ -7,7 +7,7 @@
 // [SECTION] View settings
 // [SECTION] Layout: menu bar, sidebar, status bar
 // [SECTION] Entry point
-#include "editor/editor_panels.hpp"
+#include "editor/ui/editor_panels.hpp"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -21,10 +21,10 @@
 #include "curves/joint_modes.hpp"
 #include "curves/patches.hpp"
 #include "editor/cursor_readout.hpp"
-#include "editor/curve_params_panel.hpp"
-#include "editor/file_dialogs.hpp"
+#include "editor/ui/curve_params_panel.hpp"
+#include "editor/ui/file_dialogs.hpp"
 #include "editor/kind_choice.hpp"
-#include "editor/mu_panel.hpp"
+#include "editor/ui/mu_panel.hpp"
 #include "editor/shortcuts.hpp"
 
 namespace splinelab {

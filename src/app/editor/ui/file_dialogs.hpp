@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "editor/editor_panels.hpp"
+#include "editor/ui/editor_panels.hpp"
 #include "editor/editor_state.hpp"
 
 namespace splinelab {

@@ -1,5 +1,5 @@
 // The Measure panel: measure's facts for the selected curve, rounded for reading, measured on the worker thread.
-#include "editor/measure_panel.hpp"
+#include "editor/ui/measure_panel.hpp"
 
 #include <imgui.h>
 

@@ -6,7 +6,7 @@
 // [SECTION] Quadratic and parabola coefficients
 // [SECTION] B-spline basis, knot ruler and knot table
 // [SECTION] Entry point
-#include "editor/mu_panel.hpp"
+#include "editor/ui/mu_panel.hpp"
 
 #include <imgui.h>
 

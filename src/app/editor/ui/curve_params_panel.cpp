@@ -1,5 +1,5 @@
 // The spline families' parameters in the sidebar, each change one undo step (curve_params.hpp, setCurveClosed).
-#include "editor/curve_params_panel.hpp"
+#include "editor/ui/curve_params_panel.hpp"
 
 #include <imgui.h>
 
