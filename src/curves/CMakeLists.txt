@@ -6,6 +6,7 @@ add_library(splinelab_curves STATIC
   interpolate.cpp
   flatten.cpp
   curve.cpp
+  kind_facts.cpp
   bernstein_poly.cpp
   pieced_curve.cpp
   arc_length.cpp

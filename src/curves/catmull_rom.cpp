@@ -7,6 +7,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "curves/kind_facts.hpp"
+
 namespace splinelab {
 namespace {
 
@@ -26,7 +28,8 @@ Point slope(const Point& a, const Point& b, double dt) { return dt > 0 ? (b - a)
 
 std::optional<CurveIssue> catmullRomIssue(const Curve& c) {
     const size_t n = c.points.size();
-    if (n < 2) return CurveIssue{"points", "a catmull-rom needs at least 2 knots, got " + std::to_string(n)};
+    if (const PointCount& count = kindFacts(CurveKind::CatmullRom).count; !count.allows(n))
+        return CurveIssue{"points", std::string(count.rule) + ", got " + std::to_string(n)};
     if (c.closed && n < 3) return CurveIssue{"points", "a closed catmull-rom needs at least 3 knots, got " + std::to_string(n)};
     if (!(c.alpha >= 0.0 && c.alpha <= 1.0)) {
         char buf[40];

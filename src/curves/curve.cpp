@@ -14,40 +14,26 @@
 #include "curves/cubic.hpp"
 #include "curves/hermite.hpp"
 #include "curves/interpolate.hpp"
+#include "curves/kind_facts.hpp"
 #include "curves/patches.hpp"
 #include "curves/natural_cubic.hpp"
 #include "curves/rational.hpp"
 
 namespace splinelab {
 
-std::string_view kindName(CurveKind k) {
-    switch (k) {
-        case CurveKind::Bezier: return "bezier";
-        case CurveKind::BezierSpline: return "bezier-spline";
-        case CurveKind::Hermite: return "hermite";
-        case CurveKind::Quadratic: return "quadratic";
-        case CurveKind::Parabola: return "parabola";
-        case CurveKind::Polynomial: return "polynomial";
-        case CurveKind::BSpline: return "bspline";
-        case CurveKind::NaturalCubic: return "natural-cubic";
-        case CurveKind::CatmullRom: return "catmull-rom";
-    }
-    return "bezier";
-}
+std::string_view kindName(CurveKind k) { return kindFacts(k).name; }
 
 std::optional<CurveKind> kindFromName(std::string_view name) {
-    for (CurveKind k : kAllKinds)
-        if (kindName(k) == name) return k;
+    for (const KindFacts& f : allKindFacts())
+        if (f.name == name) return f.kind;
     return std::nullopt;
 }
 
-bool isInterpolating(CurveKind k) {
-    return k != CurveKind::Bezier && k != CurveKind::BezierSpline && k != CurveKind::BSpline;
-}
+bool isInterpolating(CurveKind k) { return kindFacts(k).group == KindGroup::Interpolating; }
+
+bool isPointOfDim(const Point& p, int dim) { return isFinitePoint(p) && (dim != 2 || p.z == 0.0); }
 
 namespace {
-
-bool finite(const Point& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 std::string fmt(double v) {
     char buf[32];
@@ -55,33 +41,29 @@ std::string fmt(double v) {
     return buf;
 }
 
-bool isFamilyKind(CurveKind k) {
-    return k == CurveKind::BSpline || k == CurveKind::NaturalCubic || k == CurveKind::CatmullRom;
-}
-
 // The spline families' own rules (their files hold them), then the fields that belong to one kind only.
 std::optional<CurveIssue> familyIssue(const Curve& c) {
-    switch (c.kind) {
-        case CurveKind::BSpline:
-            if (auto i = bsplineIssue(c)) return i;
-            break;
-        case CurveKind::NaturalCubic:
-            if (auto i = naturalCubicIssue(c)) return i;
-            break;
-        case CurveKind::CatmullRom:
-            if (auto i = catmullRomIssue(c)) return i;
-            break;
-        default: break;
-    }
-    if (c.kind != CurveKind::BSpline) {
-        if (c.degree != 3) return CurveIssue{"degree", "only bspline curves have a degree"};
-        if (!c.knots.empty()) return CurveIssue{"knots", "only bspline curves have knots"};
-        if (!c.weights.empty()) return CurveIssue{"weights", "only bspline curves have weights"};
-    }
-    if (c.kind != CurveKind::CatmullRom && c.alpha != 0.5) return CurveIssue{"alpha", "only catmull-rom curves have alpha"};
-    if (c.kind != CurveKind::NaturalCubic && (c.endTangents[0] || c.endTangents[1]))
-        return CurveIssue{"end_tangents", "only natural-cubic curves have end tangents"};
+    if (const auto rules = kindFacts(c.kind).ownRules)
+        if (auto i = rules(c)) return i;
+    // The fields of the keys one kind owns, set on another kind.
+    const auto foreign = [&](const char* key, bool set) -> std::optional<CurveIssue> {
+        if (!set || keyOwner(key) == c.kind) return std::nullopt;
+        return CurveIssue{key, keyRefusal(key)};
+    };
+    for (auto i : {foreign("degree", c.degree != 3), foreign("knots", !c.knots.empty()),
+                   foreign("weights", !c.weights.empty()), foreign("alpha", c.alpha != 0.5),
+                   foreign("end_tangents", c.endTangents[0] || c.endTangents[1])})
+        if (i) return i;
     return std::nullopt;
+}
+
+// The count rule in this layer's words: " needs at least 2 points", " needs 3k+1 points (k >= 1)".
+std::string countRuleText(const PointCount& r) {
+    if (r.max == r.min) return " needs exactly " + std::to_string(r.min) + " points";
+    if (r.step > 1)
+        return " needs " + std::to_string(r.step) + "k+" + std::to_string(r.min % r.step) + " points (k >= " +
+               std::to_string(r.min / r.step) + ")";
+    return " needs at least " + std::to_string(r.min) + " points";
 }
 
 std::string joined(const CurveIssue& i) { return i.place.empty() ? i.message : i.place + ": " + i.message; }
@@ -102,33 +84,18 @@ std::optional<std::string> curveProblem(const Curve& c) {
     const std::string kind(kindName(c.kind));
     if (c.dim != 2 && c.dim != 3) return "dimension must be 2 or 3, got " + std::to_string(c.dim);
     for (size_t i = 0; i < n; ++i) {
-        if (!finite(c.points[i])) return "points[" + std::to_string(i) + "]: not a finite number";
+        if (!isFinitePoint(c.points[i])) return "points[" + std::to_string(i) + "]: not a finite number";
         if (c.dim == 2 && c.points[i].z != 0.0) return "points[" + std::to_string(i) + "]: a 2D point has z = 0";
     }
-    switch (c.kind) {
-        case CurveKind::Bezier:
-        case CurveKind::Polynomial:
-        case CurveKind::Hermite:
-            if (n < 2) return kind + " needs at least 2 points, got " + std::to_string(n);
-            if (c.kind == CurveKind::Polynomial && n > kMaxPolynomialKnots)
-                return "polynomial through more than " + std::to_string(kMaxPolynomialKnots) + " knots (got " +
-                       std::to_string(n) + "): at equispaced knots its values cannot be computed to any useful "
-                       "accuracy; use hermite or bezier-spline";
-            if (c.kind == CurveKind::Bezier && n > kMaxBezierPoints)
-                return "bezier of more than " + std::to_string(kMaxBezierPoints) + " points (got " + std::to_string(n) +
-                       "); use bezier-spline";
-            break;
-        case CurveKind::BezierSpline:
-            if (n < 4 || (n - 1) % 3 != 0) return kind + " needs 3k+1 points (k >= 1), got " + std::to_string(n);
-            break;
-        case CurveKind::Quadratic:
-        case CurveKind::Parabola:
-            if (n != 3) return kind + " needs exactly 3 points, got " + std::to_string(n);
-            break;
-        case CurveKind::BSpline:
-        case CurveKind::NaturalCubic:
-        case CurveKind::CatmullRom: break;
-    }
+    const KindFacts& facts = kindFacts(c.kind);
+    if (!facts.ownRules && !facts.count.allows(n)) return kind + countRuleText(facts.count) + ", got " + std::to_string(n);
+    if (c.kind == CurveKind::Polynomial && n > kMaxPolynomialKnots)
+        return "polynomial through more than " + std::to_string(kMaxPolynomialKnots) + " knots (got " +
+               std::to_string(n) + "): at equispaced knots its values cannot be computed to any useful "
+               "accuracy; use hermite or bezier-spline";
+    if (c.kind == CurveKind::Bezier && n > kMaxBezierPoints)
+        return "bezier of more than " + std::to_string(kMaxBezierPoints) + " points (got " + std::to_string(n) +
+               "); use bezier-spline";
     if (c.kind == CurveKind::Parabola) {
         if (c.dim != 2) return "parabola is y = a2 x^2 + a1 x + a0: its points must be 2D";
         for (size_t i = 0; i < 3; ++i)
@@ -141,12 +108,12 @@ std::optional<std::string> curveProblem(const Curve& c) {
     }
     if (c.kind != CurveKind::Hermite) {
         if (!c.tangents.empty()) return "tangents apply to hermite curves only";
-        if (c.closed && !isFamilyKind(c.kind)) return "closed applies to hermite, bspline, natural-cubic and catmull-rom curves only";
+        if (c.closed && !facts.closable) return "closed applies to " + closableKindList() + " curves only";
     } else if (!c.tangents.empty()) {
         if (c.tangents.size() != n)
             return "tangents: expected one per knot (" + std::to_string(n) + "), got " + std::to_string(c.tangents.size());
         for (size_t i = 0; i < n; ++i)
-            if (c.tangents[i] && (!finite(*c.tangents[i]) || (c.dim == 2 && c.tangents[i]->z != 0.0)))
+            if (c.tangents[i] && !isPointOfDim(*c.tangents[i], c.dim))
                 return "tangents[" + std::to_string(i) + "]: not a finite " + std::to_string(c.dim) + "D vector";
     }
     if (!c.jointModes.empty()) {
@@ -178,8 +145,11 @@ Domain curveDomain(const Curve& c) {
             const double x0 = c.points[0].x, x1 = c.points[1].x, x2 = c.points[2].x;
             return {std::min({x0, x1, x2}), std::max({x0, x1, x2})};
         }
-        default: return {0.0, 1.0};
+        case CurveKind::Bezier:
+        case CurveKind::Quadratic:
+        case CurveKind::Polynomial: return {0.0, 1.0};
     }
+    return {0.0, 1.0};
 }
 
 std::vector<Point> curveTangents(const Curve& c) {

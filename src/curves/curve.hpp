@@ -16,15 +16,22 @@
 namespace splinelab {
 
 enum class CurveKind { Bezier, BezierSpline, Hermite, Quadratic, Parabola, Polynomial, BSpline, NaturalCubic, CatmullRom };
+// The last kind: a new kind is added after it and becomes it (kind_facts.cpp's table has one row per value up to it).
+inline constexpr CurveKind kLastKind = CurveKind::CatmullRom;
 
-inline constexpr CurveKind kAllKinds[] = {CurveKind::Bezier,    CurveKind::BezierSpline, CurveKind::Hermite,
-                                          CurveKind::Quadratic, CurveKind::Parabola,     CurveKind::Polynomial,
-                                          CurveKind::BSpline,   CurveKind::NaturalCubic, CurveKind::CatmullRom};
+inline constexpr auto kAllKinds = [] {
+    std::array<CurveKind, static_cast<size_t>(kLastKind) + 1> kinds{};
+    for (size_t i = 0; i < kinds.size(); ++i) kinds[i] = static_cast<CurveKind>(i);
+    return kinds;
+}();
 
+// The facts of each kind are one row of kind_facts.hpp; these three read it.
 std::string_view kindName(CurveKind k);                       // "bezier", "bezier-spline", "hermite", ...
 std::optional<CurveKind> kindFromName(std::string_view name);
 bool isInterpolating(CurveKind k);  // passes through its points (hermite, quadratic, parabola, polynomial,
                                     // natural-cubic, catmull-rom); bezier, bezier-spline and bspline approximate
+// A point of a curve of dimension dim: finite, and z = 0 when the curve is 2D.
+bool isPointOfDim(const Point& p, int dim);
 
 // How a bezier-spline joint's two handles follow each other when one is edited (joint_modes.hpp has the rules):
 // corner: independently; smooth: collinear through the joint; symmetric: mirrored; auto: set from the neighbouring

@@ -45,7 +45,13 @@ std::vector<ControlWeight> curveDragWeights(const Curve& c, double t) {
             for (ControlWeight& e : out) e.weight /= sum;
             break;
         }
-        default: break;
+        // The interpolating kinds are dragged by a knot, not by their curve.
+        case CurveKind::Hermite:
+        case CurveKind::Quadratic:
+        case CurveKind::Parabola:
+        case CurveKind::Polynomial:
+        case CurveKind::NaturalCubic:
+        case CurveKind::CatmullRom: break;
     }
     return out;
 }

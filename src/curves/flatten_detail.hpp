@@ -44,7 +44,7 @@ double distSqToSegment(const V& p, const V& a, const V& b) {
 
 inline bool allFinite(std::span<const Point> ctrl) {
     for (const Point& p : ctrl)
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
+        if (!isFinitePoint(p)) return false;
     return true;
 }
 

@@ -5,13 +5,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "curves/kind_facts.hpp"
+
 namespace splinelab {
 namespace {
 
 inline constexpr long kWindow = static_cast<long>(kNaturalCubicWindow);  // half-width of the one-knot solve
 inline constexpr size_t kWholeSolveBelow = 4 * kWindow;  // shorter curves: the whole system, even for one knot
-
-bool finite(const Point& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 struct Row {
     double a = 0, b = 1, c = 0;  // coefficients of D_(i-1), D_i, D_(i+1)
@@ -81,12 +81,13 @@ std::vector<Point> solveRange(const Curve& c, long lo, long hi, const std::vecto
 
 std::optional<CurveIssue> naturalCubicIssue(const Curve& c) {
     const size_t n = c.points.size();
-    if (n < 2) return CurveIssue{"points", "a natural-cubic needs at least 2 knots, got " + std::to_string(n)};
+    if (const PointCount& count = kindFacts(CurveKind::NaturalCubic).count; !count.allows(n))
+        return CurveIssue{"points", std::string(count.rule) + ", got " + std::to_string(n)};
     if (c.closed && n < 3) return CurveIssue{"points", "a closed natural-cubic needs at least 3 knots, got " + std::to_string(n)};
     if (c.closed && (c.endTangents[0] || c.endTangents[1]))
         return CurveIssue{"end_tangents", "a closed natural-cubic has no ends"};
     for (size_t k = 0; k < 2; ++k)
-        if (c.endTangents[k] && (!finite(*c.endTangents[k]) || (c.dim == 2 && c.endTangents[k]->z != 0.0)))
+        if (c.endTangents[k] && !isPointOfDim(*c.endTangents[k], c.dim))
             return CurveIssue{"end_tangents[" + std::to_string(k) + "]", "not a finite " + std::to_string(c.dim) + "D vector"};
     return std::nullopt;
 }

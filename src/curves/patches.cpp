@@ -12,6 +12,7 @@
 #include "curves/catmull_rom.hpp"
 #include "curves/hermite.hpp"
 #include "curves/interpolate.hpp"
+#include "curves/kind_facts.hpp"
 #include "curves/natural_cubic.hpp"
 #include "curves/rational.hpp"
 
@@ -23,10 +24,7 @@ bool isChain(const Curve& c) { return c.kind == CurveKind::BezierSpline || c.kin
 
 }  // namespace
 
-bool hasLocalPatches(const Curve& c) {
-    return c.kind == CurveKind::BezierSpline || c.kind == CurveKind::Hermite || c.kind == CurveKind::CatmullRom ||
-           c.kind == CurveKind::BSpline;
-}
+bool hasLocalPatches(const Curve& c) { return kindFacts(c.kind).localControl; }
 
 namespace {
 
@@ -211,8 +209,14 @@ std::vector<Domain> curvePointSupport(const Curve& c, size_t i) {
             return unitPatchRanges(std::move(js), count, c.closed);
         }
         case CurveKind::CatmullRom: return unitPatchRanges({k - 2, k - 1, k, k + 1}, count, c.closed);
-        default: return {curveDomain(c)};
+        // The global kinds: every point moves the whole curve.
+        case CurveKind::Bezier:
+        case CurveKind::Quadratic:
+        case CurveKind::Parabola:
+        case CurveKind::Polynomial:
+        case CurveKind::NaturalCubic: return {curveDomain(c)};
     }
+    return {curveDomain(c)};
 }
 
 std::vector<PatchRange> patchesWithin(const CurvePatches& patches, std::span<const Domain> ranges) {
@@ -312,8 +316,12 @@ std::span<const Point> CurvePatches::controls(size_t j, std::vector<Point>& scra
         case CurveKind::BSpline:
             bsplineSpanPiece(*c_, spans_->span(j), scratch, weights);
             return scratch;
-        default: return pieces_[j].ctrl;
+        // The kinds whose pieces come from one global form, made once by the constructor.
+        case CurveKind::Quadratic:
+        case CurveKind::Parabola:
+        case CurveKind::Polynomial: return pieces_[j].ctrl;
     }
+    return pieces_[j].ctrl;
 }
 
 BezierPiece CurvePatches::patch(size_t j) const {

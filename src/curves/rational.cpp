@@ -60,7 +60,7 @@ void flattenRationalBezier(std::span<const Point> P, std::span<const double> w, 
         const double mid = 0.5 * (part.a + part.b);
         const bool canSplit = part.a < mid && mid < part.b && segments + stack.size() + 2 <= kMaxSegments;
         bool finite = true;
-        for (const Point& p : q) finite = finite && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+        for (const Point& p : q) finite = finite && isFinitePoint(p);
         if (ok || !canSplit || !finite) {
             out.push_back({q.back(), part.b});
             ++segments;

@@ -41,6 +41,7 @@
 #include <glm/common.hpp>
 
 #include "curves/joint_modes.hpp"
+#include "curves/kind_facts.hpp"
 #include "io/atomic_file.hpp"
 #include "io/bounded_json.hpp"
 #include "io/number_format.hpp"
@@ -165,39 +166,18 @@ std::optional<Problem> readBool(const json& obj, const char* key, const std::str
 // [SECTION] Checking one curve
 //-----------------------------------------------------------------------------
 
-// The count rule of each kind, in this layer's words (curveProblem is asked afterwards, as a second opinion).
+// The count rule of the kind (curveProblem is asked afterwards, as a second opinion).
 std::optional<std::string> countProblem(CurveKind kind, std::size_t n) {
-    const std::string got = ", got " + std::to_string(n);
-    switch (kind) {
-        case CurveKind::Bezier:
-            if (n < 2) return "a bezier needs at least 2 control points" + got;
-            break;
-        case CurveKind::BezierSpline:
-            if (n < 4 || (n - 1) % 3 != 0) return "a bezier-spline needs 3k+1 points (4, 7, 10, ...)" + got;
-            break;
-        case CurveKind::Hermite:
-            if (n < 2) return "a hermite curve needs at least 2 knots" + got;
-            break;
-        case CurveKind::Quadratic:
-            if (n != 3) return "a quadratic needs exactly 3 points" + got;
-            break;
-        case CurveKind::Parabola:
-            if (n != 3) return "a parabola needs exactly 3 points" + got;
-            break;
-        case CurveKind::Polynomial:
-            if (n < 2) return "a polynomial needs at least 2 knots" + got;
-            break;
-        case CurveKind::BSpline:  // degree + 1 and more: the degree is read later, the curve layer checks it
-            if (n < 2) return "a bspline needs at least 2 control points (degree + 1)" + got;
-            break;
-        case CurveKind::NaturalCubic:
-            if (n < 2) return "a natural-cubic needs at least 2 knots" + got;
-            break;
-        case CurveKind::CatmullRom:
-            if (n < 2) return "a catmull-rom needs at least 2 knots" + got;
-            break;
-    }
-    return std::nullopt;
+    const PointCount& count = kindFacts(kind).count;
+    if (count.allows(n)) return std::nullopt;
+    return std::string(count.rule) + ", got " + std::to_string(n);
+}
+
+// A key that one kind owns (kindFacts), present on another kind.
+std::optional<Problem> refusedKey(const json& j, const char* key, const std::string& base, CurveKind kind,
+                                  const std::string& kindText) {
+    if (keyOwner(key) == kind || !j.contains(key)) return std::nullopt;
+    return Problem{member(base, key), keyRefusal(key) + " (this one is " + kindText + ")"};
 }
 
 std::string jointModeList() {
@@ -214,8 +194,7 @@ std::optional<Problem> readJointModes(const json& j, const std::string& base, co
     const auto it = j.find("joints");
     if (it == j.end()) return std::nullopt;
     const std::string place = member(base, "joints");
-    if (c.kind != CurveKind::BezierSpline)
-        return Problem{place, "only bezier-spline curves have joint modes (this one is " + kindText + ")"};
+    if (auto p = refusedKey(j, "joints", base, c.kind, kindText)) return p;
     if (!it->is_array())
         return Problem{place, "expected an array of joint modes (" + jointModeList() + "), got " + typeName(*it)};
     const std::size_t joints = (c.points.size() - 1) / 3 + 1;
@@ -237,17 +216,6 @@ std::optional<Problem> readJointModes(const json& j, const std::string& base, co
     if (std::all_of(c.jointModes.begin(), c.jointModes.end(), [](JointMode m) { return m == JointMode::Corner; }))
         c.jointModes.clear();  // all corners: the same curve as no modes
     return std::nullopt;
-}
-
-bool closable(CurveKind k) {
-    return k == CurveKind::Hermite || k == CurveKind::BSpline || k == CurveKind::NaturalCubic || k == CurveKind::CatmullRom;
-}
-
-// A key that only some kinds take, present on another kind.
-std::optional<Problem> refusedKey(const json& j, const char* key, const std::string& base, bool allowed, const char* owner,
-                                  const std::string& kindText) {
-    if (allowed || !j.contains(key)) return std::nullopt;
-    return Problem{member(base, key), std::string("only ") + owner + " (this one is " + kindText + ")"};
 }
 
 // An array of numbers (knots, weights), each finite and within the limits of the format.
@@ -272,14 +240,8 @@ std::optional<Problem> readNumbers(const json& j, const std::string& place, cons
 // The keys of the spline families: "degree", "knots", "weights" (bspline), "alpha" (catmull-rom), "end_tangents"
 // (natural-cubic). Their rules are the curve layer's (curveIssue); here only the types and the limits.
 std::optional<Problem> readFamilyKeys(const json& j, const std::string& base, const std::string& kindText, Curve& c) {
-    const bool bspline = c.kind == CurveKind::BSpline;
-    if (auto p = refusedKey(j, "degree", base, bspline, "bspline curves have a degree", kindText)) return p;
-    if (auto p = refusedKey(j, "knots", base, bspline, "bspline curves have knots", kindText)) return p;
-    if (auto p = refusedKey(j, "weights", base, bspline, "bspline curves have weights", kindText)) return p;
-    if (auto p = refusedKey(j, "alpha", base, c.kind == CurveKind::CatmullRom, "catmull-rom curves have alpha", kindText)) return p;
-    if (auto p = refusedKey(j, "end_tangents", base, c.kind == CurveKind::NaturalCubic, "natural-cubic curves have end tangents",
-                            kindText))
-        return p;
+    for (const char* key : {"degree", "knots", "weights", "alpha", "end_tangents"})
+        if (auto p = refusedKey(j, key, base, c.kind, kindText)) return p;
 
     if (const auto it = j.find("degree"); it != j.end()) {
         const std::string place = member(base, "degree");
@@ -375,7 +337,7 @@ std::optional<Problem> readCurve(const json& j, const std::string& base, Curve& 
     }
     if (auto prob = countProblem(c.kind, c.points.size())) return Problem{pointsPlace, *prob};
 
-    if (c.kind == CurveKind::Parabola) {
+    if (c.kind == CurveKind::Parabola) {  // y = f(x): the loader's words for the rules curveProblem also checks
         if (c.dim != 2) return Problem{pointsPlace, "a parabola y = f(x) is 2D; its points need 2 numbers, not 3"};
         for (std::size_t a = 0; a < 3; ++a)
             for (std::size_t b = a + 1; b < 3; ++b)
@@ -386,17 +348,16 @@ std::optional<Problem> readCurve(const json& j, const std::string& base, Curve& 
     }
 
     if (auto prob = readBool(j, "closed", base, c.closed)) return prob;
-    if (c.closed && !closable(c.kind))
+    if (c.closed && !kindFacts(c.kind).closable)
         return Problem{member(base, "closed"),
-                       "only hermite, bspline, natural-cubic and catmull-rom curves can be closed (this one is " + kindText + ")"};
+                       "only " + closableKindList() + " curves can be closed (this one is " + kindText + ")"};
     if (auto prob = readBool(j, "hidden", base, c.hidden)) return prob;
     if (auto prob = readJointModes(j, base, kindText, c)) return prob;
     if (auto prob = readFamilyKeys(j, base, kindText, c)) return prob;
 
     if (const auto it = j.find("tangents"); it != j.end()) {
         const std::string tPlace = member(base, "tangents");
-        if (c.kind != CurveKind::Hermite)
-            return Problem{tPlace, "only hermite curves have tangents (this one is " + kindText + ")"};
+        if (auto p = refusedKey(j, "tangents", base, c.kind, kindText)) return p;
         if (const auto packed = packedView(*it)) {
             if (packed->size() != c.points.size())
                 return Problem{tPlace, "expected " + std::to_string(c.points.size()) + " entries (one per knot, null for the default), got " +
@@ -544,18 +505,17 @@ void appendString(std::string& out, const std::string& s) {
 }
 
 std::optional<std::string> unsaveableProblem(const Document& doc) {
-    auto finite = [](const Point& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); };
     if (doc.view && !(std::isfinite(doc.view->min.x) && std::isfinite(doc.view->min.y) && std::isfinite(doc.view->max.x) &&
                       std::isfinite(doc.view->max.y)))
         return "the view has a number that is not finite";
     for (std::size_t i = 0; i < doc.curves.size(); ++i) {
         const Curve& c = doc.curves[i];
         for (const Point& p : c.points)
-            if (!finite(p)) return "curve " + std::to_string(i) + " has a point that is not finite";
+            if (!isFinitePoint(p)) return "curve " + std::to_string(i) + " has a point that is not finite";
         for (const auto& t : c.tangents)
-            if (t && !finite(*t)) return "curve " + std::to_string(i) + " has a tangent that is not finite";
+            if (t && !isFinitePoint(*t)) return "curve " + std::to_string(i) + " has a tangent that is not finite";
         for (const auto& t : c.endTangents)
-            if (t && !finite(*t)) return "curve " + std::to_string(i) + " has an end tangent that is not finite";
+            if (t && !isFinitePoint(*t)) return "curve " + std::to_string(i) + " has an end tangent that is not finite";
         for (const double u : c.knots)
             if (!std::isfinite(u)) return "curve " + std::to_string(i) + " has a knot that is not finite";
         for (const double w : c.weights)
@@ -656,12 +616,13 @@ std::string serializeDocument(const Document& doc) {
         out += "\"kind\": \"";
         out += kindName(c.kind);
         out += "\"";
-        if (c.kind == CurveKind::BSpline) out += ", \"degree\": " + std::to_string(c.degree);
-        if (c.kind == CurveKind::CatmullRom) {
+        // The number-valued keys are written by the kind that owns them, defaults included.
+        if (keyOwner("degree") == c.kind) out += ", \"degree\": " + std::to_string(c.degree);
+        if (keyOwner("alpha") == c.kind) {
             out += ", \"alpha\": ";
             appendNumber(out, c.alpha);
         }
-        if (closable(c.kind)) out += c.closed ? ", \"closed\": true" : ", \"closed\": false";
+        if (kindFacts(c.kind).closable) out += c.closed ? ", \"closed\": true" : ", \"closed\": false";
         if (c.hidden) out += ", \"hidden\": true";
         out += ",\n     \"points\": [";
         for (std::size_t k = 0; k < c.points.size(); ++k) {

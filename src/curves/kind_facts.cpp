@@ -1,0 +1,118 @@
+// The table of every kind's facts (kind_facts.hpp): one row per kind, in the order of the enum.
+#include "curves/kind_facts.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "curves/bspline.hpp"
+#include "curves/catmull_rom.hpp"
+#include "curves/natural_cubic.hpp"
+
+namespace splinelab {
+
+double domainMuToT(const Curve& c, double mu) {
+    mu = std::clamp(std::isnan(mu) ? 0.0 : mu, 0.0, 1.0);
+    const Domain d = curveDomain(c);
+    return mu == 1.0 ? d.t1 : d.t0 + mu * (d.t1 - d.t0);
+}
+
+namespace {
+
+// Which points lie on the curve.
+bool everyPoint(const Curve&, size_t) { return true; }  // the interpolating kinds: knots
+bool bezierEnds(const Curve& c, size_t index) { return index == 0 || index + 1 == c.points.size(); }
+bool chainJoints(const Curve&, size_t index) { return index % 3 == 0; }
+// Only a clamped end: the start is P0 when u_1 = ... = u_p, the end P(m-1) when u_m = ... = u_(m+p-1).
+bool bsplineClampedEnds(const Curve& c, size_t index) {
+    const size_t m = c.points.size();
+    if (c.closed || (index != 0 && index + 1 != m)) return false;
+    if (c.knots.empty()) return true;  // the clamped default
+    const size_t p = static_cast<size_t>(std::max(c.degree, 1));
+    if (c.knots.size() != m + p + 1) return false;
+    return index == 0 ? c.knots[1] == c.knots[p] : c.knots[m] == c.knots[m + p - 1];
+}
+
+constexpr KindKey kBezierSplineKeys[] = {{"joints", "joint modes"}};
+constexpr KindKey kHermiteKeys[] = {{"tangents", "tangents"}};
+constexpr KindKey kBSplineKeys[] = {{"degree", "a degree"}, {"knots", "knots"}, {"weights", "weights"}};
+constexpr KindKey kNaturalCubicKeys[] = {{"end_tangents", "end tangents"}};
+constexpr KindKey kCatmullRomKeys[] = {{"alpha", "alpha"}};
+
+// The examples span [-1, 1] x [-0.8, 1]; "Add curve" scales them to a fifth of the view.
+constexpr StartPoint kBezierStart[] = {{-1, -0.5}, {-0.5, 1}, {0.5, 1}, {1, -0.5}};
+constexpr StartPoint kBezierSplineStart[] = {{-1, 0}, {-0.8, 0.8}, {-0.3, 0.8}, {0, 0}, {0.3, -0.8}, {0.8, -0.8}, {1, 0}};
+constexpr StartPoint kHermiteStart[] = {{-1, -0.3}, {0, 0.6}, {1, -0.3}};
+constexpr StartPoint kThreeKnotsStart[] = {{-1, -0.5}, {0, 0.5}, {1, -0.5}};
+constexpr StartPoint kPolynomialStart[] = {{-1, 0}, {-0.33, 0.7}, {0.33, -0.7}, {1, 0}};
+// Degree 3 on the default clamped knots: five control points, two segments.
+constexpr StartPoint kBSplineStart[] = {{-1, -0.5}, {-0.5, 1}, {0, -0.3}, {0.5, 1}, {1, -0.5}};
+constexpr StartPoint kFourKnotsStart[] = {{-1, -0.3}, {-0.33, 0.6}, {0.33, -0.4}, {1, 0.3}};
+
+using K = CurveKind;
+using G = KindGroup;
+
+const KindFacts kFacts[] = {
+    {K::Bezier, "bezier", G::Approximating, 0, K::Polynomial, false,
+     {2, 1, 0, "a bezier needs at least 2 control points"}, {}, domainMuToT, bezierEnds, false, "patch", "patches",
+     nullptr, kBezierStart},
+    {K::BezierSpline, "bezier-spline", G::Approximating, 1, K::Hermite, false,
+     {4, 3, 0, "a bezier-spline needs 3k+1 points (4, 7, 10, ...)"}, kBezierSplineKeys, domainMuToT, chainJoints, true,
+     "patch", "patches", nullptr, kBezierSplineStart},
+    {K::Hermite, "hermite", G::Interpolating, 0, K::BezierSpline, true, {2, 1, 0, "a hermite curve needs at least 2 knots"},
+     kHermiteKeys, domainMuToT, everyPoint, true, "patch", "patches", nullptr, kHermiteStart},
+    {K::Quadratic, "quadratic", G::Interpolating, 4, K::Bezier, false, {3, 1, 3, "a quadratic needs exactly 3 points"}, {},
+     domainMuToT, everyPoint, false, "piece", "pieces", nullptr, kThreeKnotsStart},
+    {K::Parabola, "parabola", G::Interpolating, 5, K::Bezier, false, {3, 1, 3, "a parabola needs exactly 3 points"}, {},
+     domainMuToT, everyPoint, false, "piece", "pieces", nullptr, kThreeKnotsStart},
+    {K::Polynomial, "polynomial", G::Interpolating, 3, K::Bezier, false, {2, 1, 0, "a polynomial needs at least 2 knots"},
+     {}, domainMuToT, everyPoint, false, "piece", "pieces", nullptr, kPolynomialStart},
+    // The C2 cubic families are each other's counterparts.
+    {K::BSpline, "bspline", G::Approximating, 2, K::NaturalCubic, true,
+     {2, 1, 0, "a bspline needs at least 2 control points (degree + 1)"}, kBSplineKeys, domainMuToT, bsplineClampedEnds,
+     true, "span", "spans", bsplineIssue, kBSplineStart},
+    {K::NaturalCubic, "natural-cubic", G::Interpolating, 1, K::BSpline, true, {2, 1, 0, "a natural-cubic needs at least 2 knots"},
+     kNaturalCubicKeys, domainMuToT, everyPoint, false, "piece", "pieces", naturalCubicIssue, kFourKnotsStart},
+    // Exact, as a hermite to its spline.
+    {K::CatmullRom, "catmull-rom", G::Interpolating, 2, K::BezierSpline, true, {2, 1, 0, "a catmull-rom needs at least 2 knots"},
+     kCatmullRomKeys, domainMuToT, everyPoint, true, "segment", "segments", catmullRomIssue, kFourKnotsStart},
+};
+
+constexpr size_t kKindCount = static_cast<size_t>(kLastKind) + 1;
+static_assert(std::size(kFacts) == kKindCount, "every kind has its row in kFacts, in the order of the enum");
+
+}  // namespace
+
+std::span<const KindFacts> allKindFacts() { return kFacts; }
+
+const KindFacts& kindFacts(CurveKind k) {
+    const auto i = static_cast<size_t>(k);
+    return kFacts[i < kKindCount ? i : 0];
+}
+
+std::optional<CurveKind> keyOwner(std::string_view key) {
+    for (const KindFacts& f : kFacts)
+        for (const KindKey& k : f.keys)
+            if (k.key == key) return f.kind;
+    return std::nullopt;
+}
+
+std::string keyRefusal(std::string_view key) {
+    for (const KindFacts& f : kFacts)
+        for (const KindKey& k : f.keys)
+            if (k.key == key) return "only " + std::string(f.name) + " curves have " + std::string(k.what);
+    return {};
+}
+
+std::string closableKindList() {
+    std::vector<std::string_view> names;
+    for (const KindFacts& f : kFacts)
+        if (f.closable) names.push_back(f.name);
+    std::string s;
+    for (size_t i = 0; i < names.size(); ++i) {
+        if (i > 0) s += i + 1 == names.size() ? " and " : ", ";
+        s += names[i];
+    }
+    return s;
+}
+
+}  // namespace splinelab
