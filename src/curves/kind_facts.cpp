@@ -51,30 +51,46 @@ constexpr StartPoint kFourKnotsStart[] = {{-1, -0.3}, {-0.33, 0.6}, {0.33, -0.4}
 using K = CurveKind;
 using G = KindGroup;
 
+// Each row names its fields, so that a new kind's row reads as a checklist (kind_facts.hpp says what each means).
 const KindFacts kFacts[] = {
-    {K::Bezier, "bezier", G::Approximating, 0, K::Polynomial, false,
-     {2, 1, 0, "a bezier needs at least 2 control points"}, {}, domainMuToT, bezierEnds, false, "patch", "patches",
-     nullptr, kBezierStart},
-    {K::BezierSpline, "bezier-spline", G::Approximating, 1, K::Hermite, false,
-     {4, 3, 0, "a bezier-spline needs 3k+1 points (4, 7, 10, ...)"}, kBezierSplineKeys, domainMuToT, chainJoints, true,
-     "patch", "patches", nullptr, kBezierSplineStart},
-    {K::Hermite, "hermite", G::Interpolating, 0, K::BezierSpline, true, {2, 1, 0, "a hermite curve needs at least 2 knots"},
-     kHermiteKeys, domainMuToT, everyPoint, true, "patch", "patches", nullptr, kHermiteStart},
-    {K::Quadratic, "quadratic", G::Interpolating, 4, K::Bezier, false, {3, 1, 3, "a quadratic needs exactly 3 points"}, {},
-     domainMuToT, everyPoint, false, "piece", "pieces", nullptr, kThreeKnotsStart},
-    {K::Parabola, "parabola", G::Interpolating, 5, K::Bezier, false, {3, 1, 3, "a parabola needs exactly 3 points"}, {},
-     domainMuToT, everyPoint, false, "piece", "pieces", nullptr, kThreeKnotsStart},
-    {K::Polynomial, "polynomial", G::Interpolating, 3, K::Bezier, false, {2, 1, 0, "a polynomial needs at least 2 knots"},
-     {}, domainMuToT, everyPoint, false, "piece", "pieces", nullptr, kPolynomialStart},
+    {.kind = K::Bezier, .name = "bezier", .group = G::Approximating, .listRank = 0, .counterpart = K::Polynomial,
+     .closable = false, .count = {2, 1, 0, "a bezier needs at least 2 control points"}, .keys = {},
+     .muToT = domainMuToT, .construction = Construction::DeCasteljau, .onCurve = bezierEnds, .localControl = false,
+     .piece = "patch", .pieces = "patches", .ownRules = nullptr, .start = kBezierStart},
+    {.kind = K::BezierSpline, .name = "bezier-spline", .group = G::Approximating, .listRank = 1, .counterpart = K::Hermite,
+     .closable = false, .count = {4, 3, 0, "a bezier-spline needs 3k+1 points (4, 7, 10, ...)"}, .keys = kBezierSplineKeys,
+     .muToT = domainMuToT, .construction = Construction::DeCasteljau, .onCurve = chainJoints, .localControl = true,
+     .piece = "patch", .pieces = "patches", .ownRules = nullptr, .start = kBezierSplineStart},
+    {.kind = K::Hermite, .name = "hermite", .group = G::Interpolating, .listRank = 0, .counterpart = K::BezierSpline,
+     .closable = true, .count = {2, 1, 0, "a hermite curve needs at least 2 knots"}, .keys = kHermiteKeys,
+     .muToT = domainMuToT, .construction = Construction::None, .onCurve = everyPoint, .localControl = true,
+     .piece = "patch", .pieces = "patches", .ownRules = nullptr, .start = kHermiteStart},
+    {.kind = K::Quadratic, .name = "quadratic", .group = G::Interpolating, .listRank = 4, .counterpart = K::Bezier,
+     .closable = false, .count = {3, 1, 3, "a quadratic needs exactly 3 points"}, .keys = {},
+     .muToT = domainMuToT, .construction = Construction::None, .onCurve = everyPoint, .localControl = false,
+     .piece = "piece", .pieces = "pieces", .ownRules = nullptr, .start = kThreeKnotsStart},
+    {.kind = K::Parabola, .name = "parabola", .group = G::Interpolating, .listRank = 5, .counterpart = K::Bezier,
+     .closable = false, .count = {3, 1, 3, "a parabola needs exactly 3 points"}, .keys = {},
+     .muToT = domainMuToT, .construction = Construction::None, .onCurve = everyPoint, .localControl = false,
+     .piece = "piece", .pieces = "pieces", .ownRules = nullptr, .start = kThreeKnotsStart},
+    {.kind = K::Polynomial, .name = "polynomial", .group = G::Interpolating, .listRank = 3, .counterpart = K::Bezier,
+     .closable = false, .count = {2, 1, 0, "a polynomial needs at least 2 knots"}, .keys = {},
+     .muToT = domainMuToT, .construction = Construction::None, .onCurve = everyPoint, .localControl = false,
+     .piece = "piece", .pieces = "pieces", .ownRules = nullptr, .start = kPolynomialStart},
     // The C2 cubic families are each other's counterparts.
-    {K::BSpline, "bspline", G::Approximating, 2, K::NaturalCubic, true,
-     {2, 1, 0, "a bspline needs at least 2 control points (degree + 1)"}, kBSplineKeys, domainMuToT, bsplineClampedEnds,
-     true, "span", "spans", bsplineIssue, kBSplineStart},
-    {K::NaturalCubic, "natural-cubic", G::Interpolating, 1, K::BSpline, true, {2, 1, 0, "a natural-cubic needs at least 2 knots"},
-     kNaturalCubicKeys, domainMuToT, everyPoint, false, "piece", "pieces", naturalCubicIssue, kFourKnotsStart},
-    // Exact, as a hermite to its spline.
-    {K::CatmullRom, "catmull-rom", G::Interpolating, 2, K::BezierSpline, true, {2, 1, 0, "a catmull-rom needs at least 2 knots"},
-     kCatmullRomKeys, domainMuToT, everyPoint, true, "segment", "segments", catmullRomIssue, kFourKnotsStart},
+    {.kind = K::BSpline, .name = "bspline", .group = G::Approximating, .listRank = 2, .counterpart = K::NaturalCubic,
+     .closable = true, .count = {2, 1, 0, "a bspline needs at least 2 control points (degree + 1)"}, .keys = kBSplineKeys,
+     .muToT = domainMuToT, .construction = Construction::DeBoor, .onCurve = bsplineClampedEnds, .localControl = true,
+     .piece = "span", .pieces = "spans", .ownRules = bsplineIssue, .start = kBSplineStart},
+    {.kind = K::NaturalCubic, .name = "natural-cubic", .group = G::Interpolating, .listRank = 1, .counterpart = K::BSpline,
+     .closable = true, .count = {2, 1, 0, "a natural-cubic needs at least 2 knots"}, .keys = kNaturalCubicKeys,
+     .muToT = domainMuToT, .construction = Construction::None, .onCurve = everyPoint, .localControl = false,
+     .piece = "piece", .pieces = "pieces", .ownRules = naturalCubicIssue, .start = kFourKnotsStart},
+    // Its counterpart exactly, as a hermite to its spline.
+    {.kind = K::CatmullRom, .name = "catmull-rom", .group = G::Interpolating, .listRank = 2, .counterpart = K::BezierSpline,
+     .closable = true, .count = {2, 1, 0, "a catmull-rom needs at least 2 knots"}, .keys = kCatmullRomKeys,
+     .muToT = domainMuToT, .construction = Construction::None, .onCurve = everyPoint, .localControl = true,
+     .piece = "segment", .pieces = "segments", .ownRules = catmullRomIssue, .start = kFourKnotsStart},
 };
 
 constexpr size_t kKindCount = static_cast<size_t>(kLastKind) + 1;
@@ -102,6 +118,10 @@ std::string keyRefusal(std::string_view key) {
             if (k.key == key) return "only " + std::string(f.name) + " curves have " + std::string(k.what);
     return {};
 }
+
+bool hasGradientHandles(CurveKind k) { return keyOwner("tangents") == k; }
+bool hasJointModes(CurveKind k) { return keyOwner("joints") == k; }
+bool hasWeights(CurveKind k) { return keyOwner("weights") == k; }
 
 std::string closableKindList() {
     std::vector<std::string_view> names;

@@ -15,6 +15,9 @@ namespace splinelab {
 
 enum class KindGroup : unsigned char { Interpolating, Approximating };
 
+// What the construction layer shows at mu: de Casteljau's levels of the patch holding mu, de Boor's at t, or nothing.
+enum class Construction : unsigned char { None, DeCasteljau, DeBoor };
+
 // How many points a curve of the kind has: n = min + step k (k >= 0), and at most max.
 struct PointCount {
     size_t min = 2;
@@ -46,6 +49,7 @@ struct KindFacts {
     PointCount count;
     std::span<const KindKey> keys;         // the document keys it owns beyond name, kind, points, closed, hidden
     double (*muToT)(const Curve& c, double mu);       // the construction parameter mu in [0, 1] to the curve's t
+    Construction construction;
     bool (*onCurve)(const Curve& c, size_t index);    // point index lies on the curve (a knot, a Bezier end)
     bool localControl;                     // moving one point moves a few patches only (and each patch is made
                                            // from a few points: hasLocalPatches)
@@ -59,10 +63,20 @@ struct KindFacts {
 std::span<const KindFacts> allKindFacts();
 const KindFacts& kindFacts(CurveKind k);
 
+// The curve's t at the construction parameter mu (its kind's muToT).
+inline double curveParameterAtMu(const Curve& c, double mu) { return kindFacts(c.kind).muToT(c, mu); }
+// Whether points[index] lies on the curve (its kind's onCurve); drawn as a disc, the others as hollow squares.
+inline bool isOnCurvePoint(const Curve& c, size_t index) { return kindFacts(c.kind).onCurve(c, index); }
+
 // The kind that owns a document key ("degree" -> bspline), or nullopt when every kind may have it.
 std::optional<CurveKind> keyOwner(std::string_view key);
 // The refusal of key on another kind: "only bspline curves have a degree".
 std::string keyRefusal(std::string_view key);
+// The fields that come with a key: gradient handles at the knots ("tangents"), a handle mode per joint ("joints"),
+// a weight per control point ("weights").
+bool hasGradientHandles(CurveKind k);
+bool hasJointModes(CurveKind k);
+bool hasWeights(CurveKind k);
 // The closable kinds as a sentence's list: "hermite, bspline, natural-cubic and catmull-rom".
 std::string closableKindList();
 

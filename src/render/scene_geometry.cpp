@@ -24,6 +24,7 @@
 #include "curves/bezier.hpp"
 #include "curves/bspline.hpp"
 #include "curves/hermite.hpp"
+#include "curves/kind_facts.hpp"
 #include "curves/patches.hpp"
 #include "render/stroke_cache.hpp"
 #include "render/stroke_font.hpp"
@@ -247,7 +248,7 @@ std::size_t PointPieces::next(std::vector<Marker>& out, std::size_t max) {
             if (!firstInCell(qd)) continue;
             ++made;
             const glm::vec2 q(qd);
-            if (isOnCurvePoint(c, k))
+            if (isOnCurvePoint(c, static_cast<size_t>(k)))
                 out.push_back({q, r, MarkerShape::Disc, colour, pal.background, 1.5f});
             else
                 out.push_back({q, r * 0.85f, MarkerShape::Square, pal.background, colour, 2});
@@ -370,7 +371,7 @@ std::vector<TextLabel> weightLabels(std::span<const Curve> curves, const ViewTra
     const double h = kOverlayTextPx;
     for (int i = 0; i < static_cast<int>(curves.size()); ++i) {
         const Curve& c = curves[static_cast<size_t>(i)];
-        if (c.kind != CurveKind::BSpline || c.weights.empty() || c.hidden || curveProblem(c)) continue;
+        if (c.weights.empty() || c.hidden || curveProblem(c)) continue;  // only a valid bspline has weights
         for (int k = 0; k < static_cast<int>(c.points.size()); ++k) {
             const double w = c.weights[static_cast<size_t>(k)];
             if (w == 1.0 || !inView(shown, c.points[static_cast<size_t>(k)])) continue;
@@ -464,17 +465,6 @@ std::vector<TextLabel> continuityBadges(std::span<const Curve> curves, const Vie
 
 namespace {
 
-const char* patchWord(CurveKind k, bool plural) {
-    switch (k) {
-        case CurveKind::BSpline: return plural ? "spans" : "span";
-        case CurveKind::CatmullRom: return plural ? "segments" : "segment";
-        case CurveKind::Bezier:
-        case CurveKind::BezierSpline:
-        case CurveKind::Hermite: return plural ? "patches" : "patch";
-        default: return plural ? "pieces" : "piece";
-    }
-}
-
 std::string shortNumber(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.4g", v == 0 ? 0.0 : v);  // no "-0"
@@ -517,10 +507,10 @@ std::optional<PointInfluence> pointInfluence(std::span<const Curve> curves, cons
             in.readout += (k ? " and [" : "[") + shortNumber(in.ranges[k].t0) + ", " + shortNumber(in.ranges[k].t1) + "]";
         if (in.patchCount == 1) in.readout += ": the whole curve";
         else if (in.patchesInside == in.patchCount)
-            in.readout += ": all " + std::to_string(in.patchCount) + " " + patchWord(c.kind, true);
+            in.readout += ": all " + std::to_string(in.patchCount) + " " + std::string(kindFacts(c.kind).pieces);
         else
             in.readout += ": " + std::to_string(in.patchesInside) + " of " + std::to_string(in.patchCount) + " " +
-                          patchWord(c.kind, in.patchCount != 1);
+                          std::string(in.patchCount != 1 ? kindFacts(c.kind).pieces : kindFacts(c.kind).piece);
         return in;
     }
     return std::nullopt;
@@ -628,35 +618,11 @@ bool measureMarked(const SceneStyle& style, int curve) { return style.selection.
 // [SECTION] Picking helpers
 // ---------------------------------------------------------------------------------------------------------
 
-bool isOnCurvePoint(const Curve& c, int index) {
-    const int n = static_cast<int>(c.points.size());
-    switch (c.kind) {
-    case CurveKind::Bezier: return index == 0 || index == n - 1;
-    case CurveKind::BezierSpline: return index % 3 == 0;
-    case CurveKind::BSpline: {
-        // Only a clamped end: the start is P0 when u_1 = ... = u_p, the end P(m-1) when u_m = ... = u_(m+p-1).
-        if (c.closed || (index != 0 && index != n - 1)) return false;
-        if (c.knots.empty()) return true;  // the clamped default
-        const size_t p = static_cast<size_t>(std::max(c.degree, 1)), m = c.points.size();
-        if (c.knots.size() != m + p + 1) return false;
-        return index == 0 ? c.knots[1] == c.knots[p] : c.knots[m] == c.knots[m + p - 1];
-    }
-    default: return true;
-    }
-}
-
 std::optional<ConstructionPatch> constructionPatch(const Curve& c, double mu) {
-    if (c.kind != CurveKind::Bezier && c.kind != CurveKind::BezierSpline) return std::nullopt;
-    if (curveProblem(c)) return std::nullopt;
+    if (kindFacts(c.kind).construction != Construction::DeCasteljau || curveProblem(c)) return std::nullopt;
     const CurvePatches patches(c);
     const PatchAt at = patches.atConstructionMu(mu);
     return ConstructionPatch{patches.patch(at.index).ctrl, at.mu};
-}
-
-double deBoorParameter(const Curve& c, double mu) {
-    const Domain d = curveDomain(c);
-    mu = std::clamp(std::isnan(mu) ? 0.0 : mu, 0.0, 1.0);
-    return mu == 1.0 ? d.t1 : d.t0 + mu * (d.t1 - d.t0);
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -748,7 +714,7 @@ void buildGrid(const ViewTransform& view, const Palette& pal, std::vector<DrawIt
 // ---------------------------------------------------------------------------------------------------------
 
 // The approximating kinds: their points are a control polygon.
-bool hasControlPolygon(CurveKind k) { return k == CurveKind::Bezier || k == CurveKind::BezierSpline || k == CurveKind::BSpline; }
+bool hasControlPolygon(CurveKind k) { return kindFacts(k).group == KindGroup::Approximating; }
 
 glm::dvec2 px(const ViewTransform& view, const Point& p) { return view.worldToPixel(p); }
 
@@ -860,10 +826,10 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
             if (!visible(i) || (style.selection.curve >= 0 && style.selection.curve != i)) continue;
             std::vector<std::vector<Point>> levels;
             int firstLevel = L.polygon ? 1 : 0;  // level 0 is the control polygon: drawn here when no layer draws it
-            if (curves[i].kind == CurveKind::BSpline) {
+            if (kindFacts(curves[i].kind).construction == Construction::DeBoor) {
                 if (curveProblem(curves[i])) continue;
                 // de Boor: level 0 is the p + 1 active control points, drawn solid and ringed.
-                levels = deBoorLevels(curves[i], deBoorParameter(curves[i], style.mu)).levels;
+                levels = deBoorLevels(curves[i], curveParameterAtMu(curves[i], style.mu)).levels;
                 firstLevel = 0;
                 const Rgba colour = pal.constructionLevel(0, static_cast<int>(levels.size()) - 1);
                 for (const Point& p : levels[0])
@@ -938,7 +904,7 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         // The whole gradient line through each knot; the forward end (the draggable handle) is marked.
         PointBatch lines = pointBatch(PointPart::GradientLines, {pal.handle, thin});
         for (int i = 0; i < count; ++i)
-            if (visible(i) && curves[i].kind == CurveKind::Hermite) spansOf(i, lines.spans);
+            if (visible(i) && hasGradientHandles(curves[i].kind)) spansOf(i, lines.spans);
         if (PointPieces(lines, curves, view).size() > 0) {
             PointBatch ends = pointBatch(PointPart::GradientEnds, {});
             ends.spans = lines.spans;
@@ -1011,7 +977,7 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         if (ref.curve < 0 || ref.curve >= count || !visible(ref.curve)) return;
         const Curve& c = curves[ref.curve];
         if (ref.index < 0 || ref.index >= static_cast<int>(c.points.size())) return;
-        if (ref.handle ? !(L.tangents && c.kind == CurveKind::Hermite) : !L.points) return;
+        if (ref.handle ? !(L.tangents && hasGradientHandles(c.kind)) : !L.points) return;
         const Point p = ref.handle ? knotHandle(c, static_cast<size_t>(ref.index)) : c.points[ref.index];
         Rgba ink = pal.ink;
         ink.a = alpha;

@@ -287,11 +287,6 @@ inline constexpr float kExtremumRadiusPx = 5.0f;      // the diamond's half diag
 // [SECTION] What the editor picks and drags (world units)
 // ---------------------------------------------------------------------------------------------------------
 
-// True when points[index] lies on the curve: every point of an interpolating kind, the ends of a Bezier,
-// the joints (index % 3 == 0) of a bezier-spline, a bspline's clamped ends. Drawn as discs; the others as hollow
-// squares.
-bool isOnCurvePoint(const Curve& c, int index);
-
 // The grid at this zoom, drawn by the scene and snapped to by the editor: major lines on a 1-2-5 sequence at least
 // 70 px apart, minor lines (a fifth, a quarter of a 2) shown when at least 8 px apart.
 struct GridSpacing {
@@ -309,7 +304,5 @@ struct ConstructionPatch {
     double localMu = 0;
 };
 std::optional<ConstructionPatch> constructionPatch(const Curve& c, double mu);
-// The parameter of de Boor's construction at mu in [0, 1] over a bspline's whole domain: t0 + mu (t1 - t0).
-double deBoorParameter(const Curve& c, double mu);
 
 }  // namespace splinelab

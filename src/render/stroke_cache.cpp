@@ -13,17 +13,13 @@
 #include <glm/geometric.hpp>
 
 #include "curves/hermite.hpp"
+#include "curves/kind_facts.hpp"
 #include "curves/natural_cubic.hpp"
 #include "curves/patches.hpp"
 
 namespace splinelab {
 
 namespace {
-
-bool finitePoint(const Curve& c, const Point& p) {
-    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && (c.dim != 2 || p.z == 0.0);
-}
-
 
 // Chunks hold patches of a curve whose patches are local (hasLocalPatches); another kind is one chunk, flattened
 // whole.
@@ -69,7 +65,7 @@ void StrokeCache::computeBounds(CurveStrokes& cs, StrokeChunk& k, const Curve& c
         const int end = std::min(k.firstPoint + k.pointCount + 1, static_cast<int>(c.points.size()));
         for (int i = k.firstPoint; i < end; ++i) add(c.points[static_cast<std::size_t>(i)]);
     }
-    if (c.kind == CurveKind::Hermite)  // the whole gradient line of every knot the chunk draws: both handles
+    if (hasGradientHandles(c.kind))  // the whole gradient line of every knot the chunk draws: both handles
         for (int i = k.firstPoint; i < k.firstPoint + k.pointCount; ++i) {
             const Point& knot = c.points[static_cast<std::size_t>(i)];
             const Point g = curveTangentAt(c, static_cast<std::size_t>(i));
@@ -188,8 +184,8 @@ void StrokeCache::markPoints(CurveStrokes& cs, const Curve& c, int first, int la
     if (first > last) return;
     for (int i = first; i <= last; ++i) {  // a point that makes the curve invalid: it draws nothing now
         const auto s = static_cast<std::size_t>(i);
-        if (!finitePoint(c, c.points[s])) return reset(cs, c);
-        if (s < c.tangents.size() && c.tangents[s] && !finitePoint(c, *c.tangents[s])) return reset(cs, c);
+        if (!isPointOfDim(c.points[s], c.dim)) return reset(cs, c);
+        if (s < c.tangents.size() && c.tangents[s] && !isPointOfDim(*c.tangents[s], c.dim)) return reset(cs, c);
     }
     if (!c.tangents.empty() && c.tangents.size() != c.points.size()) return reset(cs, c);
     if (!cs.piecewise) {
@@ -240,18 +236,19 @@ void replacePatches(StrokeChunk& k, std::size_t a, std::size_t b, std::size_t co
 
 void StrokeCache::splicePoints(CurveStrokes& cs, const Curve& c, int first, int removed, int inserted) {
     const std::size_t n = c.points.size();
-    const bool spliceable = c.kind == CurveKind::Hermite || c.kind == CurveKind::BezierSpline || c.kind == CurveKind::CatmullRom;
+    // The unit local chains; a bspline's spans move with its knots.
+    const bool spliceable = hasLocalPatches(c) && c.kind != CurveKind::BSpline;
     if (!spliceable || !cs.valid || !cs.piecewise || cs.kind != c.kind || cs.closed != c.closed || first < 0 || removed < 0 ||
         inserted < 0 || cs.points + static_cast<std::size_t>(inserted) != n + static_cast<std::size_t>(removed) ||
         cs.chunks.empty())
         return reset(cs, c);
     // A valid chain spliced with finite points stays valid when its counts fit the kind.
     for (std::size_t i = static_cast<std::size_t>(first); i < static_cast<std::size_t>(first + inserted); ++i) {
-        if (!finitePoint(c, c.points[i])) return reset(cs, c);
-        if (i < c.tangents.size() && c.tangents[i] && !finitePoint(c, *c.tangents[i])) return reset(cs, c);
+        if (!isPointOfDim(c.points[i], c.dim)) return reset(cs, c);
+        if (i < c.tangents.size() && c.tangents[i] && !isPointOfDim(*c.tangents[i], c.dim)) return reset(cs, c);
     }
     if (!c.tangents.empty() && c.tangents.size() != n) return reset(cs, c);
-    if (c.kind == CurveKind::BezierSpline && (n < 4 || (n - 1) % 3 != 0)) return reset(cs, c);
+    if (!kindFacts(c.kind).count.allows(n)) return reset(cs, c);
     const int patches = static_cast<int>(patchCount(c));
     if (patches < 1) return reset(cs, c);
     const std::size_t lo = first == 0 ? 0 : static_cast<std::size_t>(first) - 1;

@@ -285,14 +285,5 @@ TEST(DeBoorConstruction, ShowsTheActivePointsEveryLevelAndThePointAtMu) {
     }
 }
 
-TEST(DeBoorConstruction, MuSpansTheWholeDomain) {
-    Curve c = curve(CurveKind::BSpline, {{0, 0, 0}, {1, 1, 0}, {2, 0, 0}, {3, 1, 0}});
-    c.degree = 2;
-    c.knots = {-1, -1, -1, 0.5, 3, 3, 3};
-    EXPECT_EQ(deBoorParameter(c, 0), -1);
-    EXPECT_EQ(deBoorParameter(c, 1), 3);
-    EXPECT_DOUBLE_EQ(deBoorParameter(c, 0.25), 0);
-}
-
 }  // namespace
 }  // namespace splinelab

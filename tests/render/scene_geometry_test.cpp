@@ -97,38 +97,6 @@ TEST(HermiteHandles, AtKnotPlusGradientOverThree) {
     EXPECT_TRUE(knotHandles(bezier({{0, 0, 0}, {1, 1, 0}})).empty());
 }
 
-TEST(OnCurvePoints, KnotsVersusControlPoints) {
-    const Curve b = bezier({{0, 0, 0}, {1, 1, 0}, {2, 1, 0}, {3, 0, 0}});
-    EXPECT_TRUE(isOnCurvePoint(b, 0));
-    EXPECT_FALSE(isOnCurvePoint(b, 1));
-    EXPECT_FALSE(isOnCurvePoint(b, 2));
-    EXPECT_TRUE(isOnCurvePoint(b, 3));
-    const Curve s = bezier({{0, 0, 0}, {1, 1, 0}, {2, 1, 0}, {3, 0, 0}, {4, -1, 0}, {5, -1, 0}, {6, 0, 0}},
-                           CurveKind::BezierSpline);
-    EXPECT_TRUE(isOnCurvePoint(s, 3));
-    EXPECT_FALSE(isOnCurvePoint(s, 4));
-    Curve q = bezier({{0, 0, 0}, {1, 1, 0}, {2, 0, 0}}, CurveKind::Quadratic);
-    EXPECT_TRUE(isOnCurvePoint(q, 1));
-}
-
-TEST(OnCurvePoints, ABSplineTouchesOnlyItsClampedEnds) {
-    // A clamped B-spline interpolates its end control points (the basis N_0,p(t0) = 1 there); inner control
-    // points are off the curve, and a periodic (closed) one touches none of them.
-    Curve b = bezier({{0, 0, 0}, {1, 2, 0}, {3, 2, 0}, {4, 0, 0}, {6, 1, 0}}, CurveKind::BSpline);
-    b.degree = 3;
-    EXPECT_TRUE(isOnCurvePoint(b, 0));
-    for (int i = 1; i < 4; ++i) EXPECT_FALSE(isOnCurvePoint(b, i)) << i;
-    EXPECT_TRUE(isOnCurvePoint(b, 4));
-    const Point start = curveEval(b, curveDomain(b).t0), end = curveEval(b, curveDomain(b).t1);
-    EXPECT_NEAR(glm::length(glm::dvec3(start - b.points[0])), 0, 1e-12);
-    EXPECT_NEAR(glm::length(glm::dvec3(end - b.points[4])), 0, 1e-12);
-    b.knots = {0, 0, 0, 0.5, 1, 2, 3, 3, 3};  // start knot only three-fold: the curve does not start at P0
-    EXPECT_FALSE(isOnCurvePoint(b, 0));
-    b.knots.clear();
-    b.closed = true;
-    for (int i = 0; i < 5; ++i) EXPECT_FALSE(isOnCurvePoint(b, i)) << i;
-}
-
 TEST(ConstructionPatch, ChainUsesThePatchHoldingMuTimesK) {
     const Curve s = bezier({{0, 0, 0}, {1, 1, 0}, {2, 1, 0}, {3, 0, 0}, {4, -1, 0}, {5, -1, 0}, {6, 0, 0}},
                            CurveKind::BezierSpline);
