@@ -29,7 +29,7 @@ std::optional<CurveKind> kindFromName(std::string_view name) {
     return std::nullopt;
 }
 
-bool isInterpolating(CurveKind k) { return kindFacts(k).group == KindGroup::Interpolating; }
+bool isInterpolating(CurveKind k) { return kindFacts(k).group == CurveGroup::Interpolating; }
 
 bool isPointOfDim(const Point& p, int dim) { return isFinitePoint(p) && (dim != 2 || p.z == 0.0); }
 

@@ -49,7 +49,7 @@ constexpr StartPoint kBSplineStart[] = {{-1, -0.5}, {-0.5, 1}, {0, -0.3}, {0.5, 
 constexpr StartPoint kFourKnotsStart[] = {{-1, -0.3}, {-0.33, 0.6}, {0.33, -0.4}, {1, 0.3}};
 
 using K = CurveKind;
-using G = KindGroup;
+using G = CurveGroup;
 
 // Each row names its fields, so that a new kind's row reads as a checklist (kind_facts.hpp says what each means).
 const KindFacts kFacts[] = {
@@ -119,9 +119,11 @@ std::string keyRefusal(std::string_view key) {
     return {};
 }
 
-bool hasGradientHandles(CurveKind k) { return keyOwner("tangents") == k; }
-bool hasJointModes(CurveKind k) { return keyOwner("joints") == k; }
-bool hasWeights(CurveKind k) { return keyOwner("weights") == k; }
+bool ownsKey(CurveKind k, std::string_view key) { return keyOwner(key) == k; }
+bool hasGradientHandles(CurveKind k) { return ownsKey(k, "tangents"); }
+bool hasJointModes(CurveKind k) { return ownsKey(k, "joints"); }
+bool hasWeights(CurveKind k) { return ownsKey(k, "weights"); }
+bool hasKnotVector(CurveKind k) { return ownsKey(k, "knots"); }
 
 std::string closableKindList() {
     std::vector<std::string_view> names;

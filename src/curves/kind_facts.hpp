@@ -13,7 +13,7 @@
 
 namespace splinelab {
 
-enum class KindGroup : unsigned char { Interpolating, Approximating };
+enum class CurveGroup : unsigned char { Interpolating, Approximating };
 
 // What the construction layer shows at mu: de Casteljau's levels of the patch holding mu, de Boor's at t, or nothing.
 enum class Construction : unsigned char { None, DeCasteljau, DeBoor };
@@ -42,7 +42,7 @@ struct StartPoint {
 struct KindFacts {
     CurveKind kind;
     std::string_view name;                 // the document's "kind": "bezier", "bezier-spline", ...
-    KindGroup group;                       // interpolating: passes through its points
+    CurveGroup group;                       // interpolating: passes through its points
     int listRank;                          // the kind's place within its group in the kind combos
     CurveKind counterpart;                 // what the Convert controls offer first (in the other group)
     bool closable;                         // "closed": true is allowed
@@ -72,11 +72,14 @@ inline bool isOnCurvePoint(const Curve& c, size_t index) { return kindFacts(c.ki
 std::optional<CurveKind> keyOwner(std::string_view key);
 // The refusal of key on another kind: "only bspline curves have a degree".
 std::string keyRefusal(std::string_view key);
+// Whether curves of kind k have the key's field (keyOwner(key) == k).
+bool ownsKey(CurveKind k, std::string_view key);
 // The fields that come with a key: gradient handles at the knots ("tangents"), a handle mode per joint ("joints"),
 // a weight per control point ("weights").
 bool hasGradientHandles(CurveKind k);
 bool hasJointModes(CurveKind k);
 bool hasWeights(CurveKind k);
+bool hasKnotVector(CurveKind k);  // "knots": its patches are the spans of a knot vector
 // The closable kinds as a sentence's list: "hermite, bspline, natural-cubic and catmull-rom".
 std::string closableKindList();
 

@@ -714,7 +714,7 @@ void buildGrid(const ViewTransform& view, const Palette& pal, std::vector<DrawIt
 // ---------------------------------------------------------------------------------------------------------
 
 // The approximating kinds: their points are a control polygon.
-bool hasControlPolygon(CurveKind k) { return kindFacts(k).group == KindGroup::Approximating; }
+bool hasControlPolygon(CurveKind k) { return kindFacts(k).group == CurveGroup::Approximating; }
 
 glm::dvec2 px(const ViewTransform& view, const Point& p) { return view.worldToPixel(p); }
 

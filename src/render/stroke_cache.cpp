@@ -21,16 +21,20 @@ namespace splinelab {
 
 namespace {
 
-// Chunks hold patches of a curve whose patches are local (hasLocalPatches); another kind is one chunk, flattened
-// whole.
-bool chunked(const Curve& c) { return hasLocalPatches(c) || c.kind == CurveKind::NaturalCubic; }
+// The natural cubic: its patches come from one global solve, whose derivatives the cache keeps and updates in a
+// window around the moved knots (updateNaturalCubicDerivatives), so that a drag redraws a few patches.
+bool keepsDerivatives(CurveKind k) { return k == CurveKind::NaturalCubic; }
+
+// Chunks hold patches of a curve whose patches are local (hasLocalPatches) or kept; another kind is one chunk,
+// flattened whole.
+bool chunked(const Curve& c) { return hasLocalPatches(c) || keepsDerivatives(c.kind); }
 int patchCountOf(const Curve& c) { return chunked(c) ? static_cast<int>(patchCount(c)) : 1; }
 
 // The points whose markers (and control polygon edges) chunk [p0, p1) of `patches` draws: each point in one chunk.
 std::pair<int, int> chunkPoints(const Curve& c, const CurvePatches& cp, int p0, int p1, int patches) {
     const bool last = p1 == patches;
     if (c.kind == CurveKind::BezierSpline) return {3 * p0, 3 * p1 + (last ? 1 : 0) - 3 * p0};
-    if (c.kind == CurveKind::BSpline) {  // patch j (knot span s) uses control points s - p .. s: the last chunk takes the rest
+    if (hasKnotVector(c.kind)) {  // patch j (knot span s) uses control points s - p .. s: the last chunk takes the rest
         auto firstPoint = [&](int j) { return static_cast<int>(cp.knotSpan(static_cast<std::size_t>(j))) - c.degree; };
         const int a = firstPoint(p0);
         return {a, (last ? static_cast<int>(c.points.size()) : firstPoint(p1)) - a};
@@ -61,7 +65,7 @@ void StrokeCache::computeBounds(CurveStrokes& cs, StrokeChunk& k, const Curve& c
     std::vector<Point>& scratch = controlScratch_;
     for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p)
         for (const Point& q : patches.controls(static_cast<std::size_t>(p), scratch)) add(q);
-    if (c.kind == CurveKind::BSpline) {  // its markers and polygon, to the point that joins the next chunk
+    if (hasKnotVector(c.kind)) {  // its markers and polygon, to the point that joins the next chunk
         const int end = std::min(k.firstPoint + k.pointCount + 1, static_cast<int>(c.points.size()));
         for (int i = k.firstPoint; i < end; ++i) add(c.points[static_cast<std::size_t>(i)]);
     }
@@ -74,13 +78,13 @@ void StrokeCache::computeBounds(CurveStrokes& cs, StrokeChunk& k, const Curve& c
         }
     k.lo = lo;
     k.hi = hi;
-    if (!k.built && c.kind == CurveKind::NaturalCubic)  // what its bounds hold, to compare later moves with
+    if (!k.built && keepsDerivatives(c.kind))  // what its bounds hold, to compare later moves with
         for (int p = k.firstPatch; p < k.firstPatch + k.patchCount; ++p)
             noteDrawn(cs, patches, p);
 }
 
 const CurvePatches& StrokeCache::patchesOf(const CurveStrokes& cs, const Curve& c) {
-    const bool kept = c.kind == CurveKind::NaturalCubic && cs.derivatives.size() == c.points.size();
+    const bool kept = keepsDerivatives(c.kind) && cs.derivatives.size() == c.points.size();
     const std::vector<Point>* derivatives = kept ? &cs.derivatives : nullptr;
     if (!patches_ || patchesCurve_ != &c || patchesDerivatives_ != derivatives || patchesGeneration_ != generation_) {
         if (kept) patches_.emplace(c, derivatives);  // O(1): a view of the kept derivatives
@@ -93,7 +97,7 @@ const CurvePatches& StrokeCache::patchesOf(const CurveStrokes& cs, const Curve& 
 }
 
 void StrokeCache::noteDrawn(CurveStrokes& cs, const CurvePatches& patches, int patch) {
-    if (cs.kind != CurveKind::NaturalCubic || static_cast<std::size_t>(patch) >= cs.drawn.size()) return;
+    if (!keepsDerivatives(cs.kind) || static_cast<std::size_t>(patch) >= cs.drawn.size()) return;
     const std::span<const Point> q = patches.controls(static_cast<std::size_t>(patch), controlScratch_);
     std::copy(q.begin(), q.end(), cs.drawn[static_cast<std::size_t>(patch)].begin());
 }
@@ -146,13 +150,13 @@ void StrokeCache::reset(CurveStrokes& cs, const Curve& c) {
     cs.patches = cs.valid ? patchCountOf(c) : 0;
     cs.relayout = true;
     if (!cs.valid) return;
-    if (c.kind == CurveKind::BSpline) {  // its knot spans, for every later step that only moves points
+    if (hasKnotVector(c.kind)) {  // its knot spans, for every later step that only moves points
         cs.spans = std::make_shared<const BSplineSpans>(c);
         cs.degree = c.degree;
         cs.knotCount = c.knots.size();
         cs.weightCount = c.weights.size();
     }
-    if (cs.piecewise && c.kind == CurveKind::NaturalCubic) {
+    if (cs.piecewise && keepsDerivatives(c.kind)) {
         cs.drawn.assign(static_cast<std::size_t>(cs.patches), {});
         cs.derivatives = naturalCubicDerivatives(c.points, c.endTangents, c.closed);  // the one whole solve
     }
@@ -176,7 +180,7 @@ void StrokeCache::reset(CurveStrokes& cs, const Curve& c) {
 void StrokeCache::markPoints(CurveStrokes& cs, const Curve& c, int first, int last) {
     const int n = static_cast<int>(c.points.size());
     if (!cs.valid || cs.kind != c.kind || cs.closed != c.closed || cs.points != c.points.size()) return reset(cs, c);
-    if (c.kind == CurveKind::BSpline &&  // knots, degree and weights change by a curve edit; a stray one starts again
+    if (hasKnotVector(c.kind) &&  // knots, degree and weights change by a curve edit; a stray one starts again
         (cs.degree != c.degree || cs.knotCount != c.knots.size() || cs.weightCount != c.weights.size()))
         return reset(cs, c);
     first = std::max(first, 0);
@@ -193,13 +197,13 @@ void StrokeCache::markPoints(CurveStrokes& cs, const Curve& c, int first, int la
         cs.touched.push_back(0);
         return;
     }
-    if (c.kind == CurveKind::NaturalCubic) {  // the windows of the moved knots: see markMovedPatches
+    if (keepsDerivatives(c.kind)) {  // the windows of the moved knots: see markMovedPatches
         cs.movedKnots.push_back({first, last});
         return;
     }
     std::vector<int> patches;
     const std::vector<PatchRange> touched =
-        c.kind == CurveKind::BSpline  // its spans: O(log m), not a scan of its knots
+        hasKnotVector(c.kind)  // its spans: O(log m), not a scan of its knots
             ? patchesTouchedBy(patchesOf(cs, c), static_cast<size_t>(first), static_cast<size_t>(last))
             : patchesTouchedBy(c, static_cast<size_t>(first), static_cast<size_t>(last));
     for (const PatchRange& r : touched)
@@ -237,7 +241,7 @@ void replacePatches(StrokeChunk& k, std::size_t a, std::size_t b, std::size_t co
 void StrokeCache::splicePoints(CurveStrokes& cs, const Curve& c, int first, int removed, int inserted) {
     const std::size_t n = c.points.size();
     // The unit local chains; a bspline's spans move with its knots.
-    const bool spliceable = hasLocalPatches(c) && c.kind != CurveKind::BSpline;
+    const bool spliceable = hasLocalPatches(c) && !hasKnotVector(c.kind);
     if (!spliceable || !cs.valid || !cs.piecewise || cs.kind != c.kind || cs.closed != c.closed || first < 0 || removed < 0 ||
         inserted < 0 || cs.points + static_cast<std::size_t>(inserted) != n + static_cast<std::size_t>(removed) ||
         cs.chunks.empty())
@@ -376,7 +380,7 @@ void StrokeCache::applyEdits(std::span<const Curve> curves, const SceneEdits& ed
         } else {
             if (cs.splice) splicePoints(cs, curves[i], cs.splice->first, cs.splice->last - cs.splice->first + 1, cs.splice->inserted);
             for (const auto& [first, last] : cs.pending) markPoints(cs, curves[i], first, last);
-            if (!cs.movedKnots.empty() && cs.piecewise && cs.kind == CurveKind::NaturalCubic) markMovedPatches(cs, curves[i]);
+            if (!cs.movedKnots.empty() && cs.piecewise && keepsDerivatives(cs.kind)) markMovedPatches(cs, curves[i]);
         }
         cs.movedKnots.clear();
         cs.pending.clear();
@@ -416,7 +420,7 @@ void StrokeCache::compareWithCopies(std::span<const Curve> curves) {
                     runStart = -1;
                 }
             }
-            if (!cs.movedKnots.empty() && cs.piecewise && cs.kind == CurveKind::NaturalCubic) markMovedPatches(cs, c);
+            if (!cs.movedKnots.empty() && cs.piecewise && keepsDerivatives(cs.kind)) markMovedPatches(cs, c);
             cs.movedKnots.clear();
         }
         cs.copy = c;

@@ -12,6 +12,7 @@
 #include "curves/bezier.hpp"
 #include "curves/bspline.hpp"
 #include "curves/hermite.hpp"
+#include "curves/kind_facts.hpp"
 #include "curves/patches.hpp"
 
 namespace splinelab {
@@ -433,7 +434,7 @@ CurveEditResult deletePoints(const Curve& c, std::span<const int> points, std::s
     std::vector<std::optional<Point>> tangents = c.tangents;
     for (int i : handles)
         if (i >= 0 && static_cast<size_t>(i) < tangents.size()) tangents[static_cast<size_t>(i)] = std::nullopt;
-    if (c.kind == CurveKind::BSpline && !c.knots.empty() && !remove.empty())
+    if (!c.knots.empty() && !remove.empty())  // only a bspline has knots
         return refuse("this bspline has its own knot vector: change its kind or its knots to remove a control point");
     for (auto it = remove.rbegin(); it != remove.rend(); ++it) {
         r.points.erase(r.points.begin() + *it);
@@ -444,9 +445,8 @@ CurveEditResult deletePoints(const Curve& c, std::span<const int> points, std::s
     }
     if (std::all_of(tangents.begin(), tangents.end(), [](const auto& t) { return !t; })) tangents.clear();
     r.tangents = std::move(tangents);
-    if (r.kind == CurveKind::Parabola || r.kind == CurveKind::Quadratic) {
-        if (!remove.empty()) return refuse(std::string(kindName(c.kind)) + " keeps exactly 3 points");
-    }
+    if (const PointCount& count = kindFacts(c.kind).count; count.max == count.min && !remove.empty())
+        return refuse(std::string(kindName(c.kind)) + " keeps exactly " + std::to_string(count.min) + " points");
     if (auto problem = curveProblem(r)) return refuse("refused: " + *problem);
     const size_t removed = remove.size();
     std::string what = removed == 1 ? "1 point deleted" : std::to_string(removed) + " points deleted";

@@ -6,13 +6,16 @@
 #include <cstdio>
 #include <string>
 
+#include "curves/kind_facts.hpp"
+
 namespace splinelab {
 
 namespace {
 
-bool isKind(const EditorState& s, int curve, CurveKind kind) {
+// The curve exists and its kind has the parameter (the document key it owns).
+bool hasParameter(const EditorState& s, int curve, const char* key) {
     return curve >= 0 && curve < static_cast<int>(s.doc.curves.size()) &&
-           s.doc.curves[static_cast<size_t>(curve)].kind == kind;
+           ownsKey(s.doc.curves[static_cast<size_t>(curve)].kind, key);
 }
 
 std::string number(double v) {
@@ -30,7 +33,7 @@ std::string_view alphaName(double alpha) {
 }
 
 bool setCurveAlpha(EditorState& s, int curve, double alpha) {
-    if (!isKind(s, curve, CurveKind::CatmullRom)) return false;
+    if (!hasParameter(s, curve, "alpha")) return false;
     if (!(alpha >= 0 && alpha <= 1)) {
         setStatus(s, "refused: alpha must be a number in [0, 1] (0 uniform, 0.5 centripetal, 1 chordal)", true);
         return false;
@@ -46,7 +49,7 @@ bool setCurveAlpha(EditorState& s, int curve, double alpha) {
 }
 
 bool previewCurveAlpha(EditorState& s, int curve, double alpha) {
-    if (!isKind(s, curve, CurveKind::CatmullRom) || !(alpha >= 0 && alpha <= 1)) return false;
+    if (!hasParameter(s, curve, "alpha") || !(alpha >= 0 && alpha <= 1)) return false;
     Curve& c = s.doc.curves[static_cast<size_t>(curve)];
     if (c.alpha == alpha) return false;
     c.alpha = alpha;
@@ -60,7 +63,7 @@ int maxDegreeFor(const Curve& c) {
 }
 
 bool setCurveDegree(EditorState& s, int curve, int degree) {
-    if (!isKind(s, curve, CurveKind::BSpline)) return false;
+    if (!hasParameter(s, curve, "degree")) return false;
     Curve c = s.doc.curves[static_cast<size_t>(curve)];
     const int most = maxDegreeFor(c);
     if (degree < 1 || degree > most) {
@@ -87,7 +90,7 @@ Point presentEndDerivative(const Curve& c, int end) {
 }
 
 bool setEndTangent(EditorState& s, int curve, int end, std::optional<Point> tangent) {
-    if (!isKind(s, curve, CurveKind::NaturalCubic) || (end != 0 && end != 1)) return false;
+    if (!hasParameter(s, curve, "end_tangents") || (end != 0 && end != 1)) return false;
     Curve c = s.doc.curves[static_cast<size_t>(curve)];
     if (c.closed) {
         setStatus(s, "refused: a closed natural-cubic has no ends; open it first", true);
@@ -95,7 +98,7 @@ bool setEndTangent(EditorState& s, int curve, int end, std::optional<Point> tang
     }
     if (tangent) {
         if (c.dim == 2) tangent->z = 0;
-        if (!std::isfinite(tangent->x) || !std::isfinite(tangent->y) || !std::isfinite(tangent->z)) {
+        if (!isFinitePoint(*tangent)) {
             setStatus(s, "refused: an end tangent must be finite numbers", true);
             return false;
         }

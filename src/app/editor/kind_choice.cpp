@@ -1,33 +1,36 @@
 // The kind controls' choices: the groups, the counterpart of a kind, and the two conversions asked of src/curves.
 #include "editor/kind_choice.hpp"
 
+#include <algorithm>
+#include <vector>
+
+#include "curves/kind_facts.hpp"
+
 namespace splinelab {
 
 namespace {
 
-constexpr CurveKind kInterpolating[] = {CurveKind::Hermite,    CurveKind::NaturalCubic, CurveKind::CatmullRom,
-                                        CurveKind::Polynomial, CurveKind::Quadratic,    CurveKind::Parabola};
-constexpr CurveKind kApproximating[] = {CurveKind::Bezier, CurveKind::BezierSpline, CurveKind::BSpline};
-constexpr KindGroup kGroups[] = {{"interpolating", kInterpolating}, {"approximating", kApproximating}};
+// The kinds of one group in the order of their list ranks.
+std::vector<CurveKind> kindsOf(CurveGroup group) {
+    std::vector<const KindFacts*> rows;
+    for (const KindFacts& f : allKindFacts())
+        if (f.group == group) rows.push_back(&f);
+    std::sort(rows.begin(), rows.end(), [](const KindFacts* a, const KindFacts* b) { return a->listRank < b->listRank; });
+    std::vector<CurveKind> kinds;
+    for (const KindFacts* f : rows) kinds.push_back(f->kind);
+    return kinds;
+}
 
 }  // namespace
 
-std::span<const KindGroup> kindGroups() { return kGroups; }
-
-CurveKind counterpartKind(CurveKind k) {
-    switch (k) {
-        case CurveKind::Bezier: return CurveKind::Polynomial;
-        case CurveKind::BezierSpline: return CurveKind::Hermite;
-        case CurveKind::Hermite: return CurveKind::BezierSpline;
-        case CurveKind::Polynomial:
-        case CurveKind::Quadratic:
-        case CurveKind::Parabola: return CurveKind::Bezier;
-        case CurveKind::BSpline: return CurveKind::NaturalCubic;  // the C2 cubic families
-        case CurveKind::NaturalCubic: return CurveKind::BSpline;
-        case CurveKind::CatmullRom: return CurveKind::BezierSpline;  // exact, as a hermite to its spline
-    }
-    return CurveKind::Bezier;
+std::span<const KindGroup> kindGroups() {
+    static const std::vector<CurveKind> interpolating = kindsOf(CurveGroup::Interpolating);
+    static const std::vector<CurveKind> approximating = kindsOf(CurveGroup::Approximating);
+    static const KindGroup groups[] = {{"interpolating", interpolating}, {"approximating", approximating}};
+    return groups;
 }
+
+CurveKind counterpartKind(CurveKind k) { return kindFacts(k).counterpart; }
 
 KindChoice kindChoice(const Curve& c, CurveKind target) {
     KindChoice k;

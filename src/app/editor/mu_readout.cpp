@@ -8,27 +8,13 @@
 #include "curves/bspline.hpp"
 #include "curves/catmull_rom.hpp"
 #include "curves/hermite.hpp"
+#include "curves/kind_facts.hpp"
 #include "curves/natural_cubic.hpp"
 #include "curves/patches.hpp"
 #include "io/number_format.hpp"
 #include "render/scene_geometry.hpp"
 
 namespace splinelab {
-
-double muParameter(const Curve& c, double mu) {
-    mu = std::clamp(std::isnan(mu) ? 0.0 : mu, 0.0, 1.0);
-    if (c.kind == CurveKind::BSpline) return deBoorParameter(c, mu);
-    if ((c.kind == CurveKind::Bezier || c.kind == CurveKind::BezierSpline) && !curveProblem(c)) {
-        const CurvePatches patches(c);
-        if (patches.count() > 0) {
-            const PatchAt at = patches.atConstructionMu(mu);
-            const Domain d = patches.interval(at.index);
-            return at.mu == 1.0 ? d.t1 : d.t0 + at.mu * (d.t1 - d.t0);
-        }
-    }
-    const Domain d = curveDomain(c);
-    return mu == 1.0 ? d.t1 : d.t0 + mu * (d.t1 - d.t0);
-}
 
 namespace {
 
@@ -40,7 +26,7 @@ void hermiteSegment(const Curve& c, double t, MuReadout& r) {
     r.patchCount = patches.count();
     r.localMu = at.mu;
     const size_t n = c.points.size(), j = at.index, k = (j + 1) % n;
-    Point d0, d1;
+    Point d0(0.0), d1(0.0);
     switch (c.kind) {
         case CurveKind::Hermite:
             d0 = curveTangentAt(c, j);
@@ -50,11 +36,19 @@ void hermiteSegment(const Curve& c, double t, MuReadout& r) {
             d0 = naturalCubicDerivativeAt(c, j);
             d1 = naturalCubicDerivativeAt(c, k);
             break;
-        default: {  // catmull-rom
+        case CurveKind::CatmullRom: {
             const std::array<Point, 2> d = catmullRomEndDerivatives(c, j);
             d0 = d[0];
             d1 = d[1];
+            break;
         }
+        // Not cubic Hermite segments: muReadout does not ask.
+        case CurveKind::Bezier:
+        case CurveKind::BezierSpline:
+        case CurveKind::Quadratic:
+        case CurveKind::Parabola:
+        case CurveKind::Polynomial:
+        case CurveKind::BSpline: break;
     }
     r.geometry = {c.points[j], d0, c.points[k], d1};
     r.indices = {j, j, k, k};
@@ -69,7 +63,7 @@ void hermiteSegment(const Curve& c, double t, MuReadout& r) {
 std::optional<MuReadout> muReadout(const Curve& c, double mu) {
     if (curveProblem(c) || c.points.empty()) return std::nullopt;
     MuReadout r;
-    r.t = muParameter(c, mu);
+    r.t = curveParameterAtMu(c, mu);
     r.point = curveEval(c, r.t);
     switch (c.kind) {
         case CurveKind::Bezier:
@@ -83,7 +77,7 @@ std::optional<MuReadout> muReadout(const Curve& c, double mu) {
             r.geometry = patches.patch(at.index).ctrl;
             r.degree = static_cast<int>(r.geometry.size()) - 1;
             r.values = bernsteinWeights(r.degree, at.mu);
-            const size_t first = c.kind == CurveKind::BezierSpline ? 3 * at.index : 0;
+            const size_t first = 3 * at.index;  // patch j of a bezier-spline starts at point 3j; a bezier is patch 0
             for (size_t i = 0; i < r.geometry.size(); ++i) r.indices.push_back(first + i);
             break;
         }
@@ -158,7 +152,7 @@ double readingScale(std::span<const double> values) {
 
 KnotMove moveKnot(const Curve& c, size_t i, double u) {
     KnotMove r;
-    if (c.kind != CurveKind::BSpline) {
+    if (!hasKnotVector(c.kind)) {
         r.reason = "only a bspline has a knot vector";
         return r;
     }
@@ -208,14 +202,14 @@ bool setKnot(EditorState& s, int curve, size_t i, double u) {
 std::optional<KnotDrag> beginKnotDrag(const EditorState& s, int curve, size_t knot) {
     if (curve < 0 || curve >= static_cast<int>(s.doc.curves.size())) return std::nullopt;
     const Curve& c = s.doc.curves[static_cast<size_t>(curve)];
-    if (c.kind != CurveKind::BSpline || c.closed || curveProblem(c) || knot >= bsplineKnots(c).size()) return std::nullopt;
+    if (!hasKnotVector(c.kind) || c.closed || curveProblem(c) || knot >= bsplineKnots(c).size()) return std::nullopt;
     return KnotDrag{curve, knot, c};
 }
 
 bool dragKnotTo(EditorState& s, const KnotDrag& d, double u) {
     if (d.curve < 0 || d.curve >= static_cast<int>(s.doc.curves.size())) return false;
     Curve& c = s.doc.curves[static_cast<size_t>(d.curve)];
-    if (c.kind != CurveKind::BSpline) return false;
+    if (!hasKnotVector(c.kind)) return false;
     KnotMove m = moveKnot(c, d.knot, u);
     if (!m.knots) {
         setStatus(s, m.reason, true);
@@ -231,7 +225,7 @@ bool dragKnotTo(EditorState& s, const KnotDrag& d, double u) {
 bool endKnotDrag(EditorState& s, const KnotDrag& d) {
     if (d.curve < 0 || d.curve >= static_cast<int>(s.doc.curves.size())) return false;
     Curve& c = s.doc.curves[static_cast<size_t>(d.curve)];
-    if (c.kind != CurveKind::BSpline || c == d.before) return false;
+    if (!hasKnotVector(c.kind) || c == d.before) return false;
     Curve after = c;
     if (d.before.knots.empty() && after.knots == bsplineKnots(d.before)) after.knots.clear();  // back to the default
     c = d.before;  // the step is recorded from where the drag began

@@ -28,7 +28,7 @@ enum class MuBasis {
 
 struct MuReadout {
     MuBasis basis = MuBasis::Bernstein;
-    double t = 0;           // the curve parameter at mu (the construction's rule: see muParameter)
+    double t = 0;           // the curve parameter at mu (its kind's mu -> t: curveParameterAtMu)
     Point point;            // the curve there
     size_t patch = 0;       // Bernstein, Hermite: the patch (segment) at mu, of patchCount
     size_t patchCount = 0;
@@ -47,10 +47,6 @@ struct MuReadout {
     std::vector<double> weights;   // NURBS: the active points' weights (empty: non-rational)
 };
 
-// The parameter the panel and the canvas's construction use at mu in [0, 1]: for bezier and bezier-spline the patch
-// of the construction (CurvePatches::atConstructionMu), for bspline de Boor's (deBoorParameter), otherwise
-// t0 + mu (t1 - t0) over the domain.
-double muParameter(const Curve& c, double mu);
 // What the panel shows; nullopt for an invalid curve.
 std::optional<MuReadout> muReadout(const Curve& c, double mu);
 // The magnitude of a set of numbers for formatForReading: their largest absolute value (coordinates included), 1 if

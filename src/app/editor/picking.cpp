@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "curves/kind_facts.hpp"
 #include "curves/patches.hpp"
 #include "editor/curve_edits.hpp"
 
@@ -34,7 +35,7 @@ void scanCurve(const Curve& c, int ci, const ViewTransform& view, glm::dvec2 pix
         const double d2 = glm::dot(d, d);
         if (d2 <= r2) best.offer(d2, ref);
     };
-    if (o.handles && c.kind == CurveKind::Hermite && !curveProblem(c)) {
+    if (o.handles && hasGradientHandles(c.kind) && !curveProblem(c)) {
         const std::vector<Point> h = knotHandles(c);
         for (size_t i = 0; i < h.size(); ++i) consider(h[i], PointRef{ci, static_cast<int>(i), true});
     }

@@ -62,6 +62,7 @@ std::optional<glm::dvec2> emptyPlaceInView(std::span<const Curve> curves, const 
         const std::vector<FlatVertex> line = flattenCurveMapped(c, 2.0, toPixels, image);
         for (size_t i = 0; i + 1 < line.size(); ++i) o.markSegment(xy(line[i].p), xy(line[i + 1].p));
         if (line.size() == 1) o.mark(xy(line[0].p));
+        // A Bezier kind's control polygon occupies cells too (a bspline's, though drawn, does not: only its markers).
         const bool polygon = c.kind == CurveKind::Bezier || c.kind == CurveKind::BezierSpline;
         for (size_t i = 0; i < c.points.size(); ++i) {
             const glm::dvec2 p = view.worldToPixel(c.points[i]);

@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include "curves/hermite.hpp"
+#include "curves/kind_facts.hpp"
 #include "curves/patches.hpp"
 
 namespace splinelab {
@@ -28,10 +29,6 @@ std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser
 }
 
 bool finite2(glm::dvec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
-
-bool validPoint(const Curve& c, const Point& p) {
-    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && (c.dim != 2 || p.z == 0.0);
-}
 
 }  // namespace
 
@@ -156,7 +153,7 @@ void PointIndex::build(Grid& g, const Curve& c) {
     g.kind = c.kind;
     g.closed = c.closed;
     g.points = static_cast<std::uint32_t>(c.points.size());
-    g.handles = c.kind == CurveKind::Hermite && !curveProblem(c);
+    g.handles = hasGradientHandles(c.kind) && !curveProblem(c);
     const std::size_t n = c.points.size(), count = g.handles ? 2 * n : n;
     g.pos.resize(count);
     for (std::size_t i = 0; i < n; ++i) g.pos[i] = {c.points[i].x, c.points[i].y};
@@ -196,9 +193,9 @@ void PointIndex::build(Grid& g, const Curve& c) {
 }
 
 void PointIndex::layChunks(Grid& g, const Curve& c) {
-    g.chain = hasLocalPatches(c) && (c.kind == CurveKind::Hermite ? g.handles : !curveProblem(c));
+    g.chain = hasLocalPatches(c) && (hasGradientHandles(c.kind) ? g.handles : !curveProblem(c));
     g.spans.reset();
-    if (g.chain && c.kind == CurveKind::BSpline) {  // its knot spans: every later pick and drag step reuses them
+    if (g.chain && hasKnotVector(c.kind)) {  // its knot spans: every later pick and drag step reuses them
         g.spans = std::make_shared<const BSplineSpans>(c);
         g.degree = c.degree;
         g.knotCount = c.knots.size();
@@ -249,20 +246,20 @@ void PointIndex::updatePoints(Grid& g, const Curve& c, int first, int last) {
     last = std::min(last, n - 1);
     if (first > last) return;
     if (last - first + 1 > n / 4 + 64) return build(g, c);  // most of the curve: cheaper to start again
-    if (c.kind == CurveKind::Hermite) {
+    if (hasGradientHandles(c.kind)) {
         // Handles are pickable only on a valid curve: a point that makes it invalid (or an invalid curve that
         // might now be valid) decides it afresh.
         if (!g.handles) return build(g, c);
         for (int i = first; i <= last; ++i) {
             const auto k = static_cast<std::size_t>(i);
-            if (!validPoint(c, c.points[k])) return build(g, c);
-            if (k < c.tangents.size() && c.tangents[k] && !validPoint(c, *c.tangents[k])) return build(g, c);
+            if (!isPointOfDim(c.points[k], c.dim)) return build(g, c);
+            if (k < c.tangents.size() && c.tangents[k] && !isPointOfDim(*c.tangents[k], c.dim)) return build(g, c);
         }
         if (!c.tangents.empty() && c.tangents.size() != c.points.size()) return build(g, c);
     }
-    if (g.chain && c.kind != CurveKind::Hermite)  // a point that is not finite makes the curve invalid: no chunks then
+    if (g.chain && !hasGradientHandles(c.kind))  // a point that is not finite makes the curve invalid: no chunks then
         for (int i = first; i <= last; ++i)
-            if (!validPoint(c, c.points[static_cast<std::size_t>(i)])) return build(g, c);
+            if (!isPointOfDim(c.points[static_cast<std::size_t>(i)], c.dim)) return build(g, c);
     if (g.spans && (g.degree != c.degree || g.knotCount != c.knots.size() || g.weightCount != c.weights.size()))
         return build(g, c);  // knots change by a curve edit: one that came as a points edit starts again
     for (int i = first; i <= last; ++i) {
@@ -393,13 +390,13 @@ void PointIndex::splice(Grid& g, const Curve& c, int first, int removed, int ins
     // The curve's validity decides which entries exist (handles) and whether it has chunks: a splice of a
     // valid chain with finite points keeps it valid; anything else decides it afresh.
     for (std::size_t i = f; i < f + k; ++i) {
-        if (!validPoint(c, c.points[i])) return build(g, c);
-        if (i < c.tangents.size() && c.tangents[i] && !validPoint(c, *c.tangents[i])) return build(g, c);
+        if (!isPointOfDim(c.points[i], c.dim)) return build(g, c);
+        if (i < c.tangents.size() && c.tangents[i] && !isPointOfDim(*c.tangents[i], c.dim)) return build(g, c);
     }
-    if (c.kind == CurveKind::Hermite && (!g.handles || (!c.tangents.empty() && c.tangents.size() != n) ||
+    if (hasGradientHandles(c.kind) && (!g.handles || (!c.tangents.empty() && c.tangents.size() != n) ||
                                          hermitePatchCount(static_cast<int>(n), c.closed) < 1))
         return build(g, c);
-    if (c.kind == CurveKind::BezierSpline && (!g.chain || (n - 1) % 3 != 0 || n < 4)) return build(g, c);
+    if (c.kind == CurveKind::BezierSpline && (!g.chain || !kindFacts(c.kind).count.allows(n))) return build(g, c);
     const std::size_t oldPatches = g.patches;
 
     const std::size_t blocks = g.handles ? 2 : 1;
@@ -448,7 +445,7 @@ void PointIndex::splice(Grid& g, const Curve& c, int first, int removed, int ins
             move(g, static_cast<std::uint32_t>(n + static_cast<std::size_t>(q)), {h.x, h.y});
         }
     }
-    if (c.kind == CurveKind::BSpline) layChunks(g, c);  // its knots changed with its points: new spans
+    if (hasKnotVector(c.kind)) layChunks(g, c);  // its knots changed with its points: new spans
     else if (g.chain) spliceChunks(g, c, oldPatches, f, k);
 }
 
@@ -476,7 +473,7 @@ void PointIndex::pickIn(std::span<const Curve> curves, int ci, const ViewTransfo
     };
     if (g.points != c.points.size() || g.kind != c.kind || g.closed != c.closed) {
         // Not what the index saw: pickPoint's scan of this curve.
-        if (o.handles && c.kind == CurveKind::Hermite && !curveProblem(c)) {
+        if (o.handles && hasGradientHandles(c.kind) && !curveProblem(c)) {
             for (std::int64_t i = 0; i < n; ++i) {
                 const Point h = knotHandle(c, static_cast<std::size_t>(i));
                 consider({h.x, h.y}, i, PointRef{ci, static_cast<int>(i), true});

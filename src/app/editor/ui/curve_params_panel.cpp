@@ -125,16 +125,22 @@ void bsplineParams(EditorState& s, int ci) {
 
 void curveParamsPanel(EditorState& s, int ci) {
     if (ci < 0 || ci >= static_cast<int>(s.doc.curves.size())) return;
-    const CurveKind kind = s.doc.curves[static_cast<size_t>(ci)].kind;
-    if (kind != CurveKind::CatmullRom && kind != CurveKind::NaturalCubic && kind != CurveKind::BSpline) return;
+    void (*params)(EditorState&, int) = nullptr;
+    switch (s.doc.curves[static_cast<size_t>(ci)].kind) {
+        case CurveKind::CatmullRom: params = catmullRomParams; break;
+        case CurveKind::NaturalCubic: params = naturalCubicParams; break;
+        case CurveKind::BSpline: params = bsplineParams; break;
+        // No parameters panel (a hermite has its closed box beside its kind).
+        case CurveKind::Bezier:
+        case CurveKind::BezierSpline:
+        case CurveKind::Hermite:
+        case CurveKind::Quadratic:
+        case CurveKind::Parabola:
+        case CurveKind::Polynomial: return;
+    }
     if (!ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::PushID("curve params");
-    switch (kind) {
-        case CurveKind::CatmullRom: catmullRomParams(s, ci); break;
-        case CurveKind::NaturalCubic: naturalCubicParams(s, ci); break;
-        case CurveKind::BSpline: bsplineParams(s, ci); break;
-        default: break;
-    }
+    params(s, ci);
     ImGui::PopID();
 }
 

@@ -22,6 +22,7 @@
 #include "curves/bspline.hpp"
 #include "curves/hermite.hpp"
 #include "curves/interpolate.hpp"
+#include "curves/kind_facts.hpp"
 #include "io/number_format.hpp"
 
 namespace splinelab {
@@ -167,7 +168,7 @@ void sumLine(std::span<const double> values, const char* what) {
 
 void bernsteinSection(const Curve& c, const MuReadout& r) {
     const int n = r.degree;
-    if (c.kind == CurveKind::BezierSpline)
+    if (c.kind == CurveKind::BezierSpline)  // a chain of patches: which one holds mu (a bezier is one patch)
         ImGui::TextWrapped("patch %zu of %zu, local mu = %s", r.patch + 1, r.patchCount, value(r.localMu).c_str());
     ImGui::TextWrapped("Bernstein weights B_i,%d(mu): C(mu) = sum B_i,%d(mu) P_i", n, n);
     if (n <= kMaxPlotted)
@@ -184,7 +185,14 @@ void hermiteSection(const Curve& c, const MuReadout& r) {
         case CurveKind::CatmullRom:
             ImGui::TextDisabled("gradients: Barry-Goldman, alpha = %s", formatForReading(c.alpha, 1.0, 3).c_str());
             break;
-        default: ImGui::TextDisabled("gradients: given, or central differences"); break;
+        case CurveKind::Hermite: ImGui::TextDisabled("gradients: given, or central differences"); break;
+        // Not drawn as Hermite segments (muReadout's basis).
+        case CurveKind::Bezier:
+        case CurveKind::BezierSpline:
+        case CurveKind::Quadratic:
+        case CurveKind::Parabola:
+        case CurveKind::Polynomial:
+        case CurveKind::BSpline: break;
     }
     ImGui::TextWrapped("Hermite basis: C(mu) = h0 P_%zu + h1 P'_%zu + h2 P_%zu + h3 P'_%zu", j, j, k, k);
     plotBasis("hermite", 4, r.localMu, -0.25, 1, [](double x) {
@@ -458,7 +466,7 @@ void bsplineSection(EditorState& s, MuPanelUi& ui, int ci, const MuReadout& r) {
     knotRuler(s, ui, ci, r, f, lo, hi);
     if (hi - lo + 1 < r.knots.size()) ImGui::TextDisabled("knots %zu..%zu of %zu shown", lo, hi, r.knots.size());
     const Curve& now = s.doc.curves[static_cast<size_t>(ci)];  // a drag may have changed the knots this frame
-    if (now.kind != CurveKind::BSpline || curveProblem(now)) return;
+    if (!hasKnotVector(now.kind) || curveProblem(now)) return;
     const double scale = readingScale(now.points);
     const int cols = rational ? 4 : 3;
     ImGui::Text("the %zu active basis functions at t:", p + 1);
