@@ -81,7 +81,7 @@ TEST(KindFacts, NamesAreDistinctAndReadBack) {
 }
 
 TEST(KindFacts, GroupsListEachKindAtItsOwnRank) {
-    for (KindGroup g : {KindGroup::Interpolating, KindGroup::Approximating}) {
+    for (CurveGroup g : {CurveGroup::Interpolating, CurveGroup::Approximating}) {
         std::vector<int> ranks;
         for (const KindFacts& f : allKindFacts())
             if (f.group == g) ranks.push_back(f.listRank);
@@ -149,8 +149,8 @@ TEST(KindFacts, OnCurvePointsLieOnTheCurveAndTheOthersDoNot) {
             everyOn = everyOn && f.onCurve(c, i);
         }
         // Interpolating: the curve passes through its points; approximating: some are only controls.
-        EXPECT_EQ(everyOn, f.group == KindGroup::Interpolating) << f.name;
-        EXPECT_EQ(isInterpolating(f.kind), f.group == KindGroup::Interpolating) << f.name;
+        EXPECT_EQ(everyOn, f.group == CurveGroup::Interpolating) << f.name;
+        EXPECT_EQ(isInterpolating(f.kind), f.group == CurveGroup::Interpolating) << f.name;
     }
 }
 

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "curves/kind_facts.hpp"
 #include "io/document.hpp"
 #include "io_test_support.hpp"
 
@@ -56,6 +57,31 @@ TEST(SaveDocument, ProgrammaticDocumentLoadsBackEqual) {
     // Bit for bit, not merely ==: the sign of zero and the denormal survive.
     EXPECT_TRUE(std::signbit(r.document->curves[1].points[0].z));
     EXPECT_EQ(r.document->curves[0].points[3].x, 5e-324);
+}
+
+// Every kind's new curve ("Add curve"'s start points), open and, where the kind can close, closed: saved, it loads
+// back equal; with one point fewer than its count rule allows, the loader refuses it at its points.
+TEST(SaveDocument, EveryKindsNewCurveLoadsBackAndTooFewPointsAreRefused) {
+    for (const KindFacts& f : allKindFacts()) {
+        for (bool closed : {false, true}) {
+            if (closed && !f.closable) continue;
+            Document d;
+            Curve c = curve(f.kind, {});
+            for (const StartPoint& p : f.start) c.points.push_back(Point(p.x, p.y, 0));
+            c.closed = closed;
+            d.curves.push_back(c);
+            const LoadResult r = parseDocument(serializeDocument(d), "doc.json");
+            ASSERT_TRUE(r.document) << f.name << ": " << r.error;
+            ASSERT_EQ(r.document->curves.size(), 1u);
+            EXPECT_EQ(r.document->curves[0], c) << f.name;
+        }
+        Document d;
+        d.curves.push_back(curve(f.kind, std::vector<Point>(f.count.min - 1, Point(0.0))));
+        const LoadResult r = parseDocument(serializeDocument(d), "doc.json");
+        EXPECT_FALSE(r.document) << f.name;
+        EXPECT_EQ(r.error.rfind("doc.json: curves[0].points: ", 0), 0u) << r.error;
+        EXPECT_NE(r.error.find(", got " + std::to_string(f.count.min - 1)), std::string::npos) << r.error;
+    }
 }
 
 TEST(SaveDocument, LoadSaveLoadIsStable) {
