@@ -11,6 +11,7 @@
 #include "curves/curve.hpp"
 #include "curves/hermite.hpp"
 #include "curves/interpolate.hpp"
+#include "curves/kind_facts.hpp"
 #include "curves/measure.hpp"
 #include "curves/natural_cubic.hpp"
 #include "curves/patches.hpp"
@@ -416,27 +417,17 @@ Curve reinterpretKeepPoints(const Curve& c, CurveKind target) {
         pts.back() = 0.5 * (a + b);
         pts.push_back(b);
     };
-    switch (target) {
-        case CurveKind::Bezier:
-        case CurveKind::Polynomial:
-        case CurveKind::Hermite:
-            while (pts.size() < 2) midpointAppend();
-            break;
-        case CurveKind::BezierSpline:
-            while (pts.size() < 4 || (pts.size() - 1) % 3 != 0) midpointAppend();
-            break;
-        case CurveKind::Quadratic:
-        case CurveKind::Parabola:
-            while (pts.size() < 3) midpointAppend();
-            if (pts.size() > 3) pts = {pts.front(), pts[pts.size() / 2], pts.back()};
-            break;
-        case CurveKind::NaturalCubic:
-        case CurveKind::CatmullRom:
-            while (pts.size() < 2) midpointAppend();
-            break;
-        case CurveKind::BSpline:
-            while (pts.size() < 4) midpointAppend();  // degree 3 needs 4 control points
-            break;
+    // The target's count rule: points appended up to the first count it allows, or evenly kept down to its most
+    // (the ends and, of three, the middle one).
+    const PointCount& count = kindFacts(target).count;
+    const size_t least = target == CurveKind::BSpline ? 4 : count.min;  // a bspline's degree 3 needs 4
+    while (pts.size() < least || (!count.allows(pts.size()) && (count.max == 0 || pts.size() < count.max)))
+        midpointAppend();
+    if (count.max >= 2 && pts.size() > count.max) {
+        const size_t n = pts.size(), keep = count.max;
+        std::vector<Point> kept;
+        for (size_t i = 0; i < keep; ++i) kept.push_back(pts[(2 * i * (n - 1) + keep - 1) / (2 * (keep - 1))]);
+        pts = std::move(kept);
     }
     Curve r = withPoints(c, target, std::move(pts));
     if (target == CurveKind::Parabola) r.dim = 2;

@@ -99,7 +99,9 @@ TEST(CurveEval, InterpolatingKindsPassThroughTheirKnots) {
                 case CurveKind::Quadratic: t = i / 2.0; break;
                 case CurveKind::Polynomial: t = double(i) / (n - 1); break;
                 case CurveKind::Parabola: t = c.points[static_cast<size_t>(i)].x; break;
-                default: break;
+                case CurveKind::Bezier:
+                case CurveKind::BezierSpline:
+                case CurveKind::BSpline: break;  // approximating: skipped above
             }
             EXPECT_LT(dist(curveEval(c, t), c.points[static_cast<size_t>(i)]), 1e-12 * scaleOf(c)) << kindName(c.kind) << i;
         }
@@ -261,4 +263,24 @@ TEST(Reinterpret, KeepsThePointsAndMakesAValidCurve) {
     const Curve b = reinterpretKeepPoints(q, CurveKind::Bezier);
     EXPECT_EQ(b.points, q.points);
     EXPECT_GT(dist(curveEval(b, 0.5), q.points[1]), 1.0);  // approximating: no longer through the middle point
+}
+
+TEST(Reinterpret, ToAThreePointKindKeepsTheEndsAndTheMiddlePoint) {
+    for (size_t n = 4; n <= 10; ++n) {
+        std::vector<Point> pts;
+        for (size_t i = 0; i < n; ++i) pts.push_back(Point(double(i), double(i * i), 0));
+        for (CurveKind target : {CurveKind::Quadratic, CurveKind::Parabola}) {
+            const Curve r = reinterpretKeepPoints(makeCurve(CurveKind::Polynomial, pts, 2), target);
+            ASSERT_EQ(r.points.size(), 3u) << n;
+            EXPECT_EQ(r.points[0], pts[0]);
+            EXPECT_EQ(r.points[1], pts[n / 2]) << n;  // of an even count, the later of the two middle points
+            EXPECT_EQ(r.points[2], pts[n - 1]);
+        }
+    }
+    // Too few points grow by halving the last segment until the count rule allows them: 2 -> 4 for a bezier-spline.
+    const Curve s = reinterpretKeepPoints(makeCurve(CurveKind::Bezier, {Point(0.0), Point(4, 0, 0)}, 2), CurveKind::BezierSpline);
+    ASSERT_EQ(s.points.size(), 4u);
+    EXPECT_EQ(s.points[1], Point(2, 0, 0));
+    EXPECT_EQ(s.points[2], Point(3, 0, 0));
+    EXPECT_EQ(s.points[3], Point(4, 0, 0));
 }

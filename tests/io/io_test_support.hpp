@@ -154,8 +154,14 @@ inline std::pair<double, double> specDomain(const Curve& c) {
             const double hi = std::max({c.points[0].x, c.points[1].x, c.points[2].x});
             return {lo, hi};
         }
-        default: return {0.0, 1.0};
+        case CurveKind::Bezier:
+        case CurveKind::Quadratic:
+        case CurveKind::Polynomial: return {0.0, 1.0};
+        case CurveKind::BSpline:
+        case CurveKind::NaturalCubic:
+        case CurveKind::CatmullRom: break;  // the families' tests carry their own
     }
+    return {0.0, 1.0};
 }
 
 // The curve at t by its closed form.

@@ -246,7 +246,7 @@ CurveSpliceResult asSplice(const Curve& c, CurveEditResult r) {
 }  // namespace
 
 CurveSpliceResult insertSpliceAt(const Curve& c, double t, std::optional<Point> clicked) {
-    if (c.points.size() > kSpliceDirectMinPoints) {
+    if (c.points.size() > kSpliceDirectMinPoints) {  // the two chains split a patch in place, in O(1)
         if (c.kind == CurveKind::BezierSpline) return splitChainSplice(c, t);
         if (c.kind == CurveKind::Hermite) return hermiteSplitSplice(c, t);
     }
@@ -255,6 +255,7 @@ CurveSpliceResult insertSpliceAt(const Curve& c, double t, std::optional<Point> 
 
 CurveSpliceResult deleteSplice(const Curve& c, std::span<const int> points, std::span<const int> handles) {
     const size_t n = c.points.size();
+    // The two chains lose one knot (a hermite's) or one joint and its handles (a bezier-spline's) in place.
     const bool chain = c.kind == CurveKind::BezierSpline || c.kind == CurveKind::Hermite;
     if (chain && n > kSpliceDirectMinPoints && handles.empty() && points.size() == 1 && points[0] >= 0 &&
         static_cast<size_t>(points[0]) < n) {
@@ -356,7 +357,7 @@ CurveEditResult insertPointAt(const Curve& c, double t, std::optional<Point> cli
             Curve r = c;
             r.points.insert(r.points.begin() + at, flat(c, curveEval(c, t)));
             return checked(std::move(r),
-                           c.kind == CurveKind::CatmullRom
+                           kindFacts(c.kind).localControl
                                ? "new knot at the click: the curve still passes through every knot; the four segments "
                                  "around it change"
                                : "new knot at the click: the spline still passes through every knot; its shape "
@@ -368,7 +369,7 @@ CurveEditResult insertPointAt(const Curve& c, double t, std::optional<Point> cli
 }
 
 CurveEditResult raiseDegree(const Curve& c) {
-    if (c.kind != CurveKind::Bezier) return refuse("only a bezier's degree can be raised");
+    if (c.kind != CurveKind::Bezier) return refuse("only a bezier's degree can be raised");  // one piece of any degree
     if (auto problem = curveProblem(c)) return refuse("the curve is invalid: " + *problem);
     Curve r = c;
     r.points = bezierElevate(c.points);
