@@ -6,7 +6,7 @@ PACKAGES="build-essential cmake ninja-build pkg-config git
   nlohmann-json3-dev libpng-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcairo2-dev libagg-dev librsvg2-bin hyperfine
-  clang libclang-rt-14-dev valgrind
+  clang libclang-rt-14-dev clang-format valgrind
   fonts-dejavu-core
   xvfb xdotool x11-apps x11-xserver-utils imagemagick
   desktop-file-utils shared-mime-info libglib2.0-bin"
