@@ -23,6 +23,9 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SPLINELAB_WERROR)
+  # CI builds Release (-O3) with it. There GCC 12 takes a short literal prepended to a temporary string
+  # (`"P" + std::to_string(k)`) for an overlapping memcpy (-Wrestrict; its own false positive, GCC PR105329), so the
+  # code prepends a character (`'P' + std::to_string(k)`) or appends instead.
   add_compile_options(-Werror)
 endif()
 

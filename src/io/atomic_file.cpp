@@ -94,7 +94,7 @@ WriteResult writeFileAtomicStreamed(const std::string& path, const std::function
 
     const std::filesystem::path target(path);
     const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-    std::string tmpl = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+    std::string tmpl = (folder / ('.' + target.filename().string() + ".tmp-XXXXXX")).string();
     std::vector<char> name(tmpl.begin(), tmpl.end());
     name.push_back('\0');
     const std::optional<InjectedFault> fault = injectedFault();

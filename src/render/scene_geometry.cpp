@@ -319,7 +319,7 @@ namespace {
 // Point k's name where the labels layer puts it.
 TextLabel pointLabel(const Curve& c, int i, int k, const ViewTransform& view, const SceneStyle& style) {
     TextLabel l;
-    l.text = "P" + std::to_string(k);
+    l.text = 'P' + std::to_string(k);
     l.size = {strokeTextWidth(l.text, kOverlayTextPx), kOverlayTextPx};
     l.anchor = view.worldToPixel(c.points[static_cast<size_t>(k)]);
     l.origin = placeBeside(l.anchor, labelDirection(c, k, view), l.size, overlayClearance(style));
@@ -401,7 +401,7 @@ std::vector<TextLabel> weightLabels(std::span<const Curve> curves, const ViewTra
 }
 
 std::string continuityBadgeText(const JointContinuity& j) {
-    std::string s = "C" + std::to_string(j.parametric);
+    std::string s = 'C' + std::to_string(j.parametric);
     if (j.parametric >= 0 && j.geometric != j.parametric) s += " G" + std::to_string(j.geometric);
     return s;
 }
@@ -497,7 +497,7 @@ std::optional<PointInfluence> pointInfluence(std::span<const Curve> curves, cons
             in.patchCount = patches.count();
         }
         for (const PatchRange& r : in.patches) in.patchesInside += r.last - r.first;
-        const std::string name = "P" + std::to_string(ref.index);
+        const std::string name = 'P' + std::to_string(ref.index);
         if (in.ranges.empty()) {
             in.readout = name + " does not move the curve";
             return in;

@@ -167,11 +167,15 @@ TEST(QuickJson, AgreesWithTheFullReaderOnRandomAndMutatedDocuments) {
             const int dim = 2 + pick(2), n = 1 + pick(6);
             std::string pts, tans;
             for (int i = 0; i < n; ++i) {
-                std::string e = "[" + number();
+                std::string e = '[' + number();
                 for (int d = 1; d < dim; ++d) e += ", " + number();
                 e += "]";
-                pts += (i ? ", " : "") + e;
-                tans += (i ? ", " : "") + (pick(3) ? e : std::string("null"));
+                if (i) {
+                    pts += ", ";
+                    tans += ", ";
+                }
+                pts += e;
+                tans += pick(3) ? e : std::string("null");
             }
             if (!curves.empty()) curves += ", ";
             curves += R"({"name": "c)" + std::to_string(c) + R"(", "kind": "hermite", "points": [)" + pts + "]" +

@@ -293,7 +293,7 @@ TEST(InfluenceLayer, SelectRefusesBadValuesWithOneLocatedLine) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     const std::string out = (dir / "out.png").string(), err = (dir / "stderr.txt").string();
-    const std::string doc = "'" + test::sourcePath(kDoc) + "'";
+    const std::string doc = '\'' + test::sourcePath(kDoc) + "'";
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"--select 6", "--select: expected CURVE:POINT"},
         {"--select 0:", "--select: expected CURVE:POINT"},

@@ -48,7 +48,7 @@ TEST(PointLabels, EveryPointInTheImageIsNamedAsThePointsTableNamesIt) {
     ASSERT_EQ(labels.size(), 13u + 3u + 1u);
     for (size_t k = 0; k < 13; ++k) {
         EXPECT_EQ(labels[k].curve, 0);
-        EXPECT_EQ(labels[k].text, "P" + std::to_string(k));
+        EXPECT_EQ(labels[k].text, 'P' + std::to_string(k));
     }
     EXPECT_EQ(labels[13].text, "P0");
     EXPECT_EQ(labels[15].text, "P2");
@@ -84,7 +84,7 @@ TEST(PointLabels, EqualPointsShareOneLabel) {
     EXPECT_GT(labels[0].origin.x, labels[0].anchor.x);
     EXPECT_LT(labels[0].origin.y, labels[0].anchor.y);
     EXPECT_GT(labels[0].origin.y + labels[0].size.y, labels[0].anchor.y);
-    for (size_t k = 1; k < 8; ++k) EXPECT_EQ(labels[k].text, "P" + std::to_string(k));
+    for (size_t k = 1; k < 8; ++k) EXPECT_EQ(labels[k].text, 'P' + std::to_string(k));
     EXPECT_EQ(labels[8].text, "P0");
     EXPECT_EQ(labels[8].curve, 1);
     EXPECT_EQ(labels[8].anchor, labels[0].anchor);

@@ -13,7 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string doc() { return "'" + test::sourcePath("tests/render/data/every-kind.json") + "'"; }
+std::string doc() { return '\'' + test::sourcePath("tests/render/data/every-kind.json") + "'"; }
 
 fs::path freshDir(const std::string& name) {
     const fs::path dir = test::buildPath("render-cli/" + name + "/x");
@@ -54,8 +54,8 @@ TEST(RenderCommand, BadInputExitsTwoWithOneLineAndWritesNothing) {
         doc() + " --size 0x10",          doc() + " --size 10",          doc() + " --size 20000x10",
         doc() + " --size -5x10",         doc() + " --mu 1.5",           doc() + " --mu -0.1",
         doc() + " --mu nan",             doc() + " --show curve,bogus", doc() + " --show ,curve",
-        doc() + " --theme purple",       "'" + (dir / "missing.json").string() + "'",
-        "'" + badDoc.string() + "'",
+        doc() + " --theme purple",       '\'' + (dir / "missing.json").string() + "'",
+        '\'' + badDoc.string() + "'",
     };
     for (const std::string& args : cases) {
         const std::string err = (dir / "stderr.txt").string();

@@ -56,7 +56,7 @@ CLI::Validator positiveNumber(const std::string& what, const std::string& descri
 }
 
 CLI::Validator numberIn(const std::string& what, double lo, double hi) {
-    const std::string range = "[" + formatShortest(lo) + ", " + formatShortest(hi) + "]";
+    const std::string range = '[' + formatShortest(lo) + ", " + formatShortest(hi) + "]";
     return CLI::Validator(
         [what, lo, hi, range](std::string& text) -> std::string {
             char* end = nullptr;

@@ -23,7 +23,7 @@ std::string number(double v) {
 }
 
 std::string vector(const Point& p, int dim) {
-    return "(" + number(p.x) + ", " + number(p.y) + (dim == 3 ? ", " + number(p.z) : std::string()) + ")";
+    return '(' + number(p.x) + ", " + number(p.y) + (dim == 3 ? ", " + number(p.z) : std::string()) + ")";
 }
 
 }  // namespace

@@ -374,7 +374,7 @@ std::vector<DocumentChange> dragChanges(const EditorState& s, const PointDrag& d
 #endif
 
 std::string pointsLabel(const char* verb, size_t n) {
-    return std::string(verb) + (n == 1 ? " 1 point" : " " + std::to_string(n) + " points");
+    return std::string(verb) + (n == 1 ? " 1 point" : ' ' + std::to_string(n) + " points");
 }
 
 Point snapToGrid(const Point& p, double step) {

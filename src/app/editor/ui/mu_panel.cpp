@@ -42,7 +42,7 @@ constexpr size_t kTableRows = 8;    // rows shown before a table scrolls
 std::string value(double v) { return formatForReading(v, 1.0, kValueDigits); }
 
 std::string pointText(const Point& p, int dim, double scale) {
-    std::string s = "(" + formatForReading(p.x, scale, kCoordDigits) + ", " + formatForReading(p.y, scale, kCoordDigits);
+    std::string s = '(' + formatForReading(p.x, scale, kCoordDigits) + ", " + formatForReading(p.y, scale, kCoordDigits);
     if (dim == 3) s += ", " + formatForReading(p.z, scale, kCoordDigits);
     return s + ")";
 }
@@ -228,7 +228,7 @@ void hermiteSection(const Curve& c, const MuReadout& r) {
         ImGui::TableHeadersRow();
         for (size_t row = 0; row < 4; ++row) {
             ImGui::TableNextRow();
-            cell("a" + std::to_string(row));
+            cell('a' + std::to_string(row));
             for (size_t col = 0; col < 4; ++col) cell(formatForReading(Hinv[row][col], 1.0, 1));
             cell(pointText(r.coeffs[row], c.dim, scale));
         }
@@ -270,7 +270,7 @@ void quadraticSection(const Curve& c, const MuReadout& r) {
         for (int k = 2; k >= 0; --k) {
             const Point& a = r.coeffs[static_cast<size_t>(k)];
             ImGui::TableNextRow();
-            cell("a" + std::to_string(k));
+            cell('a' + std::to_string(k));
             cell(formatForReading(a.x, scale, kCoordDigits));
             cell(formatForReading(a.y, scale, kCoordDigits));
             if (cols == 4) cell(formatForReading(a.z, scale, kCoordDigits));
@@ -292,7 +292,7 @@ void parabolaSection(const Curve& c, const MuReadout& r) {
         const double scales[3] = {scale / (xs * xs), scale / xs, scale};
         for (int k = 0; k < 3; ++k) {
             ImGui::TableNextRow();
-            cell("a" + std::to_string(2 - k));
+            cell('a' + std::to_string(2 - k));
             cell(formatForReading(a[k], scales[k], kCoordDigits));
         }
         ImGui::EndTable();
