@@ -26,12 +26,24 @@ struct CurveEdit {
     int index = -1;
     std::optional<Curve> before, after;
 };
+// GCC 12 at -O3 warns -Wmaybe-uninitialized in SpliceEdit's implicit move constructor where a DocumentChange holding
+// another alternative is moved (`changes.push_back(CurveEdit{...})`): the inlined visit of the variant reads the
+// splice's vectors in a branch its index never takes. GCC's false positive (no bugzilla entry found to cite; the
+// same one for boost::variant2 is boostorg/variant2#55); GCC honours a pragma anywhere on the inlining stack, so it
+// is silenced for this struct only. Clang has no such warning and would warn of the unknown name.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 // Points of curve `curve` spliced (an insertion or deletion, curve_edits.hpp): only the entries removed and
 // inserted are kept, so an undo step of one point in a curve of 10^6 holds a few hundred bytes, not two copies.
 struct SpliceEdit {
     int curve = -1;
     PointSplice splice;
 };
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 using DocumentChange = std::variant<PointEdit, CurveEdit, SpliceEdit>;
 
 // Applies a change forwards (to its after state) or backwards. The change must fit the document (asserted).
