@@ -1,8 +1,8 @@
 #!/bin/sh
-# Installs what is needed, builds splinelab, and runs the whole test suite: the tests (GUI ones under a private
-# Xvfb when there is no display), the curve core's tests under valgrind memcheck, the same tests built with
-# AddressSanitizer + UndefinedBehaviorSanitizer, and the document fuzzers for a bounded time. SPLINELAB_QUICK=1
-# runs the first part only.
+# Installs what is needed, builds splinelab, and runs the whole test suite: the tests of the Release build (GUI ones
+# under a private Xvfb when there is no display), the curve core's tests under valgrind memcheck, the same tests
+# built with AddressSanitizer + UndefinedBehaviorSanitizer, and the document fuzzers for a bounded time. Every build
+# fails on any compiler warning. SPLINELAB_QUICK=1 runs the first part only.
 set -eu
 cd "$(dirname "$0")/.."
 sh scripts/setup-debian.sh
@@ -26,17 +26,21 @@ if [ -z "${DISPLAY:-}" ]; then
   while [ $i -lt 50 ] && [ ! -e "/tmp/.X11-unix/X${DISPLAY#:}" ]; do sleep 0.1; i=$((i + 1)); done
 fi
 
-echo "== build and test ($BUILD)"
-cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPLINELAB_WERROR=ON
-cmake --build "$BUILD" -j "$JOBS"
-ctest --test-dir "$BUILD" --output-on-failure -j 2 --timeout 600
+# The tests run on the Release build (-O3), not on the README's RelWithDebInfo (-O2 -g) that developers build: GCC 12
+# warns at -O3 where it is silent at -O2 (-Wrestrict, -Wmaybe-uninitialized), and a third full build beside it and
+# the sanitizer build would cost CI about ten minutes. Its own folder, so that a developer's build stays as made.
+REL="$BUILD-release"
+echo "== build and test ($REL: Release, -O3)"
+cmake -S . -B "$REL" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSPLINELAB_WERROR=ON
+cmake --build "$REL" -j "$JOBS"
+ctest --test-dir "$REL" --output-on-failure -j 2 --timeout 600
 
 if [ "${SPLINELAB_QUICK:-0}" = 1 ]; then exit 0; fi
 
 echo "== valgrind memcheck of the curve core (a read of memory never written, which ASan does not see, once made"
 echo "   its vertices depend on the caller's stack)"
 # (All but the degree-60 robustness cases, which take minutes under valgrind; about a minute in all.)
-valgrind --error-exitcode=9 --quiet "$BUILD/tests/curves/curves_tests" --gtest_filter='-Robustness.*'
+valgrind --error-exitcode=9 --quiet "$REL/tests/curves/curves_tests" --gtest_filter='-Robustness.*'
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and test ($BUILD-asan)"
 cmake -S . -B "$BUILD-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSPLINELAB_SANITIZE=ON -DSPLINELAB_BENCH=OFF -DSPLINELAB_WERROR=ON
