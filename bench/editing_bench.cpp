@@ -116,7 +116,7 @@ void beginKnotDrag(Fixture& f) {
     const glm::dvec2 at = s.view.worldToPixel(s.doc.curves[0].points[static_cast<size_t>(i)]);
     const bool tangents = s.style.layers.tangents;
     s.style.layers.tangents = false;
-    s.style.selection.points.clear();
+    s.focus.selection.points.clear();
     pointerDown(s, at, Modifiers{});
     s.style.layers.tangents = tangents;
 }
@@ -171,7 +171,7 @@ void BM_DragFrame(benchmark::State& st) {
     std::unique_ptr<Renderer> renderer = Renderer::create(error);
     ImageTarget image(kWindow.x, kWindow.y);
     s.edits.all();
-    renderer->draw(s.doc.curves, s.view, s.style, image.target(), &s.edits);
+    renderer->draw(s.doc.curves, s.view, s.style, s.focus, image.target(), &s.edits);
     s.edits.clear();
     beginKnotDrag(f);
     if (!s.drag) {
@@ -184,7 +184,7 @@ void BM_DragFrame(benchmark::State& st) {
     for (auto _ : st) {
         ++step;
         pointerMove(s, start + glm::dvec2(std::fmod(step * 3.0, 40.0) - 20, std::fmod(step * 7.0, 30.0) - 15), Modifiers{});
-        renderer->draw(s.doc.curves, s.view, s.style, image.target(), &s.edits);
+        renderer->draw(s.doc.curves, s.view, s.style, s.focus, image.target(), &s.edits);
         s.edits.clear();
         glFinish();
         bytes += static_cast<double>(renderer->lastStats().bytesUploaded);
@@ -318,7 +318,7 @@ void BM_Readout(benchmark::State& st) {
             hits += r.has_value();
             benchmark::DoNotOptimize(r);
         } else if (how == kReadoutWhole) {
-            const auto hit = s.pickIndex.pickCurve(s.doc.curves, s.view, *s.cursorPixel, s.pick.radiusPx, s.style.selection.curve);
+            const auto hit = s.pickIndex.pickCurve(s.doc.curves, s.view, *s.cursorPixel, s.pick.radiusPx, s.focus.selection.curve);
             if (!hit) continue;
             ++hits;
             const PiecedCurve pc = piecedCurve(s.doc.curves[static_cast<size_t>(hit->curve)]);
@@ -365,7 +365,7 @@ void BM_Edit(benchmark::State& st) {
     for (auto _ : st) {
         bool ok = false;
         if (edit == kDelete) {
-            s.style.selection.points = {PointRef{0, joint, false}};
+            s.focus.selection.points = {PointRef{0, joint, false}};
             ok = deleteSelection(s);
         } else if (edit == kFullCopy) {
             CurveEditResult r = insertPointAt(s.doc.curves[0], t);

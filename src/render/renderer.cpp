@@ -414,7 +414,7 @@ void Renderer::clearCurveCache() {
 }
 
 void Renderer::draw(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style,
-                    RenderTarget target, const SceneEdits* edits, const std::vector<CurveMarks>* marks) {
+                    const SceneFocus& focus, RenderTarget target, const SceneEdits* edits, const std::vector<CurveMarks>* marks) {
     Impl& m = *impl_;
     stats_ = {};
     m.cache.update(curves, view, style.tolerancePx, edits);
@@ -433,7 +433,7 @@ void Renderer::draw(std::span<const Curve> curves, const ViewTransform& view, co
     glDepthMask(GL_TRUE);
     glStencilMask(0xFF);
 
-    const SceneGeometry scene = buildSceneGeometry(curves, view, style, &m.cache, marks);
+    const SceneGeometry scene = buildSceneGeometry(curves, view, style, focus, &m.cache, marks);
     glClearColor(scene.background.r, scene.background.g, scene.background.b, 1);
     glClearDepth(1);
     glClearStencil(0);

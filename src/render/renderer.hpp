@@ -5,7 +5,7 @@
 //   auto ctx = OffscreenContext::create(err);               // src/platform
 //   auto renderer = Renderer::create(err);
 //   ImageTarget image(1280, 720);
-//   renderer->draw(doc.curves, ViewTransform::fit(effectiveView(doc), {1280, 720}), style, image.target());
+//   renderer->draw(doc.curves, ViewTransform::fit(effectiveView(doc), {1280, 720}), style, {}, image.target());
 //   std::vector<std::uint8_t> rgba = readPixelsRgba(image.target());
 #pragma once
 
@@ -69,7 +69,8 @@ public:
     // with a copy kept from the last draw. Leaves GL_FRAMEBUFFER bound to target.framebuffer, blending off,
     // and the viewport set to the target. marks: the measure layers' marks, made by the caller (see
     // buildSceneGeometry); nullptr: measured in the draw.
-    void draw(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style, RenderTarget target,
+    void draw(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style, const SceneFocus& focus,
+              RenderTarget target,
               const SceneEdits* edits = nullptr, const std::vector<CurveMarks>* marks = nullptr);
 
     void clearCurveCache();                       // forget every cached curve stroke

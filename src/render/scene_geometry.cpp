@@ -612,7 +612,7 @@ MeasureMarks measureMarks(const Curve& c, const CurveMeasurements& m) {
     return out;
 }
 
-bool measureMarked(const SceneStyle& style, int curve) { return style.selection.curve < 0 || style.selection.curve == curve; }
+bool measureMarked(const Selection& selection, int curve) { return selection.curve < 0 || selection.curve == curve; }
 
 // ---------------------------------------------------------------------------------------------------------
 // [SECTION] Picking helpers
@@ -721,7 +721,7 @@ glm::dvec2 px(const ViewTransform& view, const Point& p) { return view.worldToPi
 }  // namespace
 
 SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style,
-                                 const StrokeCache* cache, const std::vector<CurveMarks>* given) {
+                                 const SceneFocus& focus, const StrokeCache* cache, const std::vector<CurveMarks>* given) {
     const Palette& pal = paletteFor(style.theme);
     const Layers& L = style.layers;
     SceneGeometry g;
@@ -796,7 +796,7 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
     std::vector<float> marksAlpha(marks.size(), 1.0f);
     std::vector<MeasureMarks> measuredHere(given ? 0 : marks.size());
     for (int i = 0; i < static_cast<int>(marks.size()); ++i) {
-        if (!visible(i) || !measureMarked(style, i)) continue;
+        if (!visible(i) || !measureMarked(focus.selection, i)) continue;
         const size_t k = static_cast<size_t>(i);
         if (!given) {
             measuredHere[k] = measureMarks(curves[i]);
@@ -823,19 +823,19 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
     MarkerBatch constructionPoints, pointOfMu;
     if (L.construction)
         for (int i = 0; i < count; ++i) {
-            if (!visible(i) || (style.selection.curve >= 0 && style.selection.curve != i)) continue;
+            if (!visible(i) || (focus.selection.curve >= 0 && focus.selection.curve != i)) continue;
             std::vector<std::vector<Point>> levels;
             int firstLevel = L.polygon ? 1 : 0;  // level 0 is the control polygon: drawn here when no layer draws it
             if (kindFacts(curves[i].kind).construction == Construction::DeBoor) {
                 if (curveProblem(curves[i])) continue;
                 // de Boor: level 0 is the p + 1 active control points, drawn solid and ringed.
-                levels = deBoorLevels(curves[i], curveParameterAtMu(curves[i], style.mu)).levels;
+                levels = deBoorLevels(curves[i], curveParameterAtMu(curves[i], focus.mu)).levels;
                 firstLevel = 0;
                 const Rgba colour = pal.constructionLevel(0, static_cast<int>(levels.size()) - 1);
                 for (const Point& p : levels[0])
                     constructionPoints.markers.push_back({glm::vec2(px(view, p)), r + 3.5f, MarkerShape::Square, Rgba(0), colour, 1.5f});
             } else {
-                const std::optional<ConstructionPatch> patch = constructionPatch(curves[i], style.mu);
+                const std::optional<ConstructionPatch> patch = constructionPatch(curves[i], focus.mu);
                 if (!patch) continue;
                 levels = deCasteljauLevels(patch->ctrl, patch->localMu);
             }
@@ -855,7 +855,7 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
     // Under the curves: the highlighter over the patches the selected point moves, and a tick across the curve at
     // each end of that range inside the domain.
     const std::optional<PointInfluence> influence =
-        L.influence ? pointInfluence(curves, style.selection, shown) : std::optional<PointInfluence>();
+        L.influence ? pointInfluence(curves, focus.selection, shown) : std::optional<PointInfluence>();
     if (influence) {
         const Curve& c = curves[static_cast<size_t>(influence->curve)];
         const float haloWidth = style.lineWidthPx + kInfluenceHaloPx;
@@ -898,7 +898,7 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
     if (L.curve)
         for (int i = 0; i < count; ++i)
             if (visible(i))
-                items.push_back(CurveStrokeRef{i, {pal.curveColour(i), style.lineWidthPx + (i == style.selection.curve ? 1.5f : 0.0f)}});
+                items.push_back(CurveStrokeRef{i, {pal.curveColour(i), style.lineWidthPx + (i == focus.selection.curve ? 1.5f : 0.0f)}});
 
     if (L.tangents) {
         // The whole gradient line through each knot; the forward end (the draggable handle) is marked.
@@ -983,8 +983,8 @@ SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransf
         ink.a = alpha;
         rings.markers.push_back({glm::vec2(px(view, p)), r + 4, MarkerShape::Disc, Rgba(0), ink, 2});
     };
-    for (const PointRef& ref : style.selection.points) ring(ref, 1);
-    if (style.selection.hovered) ring(*style.selection.hovered, 0.45f);
+    for (const PointRef& ref : focus.selection.points) ring(ref, 1);
+    if (focus.selection.hovered) ring(*focus.selection.hovered, 0.45f);
     if (!rings.markers.empty()) items.push_back(std::move(rings));
     return g;
 }

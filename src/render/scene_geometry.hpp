@@ -20,6 +20,7 @@
 #include "curves/patches.hpp"
 #include "render/scene_style.hpp"
 #include "render/view_transform.hpp"
+#include "scene/selection.hpp"
 
 namespace splinelab {
 
@@ -115,13 +116,21 @@ struct SceneGeometry {
 
 class StrokeCache;
 struct CurveMarks;
+// What the user points at, passed to the drawing beside the style: the selection (drawn highlighted; the influence
+// and measure layers follow it) and mu, the construction's parameter. The editor keeps one; render makes one from
+// --select and --mu.
+struct SceneFocus {
+    Selection selection;
+    double mu = 0.5;  // in [0, 1] over the whole curve: a chain of k patches shows the patch holding mu * k
+    bool operator==(const SceneFocus&) const = default;
+};
 // Everything but the curves' own segments (those come from curveStroke, cached by the renderer). With a cache
 // updated for these curves and this view, the points, handles and polygons of long curves are emitted only for
 // the chunks in view, and validity comes from the cache (no O(points) check per frame). The measure layers' marks
 // come from `marks` (one per curve, made elsewhere: the editor measures on a worker thread) when it is given, and
 // are otherwise measured here, synchronously (measureMarks: `render` has no frames to spread the work over).
 SceneGeometry buildSceneGeometry(std::span<const Curve> curves, const ViewTransform& view, const SceneStyle& style,
-                                 const StrokeCache* cache = nullptr, const std::vector<CurveMarks>* marks = nullptr);
+                                 const SceneFocus& focus, const StrokeCache* cache = nullptr, const std::vector<CurveMarks>* marks = nullptr);
 
 // A curve flattened in pixel space: its exact Bezier pieces mapped to pixels (affine maps commute with
 // Bezier) and flattened to tolPx, so the polyline is within tolPx of the true curve at this zoom.
@@ -279,7 +288,7 @@ struct CurveMarks {
 };
 inline constexpr float kStaleMarksAlpha = 0.35f;
 // Which curves the measure layers mark: the selected curve, or every shown curve when none is selected.
-bool measureMarked(const SceneStyle& style, int curve);
+bool measureMarked(const Selection& selection, int curve);
 inline constexpr float kInflectionTickHalfPx = 8.5f;  // the tick's half length across the curve, and its width 2 px
 inline constexpr float kExtremumRadiusPx = 5.0f;      // the diamond's half diagonal
 

@@ -1,5 +1,5 @@
-// What the renderer should show and how: layers, theme, widths, tolerance, mu, and what the editor selected.
-// No GL: the editor's panels edit these values directly.
+// What the renderer should show and how: layers, theme, widths, tolerance, the comb's scale. No GL: the editor's
+// panels edit these values directly. What the user points at (the selection, mu) is passed beside it (SceneFocus).
 #pragma once
 
 #include <optional>
@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "curves/flatten.hpp"
-#include "scene/selection.hpp"
 
 namespace splinelab {
 
@@ -52,12 +51,9 @@ struct SceneStyle {
     float lineWidthPx = 2.5f;                      // the curves' width; construction and polygon are thinner
     float pointRadiusPx = 5.5f;                    // markers of knots and control points
     double tolerancePx = kDefaultPixelTolerance;   // flattening: the drawn curve is within this of the truth
-    double mu = 0.5;                               // construction parameter in [0, 1] over the whole curve:
-                                                   // a chain of k patches shows the patch holding mu * k
     double combScale = 0;                          // world units^2: a comb tooth is combScale x |curvature| long
                                                    // (world units); 0: defaultCombScale (scene_geometry.hpp) of
                                                    // the visible world
-    Selection selection;                           // the editor's: drawn highlighted
     bool operator==(const SceneStyle&) const = default;
 };
 

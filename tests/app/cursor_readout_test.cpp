@@ -80,7 +80,7 @@ TEST(CursorReadout, OnALongNurbsItPicksAsTheWholeSearchDoes) {
         const Point at = curveEval(c, d.t0 + (d.t1 - d.t0) * (k + 0.5) / 40.0);
         s.cursorPixel = s.view.worldToPixel(at) + glm::dvec2(0.5 * (k % 5), -0.75 * (k % 3));
         const auto r = cursorReadout(s);
-        const auto want = pickCurve(s.doc.curves, s.view, *s.cursorPixel, s.pick.radiusPx, s.style.selection.curve);
+        const auto want = pickCurve(s.doc.curves, s.view, *s.cursorPixel, s.pick.radiusPx, s.focus.selection.curve);
         ASSERT_EQ(r.has_value(), want.has_value()) << k;
         if (!r) continue;
         ++hits;
@@ -135,7 +135,7 @@ TEST(CursorReadout, ArcLengthOfAStraightSplineIsTheDistanceBeforeAndAfterEdits) 
     // Insert a joint in the middle (the shape kept, the later patches renumbered), then delete one.
     ASSERT_TRUE(insertAt(s, 0, 40.5));
     expectLengthIsTheDistance(s, 0.81 * total, "after the insertion");
-    s.style.selection.points = {PointRef{0, 3 * 70, false}};
+    s.focus.selection.points = {PointRef{0, 3 * 70, false}};
     ASSERT_TRUE(deleteSelection(s));
     expectLengthIsTheDistance(s, 0.81 * total, "after the deletion");
     expectLengthIsTheDistance(s, 0.2 * total, "after the deletion, before it");

@@ -22,7 +22,7 @@ std::string readAll(const std::filesystem::path& p) {
 
 EditorState edited() {
     EditorState s = stateWith({makeCurve(CurveKind::Hermite, {Point(100, 100, 0), Point(400, 400, 0), Point(700, 150, 0)}, "h")});
-    s.style.selection.points = {PointRef{0, 1, false}};
+    s.focus.selection.points = {PointRef{0, 1, false}};
     nudgeSelection(s, {0.5, -0.25});
     return s;
 }

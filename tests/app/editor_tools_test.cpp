@@ -59,9 +59,9 @@ TEST(EditorDrag, AClickWithoutMovingRecordsNothing) {
     pointerDown(s, px(400, 400), {});
     pointerUp(s);
     EXPECT_EQ(s.history.undoCount(), 0u);
-    ASSERT_EQ(s.style.selection.points.size(), 1u);
-    EXPECT_EQ(s.style.selection.points[0], (PointRef{0, 1, false}));
-    EXPECT_EQ(s.style.selection.curve, 0);
+    ASSERT_EQ(s.focus.selection.points.size(), 1u);
+    EXPECT_EQ(s.focus.selection.points[0], (PointRef{0, 1, false}));
+    EXPECT_EQ(s.focus.selection.curve, 0);
 }
 
 TEST(EditorDrag, ShiftClickAddsAndTheDragMovesAllSelected) {
@@ -70,7 +70,7 @@ TEST(EditorDrag, ShiftClickAddsAndTheDragMovesAllSelected) {
     pointerUp(s);
     pointerDown(s, px(300, 300), {true, false});  // the spline's middle joint
     pointerUp(s);
-    ASSERT_EQ(s.style.selection.points.size(), 2u);
+    ASSERT_EQ(s.focus.selection.points.size(), 2u);
     drag(s, px(300, 300), px(330, 280));
     EXPECT_EQ(s.doc.curves[0].points[0], Point(130, 80, 0));
     EXPECT_EQ(s.doc.curves[1].points[3], Point(330, 280, 0));
@@ -80,7 +80,7 @@ TEST(EditorDrag, ShiftClickAddsAndTheDragMovesAllSelected) {
     EXPECT_EQ(s.doc.curves[1], spline7());
     pointerDown(s, px(300, 300), {true, false});  // shift-click on a selected point takes it out
     pointerUp(s);
-    EXPECT_EQ(s.style.selection.points.size(), 1u);
+    EXPECT_EQ(s.focus.selection.points.size(), 1u);
 }
 
 TEST(EditorDrag, CtrlSnapsTheDraggedPointToTheGrid) {
@@ -121,7 +121,7 @@ TEST(EditorDrag, AParabolaKnotStopsBesideAnotherKnotsXAndSaysWhy) {
     pointerUp(s);
     EXPECT_FALSE(curveProblem(s.doc.curves[0]));
     // Two knots dragged together keep their distance; only the third knot's x limits them.
-    s.style.selection.points = {PointRef{0, 0, false}, PointRef{0, 1, false}};
+    s.focus.selection.points = {PointRef{0, 0, false}, PointRef{0, 1, false}};
     setStatus(s, "");
     EXPECT_FALSE(nudgeSelection(s, {500, 0}));  // knot 1 is at the limit already: nothing moves
     EXPECT_NE(s.status.text.find("function"), std::string::npos) << s.status.text;
@@ -166,11 +166,11 @@ TEST(EditorSelection, ABoxOnEmptyCanvasSelectsThePointsInsideAndShiftAdds) {
     pointerMove(s, px(200, 400), {});
     ASSERT_TRUE(selectionBox(s));
     EXPECT_EQ(selectionBox(s)->first, px(90, 470));
-    EXPECT_EQ(s.style.selection.points, refs(1, {1}));  // live, as it moves: x in [90, 200], y in [400, 470]
+    EXPECT_EQ(s.focus.selection.points, refs(1, {1}));  // live, as it moves: x in [90, 200], y in [400, 470]
     pointerMove(s, px(320, 280), {});
     pointerUp(s);
     EXPECT_FALSE(selectionBox(s));
-    EXPECT_EQ(s.style.selection.points, refs(1, {0, 1, 2, 3}));
+    EXPECT_EQ(s.focus.selection.points, refs(1, {0, 1, 2, 3}));
     EXPECT_EQ(s.history.undoCount(), 0u);  // selecting is not an edit
     // Shift adds the Hermite end knot (700, 150) from a box around it.
     pointerDown(s, px(760, 60), Modifiers{true, false});
@@ -178,20 +178,20 @@ TEST(EditorSelection, ABoxOnEmptyCanvasSelectsThePointsInsideAndShiftAdds) {
     pointerUp(s);
     std::vector<PointRef> expected = refs(1, {0, 1, 2, 3});
     expected.push_back(PointRef{0, 2, false});
-    EXPECT_EQ(s.style.selection.points, expected);
+    EXPECT_EQ(s.focus.selection.points, expected);
     // Without Shift a new box replaces the selection; Escape during it gives the old selection back.
     pointerDown(s, px(760, 60), {});
     pointerMove(s, px(680, 170), {});
-    EXPECT_EQ(s.style.selection.points, refs(0, {2}));
+    EXPECT_EQ(s.focus.selection.points, refs(0, {2}));
     cancelDrag(s);
     EXPECT_FALSE(gestureInProgress(s));
-    EXPECT_EQ(s.style.selection.points, expected);
+    EXPECT_EQ(s.focus.selection.points, expected);
     // A hidden curve's points are not taken.
     setCurveHidden(s, 1, true);
     pointerDown(s, px(90, 470), {});
     pointerMove(s, px(320, 280), {});
     pointerUp(s);
-    EXPECT_TRUE(s.style.selection.points.empty());
+    EXPECT_TRUE(s.focus.selection.points.empty());
 }
 
 TEST(EditorSelection, CtrlASelectsEveryVisiblePointAndTheArrowsNudgeThemAll) {
@@ -200,7 +200,7 @@ TEST(EditorSelection, CtrlASelectsEveryVisiblePointAndTheArrowsNudgeThemAll) {
     hidden.hidden = true;
     EditorState s = stateWith({h, sp, hidden});
     selectAll(s);
-    EXPECT_EQ(s.style.selection.points.size(), 10u);
+    EXPECT_EQ(s.focus.selection.points.size(), 10u);
     ASSERT_TRUE(nudgeSelection(s, {1, 0}));
     ASSERT_TRUE(nudgeSelection(s, {0, -10}));
     for (size_t i = 0; i < 3; ++i) EXPECT_EQ(s.doc.curves[0].points[i], h.points[i] + Point(1, 10, 0));
@@ -234,10 +234,10 @@ TEST(EditorSelection, EscapeDuringADragOfEverythingPutsEveryPointBack) {
 TEST(EditorHover, ShowsWhatAClickWouldPick) {
     EditorState s = stateWith({hermite3()});
     pointerMove(s, px(703, 152), {});
-    ASSERT_TRUE(s.style.selection.hovered);
-    EXPECT_EQ(*s.style.selection.hovered, (PointRef{0, 2, false}));
+    ASSERT_TRUE(s.focus.selection.hovered);
+    EXPECT_EQ(*s.focus.selection.hovered, (PointRef{0, 2, false}));
     pointerMove(s, px(600, 500), {});
-    EXPECT_FALSE(s.style.selection.hovered);
+    EXPECT_FALSE(s.focus.selection.hovered);
 }
 
 TEST(EditorNudge, ArrowKeysMoveByPixels) {
@@ -265,7 +265,7 @@ TEST(EditorDoubleClick, OnABezierSplineSplitsAtTheClickKeepingTheShape) {
         // The same shape: every point of the new curve on the old one to 1e-9 of its size, and the other way round.
         const double size = 400 * std::sqrt(2.0);  // the control polygon's box is 400 x 300: its diagonal is 500
         EXPECT_LT(test::curveDeviation(r, curveDomain(r), c, curveDomain(c)), 1e-9 * size) << t;
-        EXPECT_EQ(s.style.selection.points, (std::vector<PointRef>{PointRef{0, joint, false}}));
+        EXPECT_EQ(s.focus.selection.points, (std::vector<PointRef>{PointRef{0, joint, false}}));
         EXPECT_EQ(s.status.text.find("the same curve") != std::string::npos, true) << s.status.text;
         undo(s);
         EXPECT_EQ(s.doc.curves[0], c);
@@ -318,16 +318,16 @@ TEST(EditorDoubleClick, OnEmptyCanvasAppendsToTheSelectedCurve) {
 TEST(EditorDelete, RefusalLeavesEverythingAsItWas) {
     const Curve q = makeCurve(CurveKind::Quadratic, {Point(100, 100, 0), Point(400, 400, 0), Point(700, 100, 0)});
     EditorState s = stateWith({q, hermite3()});
-    s.style.selection.points = {PointRef{1, 0, false}, PointRef{0, 1, false}};
+    s.focus.selection.points = {PointRef{1, 0, false}, PointRef{0, 1, false}};
     EXPECT_FALSE(deleteSelection(s));
     EXPECT_TRUE(s.status.error);
     EXPECT_EQ(s.doc.curves[0], q);
     EXPECT_EQ(s.doc.curves[1], hermite3());  // not half done
     EXPECT_EQ(s.history.undoCount(), 0u);
-    s.style.selection.points = {PointRef{1, 0, false}};
+    s.focus.selection.points = {PointRef{1, 0, false}};
     EXPECT_TRUE(deleteSelection(s));
     EXPECT_EQ(s.doc.curves[1].points.size(), 2u);
-    EXPECT_TRUE(s.style.selection.points.empty());
+    EXPECT_TRUE(s.focus.selection.points.empty());
 }
 
 TEST(EditorKinds, KeepShapeAndKeepPoints) {
@@ -397,7 +397,7 @@ TEST(EditorCurves, AddRenameHideRemoveAndUndoThemAll) {
     for (CurveKind k : kAllKinds) {
         ASSERT_TRUE(addCurve(s, k)) << kindName(k) << ": " << s.status.text;
         EXPECT_FALSE(curveProblem(s.doc.curves.back()));
-        EXPECT_EQ(s.style.selection.curve, static_cast<int>(s.doc.curves.size()) - 1);
+        EXPECT_EQ(s.focus.selection.curve, static_cast<int>(s.doc.curves.size()) - 1);
     }
     EXPECT_TRUE(renameCurve(s, 0, "renamed"));
     EXPECT_TRUE(setCurveHidden(s, 1, true));
@@ -416,7 +416,7 @@ TEST(EditorHistory, DirtyFollowsTheSavedState) {
     EXPECT_FALSE(s.dirty());
     nudgeSelection(s, {1, 0});  // nothing selected: no change
     EXPECT_FALSE(s.dirty());
-    s.style.selection.points = {PointRef{0, 0, false}};
+    s.focus.selection.points = {PointRef{0, 0, false}};
     nudgeSelection(s, {1, 0});
     EXPECT_TRUE(s.dirty());
     s.savedId = s.history.currentId();  // as saving does
@@ -432,7 +432,7 @@ TEST(EditorHistory, DirtyFollowsTheSavedState) {
 
 TEST(EditorHistory, BoundedAt256Steps) {
     EditorState s = stateWith({hermite3()});
-    s.style.selection.points = {PointRef{0, 0, false}};
+    s.focus.selection.points = {PointRef{0, 0, false}};
     for (int i = 0; i < 300; ++i) ASSERT_TRUE(nudgeSelection(s, {1, 0}));
     EXPECT_EQ(s.history.undoCount(), 256u);
     EXPECT_LE(s.history.bytes(), s.history.limits().maxBytes);
@@ -466,7 +466,7 @@ TEST(EditorHistory, RandomEditsUndoAndRedoExactly) {
                 }
                 case 1: insertAt(s, ci, uni(d.t0, d.t1)); break;
                 case 2:
-                    s.style.selection.points = {PointRef{ci, pick(static_cast<int>(c.points.size())), false}};
+                    s.focus.selection.points = {PointRef{ci, pick(static_cast<int>(c.points.size())), false}};
                     deleteSelection(s);
                     break;
                 case 3: changeKind(s, ci, kAllKinds[pick(6)], pick(2) == 0); break;
@@ -516,7 +516,7 @@ TEST(EditorTour, EveryStopKeepsItsEdits) {
     stops[1].document.curves = {spline7()};
     startTour(s, stops);
     EXPECT_EQ(s.tourIndex, 0);
-    s.style.selection.points = {PointRef{0, 0, false}};
+    s.focus.selection.points = {PointRef{0, 0, false}};
     nudgeSelection(s, {5, 0});
     EXPECT_TRUE(s.dirty());
     goToTourStop(s, 1);
@@ -541,7 +541,7 @@ TEST(EditorTour, ClosingNamesEveryEditedStopAndEachChoiceDoesWhatItSays) {
     startTour(s, stops);
     for (int i : {0, 4, 6}) {  // stops 1, 5 and 7 edited, then stop 2 shown (clean)
         goToTourStop(s, i);
-        s.style.selection.points = {PointRef{0, 0, false}};
+        s.focus.selection.points = {PointRef{0, 0, false}};
         ASSERT_TRUE(nudgeSelection(s, {double(i + 1), 0}));
     }
     goToTourStop(s, 1);

@@ -151,7 +151,7 @@ TEST(MeasureWorker, TheLayersMarksAreMeasuresOwn) {
     EXPECT_TRUE(measureLayerMarks(s, worker).empty()) << "no measure layer on: nothing measured";
     EXPECT_EQ(worker.jobsStarted(), 0);
     s.style.layers.extrema = true;
-    s.style.selection.curve = -1;
+    s.focus.selection.curve = -1;
     std::vector<CurveMarks> marks = measureLayerMarks(s, worker);
     ASSERT_EQ(marks.size(), 2u);
     for (size_t i = 0; i < 2; ++i) {
@@ -164,7 +164,7 @@ TEST(MeasureWorker, TheLayersMarksAreMeasuresOwn) {
         ASSERT_EQ(marks[i].marks->inflections.size(), direct.inflections.size()) << i;
     }
     EXPECT_FALSE(marks[1].marks->inflections.empty()) << "the hermite has an inflection";
-    s.style.selection.curve = 1;  // a selected curve: only its marks
+    s.focus.selection.curve = 1;  // a selected curve: only its marks
     marks = measureLayerMarks(s, worker);
     EXPECT_FALSE(marks[0].marks);
     EXPECT_TRUE(marks[1].marks);

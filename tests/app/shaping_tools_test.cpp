@@ -95,7 +95,7 @@ TEST(EditorJoints, SymmetricMirrorsAndEscapePutsBothBack) {
     EXPECT_EQ(s.doc.curves[0], set);
     EXPECT_EQ(s.history.undoCount(), 1u);
     // The arrow keys move a handle by the same rules.
-    s.style.selection.points = {PointRef{0, 4, false}};
+    s.focus.selection.points = {PointRef{0, 4, false}};
     ASSERT_TRUE(nudgeSelection(s, {5, 0}));
     EXPECT_LT(dist(s.doc.curves[0].points[2], 2.0 * set.points[3] - s.doc.curves[0].points[4]), 1e-12);
 }
@@ -131,8 +131,8 @@ TEST(EditorJoints, TheRightClickJointAndTheKeysEditSetTheMode) {
     ASSERT_TRUE(joint);
     EXPECT_EQ(joint->curve, 0);
     EXPECT_EQ(joint->joint, 2u);
-    ASSERT_EQ(s.style.selection.points.size(), 1u);
-    EXPECT_EQ(s.style.selection.points[0].index, 6);
+    ASSERT_EQ(s.focus.selection.points.size(), 1u);
+    EXPECT_EQ(s.focus.selection.points[0].index, 6);
     EXPECT_FALSE(jointUnder(s, px(20, 20))) << "empty canvas";
     ASSERT_TRUE(setSelectedJointModes(s, JointMode::Symmetric));
     EXPECT_EQ(jointModeAt(s.doc.curves[0], 2), JointMode::Symmetric);
@@ -143,12 +143,12 @@ TEST(EditorJoints, TheRightClickJointAndTheKeysEditSetTheMode) {
     EXPECT_TRUE(s.doc.curves[0].jointModes.empty());
     EXPECT_EQ(s.history.undoCount(), 2u);
     // A selected handle stands for its joint.
-    s.style.selection.points = {PointRef{0, 2, false}};
+    s.focus.selection.points = {PointRef{0, 2, false}};
     ASSERT_TRUE(setSelectedJointModes(s, JointMode::Smooth));
     EXPECT_EQ(jointModeAt(s.doc.curves[0], 1), JointMode::Smooth);
     // Not a bezier-spline: refused, and the status says why.
     EditorState h = stateWith({makeCurve(CurveKind::Hermite, {Point(100, 100, 0), Point(400, 400, 0)})});
-    h.style.selection.points = {PointRef{0, 0, false}};
+    h.focus.selection.points = {PointRef{0, 0, false}};
     EXPECT_FALSE(setSelectedJointModes(h, JointMode::Smooth));
     EXPECT_TRUE(h.status.error);
 }
@@ -197,7 +197,7 @@ TEST(EditorCurveDrag, EscapeCancelsAndAClickRecordsNothing) {
     pointerDown(s, from, {});
     pointerUp(s);
     EXPECT_EQ(s.history.undoCount(), 0u);
-    EXPECT_EQ(s.style.selection.curve, 0) << "a click on the curve still selects it";
+    EXPECT_EQ(s.focus.selection.curve, 0) << "a click on the curve still selects it";
 }
 
 TEST(EditorCurveDrag, ABezierSplineMovesThePatchsHandlesAndKeepsItsJointsModes) {

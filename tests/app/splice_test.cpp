@@ -183,7 +183,7 @@ TEST(Splice, DeleteUndoRedoEqualTheFullCopyEditAndAFreshIndexAndCache) {
             EditorState s = test::stateWith({k.curve, wave(CurveKind::BezierSpline, 7)});
             StrokeCache cache;
             expectCachesAsFromScratch(s, cache, where + " before");
-            s.style.selection.points = {PointRef{0, i, false}};
+            s.focus.selection.points = {PointRef{0, i, false}};
             ASSERT_EQ(deleteSelection(s), full.curve.has_value()) << where << ": " << s.status.text;
             if (!full.curve) {
                 EXPECT_TRUE(s.doc.curves[0] == k.curve);
@@ -220,7 +220,7 @@ TEST(Splice, ManyEditsInARowOnLongChains) {
                 const int n = static_cast<int>(now.points.size());
                 int i = static_cast<int>(rng() % static_cast<unsigned>(n));
                 if (kind == CurveKind::BezierSpline) i -= i % 3;
-                s.style.selection.points = {PointRef{0, i, false}};
+                s.focus.selection.points = {PointRef{0, i, false}};
                 ASSERT_TRUE(deleteSelection(s)) << s.status.text;
             } else {
                 // Insertions crowd one place (a chunk grows past twice its size and is cut again).
@@ -293,7 +293,7 @@ TEST(Splice, DeletingTheLastExplicitGradientDropsTheArray) {
     c.tangents.assign(100, std::nullopt);
     c.tangents[40] = Point(5, 5, 0);
     EditorState s = test::stateWith({c});
-    s.style.selection.points = {PointRef{0, 40, false}};
+    s.focus.selection.points = {PointRef{0, 40, false}};
     ASSERT_TRUE(deleteSelection(s));
     EXPECT_TRUE(s.doc.curves[0].tangents.empty());
     ASSERT_TRUE(undo(s));
@@ -308,7 +308,7 @@ TEST(Splice, TheUndoStepOfOneInsertionHoldsOnlyWhatChanged) {
         const size_t before = s.history.bytes();
         ASSERT_TRUE(insertAt(s, 0, static_cast<double>(patchCount(s.doc.curves[0]) / 2) + 0.5));
         EXPECT_LT(s.history.bytes() - before, 1024u) << kindName(kind);
-        s.style.selection.points = {PointRef{0, 30'000, false}};
+        s.focus.selection.points = {PointRef{0, 30'000, false}};
         ASSERT_TRUE(deleteSelection(s));
         EXPECT_LT(s.history.bytes() - before, 2048u) << kindName(kind);
     }

@@ -169,13 +169,13 @@ TEST(BeyondTheLecture, TheLocalControlStopShowsTheMovedPointsSpans) {
     // Showing the stop selects it; the other stops select nothing.
     EditorState s = makeEditorState(Document{}, "", glm::ivec2(900, 600));
     startTour(s, t.stops);
-    EXPECT_TRUE(s.style.selection.points.empty());
+    EXPECT_TRUE(s.focus.selection.points.empty());
     const int index = static_cast<int>(&local - t.stops.data());
     ASSERT_TRUE(goToTourStop(s, index));
-    EXPECT_EQ(s.style.selection.points, (std::vector<PointRef>{PointRef{1, 6, false}}));
-    EXPECT_EQ(s.style.selection.curve, 1);
+    EXPECT_EQ(s.focus.selection.points, (std::vector<PointRef>{PointRef{1, 6, false}}));
+    EXPECT_EQ(s.focus.selection.curve, 1);
     ASSERT_TRUE(goToTourStop(s, index + 1));
-    EXPECT_TRUE(s.style.selection.points.empty());
+    EXPECT_TRUE(s.focus.selection.points.empty());
 }
 
 // The jump of the second derivative at t, from the two sides (finite differences of the exact first derivative).

@@ -86,9 +86,9 @@ TEST(WeightsLayer, IsALayerByNameAndDrawsStrokes) {
     const ViewTransform view = ViewTransform::fit({{-4, -3}, {4, 3}}, {800, 600});
     SceneStyle style;
     style.layers = Layers{false, false, false, false, false, false};
-    EXPECT_TRUE(buildSceneGeometry(curves, view, style).items.empty());
+    EXPECT_TRUE(buildSceneGeometry(curves, view, style, {}).items.empty());
     style.layers.weights = true;
-    const SceneGeometry g = buildSceneGeometry(curves, view, style);
+    const SceneGeometry g = buildSceneGeometry(curves, view, style, {});
     ASSERT_EQ(g.items.size(), 1u);
     ASSERT_TRUE(std::holds_alternative<StrokeBatch>(g.items[0]));
     EXPECT_FALSE(std::get<StrokeBatch>(g.items[0]).segments.empty());
@@ -98,7 +98,7 @@ TEST(WeightsLayer, IsALayerByNameAndDrawsStrokes) {
 std::vector<StrokeSegment> polygonOf(const std::vector<Curve>& curves, const ViewTransform& view) {
     SceneStyle style;
     style.layers = Layers{false, false, true, false, false, false};
-    const SceneGeometry g = buildSceneGeometry(curves, view, style);
+    const SceneGeometry g = buildSceneGeometry(curves, view, style, {});
     std::vector<StrokeSegment> out;
     for (const DrawItem& item : g.items)
         if (const auto* b = std::get_if<PointBatch>(&item)) {

@@ -29,12 +29,17 @@ Document loadDoc() {
     return r.document ? *r.document : Document{};
 }
 
-SceneStyle selecting(int curve, int point) {
+SceneStyle influenceShown() {
     SceneStyle style;
     style.layers.influence = true;
-    style.selection.curve = curve;
-    style.selection.points = {PointRef{curve, point, false}};
     return style;
+}
+
+SceneFocus selecting(int curve, int point) {
+    SceneFocus focus;
+    focus.selection.curve = curve;
+    focus.selection.points = {PointRef{curve, point, false}};
+    return focus;
 }
 
 // The clamped uniform knots [0 x4, 1, ..., m-4, (m-3) x4], and P_i's basis function lives on [u_i, u_(i+4)].
@@ -80,8 +85,9 @@ TEST(InfluenceLayer, TheHighlighterRunsOverTheSupportOfTheBasisFunction) {
     const ViewTransform view = ViewTransform::fit(effectiveView(doc), kSize);
     const Palette& pal = paletteFor(Theme::Light);
     for (size_t i = 0; i < c.points.size(); ++i) {
-        const SceneStyle style = selecting(0, static_cast<int>(i));
-        const SceneGeometry g = buildSceneGeometry(doc.curves, view, style);
+        const SceneStyle style = influenceShown();
+        const SceneFocus focus = selecting(0, static_cast<int>(i));
+        const SceneGeometry g = buildSceneGeometry(doc.curves, view, style, focus);
         const StrokeBatch* halo = batchOfColour(g, pal.influence);
         ASSERT_TRUE(halo) << "P" << i;
         EXPECT_EQ(halo->style.widthPx, style.lineWidthPx + kInfluenceHaloPx);
@@ -117,7 +123,7 @@ TEST(InfluenceLayer, AClosedCurvesRangeWrapsAndTheReadoutCountsTheSpans) {
     ASSERT_TRUE(in);
     // Periodic knots u_k = k - 3: P1 is on N_1 ([-2, 2]) and N_8 ([5, 9]), cut to [0, 7].
     EXPECT_EQ(in->readout, "P1 moves t in [0, 2] and [5, 7]: 4 of 7 spans");
-    const SceneGeometry g = buildSceneGeometry(curves, view, selecting(0, 1));
+    const SceneGeometry g = buildSceneGeometry(curves, view, influenceShown(), selecting(0, 1));
     const StrokeBatch* halo = batchOfColour(g, paletteFor(Theme::Light).influence);
     ASSERT_TRUE(halo);
     const std::vector<glm::dvec2> a = mappedCurve(closed, view, 0, 2), b = mappedCurve(closed, view, 5, 7);
@@ -159,14 +165,14 @@ TEST(InfluenceLayer, ReadoutsOfOtherKindsAndNoSubject) {
     EXPECT_FALSE(pointInfluence(curves, selecting(0, 2).selection, std::vector<char>{0, 1, 1, 1}));
     EXPECT_TRUE(pointInfluence(hidden, selecting(0, 2).selection, std::vector<char>{1, 1, 1, 1}));
     const ViewTransform view = ViewTransform::fit({{-1, -1}, {5, 3}}, {600, 400});
-    EXPECT_FALSE(batchOfColour(buildSceneGeometry(hidden, view, selecting(0, 1)), paletteFor(Theme::Light).influence));
+    EXPECT_FALSE(batchOfColour(buildSceneGeometry(hidden, view, influenceShown(), selecting(0, 1)), paletteFor(Theme::Light).influence));
 }
 
 TEST(InfluenceLayer, TheReadoutKeepsClearOfTheSelectedPoint) {
     const Document doc = loadDoc();
     for (const glm::ivec2 size : {glm::ivec2(900, 600), glm::ivec2(360, 240)}) {
         const ViewTransform view = ViewTransform::fit(effectiveView(doc), size);
-        const SceneStyle style = selecting(0, 0);
+        const SceneStyle style = influenceShown();
         for (size_t i = 0; i < doc.curves[0].points.size(); ++i) {
             const std::optional<PointInfluence> in = pointInfluence(doc.curves, selecting(0, static_cast<int>(i)).selection);
             ASSERT_TRUE(in);
@@ -194,7 +200,7 @@ TEST(InfluenceLayer, RenderSelectDrawsTheHighlighterOverTheSupport) {
     const Document doc = loadDoc();
     const Curve& c = doc.curves[0];
     const ViewTransform view = ViewTransform::fit(effectiveView(doc), kSize);
-    const SceneStyle style = selecting(0, 6);
+    const SceneStyle style = influenceShown();
     const Rgba h = paletteFor(Theme::Light).influence;  // over white
     auto highlighted = [&](glm::dvec2 q) {
         const std::uint8_t* px = test::pixel(png.image, static_cast<int>(q.x), static_cast<int>(q.y));
@@ -238,9 +244,10 @@ TEST(InfluenceLayer, AWholeCurvesHighlighterIsItsKeptStroke) {
     for (int i = 0; i < 9; ++i) natural.points.push_back(Point(i, i % 2 ? 3.0 : 1.0, 0));
     const std::vector<Curve> curves{natural};
     const ViewTransform view = ViewTransform::fit({{-1, -1}, {9, 5}}, kSize);
-    const SceneStyle style = selecting(0, 3);
+    const SceneStyle style = influenceShown();
+    const SceneFocus focus = selecting(0, 3);
     const Rgba h = paletteFor(Theme::Light).influence;
-    const SceneGeometry g = buildSceneGeometry(curves, view, style);
+    const SceneGeometry g = buildSceneGeometry(curves, view, style, focus);
     EXPECT_FALSE(batchOfColour(g, h)) << "no flattened copy";
     int refs = 0;
     for (const DrawItem& item : g.items)
@@ -250,7 +257,7 @@ TEST(InfluenceLayer, AWholeCurvesHighlighterIsItsKeptStroke) {
             EXPECT_EQ(r->style.widthPx, style.lineWidthPx + kInfluenceHaloPx);
         }
     EXPECT_EQ(refs, 1);
-    EXPECT_EQ(pointInfluence(curves, style.selection)->readout, "P3 moves t in [0, 8]: all 8 pieces");
+    EXPECT_EQ(pointInfluence(curves, focus.selection)->readout, "P3 moves t in [0, 8]: all 8 pieces");
 
     const fs::path dir = fs::path(test::buildPath("influence-whole/x")).parent_path();
     fs::remove_all(dir);

@@ -70,7 +70,7 @@ TEST(MeasureLayers, TheSceneMarksTheMeasuredPlaces) {
     style.layers = Layers{};
     style.layers.curve = style.layers.points = style.layers.polygon = style.layers.tangents = style.layers.grid = false;
     style.layers.extrema = true;
-    const SceneGeometry g = buildSceneGeometry(doc.curves, view, style);
+    const SceneGeometry g = buildSceneGeometry(doc.curves, view, style, {});
     std::vector<glm::vec2> diamonds;
     for (const DrawItem& item : g.items)
         if (const auto* b = std::get_if<MarkerBatch>(&item))
@@ -84,9 +84,10 @@ TEST(MeasureLayers, TheSceneMarksTheMeasuredPlaces) {
     EXPECT_EQ(diamonds, expected);
     ASSERT_EQ(expected.size(), 5u) << "the wave's three and the S's two";
     // A selected curve: only its marks.
-    style.selection.curve = 1;
+    SceneFocus curve1;
+    curve1.selection.curve = 1;
     size_t marked = 0;
-    for (const DrawItem& item : buildSceneGeometry(doc.curves, view, style).items)
+    for (const DrawItem& item : buildSceneGeometry(doc.curves, view, style, curve1).items)
         if (const auto* b = std::get_if<MarkerBatch>(&item)) marked += b->markers.size();
     EXPECT_EQ(marked, curveExtrema(piecedCurve(doc.curves[1])).size());
 }
@@ -105,7 +106,7 @@ TEST(MeasureLayers, GivenMarksAreDrawnAndStaleOnesFaded) {
     given[1] = {std::make_shared<const MeasureMarks>(measureMarks(doc.curves[1])), true};
     std::vector<float> alphas;
     std::vector<glm::vec2> centres;
-    for (const DrawItem& item : buildSceneGeometry(doc.curves, view, style, nullptr, &given).items)
+    for (const DrawItem& item : buildSceneGeometry(doc.curves, view, style, {}, nullptr, &given).items)
         if (const auto* b = std::get_if<MarkerBatch>(&item))
             for (const Marker& m : b->markers) {
                 centres.push_back(m.centre);
@@ -121,7 +122,7 @@ TEST(MeasureLayers, GivenMarksAreDrawnAndStaleOnesFaded) {
     // A curve with no marks yet (never measured) has none drawn: the scene does not measure it in the frame.
     given[1].marks.reset();
     size_t drawn = 0;
-    for (const DrawItem& item : buildSceneGeometry(doc.curves, view, style, nullptr, &given).items)
+    for (const DrawItem& item : buildSceneGeometry(doc.curves, view, style, {}, nullptr, &given).items)
         if (const auto* b = std::get_if<MarkerBatch>(&item)) drawn += b->markers.size();
     EXPECT_EQ(drawn, n0);
 }

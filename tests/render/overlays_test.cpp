@@ -249,14 +249,15 @@ TEST(DeBoorConstruction, ShowsTheActivePointsEveryLevelAndThePointAtMu) {
     SceneStyle style;
     style.layers = Layers{false, false, false, true, false, false, false, false, false};
     for (const double mu : {0.1, 0.4, 0.7}) {
-        style.mu = mu;
+        SceneFocus focus;
+        focus.mu = mu;
         const double t = 4 * mu;
         // The point at t, and the span s with u_s <= t < u_(s+1): active points P_(s-3)..P_s.
         Point truth(0.0);
         for (size_t i = 0; i < c.points.size(); ++i) truth += basis(u, i, 3, t) * c.points[i];
         size_t s = 3;
         while (u[s + 1] <= t) ++s;
-        const SceneGeometry g = buildSceneGeometry(std::span<const Curve>(&c, 1), view, style);
+        const SceneGeometry g = buildSceneGeometry(std::span<const Curve>(&c, 1), view, style, focus);
         std::vector<Marker> markers;
         int polylines = 0;
         for (const DrawItem& item : g.items) {

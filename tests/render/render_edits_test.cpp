@@ -25,7 +25,7 @@ protected:
         std::string error;
         auto fresh = Renderer::create(error);
         ImageTarget image(view.size.x, view.size.y);
-        fresh->draw(curves, view, style, image.target());
+        fresh->draw(curves, view, style, {}, image.target());
         return readPixelsRgba(image.target());
     }
     std::unique_ptr<Renderer> renderer_;
@@ -61,7 +61,7 @@ TEST_F(RenderEdits, FollowedEditsDrawWhatAFreshRendererDraws) {
             c.points[static_cast<size_t>(i)] += Point(u(gen) * 40, u(gen) * 40, 0.0);
             edits.points(ci, i, i);
         }
-        renderer_->draw(curves, view, style, image.target(), &edits);
+        renderer_->draw(curves, view, style, {}, image.target(), &edits);
         const bool dragged = step % 6 != 5 && step > 0;
         edits.clear();
         if (dragged) {
@@ -84,11 +84,11 @@ TEST_F(RenderEdits, CurvesAddedAndRemovedFreeTheirBuffers) {
     SceneEdits edits;
     edits.all();
     SceneStyle style;
-    renderer_->draw(curves, view, style, image.target(), &edits);
+    renderer_->draw(curves, view, style, {}, image.target(), &edits);
     edits.clear();
     curves.erase(curves.begin());
     edits.removed(0);
-    renderer_->draw(curves, view, style, image.target(), &edits);
+    renderer_->draw(curves, view, style, {}, image.target(), &edits);
     EXPECT_EQ(renderer_->lastStats().curveUploads, 0);  // the remaining curve kept its strokes
     EXPECT_EQ(readPixelsRgba(image.target()), freshPicture(curves, view, style));
 }
@@ -112,9 +112,10 @@ TEST(RenderPieces, StreamedAndPiecewiseDrawWhatOneGoDraws) {
     const std::vector<Curve> curves{h, s, b};
     SceneStyle style;
     style.layers = Layers{true, true, true, true, true, true};
-    style.mu = 0.3;
-    style.selection.curve = 1;
-    style.selection.points = {{0, 500, false}, {0, 700, true}, {1, 30, false}};
+    SceneFocus focus;
+    focus.mu = 0.3;
+    focus.selection.curve = 1;
+    focus.selection.points = {{0, 500, false}, {0, 700, true}, {1, 30, false}};
     for (const ViewTransform& view : {ViewTransform::fit(Box2{{0, 0}, {1000, 400}}, {400, 200}),
                                       ViewTransform::fit(Box2{{0, 0}, {1000, 400}}, {400, 200}).zoomedAbout({150, 90}, 4)}) {
         auto picture = [&](const RendererOptions& options) {
@@ -124,7 +125,7 @@ TEST(RenderPieces, StreamedAndPiecewiseDrawWhatOneGoDraws) {
             ImageTarget image(400, 200);
             SceneEdits all;
             all.all();
-            renderer->draw(curves, view, style, image.target(), &all);
+            renderer->draw(curves, view, style, focus, image.target(), &all);
             return std::make_pair(readPixelsRgba(image.target()), renderer->lastStats());
         };
         RendererOptions oneGo;

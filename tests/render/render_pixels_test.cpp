@@ -26,9 +26,10 @@ protected:
         ASSERT_TRUE(renderer_) << error;
     }
 
-    RgbaImage render(const std::vector<Curve>& curves, const Box2& view, const SceneStyle& style, int w, int h) {
+    RgbaImage render(const std::vector<Curve>& curves, const Box2& view, const SceneStyle& style, int w, int h,
+                     const SceneFocus& focus = {}) {
         ImageTarget image(w, h);
-        renderer_->draw(curves, ViewTransform::fit(view, {w, h}), style, image.target());
+        renderer_->draw(curves, ViewTransform::fit(view, {w, h}), style, focus, image.target());
         return {w, h, readPixelsRgba(image.target())};
     }
 
@@ -126,8 +127,9 @@ TEST_F(RenderPixels, DeCasteljauPointsSitWhereTheAlgorithmPutsThem) {
     const int W = 800, H = 500;
     SceneStyle style;
     style.layers = only(&Layers::construction);
-    style.mu = mu;
-    const RgbaImage img = render({curveOf(CurveKind::Bezier, P)}, view, style, W, H);
+    SceneFocus focus;
+    focus.mu = mu;
+    const RgbaImage img = render({curveOf(CurveKind::Bezier, P)}, view, style, W, H, focus);
     // The construction by hand: each level interpolates the previous one at mu.
     std::vector<std::vector<glm::dvec2>> levels{{}};
     for (const Point& p : P) levels[0].push_back({p.x, p.y});
@@ -217,9 +219,10 @@ TEST_F(RenderPixels, SameSceneGivesSamePixels) {
     const std::vector<Curve> curves{curveOf(CurveKind::Bezier, {{1, 1, 0}, {5, 9, 0}, {9, 1, 0}})};
     SceneStyle style;
     style.layers.construction = true;
-    style.mu = 0.3;
+    SceneFocus focus;
+    focus.mu = 0.3;
     const Box2 view{{0, 0}, {10, 10}};
-    EXPECT_EQ(render(curves, view, style, 300, 300).rgba, render(curves, view, style, 300, 300).rgba);
+    EXPECT_EQ(render(curves, view, style, 300, 300, focus).rgba, render(curves, view, style, 300, 300, focus).rgba);
 }
 
 TEST_F(RenderPixels, CurveStrokesAreCachedPerCurve) {
@@ -228,15 +231,15 @@ TEST_F(RenderPixels, CurveStrokesAreCachedPerCurve) {
     SceneStyle style;
     ImageTarget image(200, 200);
     ViewTransform view = ViewTransform::fit({{0, 0}, {10, 10}}, {200, 200});
-    renderer_->draw(curves, view, style, image.target());
+    renderer_->draw(curves, view, style, {}, image.target());
     EXPECT_EQ(renderer_->lastStats().curveUploads, 2);
-    renderer_->draw(curves, view, style, image.target());
+    renderer_->draw(curves, view, style, {}, image.target());
     EXPECT_EQ(renderer_->lastStats().curveUploads, 0);
     curves[1].points[1].y = 6;
-    renderer_->draw(curves, view, style, image.target());
+    renderer_->draw(curves, view, style, {}, image.target());
     EXPECT_EQ(renderer_->lastStats().curveUploads, 1);
     view = view.zoomedAbout({100, 100}, 2);
-    renderer_->draw(curves, view, style, image.target());
+    renderer_->draw(curves, view, style, {}, image.target());
     EXPECT_EQ(renderer_->lastStats().curveUploads, 2);
 }
 

@@ -123,9 +123,9 @@ TEST(SceneGeometry, LayersSwitchItemsOff) {
     const ViewTransform v = ViewTransform::fit({{0, 0}, {2, 1}}, {200, 100});
     SceneStyle style;
     style.layers = Layers{false, false, false, false, false, false};
-    EXPECT_TRUE(buildSceneGeometry(curves, v, style).items.empty());
+    EXPECT_TRUE(buildSceneGeometry(curves, v, style, {}).items.empty());
     style.layers.curve = true;
-    const SceneGeometry g = buildSceneGeometry(curves, v, style);
+    const SceneGeometry g = buildSceneGeometry(curves, v, style, {});
     ASSERT_EQ(g.items.size(), 1u);
     EXPECT_TRUE(std::holds_alternative<CurveStrokeRef>(g.items[0]));
 }
@@ -135,7 +135,7 @@ TEST(SceneGeometry, HiddenCurvesAreNotDrawn) {
     curves[0].hidden = true;
     SceneStyle style;
     style.layers = Layers{true, true, true, true, true, false};
-    EXPECT_TRUE(buildSceneGeometry(curves, ViewTransform::fit({{0, 0}, {2, 1}}, {200, 100}), style).items.empty());
+    EXPECT_TRUE(buildSceneGeometry(curves, ViewTransform::fit({{0, 0}, {2, 1}}, {200, 100}), style, {}).items.empty());
 }
 
 // A PointBatch made a piece at a time, of any size, is the same batch: the pieces end to end, and a polygon's

@@ -78,9 +78,10 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& args) {
 // Every option was checked while parsing; what is left to fail is the document, the drawing and the output.
 int runRender(const RenderArgs& args) {
     SceneStyle style;
+    SceneFocus focus;
     style.theme = args.theme;
     if (args.mu) {
-        style.mu = *args.mu;
+        focus.mu = *args.mu;
         style.layers.construction = true;
     }
     if (args.show) style.layers = args.show->layers;
@@ -99,8 +100,8 @@ int runRender(const RenderArgs& args) {
             reportError(args.doc + ": --select " + printableInMessage(*args.select) + ": " + pick.error);
             return kExitBadInput;
         }
-        style.selection.curve = static_cast<int>(pick.curve);
-        style.selection.points = {PointRef{static_cast<int>(pick.curve), static_cast<int>(pick.point), false}};
+        focus.selection.curve = static_cast<int>(pick.curve);
+        focus.selection.points = {PointRef{static_cast<int>(pick.curve), static_cast<int>(pick.point), false}};
     }
 
     std::string error;
@@ -121,8 +122,8 @@ int runRender(const RenderArgs& args) {
     const ViewTransform view = ViewTransform::fit(effectiveView(doc), args.size);
     SceneEdits firstDraw;  // "everything is new", so the renderer keeps no copy of the curves either
     firstDraw.all();
-    if (ui) drawHeadlessEditor(*renderer, doc, style, image.target(), &firstDraw);  // the editor's window, headless
-    else renderer->draw(doc.curves, view, style, image.target(), &firstDraw);
+    if (ui) drawHeadlessEditor(*renderer, doc, style, focus, image.target(), &firstDraw);  // the editor's window, headless
+    else renderer->draw(doc.curves, view, style, focus, image.target(), &firstDraw);
     const std::vector<std::uint8_t> rgba = readPixelsRgba(image.target());
     const WriteResult written = writePngAtomic(args.output, rgba, args.size.x, args.size.y);
     if (!written.ok) {

@@ -76,7 +76,7 @@ void handleCanvasEvent(EditorState& s, EditorUi& ui, CanvasInput& in, const Inpu
             if (gestureInProgress(s) || !overUi) {
                 pointerMove(s, pixel, toolModifiers(e.mods));
             } else {
-                s.style.selection.hovered.reset();
+                s.focus.selection.hovered.reset();
                 s.cursorPixel.reset();
             }
             return;

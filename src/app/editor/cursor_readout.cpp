@@ -30,7 +30,7 @@ std::string vector(const Point& p, int dim) {
 
 std::optional<CursorReadout> curveReadoutAt(const EditorState& s, glm::dvec2 pixel) {
     // The editor's index answers as pickCurve does, searching only the chunks near the pixel.
-    const auto hit = s.pickIndex.pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve);
+    const auto hit = s.pickIndex.pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.focus.selection.curve);
     if (!hit) return std::nullopt;
     return readoutOf(s, hit->curve, hit->t);
 }

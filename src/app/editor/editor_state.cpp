@@ -133,25 +133,25 @@ std::string windowTitle(const EditorState& s) {
 }
 
 bool isSelected(const EditorState& s, const PointRef& ref) {
-    return std::find(s.style.selection.points.begin(), s.style.selection.points.end(), ref) != s.style.selection.points.end();
+    return std::find(s.focus.selection.points.begin(), s.focus.selection.points.end(), ref) != s.focus.selection.points.end();
 }
 
 void selectCurve(EditorState& s, int curve) {
-    s.style.selection.curve = validCurveIndex(s, curve) ? curve : -1;
-    s.style.selection.points.clear();
+    s.focus.selection.curve = validCurveIndex(s, curve) ? curve : -1;
+    s.focus.selection.points.clear();
 }
 
 void clearSelection(EditorState& s) {
-    s.style.selection.points.clear();
-    s.style.selection.curve = -1;
+    s.focus.selection.points.clear();
+    s.focus.selection.curve = -1;
 }
 
 void validateSelection(EditorState& s) {
-    auto& sel = s.style.selection.points;
+    auto& sel = s.focus.selection.points;
     sel.erase(std::remove_if(sel.begin(), sel.end(), [&](const PointRef& r) { return !refExists(s.doc, r); }),
               sel.end());
-    if (!validCurveIndex(s, s.style.selection.curve)) s.style.selection.curve = -1;
-    if (s.style.selection.hovered && !refExists(s.doc, *s.style.selection.hovered)) s.style.selection.hovered.reset();
+    if (!validCurveIndex(s, s.focus.selection.curve)) s.focus.selection.curve = -1;
+    if (s.focus.selection.hovered && !refExists(s.doc, *s.focus.selection.hovered)) s.focus.selection.hovered.reset();
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -390,7 +390,7 @@ bool boxIsBigEnough(const BoxSelect& b) {
 // (when the points are shown). Handles are not taken: they travel with their knots.
 void selectInBox(EditorState& s) {
     const BoxSelect& b = *s.box;
-    auto& sel = s.style.selection.points;
+    auto& sel = s.focus.selection.points;
     sel = b.base;
     if (!boxIsBigEnough(b) || !s.style.layers.points) return;
     const glm::dvec2 w0 = s.view.pixelToWorld(b.startPixel), w1 = s.view.pixelToWorld(b.currentPixel);
@@ -480,14 +480,14 @@ double gridSnapStep(const ViewTransform& view) { return gridSpacing(view).snapSt
 
 std::optional<JointRef> jointUnder(EditorState& s, glm::dvec2 pixel) {
     PickOptions opt = s.pick;
-    opt.preferredCurve = s.style.selection.curve;
+    opt.preferredCurve = s.focus.selection.curve;
     opt.points = s.style.layers.points;
     opt.handles = s.style.layers.tangents;
     const auto ref = s.pickIndex.pick(s.doc.curves, s.view, pixel, opt);
     if (!ref || ref->handle || curveAt(s, ref->curve).kind != CurveKind::BezierSpline) return std::nullopt;
     const JointRef j{ref->curve, jointOfPoint(static_cast<size_t>(ref->index))};
-    s.style.selection.curve = j.curve;
-    s.style.selection.points = {PointRef{j.curve, static_cast<int>(3 * j.joint), false}};
+    s.focus.selection.curve = j.curve;
+    s.focus.selection.points = {PointRef{j.curve, static_cast<int>(3 * j.joint), false}};
     return j;
 }
 
@@ -499,10 +499,10 @@ void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
     if (s.drag || s.curveDrag || s.weightDrag) pointerUp(s);
     s.box.reset();
     PickOptions opt = s.pick;
-    opt.preferredCurve = s.style.selection.curve;
+    opt.preferredCurve = s.focus.selection.curve;
     opt.points = s.style.layers.points;
     opt.handles = s.style.layers.tangents;
-    auto& sel = s.style.selection.points;
+    auto& sel = s.focus.selection.points;
     if (const auto ref = s.pickIndex.pick(s.doc.curves, s.view, pixel, opt)) {
         const bool selected = isSelected(s, *ref);
         if (mods.shift) {
@@ -511,7 +511,7 @@ void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
         } else if (!selected) {
             sel = {*ref};
         }
-        s.style.selection.curve = ref->curve;
+        s.focus.selection.curve = ref->curve;
         if (mods.alt && !ref->handle && curveAt(s, ref->curve).kind == CurveKind::BSpline) {
             const Curve& c = curveAt(s, ref->curve);
             sel = {*ref};
@@ -519,16 +519,16 @@ void pointerDown(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
             return;
         }
         if (mods.alt) setStatus(s, "Alt+drag sets the weight of a bspline's control point; this point's curve has none");
-        if (isSelected(s, *ref)) s.drag = beginPointDrag(s, pixel, *ref, s.style.selection.points);
+        if (isSelected(s, *ref)) s.drag = beginPointDrag(s, pixel, *ref, s.focus.selection.points);
         return;
     }
-    if (const auto hit = s.pickIndex.pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve)) {
-        if (!mods.shift || hit->curve != s.style.selection.curve) sel.clear();
-        s.style.selection.curve = hit->curve;
+    if (const auto hit = s.pickIndex.pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.focus.selection.curve)) {
+        if (!mods.shift || hit->curve != s.focus.selection.curve) sel.clear();
+        s.focus.selection.curve = hit->curve;
         if (!mods.shift) grabCurve(s, pixel, *hit);
         return;
     }
-    const Selection before = s.style.selection;
+    const Selection before = s.focus.selection;
     if (!mods.shift) sel.clear();
     s.box = BoxSelect{pixel, pixel, sel, before};
 }
@@ -570,10 +570,10 @@ void pointerMove(EditorState& s, glm::dvec2 pixel, Modifiers mods) {
         return;
     }
     PickOptions opt = s.pick;
-    opt.preferredCurve = s.style.selection.curve;
+    opt.preferredCurve = s.focus.selection.curve;
     opt.points = s.style.layers.points;
     opt.handles = s.style.layers.tangents;
-    s.style.selection.hovered = s.pickIndex.pick(s.doc.curves, s.view, pixel, opt);
+    s.focus.selection.hovered = s.pickIndex.pick(s.doc.curves, s.view, pixel, opt);
 }
 
 void pointerUp(EditorState& s) {
@@ -615,7 +615,7 @@ void pointerUp(EditorState& s) {
 
 void cancelDrag(EditorState& s) {
     if (s.box) {
-        s.style.selection = s.box->beforePress;
+        s.focus.selection = s.box->beforePress;
         s.box.reset();
         validateSelection(s);
     }
@@ -665,7 +665,7 @@ std::optional<std::pair<glm::dvec2, glm::dvec2>> selectionBox(const EditorState&
 
 void selectAll(EditorState& s) {
     if (s.drag || s.curveDrag || s.weightDrag) cancelDrag(s);
-    auto& sel = s.style.selection.points;
+    auto& sel = s.focus.selection.points;
     sel.clear();
     for (size_t ci = 0; ci < s.doc.curves.size(); ++ci) {
         const Curve& c = s.doc.curves[ci];
@@ -679,21 +679,21 @@ void doubleClick(EditorState& s, glm::dvec2 pixel) {
     s.box.reset();
     if (s.drag || s.curveDrag || s.weightDrag) cancelDrag(s);
     PickOptions opt = s.pick;
-    opt.preferredCurve = s.style.selection.curve;
+    opt.preferredCurve = s.focus.selection.curve;
     opt.points = s.style.layers.points;
     opt.handles = s.style.layers.tangents;
     if (s.pickIndex.pick(s.doc.curves, s.view, pixel, opt)) return;
-    if (const auto hit = s.pickIndex.pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.style.selection.curve)) {
+    if (const auto hit = s.pickIndex.pickCurve(s.doc.curves, s.view, pixel, s.pick.radiusPx, s.focus.selection.curve)) {
         const glm::dvec2 w = s.view.pixelToWorld(pixel);
         insertAt(s, hit->curve, hit->t, Point(w.x, w.y, 0.0));
         return;
     }
-    if (!validCurveIndex(s, s.style.selection.curve)) {
+    if (!validCurveIndex(s, s.focus.selection.curve)) {
         setStatus(s, "select a curve first: a double-click on empty canvas appends a point to it", true);
         return;
     }
     const glm::dvec2 w = s.view.pixelToWorld(pixel);
-    appendTo(s, s.style.selection.curve, Point(w.x, w.y, 0.0));
+    appendTo(s, s.focus.selection.curve, Point(w.x, w.y, 0.0));
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -727,9 +727,9 @@ std::string curveLabel(const EditorState& s, int ci) {
 }  // namespace
 
 bool nudgeSelection(EditorState& s, glm::dvec2 pixelDelta) {
-    if (s.drag || s.style.selection.points.empty()) return false;
+    if (s.drag || s.focus.selection.points.empty()) return false;
     validateSelection(s);
-    PointDrag d = beginPointDrag(s, {0, 0}, s.style.selection.points.front(), s.style.selection.points);
+    PointDrag d = beginPointDrag(s, {0, 0}, s.focus.selection.points.front(), s.focus.selection.points);
     const Point delta(s.view.pixelsToWorld(pixelDelta.x), -s.view.pixelsToWorld(pixelDelta.y), 0.0);
     if (!applyDragDelta(s, d, delta)) {
         setStatus(s, "cannot move there: the curve would be invalid", true);
@@ -743,12 +743,12 @@ bool nudgeSelection(EditorState& s, glm::dvec2 pixelDelta) {
 
 bool deleteSelection(EditorState& s) {
     validateSelection(s);
-    if (s.style.selection.points.empty()) {
+    if (s.focus.selection.points.empty()) {
         setStatus(s, "nothing selected to delete", true);
         return false;
     }
     std::map<int, std::pair<std::vector<int>, std::vector<int>>> perCurve;  // points, handles
-    for (const PointRef& r : s.style.selection.points)
+    for (const PointRef& r : s.focus.selection.points)
         (r.handle ? perCurve[r.curve].second : perCurve[r.curve].first).push_back(r.index);
     std::vector<DocumentChange> changes;
     std::string message;
@@ -768,8 +768,8 @@ bool deleteSelection(EditorState& s) {
         else noteCurve(s, std::get<CurveEdit>(c).index);
     }
     s.history.record(perCurve.size() == 1 ? message : "delete points", std::move(changes));
-    s.style.selection.points.clear();
-    s.style.selection.hovered.reset();
+    s.focus.selection.points.clear();
+    s.focus.selection.hovered.reset();
     setStatus(s, perCurve.size() == 1 ? message : "points deleted");
     return true;
 }
@@ -814,7 +814,7 @@ bool setJointModes(EditorState& s, int curve, const std::vector<size_t>& joints,
 bool setSelectedJointModes(EditorState& s, JointMode mode) {
     validateSelection(s);
     std::map<int, std::set<size_t>> perCurve;
-    for (const PointRef& r : s.style.selection.points)
+    for (const PointRef& r : s.focus.selection.points)
         if (curveAt(s, r.curve).kind == CurveKind::BezierSpline) perCurve[r.curve].insert(jointOfPoint(static_cast<size_t>(r.index)));
     if (perCurve.empty()) {
         setStatus(s, "select a joint or a handle of a bezier-spline to set its handle mode", true);
@@ -890,9 +890,9 @@ bool insertAt(EditorState& s, int curve, double t, std::optional<Point> clicked)
     } else {
         recordCurveChange(s, curve, std::move(*r.curve), "insert a point");
     }
-    s.style.selection.curve = curve;
-    s.style.selection.points.clear();
-    if (r.newIndex >= 0) s.style.selection.points.push_back(PointRef{curve, r.newIndex, false});
+    s.focus.selection.curve = curve;
+    s.focus.selection.points.clear();
+    if (r.newIndex >= 0) s.focus.selection.points.push_back(PointRef{curve, r.newIndex, false});
     return true;
 }
 
@@ -912,8 +912,8 @@ bool appendTo(EditorState& s, int curve, const Point& world) {
     setStatus(s, r.message, !r.curve);
     if (!r.curve) return false;
     recordCurveChange(s, curve, std::move(*r.curve), "append a point");
-    s.style.selection.curve = curve;
-    s.style.selection.points = {PointRef{curve, r.newIndex, false}};
+    s.focus.selection.curve = curve;
+    s.focus.selection.points = {PointRef{curve, r.newIndex, false}};
     return true;
 }
 
@@ -971,7 +971,7 @@ bool removeCurve(EditorState& s, int curve) {
     noteEdit(s, {SceneEdit::Kind::Removed, curve, 0, -1});
     s.history.record("delete a curve", {CurveEdit{curve, std::move(before), std::nullopt}});
     clearSelection(s);
-    s.style.selection.hovered.reset();
+    s.focus.selection.hovered.reset();
     return true;
 }
 
@@ -1022,7 +1022,7 @@ bool changeKind(EditorState& s, int curve, CurveKind kind, bool keepShape) {
         return false;
     }
     recordCurveChange(s, curve, std::move(*r), (keepShape ? "convert to " : "reinterpret as ") + to);
-    s.style.selection.points.clear();
+    s.focus.selection.points.clear();
     validateSelection(s);
     setStatus(s, keepShape ? from + " converted to " + to + ": the same shape"
                            : "the same points read as " + to + ": see how the curve changes");
@@ -1156,7 +1156,7 @@ std::string cursorWorldText(const EditorState& s) {
 }
 
 std::string pointUnderCursorText(const EditorState& s) {
-    const std::optional<PointRef> ref = s.drag ? std::optional<PointRef>(s.drag->primary) : s.style.selection.hovered;
+    const std::optional<PointRef> ref = s.drag ? std::optional<PointRef>(s.drag->primary) : s.focus.selection.hovered;
     if (!ref) return "";
     const std::string name = pointName(s.doc, *ref);
     if (name.empty()) return "";
@@ -1174,7 +1174,7 @@ std::string pointUnderCursorText(const EditorState& s) {
 
 void advanceAnimation(EditorState& s, double seconds) {
     if (!s.playing || !(seconds > 0)) return;
-    s.style.mu = std::fmod(s.style.mu + seconds * s.playSpeed, 1.0);
+    s.focus.mu = std::fmod(s.focus.mu + seconds * s.playSpeed, 1.0);
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -1193,7 +1193,7 @@ void adoptDocument(EditorState& s, Document doc, std::string path) {
     s.history.clear();
     s.savedId = s.history.currentId();
     clearSelection(s);
-    s.style.selection.hovered.reset();
+    s.focus.selection.hovered.reset();
     s.style.layers.labels = labelsShownByDefault(s.doc);
     s.style.layers.weights = s.style.layers.labels;  // the weights beside the names, by the same rule
     s.style.combScale = defaultCombScale(s.doc.curves, effectiveView(s.doc));
@@ -1283,7 +1283,7 @@ void stashTourStop(EditorState& s) {
     t.savedId = s.savedId;
     t.path = s.path;
     t.layers = s.style.layers;
-    t.mu = s.style.mu;
+    t.mu = s.focus.mu;
 }
 
 }  // namespace
@@ -1319,14 +1319,14 @@ bool goToTourStop(EditorState& s, int index) {
     s.path = t.path;
     s.displayName = t.path.empty() ? t.sourceName : fileNameOf(t.path);
     s.style.layers = t.layers;
-    s.style.mu = t.mu;
+    s.focus.mu = t.mu;
     s.style.combScale = defaultCombScale(s.doc.curves, effectiveView(s.doc));
     clearSelection(s);
     if (t.select && refExists(s.doc, *t.select)) {  // the stop's point, while the user's edits keep it
-        s.style.selection.curve = t.select->curve;
-        s.style.selection.points = {*t.select};
+        s.focus.selection.curve = t.select->curve;
+        s.focus.selection.points = {*t.select};
     }
-    s.style.selection.hovered.reset();
+    s.focus.selection.hovered.reset();
     fitView(s);
     setStatus(s, t.title);
     return true;

@@ -25,6 +25,7 @@
 #include "io/document.hpp"
 #include "io/export.hpp"
 #include "scene/scene_edits.hpp"
+#include "render/scene_geometry.hpp"
 #include "render/scene_style.hpp"
 #include "render/view_transform.hpp"
 
@@ -129,7 +130,8 @@ struct EditorState {
     std::string displayName = "untitled";
     History history;
     std::uint64_t savedId = 0;      // history id of the state last saved or loaded
-    SceneStyle style;               // theme, layers, widths, tolerance, mu, selection, hover: what the renderer reads
+    SceneStyle style;               // theme, layers, widths, tolerance: how the renderer draws
+    SceneFocus focus;               // the selection, the hovered point, mu: what the renderer highlights
     ViewTransform view;             // framebuffer pixels; its canvas is the window's canvas (see setCanvas)
     bool viewFollowsDocument = true;  // no zoom or pan yet: a resize refits the document's view, as render does
     PickOptions pick;               // radius in framebuffer pixels (the window scales it by the DPI factor)

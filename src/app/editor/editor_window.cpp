@@ -201,7 +201,7 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
         keeper.update(s, t);  // after the panels: a save from a dialog removes the copy in the same frame
 
         const std::vector<CurveMarks> marks = measureLayerMarks(s, ui.measuring);  // never measured in the frame
-        renderer->draw(s.doc.curves, s.view, s.style, RenderTarget{0, fb.x, fb.y}, &s.edits, &marks);  // only what changed
+        renderer->draw(s.doc.curves, s.view, s.style, s.focus, RenderTarget{0, fb.x, fb.y}, &s.edits, &marks);  // only what changed
         s.edits.clear();
         imgui->draw(0, fb);
         window->endFrame();

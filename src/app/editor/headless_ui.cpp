@@ -7,13 +7,15 @@
 
 namespace splinelab {
 
-void drawHeadlessEditor(Renderer& renderer, const Document& doc, const SceneStyle& style, RenderTarget target,
+void drawHeadlessEditor(Renderer& renderer, const Document& doc, const SceneStyle& style, const SceneFocus& focus,
+                        RenderTarget target,
                         const SceneEdits* edits) {
     const glm::ivec2 size{target.width, target.height};
     const std::unique_ptr<UiContext> imgui =
         UiContext::offscreen(size, style.theme == Theme::Dark ? UiTheme::Dark : UiTheme::Light);
     EditorState s = makeEditorState(doc, "", size);
     s.style = style;
+    s.focus = focus;
     EditorUi ui;
     ui.headless = true;
     constexpr int kSettleFrames = 3;  // auto-sized windows take a couple of frames to measure themselves
@@ -24,7 +26,7 @@ void drawHeadlessEditor(Renderer& renderer, const Document& doc, const SceneStyl
         drawEditorPanels(s, ui);
         imgui->endFrame();
     }
-    renderer.draw(doc.curves, s.view, s.style, target, edits);
+    renderer.draw(doc.curves, s.view, s.style, s.focus, target, edits);
     imgui->draw(target.framebuffer, size);
 }
 

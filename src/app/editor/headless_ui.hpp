@@ -7,11 +7,12 @@
 
 namespace splinelab {
 
-// Draws the editor's window as a user would see it on this document and style in a window of the target's
+// Draws the editor's window as a user would see it on this document, style and focus in a window of the target's
 // size: the menu bar, sidebar and status bar of the editor's layout, and the scene fitted into the canvas they
 // leave (the same rule as the window's). Needs the current GL context that renderer and target belong to (an
 // offscreen one). edits as for Renderer::draw.
-void drawHeadlessEditor(Renderer& renderer, const Document& doc, const SceneStyle& style, RenderTarget target,
+void drawHeadlessEditor(Renderer& renderer, const Document& doc, const SceneStyle& style, const SceneFocus& focus,
+                        RenderTarget target,
                         const SceneEdits* edits);
 
 }  // namespace splinelab

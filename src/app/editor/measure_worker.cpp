@@ -66,7 +66,7 @@ std::vector<CurveMarks> measureLayerMarks(const EditorState& s, MeasureWorker& w
     out.resize(s.doc.curves.size());
     for (size_t i = 0; i < out.size(); ++i) {
         const Curve& c = s.doc.curves[i];
-        if (c.hidden || !measureMarked(s.style, static_cast<int>(i))) continue;
+        if (c.hidden || !measureMarked(s.focus.selection, static_cast<int>(i))) continue;
         const MeasureWorker::Answer a = worker.get(c, static_cast<int>(i));
         if (a.measured) out[i] = {a.measured->marks, !a.current};
     }

@@ -152,7 +152,7 @@ void curvesPanel(EditorState& s, EditorUi& ui) {
         if (ImGui::Checkbox("##visible", &visible)) setCurveHidden(s, i, !visible);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("show or hide");
         ImGui::SameLine();
-        if (ImGui::Selectable(curveTitle(s.doc.curves[static_cast<size_t>(i)], i).c_str(), s.style.selection.curve == i))
+        if (ImGui::Selectable(curveTitle(s.doc.curves[static_cast<size_t>(i)], i).c_str(), s.focus.selection.curve == i))
             selectCurve(s, i);
         ImGui::PopID();
     }
@@ -169,7 +169,7 @@ void curvesPanel(EditorState& s, EditorUi& ui) {
     ImGui::SameLine();
     if (ImGui::Button("Add curve")) addCurve(s, kAllKinds[ui.newCurveKind]);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("adds a %s in an empty place of the view", kindName(kAllKinds[ui.newCurveKind]).data());
-    const int sel = s.style.selection.curve;
+    const int sel = s.focus.selection.curve;
     if (sel < 0 || sel >= n) return;
     if (ui.renameFieldCurve != sel || (!ImGui::IsAnyItemActive() && ui.renameField != s.doc.curves[static_cast<size_t>(sel)].name)) {
         ui.renameField = s.doc.curves[static_cast<size_t>(sel)].name;
@@ -321,7 +321,7 @@ void pointsPanel(EditorState& s, int ci) {
             v[0] = p.x, v[1] = p.y, v[2] = p.z;
             char label[32];
             std::snprintf(label, sizeof label, handle ? "P'%d" : "P%d", i);
-            if (ImGui::Selectable(label, selected, 0, ImVec2(2.75f * ImGui::GetFontSize(), 0))) s.style.selection.points = {ref};  // 44 px at 16
+            if (ImGui::Selectable(label, selected, 0, ImVec2(2.75f * ImGui::GetFontSize(), 0))) s.focus.selection.points = {ref};  // 44 px at 16
             ImGui::SameLine();
             const bool joint = c.kind == CurveKind::BezierSpline && i % 3 == 0;
             const bool weighted = c.kind == CurveKind::BSpline;  // the weight column (NURBS)
@@ -427,7 +427,7 @@ void curveMenu(EditorState& s) {
             if (ImGui::MenuItem(std::string(kindName(k)).c_str())) addCurve(s, k);
         ImGui::EndMenu();
     }
-    const int ci = s.style.selection.curve;
+    const int ci = s.focus.selection.curve;
     const bool selected = ci >= 0 && ci < static_cast<int>(s.doc.curves.size());
     if (ImGui::BeginMenu("Convert to", selected)) {
         const CurveKind current = s.doc.curves[static_cast<size_t>(ci)].kind;
@@ -446,7 +446,7 @@ void curveMenu(EditorState& s) {
     if (ImGui::MenuItem(closed ? "Open the curve" : "Close the curve", nullptr, false, closable)) setCurveClosed(s, ci, !closed);
     if (ImGui::MenuItem("Insert point at mu", nullptr, false, selected)) {
         const Domain d = curveDomain(s.doc.curves[static_cast<size_t>(ci)]);
-        insertAt(s, ci, d.t0 + s.style.mu * (d.t1 - d.t0));
+        insertAt(s, ci, d.t0 + s.focus.mu * (d.t1 - d.t0));
     }
     const bool bezier = selected && s.doc.curves[static_cast<size_t>(ci)].kind == CurveKind::Bezier;
     if (ImGui::MenuItem("Raise degree (degree elevation, the same shape)", nullptr, false, bezier)) raiseCurveDegree(s, ci);
@@ -471,7 +471,7 @@ void menuBar(EditorState& s, EditorUi& ui) {
         commandItem(s, ui, "Redo", EditorCommand::Redo, s.history.canRedo());
         ImGui::Separator();
         commandItem(s, ui, "Select All", EditorCommand::SelectAll);
-        commandItem(s, ui, "Delete", EditorCommand::Delete, !s.style.selection.points.empty());
+        commandItem(s, ui, "Delete", EditorCommand::Delete, !s.focus.selection.points.empty());
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
@@ -547,11 +547,11 @@ void sidebar(EditorState& s, EditorUi& ui) {
     if (s.tourIndex >= 0 && s.tourIndex < static_cast<int>(s.tour.size())) tourSection(s);
     filePanel(s, ui);
     curvesPanel(s, ui);
-    const int ci = s.style.selection.curve;
+    const int ci = s.focus.selection.curve;
     if (ci >= 0 && ci < static_cast<int>(s.doc.curves.size())) {
         if (ImGui::CollapsingHeader("Kind", ImGuiTreeNodeFlags_DefaultOpen)) kindPanel(s, ui, ci);
         curveParamsPanel(s, ci);
-        if (s.style.selection.curve == ci && ci < static_cast<int>(s.doc.curves.size())) pointsPanel(s, ci);
+        if (s.focus.selection.curve == ci && ci < static_cast<int>(s.doc.curves.size())) pointsPanel(s, ci);
     }
     muPanel(s, ui.mu);
     measurePanel(s, ui.measuring, ui.measure, ui.headless);

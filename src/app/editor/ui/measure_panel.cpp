@@ -75,7 +75,7 @@ namespace {
 void goTo(EditorState& s, const Curve& c, const MeasureRow& row) {
     panBy(s, s.view.canvas().centre() - s.view.worldToPixel(row.point));
     const Domain d = curveDomain(c);
-    if (row.t && d.t1 > d.t0) s.style.mu = std::clamp((*row.t - d.t0) / (d.t1 - d.t0), 0.0, 1.0);
+    if (row.t && d.t1 > d.t0) s.focus.mu = std::clamp((*row.t - d.t0) / (d.t1 - d.t0), 0.0, 1.0);
 }
 
 // A group's rows in a scrolling list of at most 8 lines (a long chain has thousands of joints).
@@ -114,7 +114,7 @@ void measurePanel(EditorState& s, MeasureWorker& worker, MeasurePanelState& pane
     ImGui::Checkbox("extrema", &L.extrema);
     ImGui::SameLine();
     ImGui::Checkbox("inflections", &L.inflections);
-    const int ci = s.style.selection.curve;
+    const int ci = s.focus.selection.curve;
     if (ci < 0 || ci >= static_cast<int>(s.doc.curves.size())) {
         ImGui::TextDisabled("select a curve to measure it");
         return;

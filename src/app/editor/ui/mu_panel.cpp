@@ -505,20 +505,20 @@ void muPanel(EditorState& s, MuPanelUi& ui) {
     // In ems, as the font grows with the monitor's scale and View > Font size: 60 and 70 px at 16 px, scale 1.
     const float em = ImGui::GetFontSize(), button = 3.75f * em;
     ImGui::SetNextItemWidth(-4.375f * em);
-    ImGui::SliderScalar("##mu", ImGuiDataType_Double, &s.style.mu, &lo, &hi, "mu = %.3f");
+    ImGui::SliderScalar("##mu", ImGuiDataType_Double, &s.focus.mu, &lo, &hi, "mu = %.3f");
     ImGui::SameLine();
     if (ImGui::Button(s.playing ? "Pause" : "Play", ImVec2(button, 0))) {
         s.playing = !s.playing;
         if (s.playing) s.style.layers.construction = true;
     }
-    const int ci = s.style.selection.curve;
+    const int ci = s.focus.selection.curve;
     if (ci < 0 || ci >= static_cast<int>(s.doc.curves.size())) {
         ImGui::TextDisabled("select a curve to see its basis at mu");
         ui.knotDrag.reset();
         return;
     }
     const Curve& c = s.doc.curves[static_cast<size_t>(ci)];
-    const std::optional<MuReadout> r = muReadout(c, s.style.mu);
+    const std::optional<MuReadout> r = muReadout(c, s.focus.mu);
     if (!r) {
         ImGui::TextDisabled("the curve is not valid: nothing to show at mu");
         return;
