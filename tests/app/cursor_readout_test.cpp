@@ -6,7 +6,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "editor/cursor_readout.hpp"
+#include "editor/readouts/cursor_readout.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {

@@ -10,7 +10,7 @@
 
 #include <sys/stat.h>
 
-#include "editor/desktop_chooser.hpp"
+#include "editor/files/desktop_chooser.hpp"
 #include "editor_test_support.hpp"
 
 using namespace splinelab;

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "editor/editor_state.hpp"
+#include "editor/model/editor_state.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {

@@ -11,7 +11,7 @@
 #include <string>
 #include <utility>
 
-#include "editor/editor_state.hpp"
+#include "editor/model/editor_state.hpp"
 
 namespace splinelab::test {
 

@@ -8,8 +8,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "editor/curve_edits.hpp"
-#include "editor/editor_state.hpp"
+#include "editor/edits/curve_edits.hpp"
+#include "editor/model/editor_state.hpp"
 #include "editor_test_support.hpp"
 #include "render/scene_geometry.hpp"
 

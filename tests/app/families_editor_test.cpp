@@ -9,7 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "curves/bspline.hpp"
-#include "editor/curve_params.hpp"
+#include "editor/edits/curve_params.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {

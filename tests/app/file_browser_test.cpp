@@ -7,7 +7,7 @@
 
 #include <unistd.h>
 
-#include "editor/file_browser.hpp"
+#include "editor/files/file_browser.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {

@@ -9,7 +9,7 @@
 
 #include <functional>
 
-#include "editor/editor_state.hpp"
+#include "editor/model/editor_state.hpp"
 #include "io_test_support.hpp"
 
 using namespace splinelab;

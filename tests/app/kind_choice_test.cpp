@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "editor/kind_choice.hpp"
+#include "editor/edits/kind_choice.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {

@@ -2,8 +2,8 @@
 // view is fitted into the canvas by render's rule (issue 11: nothing covers the canvas).
 #include <gtest/gtest.h>
 
-#include "editor/editor_state.hpp"
-#include "editor/layout.hpp"
+#include "editor/model/editor_state.hpp"
+#include "editor/ui/layout.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {

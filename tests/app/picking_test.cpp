@@ -8,8 +8,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "editor/curve_edits.hpp"
-#include "editor/picking.hpp"
+#include "editor/edits/curve_edits.hpp"
+#include "editor/model/picking.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {

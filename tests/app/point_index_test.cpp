@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "editor/curve_edits.hpp"
-#include "editor/point_index.hpp"
+#include "editor/edits/curve_edits.hpp"
+#include "editor/model/point_index.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {

@@ -7,8 +7,8 @@
 #include <sys/stat.h>
 
 #include "editor/recovery.hpp"
-#include "editor/remembered.hpp"
-#include "editor/state_folder.hpp"
+#include "editor/files/remembered.hpp"
+#include "editor/files/state_folder.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {

@@ -9,7 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "curves/joint_modes.hpp"
-#include "editor/editor_state.hpp"
+#include "editor/model/editor_state.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "editor/shortcuts.hpp"
+#include "editor/ui/shortcuts.hpp"
 
 namespace splinelab {
 namespace {
@@ -17,7 +17,7 @@ std::string readmeBlock() {
     std::stringstream ss;
     ss << in.rdbuf();
     const std::string text = ss.str();
-    const std::string begin = "<!-- shortcuts: made from src/app/editor/shortcuts.cpp -->\n", end = "<!-- /shortcuts -->";
+    const std::string begin = "<!-- shortcuts: made from src/app/editor/ui/shortcuts.cpp -->\n", end = "<!-- /shortcuts -->";
     const size_t a = text.find(begin), b = text.find(end);
     if (a == std::string::npos || b == std::string::npos || b < a) return "(no shortcuts block in README.md)";
     return text.substr(a + begin.size(), b - a - begin.size());

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "curves/patches.hpp"
-#include "editor/curve_edits.hpp"
-#include "editor/editor_state.hpp"
-#include "editor/picking.hpp"
-#include "editor/point_index.hpp"
+#include "editor/edits/curve_edits.hpp"
+#include "editor/model/editor_state.hpp"
+#include "editor/model/picking.hpp"
+#include "editor/model/point_index.hpp"
 #include "render/stroke_cache.hpp"
 #include "editor_test_support.hpp"
 

@@ -2,7 +2,7 @@
 // coordinates of the point under the cursor or being dragged.
 #include <gtest/gtest.h>
 
-#include "editor/editor_state.hpp"
+#include "editor/model/editor_state.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {

@@ -10,7 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "curves/bspline.hpp"
-#include "editor/bundled.hpp"
+#include "editor/tour/bundled.hpp"
 
 namespace splinelab {
 namespace {

@@ -3,10 +3,10 @@
 
 #include "commands/commands.hpp"
 #include "commands/options.hpp"
-#include "editor/bundled.hpp"
-#include "editor/editor_state.hpp"
+#include "editor/tour/bundled.hpp"
+#include "editor/model/editor_state.hpp"
 #include "editor/editor_window.hpp"
-#include "editor/tour.hpp"
+#include "editor/tour/tour.hpp"
 #include "io/document.hpp"
 
 namespace splinelab {

@@ -6,7 +6,7 @@
 
 #include "commands/commands.hpp"
 #include "commands/options.hpp"
-#include "editor/headless_ui.hpp"
+#include "editor/window/headless_ui.hpp"
 #include "io/document.hpp"
 #include "io/message_text.hpp"
 #include "io/png.hpp"

@@ -35,27 +35,27 @@ std::span<const Entry> entries() { return kEntries; }
 " @ONLY)
 
 add_library(splinelab_editor STATIC
-  history.cpp
-  curve_edits.cpp
-  picking.cpp
-  placement.cpp
-  point_index.cpp
-  editor_state.cpp
-  tour.cpp
-  bundled.cpp
+  model/history.cpp
+  edits/curve_edits.cpp
+  model/picking.cpp
+  edits/placement.cpp
+  model/point_index.cpp
+  model/editor_state.cpp
+  tour/tour.cpp
+  tour/bundled.cpp
   recovery.cpp
-  state_folder.cpp
-  remembered.cpp
-  file_browser.cpp
-  desktop_chooser.cpp
-  shortcuts.cpp
-  cursor_readout.cpp
-  curve_length_cache.cpp
-  mu_readout.cpp
-  kind_choice.cpp
-  layout.cpp
-  curve_params.cpp
-  measure_worker.cpp
+  files/state_folder.cpp
+  files/remembered.cpp
+  files/file_browser.cpp
+  files/desktop_chooser.cpp
+  ui/shortcuts.cpp
+  readouts/cursor_readout.cpp
+  model/curve_length_cache.cpp
+  readouts/mu_readout.cpp
+  edits/kind_choice.cpp
+  ui/layout.cpp
+  edits/curve_params.cpp
+  readouts/measure_worker.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/bundled_index.cpp
 )
@@ -69,13 +69,13 @@ target_link_libraries(splinelab_editor PUBLIC splinelab_io splinelab_render spli
 # src/platform: nothing here knows the windowing library or calls GL.
 add_library(splinelab_editor_window STATIC
   editor_window.cpp
-  canvas_input.cpp
+  window/canvas_input.cpp
   ui/editor_panels.cpp
   ui/mu_panel.cpp
   ui/file_dialogs.cpp
   ui/curve_params_panel.cpp
   ui/measure_panel.cpp
-  headless_ui.cpp
+  window/headless_ui.cpp
 )
 target_link_libraries(splinelab_editor_window
   PUBLIC splinelab_editor splinelab_render splinelab_io

@@ -19,12 +19,12 @@
 #include "curves/patches.hpp"
 #endif
 
-#include "editor/canvas_input.hpp"
+#include "editor/window/canvas_input.hpp"
 #include "editor/ui/editor_panels.hpp"
 #include "editor/ui/file_dialogs.hpp"
-#include "editor/editor_state.hpp"
+#include "editor/model/editor_state.hpp"
 #include "editor/recovery.hpp"
-#include "editor/remembered.hpp"
+#include "editor/files/remembered.hpp"
 #include "platform/last_resort.hpp"
 #include "platform/ui_context.hpp"
 #include "platform/window.hpp"

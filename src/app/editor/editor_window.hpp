@@ -5,7 +5,7 @@
 
 #include <glm/vec2.hpp>
 
-#include "editor/editor_state.hpp"
+#include "editor/model/editor_state.hpp"
 
 namespace splinelab {
 

@@ -16,7 +16,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "editor/state_folder.hpp"
+#include "editor/files/state_folder.hpp"
 #include "io/bounded_json.hpp"
 
 namespace splinelab {

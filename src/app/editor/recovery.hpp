@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "editor/editor_state.hpp"
+#include "editor/model/editor_state.hpp"
 #include "io/atomic_file.hpp"
 #include "io/document.hpp"
 

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "editor/curve_params.hpp"
+#include "editor/edits/curve_params.hpp"
 
 namespace splinelab {
 

@@ -2,7 +2,7 @@
 // conditions, a bspline's degree, and closing any of them. The edits are curve_params.hpp's and setCurveClosed.
 #pragma once
 
-#include "editor/editor_state.hpp"
+#include "editor/model/editor_state.hpp"
 
 namespace splinelab {
 

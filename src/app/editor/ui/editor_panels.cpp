@@ -20,12 +20,12 @@
 #include "curves/hermite.hpp"
 #include "curves/joint_modes.hpp"
 #include "curves/patches.hpp"
-#include "editor/cursor_readout.hpp"
+#include "editor/readouts/cursor_readout.hpp"
 #include "editor/ui/curve_params_panel.hpp"
 #include "editor/ui/file_dialogs.hpp"
-#include "editor/kind_choice.hpp"
+#include "editor/edits/kind_choice.hpp"
 #include "editor/ui/mu_panel.hpp"
-#include "editor/shortcuts.hpp"
+#include "editor/ui/shortcuts.hpp"
 
 namespace splinelab {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "editor/ui/editor_panels.hpp"
-#include "editor/editor_state.hpp"
+#include "editor/model/editor_state.hpp"
 
 namespace splinelab {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "curves/measure.hpp"
-#include "editor/editor_state.hpp"
-#include "editor/measure_worker.hpp"
+#include "editor/model/editor_state.hpp"
+#include "editor/readouts/measure_worker.hpp"
 
 namespace splinelab {
 

@@ -5,8 +5,8 @@
 
 #include <optional>
 
-#include "editor/editor_state.hpp"
-#include "editor/mu_readout.hpp"
+#include "editor/model/editor_state.hpp"
+#include "editor/readouts/mu_readout.hpp"
 
 namespace splinelab {
 
