@@ -29,10 +29,13 @@
 
 #include "curves/arc_length.hpp"
 #include "curves/patches.hpp"
-#include "editor/readouts/cursor_readout.hpp"
-#include "editor/edits/curve_edits.hpp"
+#include "editor/edits/edits.hpp"
+#include "editor/files/document_files.hpp"
+#include "editor/model/curve_edits.hpp"
 #include "editor/model/editor_state.hpp"
 #include "editor/model/picking.hpp"
+#include "editor/readouts/cursor_readout.hpp"
+#include "editor/tools/gestures.hpp"
 #include "platform/offscreen_context.hpp"
 #include "render/renderer.hpp"
 #include "render/stroke_cache.hpp"
@@ -111,7 +114,7 @@ void setView(Fixture& f, ViewKind v) {
 // Presses on a knot in the middle (knots only: in a fitted view of 10^6 points handles are everywhere).
 void beginKnotDrag(Fixture& f) {
     EditorState& s = f.state;
-    if (s.drag) pointerUp(s);
+    if (std::get_if<PointDrag>(&s.gesture)) pointerUp(s);
     const int i = f.kind == kSpline ? 3 * (f.points / 6) : f.points / 2;  // a joint of the spline
     const glm::dvec2 at = s.view.worldToPixel(s.doc.curves[0].points[static_cast<size_t>(i)]);
     const bool tangents = s.style.layers.tangents;
@@ -128,11 +131,11 @@ void BM_DragStep(benchmark::State& st) {
     f.cache.update(s.doc.curves, s.view, s.style.tolerancePx, &s.edits);  // what is in view, once
     s.edits.clear();
     beginKnotDrag(f);
-    if (!s.drag) {
+    if (!std::get_if<PointDrag>(&s.gesture)) {
         st.SkipWithError("no knot under the pointer");
         return;
     }
-    const glm::dvec2 start = s.drag->startPixel;
+    const glm::dvec2 start = std::get_if<PointDrag>(&s.gesture)->startPixel;
     long step = 0, patches = 0;
     for (auto _ : st) {
         ++step;
@@ -174,11 +177,11 @@ void BM_DragFrame(benchmark::State& st) {
     renderer->draw(s.doc.curves, s.view, s.style, s.focus, image.target(), &s.edits);
     s.edits.clear();
     beginKnotDrag(f);
-    if (!s.drag) {
+    if (!std::get_if<PointDrag>(&s.gesture)) {
         st.SkipWithError("no knot under the pointer");
         return;
     }
-    const glm::dvec2 start = s.drag->startPixel;
+    const glm::dvec2 start = std::get_if<PointDrag>(&s.gesture)->startPixel;
     long step = 0;
     double bytes = 0, patches = 0, markers = 0;
     for (auto _ : st) {
@@ -288,12 +291,12 @@ void BM_Readout(benchmark::State& st) {
     Fixture& f = fixture(static_cast<Kind>(st.range(0)), static_cast<int>(st.range(1)));
     setView(f, kZoomed);
     EditorState& s = f.state;
-    if (s.drag) pointerUp(s);
+    if (std::get_if<PointDrag>(&s.gesture)) pointerUp(s);
     const auto how = static_cast<ReadoutKind>(st.range(2));
     const std::vector<glm::dvec2> pixels = curvePixels(s, f.points);
     if (how == kReadoutEdit || how == kReadoutEditWhole) {
         beginKnotDrag(f);
-        if (!s.drag) {
+        if (!std::get_if<PointDrag>(&s.gesture)) {
             st.SkipWithError("no knot under the pointer");
             return;
         }
@@ -304,7 +307,7 @@ void BM_Readout(benchmark::State& st) {
     for (auto _ : st) {
         s.cursorPixel = pixels[k++ & 1023];
         if (how == kReadoutEdit || how == kReadoutEditWhole) {
-            const glm::dvec2 start = s.drag->startPixel;
+            const glm::dvec2 start = std::get_if<PointDrag>(&s.gesture)->startPixel;
             const double step = static_cast<double>(k);
             pointerMove(s, start + glm::dvec2(std::fmod(step * 3.0, 40.0) - 20, std::fmod(step * 7.0, 30.0) - 15), {});
             s.edits.clear();
@@ -350,7 +353,7 @@ void BM_Edit(benchmark::State& st) {
     const auto edit = static_cast<EditKind>(st.range(2));
     setView(f, kZoomed);
     EditorState& s = f.state;
-    if (s.drag) pointerUp(s);
+    if (std::get_if<PointDrag>(&s.gesture)) pointerUp(s);
     f.cache.update(s.doc.curves, s.view, s.style.tolerancePx, &s.edits);
     s.edits.clear();
     const double patches = static_cast<double>(patchCount(s.doc.curves[0]));

@@ -6,7 +6,9 @@
 
 #include <glm/geometric.hpp>
 
+#include "editor/edits/edits.hpp"
 #include "editor/readouts/cursor_readout.hpp"
+#include "editor/tools/gestures.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {
@@ -124,7 +126,7 @@ TEST(CursorReadout, ArcLengthOfAStraightSplineIsTheDistanceBeforeAndAfterEdits) 
     // Drag the first joint 20 back along the line (it carries its handle): every length from the start grows by 20.
     const glm::dvec2 at = s.view.worldToPixel(s.doc.curves[0].points[0]);
     pointerDown(s, at, {});
-    ASSERT_TRUE(s.drag);
+    ASSERT_TRUE(std::get_if<PointDrag>(&s.gesture));
     pointerMove(s, at + glm::dvec2(s.view.worldToPixel(onLine(-20)) - s.view.worldToPixel(onLine(0))), {});
     pointerUp(s);
     ASSERT_NEAR(glm::length(glm::dvec3(s.doc.curves[0].points[0] - onLine(-20))), 0.0, 1e-9);
@@ -217,7 +219,7 @@ TEST(CursorReadout, ACurveDragRefreshesTheTableInPlace) {
     ASSERT_TRUE(cursorReadout(s));
     ASSERT_EQ(s.readoutLengths.builds(), 1);
     pointerDown(s, s.view.worldToPixel(grab), {});
-    ASSERT_TRUE(s.curveDrag) << "the curve itself grabbed";
+    ASSERT_TRUE(std::get_if<CurveDrag>(&s.gesture)) << "the curve itself grabbed";
     for (int step = 1; step <= 4; ++step) {  // along the line: the handles stay on it, in order
         const glm::dvec2 to = s.view.worldToPixel(grab + (1.5 * step) * kDir);
         pointerMove(s, to, {});

@@ -5,7 +5,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "editor/edits/curve_edits.hpp"
+#include "editor/model/curve_edits.hpp"
 #include "curves/hermite.hpp"
 #include "editor_test_support.hpp"
 

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "editor/edits/edits.hpp"
+#include "editor/files/document_files.hpp"
 #include "editor/model/editor_state.hpp"
 #include "editor_test_support.hpp"
 

@@ -4,6 +4,8 @@
 
 #include <cstdlib>
 
+#include "editor/edits/edits.hpp"
+#include "editor/files/document_files.hpp"
 #include "editor/recovery.hpp"
 #include "io/atomic_file.hpp"
 #include "io_test_support.hpp"

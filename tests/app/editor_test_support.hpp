@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "editor/files/document_files.hpp"
 #include "editor/model/editor_state.hpp"
 
 namespace splinelab::test {

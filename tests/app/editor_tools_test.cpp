@@ -8,8 +8,13 @@
 
 #include <glm/geometric.hpp>
 
-#include "editor/edits/curve_edits.hpp"
+#include "editor/edits/edits.hpp"
+#include "editor/files/document_files.hpp"
+#include "editor/model/curve_edits.hpp"
 #include "editor/model/editor_state.hpp"
+#include "editor/model/view.hpp"
+#include "editor/tools/gestures.hpp"
+#include "editor/tour/tour.hpp"
 #include "editor_test_support.hpp"
 #include "render/scene_geometry.hpp"
 
@@ -162,7 +167,7 @@ TEST(EditorSelection, ABoxOnEmptyCanvasSelectsThePointsInsideAndShiftAdds) {
     EditorState s = stateWith({hermite3(), spline7()});
     // World x in [90, 320], y in [280, 470]: spline points 0 (100, 300) .. 3 (300, 300), no Hermite knot.
     pointerDown(s, px(90, 470), {});
-    EXPECT_FALSE(s.drag);
+    EXPECT_FALSE(std::get_if<PointDrag>(&s.gesture));
     pointerMove(s, px(200, 400), {});
     ASSERT_TRUE(selectionBox(s));
     EXPECT_EQ(selectionBox(s)->first, px(90, 470));

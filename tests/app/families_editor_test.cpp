@@ -10,6 +10,8 @@
 
 #include "curves/bspline.hpp"
 #include "editor/edits/curve_params.hpp"
+#include "editor/edits/edits.hpp"
+#include "editor/tools/gestures.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {
@@ -89,7 +91,7 @@ TEST(EditorWeights, AltDragScalesTheWeightByEPerStepAndIsOneUndoStep) {
     EditorState s = stateWith({cubicBSpline()});
     const glm::dvec2 p3 = px(400, 150);
     pointerDown(s, p3, Modifiers{false, false, true});
-    ASSERT_TRUE(s.weightDrag);
+    ASSERT_TRUE(std::get_if<WeightDrag>(&s.gesture));
     pointerMove(s, p3 + glm::dvec2(7, -kWeightDragPixelsPerE), {});  // up one step (sideways ignored)
     EXPECT_NEAR(s.doc.curves[0].weights[3], std::exp(1.0), 1e-12);
     pointerMove(s, p3 + glm::dvec2(0, 2 * kWeightDragPixelsPerE), {});  // down two steps from the press

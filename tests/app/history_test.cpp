@@ -1,6 +1,7 @@
 // The undo history: changes applied both ways, ids naming document states, and the step and byte bounds.
 #include <gtest/gtest.h>
 
+#include "editor/edits/edits.hpp"
 #include "editor/model/history.hpp"
 #include "editor_test_support.hpp"
 

@@ -9,6 +9,8 @@
 
 #include <functional>
 
+#include "editor/edits/edits.hpp"
+#include "editor/files/document_files.hpp"
 #include "editor/model/editor_state.hpp"
 #include "io_test_support.hpp"
 

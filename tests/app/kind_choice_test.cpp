@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "editor/edits/edits.hpp"
 #include "editor/edits/kind_choice.hpp"
 #include "editor_test_support.hpp"
 

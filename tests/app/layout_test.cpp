@@ -2,7 +2,9 @@
 // view is fitted into the canvas by render's rule (issue 11: nothing covers the canvas).
 #include <gtest/gtest.h>
 
+#include "editor/files/document_files.hpp"
 #include "editor/model/editor_state.hpp"
+#include "editor/model/view.hpp"
 #include "editor/ui/layout.hpp"
 #include "editor_test_support.hpp"
 

@@ -10,6 +10,7 @@
 #include "curves/bspline.hpp"
 #include "curves/hermite.hpp"
 #include "curves/interpolate.hpp"
+#include "editor/edits/edits.hpp"
 #include "editor/readouts/mu_readout.hpp"
 #include "editor_test_support.hpp"
 #include "io/number_format.hpp"

@@ -8,7 +8,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "editor/edits/curve_edits.hpp"
+#include "editor/model/curve_edits.hpp"
 #include "editor/model/picking.hpp"
 #include "editor_test_support.hpp"
 

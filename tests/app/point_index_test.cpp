@@ -5,8 +5,11 @@
 
 #include <random>
 
-#include "editor/edits/curve_edits.hpp"
+#include "editor/edits/edits.hpp"
+#include "editor/files/document_files.hpp"
+#include "editor/model/curve_edits.hpp"
 #include "editor/model/point_index.hpp"
+#include "editor/tools/gestures.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {
@@ -167,7 +170,7 @@ void randomEdit(EditorState& s, Rng& r, std::string& what) {
         case 2: {  // a drag of whatever is under the mouse, over a few steps
             what = "drag";
             pointerDown(s, anyPointPixel(), Modifiers{r.chance(0.2), false});
-            glm::dvec2 p = s.drag ? s.drag->startPixel : glm::dvec2(0, 0);
+            glm::dvec2 p = std::get_if<PointDrag>(&s.gesture) ? std::get_if<PointDrag>(&s.gesture)->startPixel : glm::dvec2(0, 0);
             for (int k = r.integer(1, 5); k > 0; --k) {
                 p += glm::dvec2(r.uniform(-60, 60), r.uniform(-60, 60));
                 pointerMove(s, p, Modifiers{false, r.chance(0.2)});
@@ -272,8 +275,8 @@ TEST(PointIndex, ALongHermiteSplineWhileDragging) {
     for (int k = 0; k < 30; ++k) {
         const int i = r.integer(0, 19999);
         pointerDown(s, s.view.worldToPixel(s.doc.curves[0].points[static_cast<size_t>(i)]), Modifiers{});
-        ASSERT_TRUE(s.drag);
-        pointerMove(s, s.drag->startPixel + glm::dvec2(r.uniform(-300, 300), r.uniform(-300, 300)), Modifiers{});
+        ASSERT_TRUE(std::get_if<PointDrag>(&s.gesture));
+        pointerMove(s, std::get_if<PointDrag>(&s.gesture)->startPixel + glm::dvec2(r.uniform(-300, 300), r.uniform(-300, 300)), Modifiers{});
         pointerUp(s);
         expectSameAsScan(s.pickIndex, s.doc.curves, r, 50, "drag " + std::to_string(k));
         expectSameCurvePick(s.pickIndex, s.doc.curves, r, 3, "drag " + std::to_string(k));
@@ -296,8 +299,8 @@ TEST(PointIndex, CurvePickOnLongChainsWhileDragging) {
         const int i = r.chance(0.3) ? (r.chance(0.5) ? 0 : static_cast<int>(c.points.size()) - 1)
                                     : r.integer(0, static_cast<int>(c.points.size()) - 1);
         pointerDown(s, s.view.worldToPixel(c.points[static_cast<size_t>(i)]), Modifiers{});
-        if (!s.drag) continue;
-        pointerMove(s, s.drag->startPixel + glm::dvec2(r.uniform(-300, 300), r.uniform(-300, 300)), Modifiers{});
+        if (!std::get_if<PointDrag>(&s.gesture)) continue;
+        pointerMove(s, std::get_if<PointDrag>(&s.gesture)->startPixel + glm::dvec2(r.uniform(-300, 300), r.uniform(-300, 300)), Modifiers{});
         pointerUp(s);
         expectSameCurvePick(s.pickIndex, s.doc.curves, r, 20, "drag " + std::to_string(k));
     }
@@ -336,8 +339,8 @@ TEST(PointIndex, CurvePickOnLongBSplinesAndNurbsWhileDragging) {
         const int i = r.chance(0.3) ? (r.chance(0.5) ? 0 : static_cast<int>(c.points.size()) - 1)
                                     : r.integer(0, static_cast<int>(c.points.size()) - 1);
         pointerDown(s, s.view.worldToPixel(c.points[static_cast<size_t>(i)]), Modifiers{});
-        if (!s.drag) continue;
-        pointerMove(s, s.drag->startPixel + glm::dvec2(r.uniform(-300, 300), r.uniform(-300, 300)), Modifiers{});
+        if (!std::get_if<PointDrag>(&s.gesture)) continue;
+        pointerMove(s, std::get_if<PointDrag>(&s.gesture)->startPixel + glm::dvec2(r.uniform(-300, 300), r.uniform(-300, 300)), Modifiers{});
         pointerUp(s);
         expectSameCurvePick(s.pickIndex, s.doc.curves, r, 12, "drag " + std::to_string(k));
     }

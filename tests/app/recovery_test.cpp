@@ -13,7 +13,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "editor/edits/edits.hpp"
+#include "editor/files/document_files.hpp"
 #include "editor/recovery.hpp"
+#include "editor/tour/tour.hpp"
 #include "editor_test_support.hpp"
 #include "io_test_support.hpp"
 

@@ -9,7 +9,9 @@
 #include <glm/geometric.hpp>
 
 #include "curves/joint_modes.hpp"
+#include "editor/edits/edits.hpp"
 #include "editor/model/editor_state.hpp"
+#include "editor/tools/gestures.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {
@@ -162,13 +164,13 @@ TEST(EditorCurveDrag, ABezierFollowsTheCursorByTheLeastChange) {
     const Point at = curveEval(b, t);
     const glm::dvec2 from = pixelOf(at);
     pointerDown(s, from, {});
-    ASSERT_TRUE(s.curveDrag);
-    EXPECT_NEAR(s.curveDrag->t, t, 1e-9);
+    ASSERT_TRUE(std::get_if<CurveDrag>(&s.gesture));
+    EXPECT_NEAR(std::get_if<CurveDrag>(&s.gesture)->t, t, 1e-9);
     const glm::dvec2 to = from + glm::dvec2(30, -40);
     for (int i = 1; i <= 4; ++i) {
         pointerMove(s, from + (to - from) * (i / 4.0), {});
         const glm::dvec2 cursor = s.view.pixelToWorld(from + (to - from) * (i / 4.0));
-        const Point p = curveEval(s.doc.curves[0], s.curveDrag->t);
+        const Point p = curveEval(s.doc.curves[0], std::get_if<CurveDrag>(&s.gesture)->t);
         EXPECT_LT(glm::length(glm::dvec2(p.x, p.y) - cursor), 1e-6);
     }
     pointerUp(s);

@@ -8,12 +8,13 @@
 #include <vector>
 
 #include "curves/patches.hpp"
-#include "editor/edits/curve_edits.hpp"
+#include "editor/edits/edits.hpp"
+#include "editor/model/curve_edits.hpp"
 #include "editor/model/editor_state.hpp"
 #include "editor/model/picking.hpp"
 #include "editor/model/point_index.hpp"
-#include "render/stroke_cache.hpp"
 #include "editor_test_support.hpp"
+#include "render/stroke_cache.hpp"
 
 namespace splinelab {
 namespace {

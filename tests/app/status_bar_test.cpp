@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "editor/model/editor_state.hpp"
+#include "editor/model/view.hpp"
+#include "editor/readouts/status_text.hpp"
+#include "editor/tools/gestures.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {

@@ -10,7 +10,9 @@
 #include <glm/geometric.hpp>
 
 #include "curves/bspline.hpp"
+#include "editor/files/document_files.hpp"
 #include "editor/tour/bundled.hpp"
+#include "editor/tour/tour.hpp"
 
 namespace splinelab {
 namespace {

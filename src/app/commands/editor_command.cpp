@@ -3,9 +3,10 @@
 
 #include "commands/commands.hpp"
 #include "commands/options.hpp"
-#include "editor/tour/bundled.hpp"
-#include "editor/model/editor_state.hpp"
 #include "editor/editor_window.hpp"
+#include "editor/files/document_files.hpp"
+#include "editor/model/editor_state.hpp"
+#include "editor/tour/bundled.hpp"
 #include "editor/tour/tour.hpp"
 #include "io/document.hpp"
 

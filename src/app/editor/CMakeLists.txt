@@ -36,11 +36,23 @@ std::span<const Entry> entries() { return kEntries; }
 
 add_library(splinelab_editor STATIC
   model/history.cpp
-  edits/curve_edits.cpp
+  model/curve_edits.cpp
   model/picking.cpp
   edits/placement.cpp
   model/point_index.cpp
   model/editor_state.cpp
+  model/view.cpp
+  tools/point_drag.cpp
+  tools/curve_drag_gesture.cpp
+  tools/weight_drag.cpp
+  tools/box_select.cpp
+  tools/pointer.cpp
+  edits/point_edits.cpp
+  edits/curve_changes.cpp
+  edits/undo.cpp
+  files/document_files.cpp
+  tour/tour_stops.cpp
+  readouts/status_text.cpp
   tour/tour.cpp
   tour/bundled.cpp
   recovery.cpp

@@ -29,6 +29,7 @@
 #include "platform/ui_context.hpp"
 #include "platform/window.hpp"
 #include "render/renderer.hpp"
+#include "editor/model/view.hpp"
 
 namespace splinelab {
 
@@ -151,7 +152,7 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
 
     while (!ui.quitNow) {
         // While measuring runs off the frame, come back soon for its end: the marks and the panel become exact.
-        WindowFrame frame = window->beginFrame(busyFrames > 0 || s.playing || s.drag ? 0.0 : ui.measuring.busy() ? 0.02 : 0.5);
+        WindowFrame frame = window->beginFrame(busyFrames > 0 || s.playing || std::get_if<PointDrag>(&s.gesture) ? 0.0 : ui.measuring.busy() ? 0.02 : 0.5);
         ui.measuring.beginFrame(kMeasureBudget);
 #ifdef SPLINELAB_TEST_SEAMS
         if (testDropRequested.exchange(false)) {

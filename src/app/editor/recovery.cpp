@@ -18,6 +18,10 @@
 
 #include "editor/files/state_folder.hpp"
 #include "io/bounded_json.hpp"
+#include "editor/model/view.hpp"
+#include "editor/tools/gestures.hpp"
+#include "editor/files/document_files.hpp"
+#include "editor/tour/tour.hpp"
 
 namespace splinelab {
 
@@ -372,7 +376,7 @@ void applyRecovery(EditorState& s, const RecoveryCopy& copy) {
         s.tourIndex = -1;
         adoptDocument(s, Document{}, "");
     }
-    if (s.drag) cancelDrag(s);
+    if (std::get_if<PointDrag>(&s.gesture)) cancelDrag(s);
     const std::vector<Curve>& from = s.doc.curves;
     const std::vector<Curve>& to = copy.document.curves;
     std::vector<DocumentChange> changes;

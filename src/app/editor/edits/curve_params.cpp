@@ -1,5 +1,6 @@
 // The spline families' parameters as editor edits, each through replaceCurve: one undo step, checked by curveProblem.
 #include "editor/edits/curve_params.hpp"
+#include "editor/edits/edits.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 #include <variant>
 #include <vector>
 
-#include "editor/edits/curve_edits.hpp"
+#include "editor/model/curve_edits.hpp"
 #include "io/document.hpp"
 #include "scene/point_ref.hpp"
 

@@ -11,7 +11,7 @@
 
 #include "curves/kind_facts.hpp"
 #include "curves/patches.hpp"
-#include "editor/edits/curve_edits.hpp"
+#include "editor/model/curve_edits.hpp"
 
 namespace splinelab {
 

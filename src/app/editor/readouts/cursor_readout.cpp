@@ -36,8 +36,8 @@ std::optional<CursorReadout> curveReadoutAt(const EditorState& s, glm::dvec2 pix
 }
 
 std::optional<CursorReadout> cursorReadout(const EditorState& s) {
-    if (s.curveDrag && s.curveDrag->curve >= 0 && s.curveDrag->curve < static_cast<int>(s.doc.curves.size()))
-        return readoutOf(s, s.curveDrag->curve, s.curveDrag->t);
+    const auto* drag = std::get_if<CurveDrag>(&s.gesture);
+    if (drag && drag->curve >= 0 && drag->curve < static_cast<int>(s.doc.curves.size())) return readoutOf(s, drag->curve, drag->t);
     if (!s.cursorPixel) return std::nullopt;
     return curveReadoutAt(s, *s.cursorPixel);
 }

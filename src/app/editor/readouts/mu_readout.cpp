@@ -13,6 +13,7 @@
 #include "curves/patches.hpp"
 #include "io/number_format.hpp"
 #include "render/scene_geometry.hpp"
+#include "editor/edits/edits.hpp"
 
 namespace splinelab {
 

@@ -1,4 +1,5 @@
-// The lecture tour: stops read from a tour description (assets/tour.json) and the bundled documents it names.
+// The lecture tour: stops read from a tour description (assets/tour.json) and the bundled documents it names, and
+// the moves between them (each stop keeps its edits and history).
 #pragma once
 
 #include <functional>
@@ -28,5 +29,21 @@ TourResult parseTour(std::string_view text, const BundledLookup& lookup);
 // Sets the layers named in a comma list ("curve", "points", "polygon", "construction", "tangents", "grid")
 // and clears the others; false on an unknown name.
 bool layersFromList(std::string_view list, Layers& layers);
+
+// Opens the tour (stops as given; each stop's labels and weights layers on when its show list names them or
+// labelsShownByDefault);
+// the first stop becomes the open document.
+void startTour(EditorState& s, std::vector<TourStop> stops);
+// Shows stop i (clamped); the current stop keeps its edits and history for when the user comes back.
+bool goToTourStop(EditorState& s, int index);
+bool anyTourStopDirty(const EditorState& s);
+// Every stop with unsaved edits (the one shown included), in tour order: what closing the tour would lose.
+std::vector<int> editedTourStops(const EditorState& s);
+// Saves one stop's document (the shown one or a stashed one) to path; it then belongs to that file.
+bool saveTourStopAs(EditorState& s, int stop, const std::string& path);
+// Saves every edited stop into folder, each under its bundled file name (or the name of the file it was saved
+// to); stops on the first failure (the status names it). True when every edited stop was saved.
+bool saveEditedTourStopsInto(EditorState& s, const std::string& folder);
+
 
 }  // namespace splinelab

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "editor/edits/curve_params.hpp"
+#include "editor/edits/edits.hpp"
 
 namespace splinelab {
 

@@ -26,6 +26,12 @@
 #include "editor/edits/kind_choice.hpp"
 #include "editor/ui/mu_panel.hpp"
 #include "editor/ui/shortcuts.hpp"
+#include "editor/model/view.hpp"
+#include "editor/tools/gestures.hpp"
+#include "editor/edits/edits.hpp"
+#include "editor/model/curve_edits.hpp"
+#include "editor/tour/tour.hpp"
+#include "editor/readouts/status_text.hpp"
 
 namespace splinelab {
 
@@ -569,7 +575,7 @@ void statusBar(const EditorState& s, EditorUi& ui) {
     // takes the rest, from the left.
     std::string readout = pointUnderCursorText(s);
     if (readout.empty()) {  // no point: the curve under the cursor, if any
-        if (ui.readoutPixel != s.cursorPixel || !(ui.readoutView == s.view) || ui.readoutHistory != s.history.currentId() || s.drag) {
+        if (ui.readoutPixel != s.cursorPixel || !(ui.readoutView == s.view) || ui.readoutHistory != s.history.currentId() || std::get_if<PointDrag>(&s.gesture)) {
             const std::optional<CursorReadout> r = cursorReadout(s);
             ui.curveReadout = r ? readoutText(*r, s.doc.curves[static_cast<size_t>(r->curve)].dim) : "";
             ui.readoutPixel = s.cursorPixel;

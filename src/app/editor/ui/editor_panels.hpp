@@ -9,16 +9,17 @@
 #include <string>
 #include <vector>
 
-#include "editor/model/editor_state.hpp"
+#include "editor/edits/kind_choice.hpp"
 #include "editor/files/desktop_chooser.hpp"
 #include "editor/files/export_options.hpp"
 #include "editor/files/file_browser.hpp"
-#include "editor/edits/kind_choice.hpp"
-#include "editor/ui/layout.hpp"
-#include "editor/ui/mu_panel.hpp"
-#include "editor/ui/measure_panel.hpp"
-#include "editor/recovery.hpp"
 #include "editor/files/remembered.hpp"
+#include "editor/model/editor_state.hpp"
+#include "editor/recovery.hpp"
+#include "editor/tools/gestures.hpp"
+#include "editor/ui/layout.hpp"
+#include "editor/ui/measure_panel.hpp"
+#include "editor/ui/mu_panel.hpp"
 #include "editor/ui/shortcuts.hpp"
 
 namespace splinelab {

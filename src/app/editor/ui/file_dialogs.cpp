@@ -1,5 +1,7 @@
 // The file dialogs: Open, Save as, Export, the unsaved-changes question and the recovery offer, and the
 // requests (from the menu, the keys, a dropped file) that open them or ask about unsaved changes first.
+#include "editor/files/document_files.hpp"
+#include "editor/tour/tour.hpp"
 #include "editor/ui/file_dialogs.hpp"
 
 #include <imgui.h>

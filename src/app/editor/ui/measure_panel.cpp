@@ -10,6 +10,7 @@
 
 #include "io/measure_report.hpp"
 #include "io/number_format.hpp"
+#include "editor/model/view.hpp"
 
 namespace splinelab {
 

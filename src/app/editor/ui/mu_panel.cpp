@@ -24,6 +24,7 @@
 #include "curves/interpolate.hpp"
 #include "curves/kind_facts.hpp"
 #include "io/number_format.hpp"
+#include "editor/edits/edits.hpp"
 
 namespace splinelab {
 

@@ -10,6 +10,10 @@
 #include <glm/geometric.hpp>
 
 #include "editor/ui/file_dialogs.hpp"
+#include "editor/model/view.hpp"
+#include "editor/tools/gestures.hpp"
+#include "editor/edits/edits.hpp"
+#include "editor/tour/tour.hpp"
 
 namespace splinelab {
 

@@ -1,8 +1,9 @@
 // The editor's real window in headless renders: an editor state built from the document and style, laid out and
 // drawn by the same code as the window through an offscreen Dear ImGui (src/platform), with no interaction.
-#include "editor/window/headless_ui.hpp"
-
+#include "editor/files/document_files.hpp"
+#include "editor/model/view.hpp"
 #include "editor/ui/editor_panels.hpp"
+#include "editor/window/headless_ui.hpp"
 #include "platform/ui_context.hpp"
 
 namespace splinelab {

@@ -107,4 +107,6 @@ void setPointPosition(Curve& c, const PointRef& ref, const Point& position);
 Point bestSplitGradient(const Point& p0, const Point& t0, const Point& p1, const Point& t1, double s,
                         int samples = 64);
 
+double weightOf(const Curve& c, size_t index);  // a bspline control point's weight: 1 without weights
+
 }  // namespace splinelab

@@ -1,5 +1,5 @@
 // Point insertion, appending, deletion and moves on one curve, each checked to leave a valid curve.
-#include "editor/edits/curve_edits.hpp"
+#include "editor/model/curve_edits.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -471,5 +471,7 @@ void setPointPosition(Curve& c, const PointRef& ref, const Point& position) {
     if (c.tangents.empty()) c.tangents.assign(c.points.size(), std::nullopt);
     c.tangents[i] = gradientFromHandle(c.points[i], p);
 }
+
+double weightOf(const Curve& c, size_t index) { return index < c.weights.size() ? c.weights[index] : 1.0; }
 
 }  // namespace splinelab

@@ -1,0 +1,113 @@
+// The open document and its files: a fresh editor on a document, open, new, save, save as, export.
+#include "editor/files/document_files.hpp"
+
+#include <filesystem>
+
+#include "editor/model/view.hpp"
+#include "editor/tools/gestures.hpp"
+#include "io/atomic_file.hpp"
+
+namespace splinelab {
+
+std::string fileNameOf(const std::string& path) {
+    if (path.empty()) return "untitled";
+    return std::filesystem::path(path).filename().string();
+}
+
+EditorState makeEditorState(Document doc, std::string path, glm::ivec2 size) {
+    return makeEditorState(std::move(doc), std::move(path), PixelRect{{0, 0}, size});
+}
+
+EditorState makeEditorState(Document doc, std::string path, PixelRect canvas) {
+    EditorState s;
+    s.view = s.view.movedTo(canvas);
+    adoptDocument(s, std::move(doc), std::move(path));
+    s.status = {};
+    return s;
+}
+
+void adoptDocument(EditorState& s, Document doc, std::string path) {
+    cancelDrag(s);  // a new document cancels the gesture in progress, as Escape does
+    s.doc = std::move(doc);
+    noteEdit(s, {});
+    s.path = std::move(path);
+    s.displayName = fileNameOf(s.path);
+    s.history.clear();
+    s.savedId = s.history.currentId();
+    clearSelection(s);
+    s.focus.selection.hovered.reset();
+    s.style.layers.labels = labelsShownByDefault(s.doc);
+    s.style.layers.weights = s.style.layers.labels;  // the weights beside the names, by the same rule
+    s.style.combScale = defaultCombScale(s.doc.curves, effectiveView(s.doc));
+    fitView(s);
+}
+
+bool labelsShownByDefault(const Document& doc) {
+    size_t points = 0;
+    for (const Curve& c : doc.curves) points += c.points.size();
+    return points <= kLabelsByDefaultMaxPoints;
+}
+
+bool openDocument(EditorState& s, const std::string& path) {
+    LoadResult r = loadDocument(path);
+    if (!r.document) {
+        setStatus(s, r.error.empty() ? "cannot open " + path : r.error, true);
+        return false;
+    }
+    // An opened file leaves the tour (the tour's stops stay as they were for a later start).
+    s.tour.clear();
+    s.tourIndex = -1;
+    adoptDocument(s, std::move(*r.document), path);
+    setStatus(s, "opened " + path);
+    return true;
+}
+
+void newDocument(EditorState& s) {
+    s.tour.clear();
+    s.tourIndex = -1;
+    Document doc;
+    doc.view = Box2{{0, 0}, {16, 10}};
+    adoptDocument(s, std::move(doc), "");
+    setStatus(s, "a new document: add a curve from the Curve menu");
+}
+
+bool saveDocument(EditorState& s) {
+    if (s.path.empty()) {
+        setStatus(s, "this document has no file yet: use Save as (Ctrl+Shift+S)", true);
+        return false;
+    }
+    return saveDocumentAs(s, s.path);
+}
+
+bool saveDocumentAs(EditorState& s, const std::string& path) {
+    if (path.empty()) {
+        setStatus(s, "give a file name to save to", true);
+        return false;
+    }
+    const SaveResult r = saveDocumentAtomic(s.doc, path);
+    if (!r.ok) {
+        setStatus(s, r.error.empty() ? "cannot save " + path : r.error, true);
+        return false;
+    }
+    s.path = path;
+    s.displayName = fileNameOf(path);
+    s.savedId = s.history.currentId();
+    setStatus(s, "saved " + path);
+    return true;
+}
+
+bool exportTo(EditorState& s, const std::string& path, ExportFormat format, const ExportSampling& sampling) {
+    if (path.empty()) {
+        setStatus(s, "give a file name to export to", true);
+        return false;
+    }
+    const WriteResult w = writeExportFile(path, s.doc, format, sampling);
+    if (!w.ok) {
+        setStatus(s, w.error.empty() ? "cannot write " + path : w.error, true);
+        return false;
+    }
+    setStatus(s, "exported " + path);
+    return true;
+}
+
+}  // namespace splinelab
