@@ -29,20 +29,41 @@ LIBRARIES = {
 # The layers, from the bottom up; a file belongs to the row of the most specific folder that holds it.
 # include: the prefix the layer's headers are named by (its include root); layers: what it may include besides
 # itself; libraries: the system libraries it may name (the C++ standard library is always allowed).
+BELOW_EDITOR = ["curves", "scene", "io", "render"]
+
+
+def rooms(names):
+    return ["editor/" + n for n in names.split()]
+
+
 LAYERS = [
     {"folder": "src/curves", "include": "curves/", "layers": [], "libraries": ["GLM", "SSE2 intrinsics"]},
     {"folder": "src/scene", "include": "scene/", "layers": [], "libraries": []},
-    {"folder": "src/io", "include": "io/", "layers": ["curves"], "libraries": ["GLM", "nlohmann-json", "libpng", "POSIX"]},
+    {"folder": "src/io", "include": "io/", "layers": ["curves"],
+     "libraries": ["GLM", "nlohmann-json", "libpng", "POSIX"]},
     {"folder": "src/render", "include": "render/", "layers": ["curves", "scene"],
      "libraries": ["GLM", "the GL loader (glad)"]},
     {"folder": "src/platform", "include": "platform/", "layers": [],
      "libraries": ["GLM", "GLFW", "OSMesa", "the GL loader (glad)", "Dear ImGui", "POSIX"]},
-    {"folder": "src/app/editor", "include": "editor/", "layers": ["curves", "scene", "io", "render", "platform", "editor/ui"],
+    # The editor's rooms (src/app/editor/CMakeLists.txt), each on the layers below and the rooms before it.
+    {"folder": "src/app/editor/model", "include": "editor/model/", "layers": BELOW_EDITOR, "libraries": ["GLM"]},
+    {"folder": "src/app/editor/tools", "include": "editor/tools/", "layers": BELOW_EDITOR + rooms("model"),
+     "libraries": ["GLM"]},
+    {"folder": "src/app/editor/edits", "include": "editor/edits/", "layers": BELOW_EDITOR + rooms("model tools"),
+     "libraries": ["GLM"]},
+    {"folder": "src/app/editor/tour", "include": "editor/tour/", "layers": BELOW_EDITOR + rooms("model tools"),
+     "libraries": ["GLM"]},
+    {"folder": "src/app/editor/files", "include": "editor/files/", "layers": BELOW_EDITOR + rooms("model tools tour"),
      "libraries": ["GLM", "POSIX"]},
-    {"folder": "src/app/editor/ui", "include": "editor/ui/", "layers": ["curves", "scene", "io", "render", "editor"],
-     "libraries": ["GLM", "Dear ImGui"]},
+    {"folder": "src/app/editor/readouts", "include": "editor/readouts/",
+     "layers": BELOW_EDITOR + rooms("model tools edits"), "libraries": ["GLM"]},
+    {"folder": "src/app/editor/ui", "include": "editor/ui/",
+     "layers": BELOW_EDITOR + rooms("model tools edits tour files readouts"), "libraries": ["GLM", "Dear ImGui"]},
+    {"folder": "src/app/editor/window", "include": "editor/window/",
+     "layers": BELOW_EDITOR + ["platform"] + rooms("model tools edits tour files readouts ui"), "libraries": ["GLM"]},
     {"folder": "src/app/commands", "include": "commands/",
-     "layers": ["curves", "scene", "io", "render", "platform", "editor", "editor/ui"], "libraries": ["GLM", "CLI11"]},
+     "layers": BELOW_EDITOR + ["platform"] + rooms("model tools edits tour files readouts ui window"),
+     "libraries": ["GLM", "CLI11"]},
     {"folder": "src/app", "include": None, "layers": ["commands"], "libraries": []},
 ]
 
@@ -156,7 +177,8 @@ def self_test():
             (root / name).parent.mkdir(parents=True, exist_ok=True)
             (root / name).write_text(text)
         got = [v.split(": ", 1)[0] for v in violations(root)]
-        want = ["src/curves/a.cpp:1", "src/curves/a.cpp:2", "src/io/b.cpp:3", "src/render/c.cpp:1", "src/render/c.cpp:2"]
+        want = ["src/curves/a.cpp:1", "src/curves/a.cpp:2", "src/io/b.cpp:3",
+                "src/render/c.cpp:1", "src/render/c.cpp:2"]
         if got != want:
             print(f"tests/layers.py: the self-test found {got}, expected {want}")
             return False

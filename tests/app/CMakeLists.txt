@@ -1,8 +1,9 @@
-# Editor tests: the logic without a window (picking, tools, selection, history, conversions, files).
+# Editor tests: the logic without a window (picking, tools, selection, history, conversions, files), and the
+# ui room's windowless parts (the layout, the shortcuts' table).
 splinelab_test(editor_tests
   SOURCES history_test.cpp curve_edits_test.cpp splice_test.cpp picking_test.cpp point_index_test.cpp editor_tools_test.cpp editor_files_test.cpp tour_test.cpp shortcuts_test.cpp shaping_tools_test.cpp cursor_readout_test.cpp layout_test.cpp status_bar_test.cpp families_editor_test.cpp mu_panel_test.cpp kind_choice_test.cpp
   file_browser_test.cpp remembered_test.cpp desktop_chooser_test.cpp
-  LIBS splinelab_editor)
+  LIBS splinelab_editor splinelab_editor_ui)
 
 # The Measure panel's rows and its off-frame measuring (the panel's own file, in the window library).
 splinelab_test(measure_panel_tests

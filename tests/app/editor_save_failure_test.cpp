@@ -6,7 +6,7 @@
 
 #include "editor/edits/edits.hpp"
 #include "editor/files/document_files.hpp"
-#include "editor/recovery.hpp"
+#include "editor/files/recovery.hpp"
 #include "io/atomic_file.hpp"
 #include "io_test_support.hpp"
 

@@ -15,7 +15,7 @@
 
 #include "editor/edits/edits.hpp"
 #include "editor/files/document_files.hpp"
-#include "editor/recovery.hpp"
+#include "editor/files/recovery.hpp"
 #include "editor/tour/tour.hpp"
 #include "editor_test_support.hpp"
 #include "io_test_support.hpp"

@@ -6,7 +6,7 @@
 
 #include <sys/stat.h>
 
-#include "editor/recovery.hpp"
+#include "editor/files/recovery.hpp"
 #include "editor/files/remembered.hpp"
 #include "editor/files/state_folder.hpp"
 #include "editor_test_support.hpp"

@@ -3,7 +3,7 @@
 
 #include "commands/commands.hpp"
 #include "commands/options.hpp"
-#include "editor/editor_window.hpp"
+#include "editor/window/editor_window.hpp"
 #include "editor/files/document_files.hpp"
 #include "editor/model/editor_state.hpp"
 #include "editor/tour/bundled.hpp"

@@ -1,18 +1,14 @@
-// The open document and its files: a fresh editor on a document, open, new, save, save as, export.
+// The open document and its files: a fresh editor on a document, open, new, save, save as, export; a tour stop's save.
 #include "editor/files/document_files.hpp"
 
 #include <filesystem>
 
 #include "editor/model/view.hpp"
+#include "editor/tour/tour.hpp"
 #include "editor/tools/gestures.hpp"
 #include "io/atomic_file.hpp"
 
 namespace splinelab {
-
-std::string fileNameOf(const std::string& path) {
-    if (path.empty()) return "untitled";
-    return std::filesystem::path(path).filename().string();
-}
 
 EditorState makeEditorState(Document doc, std::string path, glm::ivec2 size) {
     return makeEditorState(std::move(doc), std::move(path), PixelRect{{0, 0}, size});
@@ -40,12 +36,6 @@ void adoptDocument(EditorState& s, Document doc, std::string path) {
     s.style.layers.weights = s.style.layers.labels;  // the weights beside the names, by the same rule
     s.style.combScale = defaultCombScale(s.doc.curves, effectiveView(s.doc));
     fitView(s);
-}
-
-bool labelsShownByDefault(const Document& doc) {
-    size_t points = 0;
-    for (const Curve& c : doc.curves) points += c.points.size();
-    return points <= kLabelsByDefaultMaxPoints;
 }
 
 bool openDocument(EditorState& s, const std::string& path) {
@@ -107,6 +97,42 @@ bool exportTo(EditorState& s, const std::string& path, ExportFormat format, cons
         return false;
     }
     setStatus(s, "exported " + path);
+    return true;
+}
+
+bool saveTourStopAs(EditorState& s, int stop, const std::string& path) {
+    if (stop < 0 || stop >= static_cast<int>(s.tour.size())) return false;
+    if (stop == s.tourIndex) return saveDocumentAs(s, path);
+    if (path.empty()) {
+        setStatus(s, "give a file name to save to", true);
+        return false;
+    }
+    TourStop& t = s.tour[static_cast<size_t>(stop)];
+    const SaveResult r = saveDocumentAtomic(t.document, path);
+    if (!r.ok) {
+        setStatus(s, r.error.empty() ? "cannot save " + path : r.error, true);
+        return false;
+    }
+    t.path = path;
+    t.savedId = t.history.currentId();
+    setStatus(s, "saved stop " + std::to_string(stop + 1) + " as " + path);
+    return true;
+}
+
+bool saveEditedTourStopsInto(EditorState& s, const std::string& folder) {
+    if (folder.empty()) {
+        setStatus(s, "give a folder to save the stops into", true);
+        return false;
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    const std::vector<int> edited = editedTourStops(s);
+    for (int i : edited) {
+        const TourStop& t = s.tour[static_cast<size_t>(i)];
+        const std::string name = fileNameOf(t.path.empty() ? t.sourceName : t.path);
+        if (!saveTourStopAs(s, i, (std::filesystem::path(folder) / name).string())) return false;
+    }
+    setStatus(s, "saved " + std::to_string(edited.size()) + (edited.size() == 1 ? " stop into " : " stops into ") + folder);
     return true;
 }
 

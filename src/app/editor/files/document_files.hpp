@@ -1,5 +1,5 @@
-// The open document and its files: a fresh editor on a document, open, new, save, save as, export. Replacing the
-// document cancels the gesture in progress (cancelDrag) and starts a new history.
+// The open document and its files: a fresh editor on a document, open, new, save, save as, export, a tour stop's
+// save. Replacing the document cancels the gesture in progress (cancelDrag) and starts a new history.
 #pragma once
 
 #include <string>
@@ -22,17 +22,17 @@ void newDocument(EditorState& s);
 // labelsShownByDefault, the comb's scale to defaultCombScale of its curves
 // in its view.
 void adoptDocument(EditorState& s, Document doc, std::string path);
-// Point names help while they do not crowd the canvas: on for documents of at most kLabelsByDefaultMaxPoints points
-// (every curve's, hidden ones included), off beyond.
-inline constexpr size_t kLabelsByDefaultMaxPoints = 50;
-bool labelsShownByDefault(const Document& doc);
 bool saveDocument(EditorState& s);                             // to s.path; refused when there is none
 bool saveDocumentAs(EditorState& s, const std::string& path);  // then s.path = path
 // Writes the export as `splinelab export` with the same format and sampling does (writeExportFile: one code path);
 // the default sampling is the command line's default (the tolerance from the view).
 bool exportTo(EditorState& s, const std::string& path, ExportFormat format, const ExportSampling& sampling = {});
 
-// "name.json" of a path; "untitled" for none.
-std::string fileNameOf(const std::string& path);
+// The tour's stops saved (the shown one or a stashed one): they then belong to those files.
+// Saves one stop's document (the shown one or a stashed one) to path; it then belongs to that file.
+bool saveTourStopAs(EditorState& s, int stop, const std::string& path);
+// Saves every edited stop into folder, each under its bundled file name (or the name of the file it was saved
+// to); stops on the first failure (the status names it). True when every edited stop was saved.
+bool saveEditedTourStopsInto(EditorState& s, const std::string& folder);
 
 }  // namespace splinelab

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "editor/recovery.hpp"
+#include "editor/files/recovery.hpp"
 #include "editor/files/state_folder.hpp"
 #include "io/remembered_file.hpp"
 

@@ -2,6 +2,7 @@
 #include "editor/model/editor_state.hpp"
 
 #include <algorithm>
+#include <filesystem>
 
 namespace splinelab {
 
@@ -109,6 +110,11 @@ void ageStatus(EditorState& s, double seconds) {
     if (s.status.text.empty() || !(seconds > 0)) return;
     s.status.age += seconds;
     if (s.status.age > (s.status.error ? kStatusErrorStaleSeconds : kStatusStaleSeconds)) s.status = {};
+}
+
+std::string fileNameOf(const std::string& path) {
+    if (path.empty()) return "untitled";
+    return std::filesystem::path(path).filename().string();
 }
 
 }  // namespace splinelab

@@ -93,6 +93,9 @@ void setStatus(EditorState& s, std::string text, bool error = false);
 void ageStatus(EditorState& s, double seconds);
 std::string windowTitle(const EditorState& s);  // "name.json* - splinelab": the unsaved mark is '*'
 
+// "name.json" of a path (the title's name); "untitled" for none.
+std::string fileNameOf(const std::string& path);
+
 // The document's parts by index, checked or not.
 bool validCurveIndex(const EditorState& s, int curve);
 bool refExists(const Document& doc, const PointRef& ref);  // a point, or a hermite knot's handle, of the document

@@ -63,4 +63,10 @@ void advanceAnimation(EditorState& s, double seconds) {
 
 double gridSnapStep(const ViewTransform& view) { return gridSpacing(view).snapStep(); }
 
+bool labelsShownByDefault(const Document& doc) {
+    size_t points = 0;
+    for (const Curve& c : doc.curves) points += c.points.size();
+    return points <= kLabelsByDefaultMaxPoints;
+}
+
 }  // namespace splinelab

@@ -1,5 +1,5 @@
 // The editor's view of the document: fitted to the canvas by render's rule, zoomed and panned by the user, the
-// grid it snaps to, and mu's animation.
+// grid it snaps to, mu's animation, and which layers a document shows at first.
 #pragma once
 
 #include "editor/model/editor_state.hpp"
@@ -24,5 +24,10 @@ void advanceAnimation(EditorState& s, double seconds);        // mu while playin
 
 // The grid spacing the renderer draws at this zoom: the minor lines when they are drawn, else the major ones.
 double gridSnapStep(const ViewTransform& view);
+
+// Point names help while they do not crowd the canvas: on for documents of at most kLabelsByDefaultMaxPoints points
+// (every curve's, hidden ones included), off beyond.
+inline constexpr size_t kLabelsByDefaultMaxPoints = 50;
+bool labelsShownByDefault(const Document& doc);
 
 }  // namespace splinelab

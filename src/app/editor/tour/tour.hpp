@@ -39,11 +39,6 @@ bool goToTourStop(EditorState& s, int index);
 bool anyTourStopDirty(const EditorState& s);
 // Every stop with unsaved edits (the one shown included), in tour order: what closing the tour would lose.
 std::vector<int> editedTourStops(const EditorState& s);
-// Saves one stop's document (the shown one or a stashed one) to path; it then belongs to that file.
-bool saveTourStopAs(EditorState& s, int stop, const std::string& path);
-// Saves every edited stop into folder, each under its bundled file name (or the name of the file it was saved
-// to); stops on the first failure (the status names it). True when every edited stop was saved.
-bool saveEditedTourStopsInto(EditorState& s, const std::string& folder);
 
 
 }  // namespace splinelab

@@ -1,13 +1,11 @@
 // The tour's stops as the user moves between them: each keeps its document, history, layers and mu while another
-// is shown; saving one or all of them.
+// is shown (saving them: files/document_files.hpp).
 #include <algorithm>
 #include <filesystem>
 
-#include "editor/files/document_files.hpp"
 #include "editor/model/view.hpp"
 #include "editor/tools/gestures.hpp"
 #include "editor/tour/tour.hpp"
-#include "io/atomic_file.hpp"
 
 namespace splinelab {
 
@@ -74,42 +72,6 @@ std::vector<int> editedTourStops(const EditorState& s) {
         if (shown ? s.dirty() : s.tour[i].history.currentId() != s.tour[i].savedId) out.push_back(static_cast<int>(i));
     }
     return out;
-}
-
-bool saveTourStopAs(EditorState& s, int stop, const std::string& path) {
-    if (stop < 0 || stop >= static_cast<int>(s.tour.size())) return false;
-    if (stop == s.tourIndex) return saveDocumentAs(s, path);
-    if (path.empty()) {
-        setStatus(s, "give a file name to save to", true);
-        return false;
-    }
-    TourStop& t = s.tour[static_cast<size_t>(stop)];
-    const SaveResult r = saveDocumentAtomic(t.document, path);
-    if (!r.ok) {
-        setStatus(s, r.error.empty() ? "cannot save " + path : r.error, true);
-        return false;
-    }
-    t.path = path;
-    t.savedId = t.history.currentId();
-    setStatus(s, "saved stop " + std::to_string(stop + 1) + " as " + path);
-    return true;
-}
-
-bool saveEditedTourStopsInto(EditorState& s, const std::string& folder) {
-    if (folder.empty()) {
-        setStatus(s, "give a folder to save the stops into", true);
-        return false;
-    }
-    std::error_code ec;
-    std::filesystem::create_directories(folder, ec);
-    const std::vector<int> edited = editedTourStops(s);
-    for (int i : edited) {
-        const TourStop& t = s.tour[static_cast<size_t>(i)];
-        const std::string name = fileNameOf(t.path.empty() ? t.sourceName : t.path);
-        if (!saveTourStopAs(s, i, (std::filesystem::path(folder) / name).string())) return false;
-    }
-    setStatus(s, "saved " + std::to_string(edited.size()) + (edited.size() == 1 ? " stop into " : " stops into ") + folder);
-    return true;
 }
 
 bool anyTourStopDirty(const EditorState& s) {

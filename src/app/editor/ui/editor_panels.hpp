@@ -15,7 +15,7 @@
 #include "editor/files/file_browser.hpp"
 #include "editor/files/remembered.hpp"
 #include "editor/model/editor_state.hpp"
-#include "editor/recovery.hpp"
+#include "editor/files/recovery.hpp"
 #include "editor/tools/gestures.hpp"
 #include "editor/ui/layout.hpp"
 #include "editor/ui/measure_panel.hpp"

@@ -2,7 +2,7 @@
 // the window's events, applies them to the EditorState (canvas_input.cpp), and draws the canvas (the same
 // Renderer and ViewTransform as `render`, fitted into the rectangle the menu bar, sidebar and status bar leave)
 // and the panels around it, so a drag is redrawn in the frame of its event. Idle, it sleeps in the window until an event comes or half a second has passed.
-#include "editor/editor_window.hpp"
+#include "editor/window/editor_window.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -23,7 +23,7 @@
 #include "editor/ui/editor_panels.hpp"
 #include "editor/ui/file_dialogs.hpp"
 #include "editor/model/editor_state.hpp"
-#include "editor/recovery.hpp"
+#include "editor/files/recovery.hpp"
 #include "editor/files/remembered.hpp"
 #include "platform/last_resort.hpp"
 #include "platform/ui_context.hpp"

@@ -1,5 +1,5 @@
 // Recovery copies: where they live, their one-line header, the throttled keeper, and giving a copy back.
-#include "editor/recovery.hpp"
+#include "editor/files/recovery.hpp"
 
 #include <algorithm>
 #include <cerrno>
