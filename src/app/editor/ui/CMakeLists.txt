@@ -2,6 +2,12 @@
 # names Dear ImGui. One file per panel.
 add_library(splinelab_editor_ui STATIC
   editor_panels.cpp
+  file_panel.cpp
+  tour_panel.cpp
+  curves_panel.cpp
+  kind_panel.cpp
+  points_panel.cpp
+  view_panel.cpp
   mu_panel.cpp
   file_dialogs.cpp
   curve_params_panel.cpp

@@ -28,10 +28,10 @@ int formatIndex(ExportFormat f) {
 
 // The types a dialog's browser lists, and whether it names a new file.
 void startBrowser(EditorUi& ui, EditorDialog d) {
-    if (d == EditorDialog::Open) ui.browser.start(ui.pathField, false, {".json"});
-    if (d == EditorDialog::SaveAs) ui.browser.start(ui.pathField, true, {".json"});
+    if (d == EditorDialog::Open) ui.files.browser.start(ui.files.pathField, false, {".json"});
+    if (d == EditorDialog::SaveAs) ui.files.browser.start(ui.files.pathField, true, {".json"});
     if (d == EditorDialog::Export)
-        ui.browser.start(ui.pathField, true, {std::string(".") + kFormatNames[formatIndex(ui.exportOptions.format)]});
+        ui.files.browser.start(ui.files.pathField, true, {std::string(".") + kFormatNames[formatIndex(ui.files.exportOptions.format)]});
 }
 
 // Open and Save as in the desktop's chooser, when there is one; false: use the built-in browser.
@@ -41,34 +41,34 @@ bool startDesktopChooser(EditorUi& ui, EditorDialog d) {
     request.save = d == EditorDialog::SaveAs;
     request.title = request.save ? "Save the document as" : "Open a splinelab document";
     std::error_code ec;
-    request.start = ui.pathField.empty() ? std::string() : std::filesystem::absolute(ui.pathField, ec).string();
+    request.start = ui.files.pathField.empty() ? std::string() : std::filesystem::absolute(ui.files.pathField, ec).string();
     request.extensions = {".json"};
     const std::optional<std::vector<std::string>> argv = desktopChooserCommand(request);
     if (!argv) return false;
     auto chooser = std::make_shared<ChooserProcess>();
     std::string error;
     if (!chooser->start(*argv, error)) return false;
-    ui.chooser = std::move(chooser);
+    ui.files.chooser = std::move(chooser);
     return true;
 }
 
 void openDialog(EditorUi& ui, EditorDialog d) {
-    ui.dialog = d;
-    ui.dialogJustOpened = true;
+    ui.files.dialog = d;
+    ui.files.dialogJustOpened = true;
     startBrowser(ui, d);
-    if (!startDesktopChooser(ui, d)) ui.chooser.reset();
+    if (!startDesktopChooser(ui, d)) ui.files.chooser.reset();
 }
 
 // While the desktop's chooser is open: its answer once it gives one. nullopt: still open, cancelled (the dialog
 // closes) or failed (the built-in browser takes over).
 std::optional<std::string> desktopChooserAnswer(EditorUi& ui) {
-    const std::optional<ChooserResult> r = ui.chooser->poll();
+    const std::optional<ChooserResult> r = ui.files.chooser->poll();
     if (!r) return std::nullopt;
-    ui.chooser.reset();
+    ui.files.chooser.reset();
     switch (r->outcome) {
-        case ChooserResult::Outcome::Chosen: ui.dialog = EditorDialog::None; return r->path;
-        case ChooserResult::Outcome::Cancelled: ui.dialog = EditorDialog::None; return std::nullopt;
-        case ChooserResult::Outcome::Failed: ui.browser.message = r->error; return std::nullopt;
+        case ChooserResult::Outcome::Chosen: ui.files.dialog = EditorDialog::None; return r->path;
+        case ChooserResult::Outcome::Cancelled: ui.files.dialog = EditorDialog::None; return std::nullopt;
+        case ChooserResult::Outcome::Failed: ui.files.browser.message = r->error; return std::nullopt;
     }
     return std::nullopt;
 }
@@ -103,15 +103,15 @@ bool openAndRemember(EditorState& s, EditorUi& ui, const std::string& path) {
 
 // Runs what waited for the unsaved-changes question.
 void runPending(EditorState& s, EditorUi& ui) {
-    const PendingAction p = ui.pending;
-    ui.pending = PendingAction::None;
+    const PendingAction p = ui.files.pending;
+    ui.files.pending = PendingAction::None;
     switch (p) {
-        case PendingAction::Quit: ui.quitNow = true; break;
+        case PendingAction::Quit: ui.files.quitNow = true; break;
         case PendingAction::Open:
-            ui.pathField = !ui.remembered.folder.empty() || s.path.empty() ? startFolder(ui).string() : s.path;
+            ui.files.pathField = !ui.remembered.folder.empty() || s.path.empty() ? startFolder(ui).string() : s.path;
             openDialog(ui, EditorDialog::Open);
             break;
-        case PendingAction::OpenPath: openAndRemember(s, ui, ui.pendingPath); break;
+        case PendingAction::OpenPath: openAndRemember(s, ui, ui.files.pendingPath); break;
         case PendingAction::New: newDocument(s); break;
         case PendingAction::None: break;
     }
@@ -125,25 +125,25 @@ void rememberFile(EditorUi& ui, const std::string& path) {
 }
 
 void requestQuit(EditorState& s, EditorUi& ui) {
-    ui.pending = PendingAction::Quit;
+    ui.files.pending = PendingAction::Quit;
     if (anyTourStopDirty(s)) openDialog(ui, EditorDialog::Unsaved);
     else runPending(s, ui);
 }
 
 void requestOpen(EditorState& s, EditorUi& ui, const std::string& path) {
-    ui.pending = path.empty() ? PendingAction::Open : PendingAction::OpenPath;
-    ui.pendingPath = path;
+    ui.files.pending = path.empty() ? PendingAction::Open : PendingAction::OpenPath;
+    ui.files.pendingPath = path;
     if (anyTourStopDirty(s)) openDialog(ui, EditorDialog::Unsaved);
     else runPending(s, ui);
 }
 
 void requestSaveAs(EditorState& s, EditorUi& ui) {
-    ui.pathField = s.path.empty() ? (startFolder(ui) / "curves.json").string() : s.path;
+    ui.files.pathField = s.path.empty() ? (startFolder(ui) / "curves.json").string() : s.path;
     openDialog(ui, EditorDialog::SaveAs);
 }
 
 void requestExport(EditorState& s, EditorUi& ui) {
-    ui.pathField = withExtension(ui, s.path, kFormatNames[formatIndex(ui.exportOptions.format)]);
+    ui.files.pathField = withExtension(ui, s.path, kFormatNames[formatIndex(ui.files.exportOptions.format)]);
     openDialog(ui, EditorDialog::Export);
 }
 
@@ -158,7 +158,7 @@ bool requestSave(EditorState& s, EditorUi& ui) {
 }
 
 void requestNew(EditorState& s, EditorUi& ui) {
-    ui.pending = PendingAction::New;
+    ui.files.pending = PendingAction::New;
     if (anyTourStopDirty(s)) openDialog(ui, EditorDialog::Unsaved);
     else runPending(s, ui);
 }
@@ -200,17 +200,17 @@ bool exportChoices(EditorUi& ui) {
                                            ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter))))
             enter = true;
     };
-    ExportOptions& o = ui.exportOptions;
+    ExportOptions& o = ui.files.exportOptions;
     ImGui::TextUnformatted("Format");
     int format = formatIndex(o.format);
     for (int k = 0; k < 4; ++k) {
         ImGui::SameLine();
         if (ImGui::RadioButton(kFormatNames[k], format == k) && format != k) {
             o.format = kFormats[k];
-            std::filesystem::path name(ui.browser.name.empty() ? "curves" : ui.browser.name);
-            ui.browser.name = name.replace_extension(kFormatNames[k]).string();
-            ui.browser.extensions = {std::string(".") + kFormatNames[k]};
-            ui.browser.refresh();
+            std::filesystem::path name(ui.files.browser.name.empty() ? "curves" : ui.files.browser.name);
+            ui.files.browser.name = name.replace_extension(kFormatNames[k]).string();
+            ui.files.browser.extensions = {std::string(".") + kFormatNames[k]};
+            ui.files.browser.refresh();
         }
     }
     const bool svg = o.format == ExportFormat::Svg;
@@ -250,7 +250,7 @@ bool exportChoices(EditorUi& ui) {
 // The built-in browser inside a dialog: the folder, its subfolders and files, the name field (any path may be
 // typed there: a folder is entered, a file chosen). Returns the file chosen this frame, if any.
 std::optional<std::filesystem::path> browserBody(EditorUi& ui, bool exporting) {
-    FileBrowser& b = ui.browser;
+    FileBrowser& b = ui.files.browser;
     std::optional<std::filesystem::path> chosen;
     if (ImGui::Button("Up")) b.up();
     ImGui::SameLine();
@@ -279,8 +279,8 @@ std::optional<std::filesystem::path> browserBody(EditorUi& ui, bool exporting) {
         ImGui::TextDisabled("no folders and no %s files here", b.extensions.empty() ? "" : b.extensions.front().c_str());
     ImGui::EndChild();
     if (!enter.empty()) b.enter(enter);
-    if (ui.dialogJustOpened) ImGui::SetKeyboardFocusHere();
-    ui.dialogJustOpened = false;
+    if (ui.files.dialogJustOpened) ImGui::SetKeyboardFocusHere();
+    ui.files.dialogJustOpened = false;
     ImGui::SetNextItemWidth(-1);
     if (ImGui::InputTextWithHint("##name", "a file name, or any path", &b.name, ImGuiInputTextFlags_EnterReturnsTrue)) {
         chosen = b.accept();
@@ -292,7 +292,7 @@ std::optional<std::filesystem::path> browserBody(EditorUi& ui, bool exporting) {
 // A dialog that chooses a path with the browser (Open, Save as, Export). Returns the accepted path, closing it.
 std::optional<std::string> pathDialog(const char* title, EditorUi& ui, const char* action, bool exporting) {
     std::optional<std::string> accepted;
-    if (ui.chooser) {
+    if (ui.files.chooser) {
         accepted = desktopChooserAnswer(ui);
         if (accepted) rememberFolder(ui, *accepted);
         return accepted;
@@ -304,22 +304,22 @@ std::optional<std::string> pathDialog(const char* title, EditorUi& ui, const cha
     if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoSavedSettings)) return accepted;
     std::optional<std::filesystem::path> chosen = browserBody(ui, exporting);
     if (exporting) {
-        if (exportChoices(ui)) chosen = ui.browser.accept();
+        if (exportChoices(ui)) chosen = ui.files.browser.accept();
     }
-    if (ImGui::Button(action)) chosen = ui.browser.accept();
+    if (ImGui::Button(action)) chosen = ui.files.browser.accept();
     ImGui::SameLine();
     const bool cancel = ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
-    if (!ui.browser.message.empty()) {
+    if (!ui.files.browser.message.empty()) {
         ImGui::SameLine();
-        ImGui::TextUnformatted(ui.browser.message.c_str());
+        ImGui::TextUnformatted(ui.files.browser.message.c_str());
     }
     if (chosen) {
         accepted = chosen->string();
-        ui.pathField = *accepted;
+        ui.files.pathField = *accepted;
         rememberFolder(ui, *chosen);
     }
     if (cancel || accepted) {
-        ui.dialog = EditorDialog::None;
+        ui.files.dialog = EditorDialog::None;
         ImGui::CloseCurrentPopup();
     }
     ImGui::EndPopup();
@@ -327,14 +327,14 @@ std::optional<std::string> pathDialog(const char* title, EditorUi& ui, const cha
 }
 
 bool exportWithOptions(EditorState& s, EditorUi& ui, const std::string& path) {
-    if (const std::string problem = exportOptionsProblem(ui.exportOptions); !problem.empty()) {
+    if (const std::string problem = exportOptionsProblem(ui.files.exportOptions); !problem.empty()) {
         setStatus(s, problem, true);
         return false;
     }
     // A name typed with a format's extension ("out.svg") picks that format, as choosing it would.
     const std::string ext = std::filesystem::path(path).extension().string();
-    if (const std::optional<ExportFormat> f = exportFormatFromName(ext.empty() ? "" : ext.substr(1))) ui.exportOptions.format = *f;
-    return exportTo(s, path, ui.exportOptions.format, exportSamplingOf(ui.exportOptions));
+    if (const std::optional<ExportFormat> f = exportFormatFromName(ext.empty() ? "" : ext.substr(1))) ui.files.exportOptions.format = *f;
+    return exportTo(s, path, ui.files.exportOptions.format, exportSamplingOf(ui.files.exportOptions));
 }
 
 // The Unsaved dialog's last row, for the tour's stops and for a document alike: discard the edits and go on with
@@ -342,14 +342,14 @@ bool exportWithOptions(EditorState& s, EditorUi& ui, const std::string& path) {
 void discardOrCancel(EditorState& s, EditorUi& ui, const char* discard) {
     if (ImGui::Button(discard)) {
         ImGui::CloseCurrentPopup();
-        ui.dialog = EditorDialog::None;
+        ui.files.dialog = EditorDialog::None;
         runPending(s, ui);
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
         ImGui::CloseCurrentPopup();
-        ui.dialog = EditorDialog::None;
-        ui.pending = PendingAction::None;
+        ui.files.dialog = EditorDialog::None;
+        ui.files.pending = PendingAction::None;
     }
 }
 
@@ -357,28 +357,28 @@ void discardOrCancel(EditorState& s, EditorUi& ui, const char* discard) {
 
 void drawFileDialogs(EditorState& s, EditorUi& ui) {
     const char* names[] = {"", "Save as", "Open", "Export", "Unsaved changes", "Recover unsaved changes"};
-    const char* name = names[static_cast<int>(ui.dialog)];
-    if (ui.dialog != EditorDialog::None && !ui.chooser && !ImGui::IsPopupOpen(name)) ImGui::OpenPopup(name);
+    const char* name = names[static_cast<int>(ui.files.dialog)];
+    if (ui.files.dialog != EditorDialog::None && !ui.files.chooser && !ImGui::IsPopupOpen(name)) ImGui::OpenPopup(name);
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.45f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    switch (ui.dialog) {
+    switch (ui.files.dialog) {
         case EditorDialog::SaveAs:
-            if (ui.saveStop >= 0) {  // one stop of the unsaved-changes list; then back to the list, or on
+            if (ui.files.saveStop >= 0) {  // one stop of the unsaved-changes list; then back to the list, or on
                 const std::optional<std::string> path = pathDialog(name, ui, "Save", false);
-                if (path && saveTourStopAs(s, ui.saveStop, *path)) {
+                if (path && saveTourStopAs(s, ui.files.saveStop, *path)) {
                     rememberFile(ui, *path);
-                    ui.saveStop = -1;
+                    ui.files.saveStop = -1;
                     if (!editedTourStops(s).empty()) openDialog(ui, EditorDialog::Unsaved);
                     else runPending(s, ui);
-                } else if (ui.dialog == EditorDialog::None) {
-                    ui.saveStop = -1;
-                    if (ui.pending != PendingAction::None) openDialog(ui, EditorDialog::Unsaved);
+                } else if (ui.files.dialog == EditorDialog::None) {
+                    ui.files.saveStop = -1;
+                    if (ui.files.pending != PendingAction::None) openDialog(ui, EditorDialog::Unsaved);
                 }
                 break;
             }
             if (const std::optional<std::string> path = pathDialog(name, ui, "Save", false); path && saveDocumentAs(s, *path)) {
                 rememberFile(ui, *path);
-                if (ui.pending != PendingAction::None) runPending(s, ui);
+                if (ui.files.pending != PendingAction::None) runPending(s, ui);
             }
             break;
         case EditorDialog::Open:
@@ -397,9 +397,9 @@ void drawFileDialogs(EditorState& s, EditorUi& ui) {
                         const TourStop& t = s.tour[static_cast<size_t>(i)];
                         ImGui::PushID(i);
                         if (ImGui::Button("Save as...")) {
-                            ui.saveStop = i;
+                            ui.files.saveStop = i;
                             const std::string file = std::filesystem::path(t.path.empty() ? t.sourceName : t.path).filename().string();
-                            ui.pathField = t.path.empty() ? (std::filesystem::current_path() / file).string() : t.path;
+                            ui.files.pathField = t.path.empty() ? (std::filesystem::current_path() / file).string() : t.path;
                             ImGui::CloseCurrentPopup();
                             openDialog(ui, EditorDialog::SaveAs);
                         }
@@ -407,13 +407,13 @@ void drawFileDialogs(EditorState& s, EditorUi& ui) {
                         ImGui::TextUnformatted(t.title.c_str());
                         ImGui::PopID();
                     }
-                    if (ui.folderField.empty()) ui.folderField = (std::filesystem::current_path() / "splinelab-tour").string();
+                    if (ui.files.folderField.empty()) ui.files.folderField = (std::filesystem::current_path() / "splinelab-tour").string();
                     ImGui::SetNextItemWidth(22.5f * ImGui::GetFontSize());  // 360 px at 16 px, scale 1
-                    ImGui::InputText("##folder", &ui.folderField);
+                    ImGui::InputText("##folder", &ui.files.folderField);
                     ImGui::SameLine();
-                    if (ImGui::Button("Save all into this folder") && saveEditedTourStopsInto(s, ui.folderField)) {
+                    if (ImGui::Button("Save all into this folder") && saveEditedTourStopsInto(s, ui.files.folderField)) {
                         ImGui::CloseCurrentPopup();
-                        ui.dialog = EditorDialog::None;
+                        ui.files.dialog = EditorDialog::None;
                         runPending(s, ui);
                     }
                     discardOrCancel(s, ui, "Discard all");
@@ -424,7 +424,7 @@ void drawFileDialogs(EditorState& s, EditorUi& ui) {
                 if (s.dirty()) {
                     if (ImGui::Button(s.path.empty() ? "Save as..." : "Save")) {
                         ImGui::CloseCurrentPopup();
-                        ui.dialog = EditorDialog::None;
+                        ui.files.dialog = EditorDialog::None;
                         if (s.path.empty()) requestSaveAs(s, ui);  // the pending action runs after saving
                         else if (saveDocument(s)) runPending(s, ui);
                     }
@@ -437,7 +437,7 @@ void drawFileDialogs(EditorState& s, EditorUi& ui) {
         case EditorDialog::Recover:
             // No Cancel: editing on would overwrite the copy, so the user decides now. Enter recovers.
             if (ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-                ImGui::TextUnformatted(recoveryQuestion(ui.recovery).c_str());
+                ImGui::TextUnformatted(recoveryQuestion(ui.files.recovery).c_str());
                 ImGui::TextUnformatted("The file itself is unchanged until you save.");
                 const bool enter = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
                                    ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter));
@@ -445,14 +445,14 @@ void drawFileDialogs(EditorState& s, EditorUi& ui) {
                 ImGui::SameLine();
                 const bool discard = !recover && ImGui::Button("Discard");
                 if (recover || discard) {
-                    if (recover) applyRecoveries(s, ui.recovery);
+                    if (recover) applyRecoveries(s, ui.files.recovery);
                     if (discard) {
-                        removeRecoveries(ui.recovery);
-                        setStatus(s, ui.recovery.size() == 1 ? "discarded the recovery copy" : "discarded the recovery copies");
+                        removeRecoveries(ui.files.recovery);
+                        setStatus(s, ui.files.recovery.size() == 1 ? "discarded the recovery copy" : "discarded the recovery copies");
                     }
-                    ui.recovery.clear();
+                    ui.files.recovery.clear();
                     ImGui::CloseCurrentPopup();
-                    ui.dialog = EditorDialog::None;
+                    ui.files.dialog = EditorDialog::None;
                 }
                 ImGui::EndPopup();
             }

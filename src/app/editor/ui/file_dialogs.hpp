@@ -23,7 +23,7 @@ void rememberFile(EditorUi& ui, const std::string& path);
 void openRecentMenu(EditorState& s, EditorUi& ui);
 void fontSizeMenu(EditorUi& ui);
 
-// Between ImGui::NewFrame() and ImGui::Render(): the dialog ui.dialog names, if any (the window only; a
+// Between ImGui::NewFrame() and ImGui::Render(): the dialog ui.files.dialog names, if any (the window only; a
 // headless picture has none).
 void drawFileDialogs(EditorState& s, EditorUi& ui);
 

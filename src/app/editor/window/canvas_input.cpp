@@ -30,7 +30,7 @@ Modifiers toolModifiers(const InputMods& mods) { return Modifiers{mods.shift, mo
 
 void handleCanvasEvent(EditorState& s, EditorUi& ui, CanvasInput& in, const InputEvent& e, glm::dvec2 scale,
                        UiCapture capture, double now) {
-    const bool overUi = capture.mouse || ui.dialog != EditorDialog::None;
+    const bool overUi = capture.mouse || ui.files.dialog != EditorDialog::None;
     const glm::dvec2 pixel = e.cursor * scale;  // framebuffer pixels, as the ViewTransform
     switch (e.type) {
         case InputEvent::Type::MouseButton: {
@@ -46,7 +46,7 @@ void handleCanvasEvent(EditorState& s, EditorUi& ui, CanvasInput& in, const Inpu
             }
             if (e.button == MouseButton::Right) {
                 if (press && !overUi)
-                    if (const auto joint = jointUnder(s, pixel)) ui.jointMenu = *joint;
+                    if (const auto joint = jointUnder(s, pixel)) ui.points.jointMenu = *joint;
                 return;
             }
             if (e.button != MouseButton::Left) return;
@@ -104,7 +104,7 @@ void handleKey(EditorState& s, EditorUi& ui, CanvasInput& in, const InputEvent& 
     if (e.key == Key::Space) in.spaceDown = e.action != KeyAction::Release;
     if (e.action == KeyAction::Release) return;
     const bool ctrl = e.mods.ctrl, shift = e.mods.shift;
-    if (capture.text || ui.dialog != EditorDialog::None) return;  // the text field has the keys
+    if (capture.text || ui.files.dialog != EditorDialog::None) return;  // the text field has the keys
     const bool repeat = e.action == KeyAction::Repeat;
     if (ctrl) {
         switch (e.key) {

@@ -63,7 +63,7 @@ std::string layoutReport(const EditorState& s, const EditorUi& ui, glm::dvec2 sc
     out << ",\n \"fit\": [" << fit.min.x << ", " << fit.min.y << ", " << fit.max.x << ", " << fit.max.y << "]";
     out << ",\n \"view\": {\"center\": [" << s.view.center.x << ", " << s.view.center.y << "], \"scale\": " << s.view.scale
         << "}, \"follows\": " << (s.viewFollowsDocument ? "true" : "false") << ", \"tourStop\": " << s.tourIndex << ", \"tourStops\": " << s.tour.size()
-        << ", \"dialog\": " << static_cast<int>(ui.dialog) << ",\n \"markers\": [";
+        << ", \"dialog\": " << static_cast<int>(ui.files.dialog) << ",\n \"markers\": [";
     bool first = true;
     auto marker = [&](int curve, const char* what, int index, const Point& world) {
         const glm::dvec2 p = s.view.worldToPixel(world) / scale;
@@ -121,9 +121,9 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
     if (!recovery.offers.empty() && acceptRecovery) {
         applyRecoveries(s, recovery.offers);
     } else if (!recovery.offers.empty()) {
-        ui.recovery = std::move(recovery.offers);
-        ui.dialog = EditorDialog::Recover;
-        ui.dialogJustOpened = true;
+        ui.files.recovery = std::move(recovery.offers);
+        ui.files.dialog = EditorDialog::Recover;
+        ui.files.dialogJustOpened = true;
     }
 
     std::string error;
@@ -150,7 +150,7 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
     double last = now();
     int busyFrames = 2;  // frames to draw before sleeping: ImGui settles hover and layout in a frame or two
 
-    while (!ui.quitNow) {
+    while (!ui.files.quitNow) {
         // While measuring runs off the frame, come back soon for its end: the marks and the panel become exact.
         WindowFrame frame = window->beginFrame(busyFrames > 0 || s.playing || std::get_if<PointDrag>(&s.gesture) ? 0.0 : ui.measuring.busy() ? 0.02 : 0.5);
         ui.measuring.beginFrame(kMeasureBudget);
@@ -164,8 +164,8 @@ std::string runEditorWindow(EditorState s, glm::ivec2 windowSize, const std::str
         }
 #endif
         if (frame.closeRequested) {
-            if (ui.dialog == EditorDialog::None) requestQuit(s, ui);
-            if (ui.quitNow) break;
+            if (ui.files.dialog == EditorDialog::None) requestQuit(s, ui);
+            if (ui.files.quitNow) break;
         }
         const glm::ivec2 fb = frame.framebufferSize;
         if (fb.x <= 0 || fb.y <= 0) {  // minimised: nothing to draw into
