@@ -5,9 +5,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
 
 #include "curves/bernstein_poly.hpp"
 #include "curves/bezier.hpp"
@@ -77,17 +79,24 @@ Tracked curvatureSign(const MeasurePiece& p) {
         // Directly: the product of the derivative's and the second derivative's Bernstein forms, crossed.
         if (n1 < 3) return {{0.0}, {0.0}};
         const int n = static_cast<int>(n1) - 1;
-        std::vector<Point> d1(n1 - 1), d2(n1 - 2);
+        // d2's terms' sizes, bm, are those of the differences before they cancel: a straight piece with evenly
+        // spaced points has d2 = 0 up to rounding, and its C' x C'' must be judged against d1 x (that rounding's
+        // scale), not against the rounding itself.
+        std::vector<Point> d1(n1 - 1), d2(n1 - 2), bm(n1 - 2);
         for (size_t i = 0; i + 1 < n1; ++i) d1[i] = double(n) * (p.ctrl[i + 1] - p.ctrl[i]);
-        for (size_t i = 0; i + 1 < d1.size(); ++i) d2[i] = double(n - 1) * (d1[i + 1] - d1[i]);
+        for (size_t i = 0; i + 1 < d1.size(); ++i) {
+            d2[i] = double(n - 1) * (d1[i + 1] - d1[i]);
+            bm[i] = double(n - 1) * (glm::abs(d1[i + 1]) + glm::abs(d1[i]));
+        }
         Tracked t{BernsteinPoly(static_cast<size_t>(2 * n - 2), 0.0), BernsteinPoly(static_cast<size_t>(2 * n - 2), 0.0)};
         for (int i = 0; i <= n - 1; ++i)
             for (int j = 0; j <= n - 2; ++j) {
                 const Point& a = d1[static_cast<size_t>(i)];
                 const Point& b = d2[static_cast<size_t>(j)];
+                const Point& bs = bm[static_cast<size_t>(j)];
                 const double c = binomial(n - 1, i) * binomial(n - 2, j);
                 t.v[static_cast<size_t>(i + j)] += c * (a.x * b.y - a.y * b.x);
-                t.m[static_cast<size_t>(i + j)] += c * (std::abs(a.x * b.y) + std::abs(a.y * b.x));
+                t.m[static_cast<size_t>(i + j)] += c * (std::abs(a.x) * bs.y + std::abs(a.y) * bs.x);
             }
         for (int k = 0; k <= 2 * n - 3; ++k) {
             t.v[static_cast<size_t>(k)] /= binomial(2 * n - 3, k);
@@ -198,7 +207,50 @@ std::vector<Extremum> curveExtrema(const PiecedCurve& pc) {
 std::vector<Inflection> curveInflections(const PiecedCurve& pc) {
     std::vector<Inflection> out;
     if (pc.dim != 2) return out;
-    for (const SignChange& s : signChanges(pc, curvatureSign, kTurnZeroRel)) out.push_back({s.t, curvePointAt(pc, s.t)});
+    // The curve as runs of one sign of C' x C'' in t, with gaps where it has none: a straight piece (zero up to
+    // rounding), or a sliver between a piece's end where C' x C'' is zero up to rounding (a natural cubic's end)
+    // and a root beside it, whose sign is the rounding's. An inflection is where a run follows a run of the other
+    // sign: at the root or joint between them, or inside the gap between them (at its joint when it is only the
+    // slivers beside one joint; otherwise at its middle). Nothing before the first run or after the last: never
+    // at the domain's ends.
+    int sign = 0;          // of the last run, 0 before the first
+    double runEnd = 0;     // where the last run ended
+    bool gapStraight = false;
+    double gapJoint = NAN;  // the joint a gap starts at, NaN when none
+    MeasurePiece p;
+    for (size_t i = 0; i < pc.count; ++i) {
+        pc.piece(i, p);
+        if (i > 0 && sign != 0 && std::isnan(gapJoint)) gapJoint = p.t0;  // a gap that starts here has this joint
+        const Tracked g = curvatureSign(p);
+        if (isZero(g, kTurnZeroRel)) {
+            gapStraight = true;
+            continue;
+        }
+        double m = 0;
+        for (double x : g.m) m = std::max(m, x);
+        const double endZero = kTurnZeroRel * m;
+        std::vector<double> cuts{0.0};
+        for (double r : bernsteinRoots(g.v))
+            if (r > 0.0 && r < 1.0) cuts.push_back(r);
+        cuts.push_back(1.0);
+        for (size_t k = 0; k + 1 < cuts.size(); ++k) {
+            const double a = cuts[k], b = cuts[k + 1];
+            const double v = bernsteinValue(g.v, 0.5 * (a + b));
+            const bool sliver = (k == 0 && std::abs(g.v.front()) <= endZero && std::abs(v) <= endZero) ||
+                                (k + 2 == cuts.size() && std::abs(g.v.back()) <= endZero && std::abs(v) <= endZero);
+            if (v == 0.0 || sliver) continue;
+            const int s = v > 0 ? 1 : -1;
+            const double ta = tOf(p, a);
+            if (sign != 0 && s != sign) {
+                const double t = runEnd >= ta ? ta : (!std::isnan(gapJoint) && !gapStraight ? gapJoint : 0.5 * (runEnd + ta));
+                out.push_back({t, curvePointAt(pc, t)});
+            }
+            sign = s;
+            runEnd = tOf(p, b);
+            gapStraight = false;
+            gapJoint = NAN;
+        }
+    }
     return out;
 }
 
@@ -225,6 +277,62 @@ Point curvatureVector(const Jet& j) {
     return (j.d2 - (glm::dot(j.d2, j.d1) / v2) * j.d1) / v2;
 }
 
+// The derivatives d^k C / dt^k, k = 0 .. order, at one end of a piece, each with a bound on the size of its terms
+// (so that "equal up to rounding" is decidable at every order): the k-th differences of the control points,
+// times n! / (n - k)! / h^k; a rational piece through its homogeneous form H = (w P, w) and Leibniz's rule,
+// C^(k) = (H^(k) - sum_{i=1..k} C(k, i) w^(i) C^(k-i)) / w. Orders above the degree are zero.
+struct EndDerivatives {
+    std::vector<Point> d;
+    std::vector<double> bound;
+};
+EndDerivatives endDerivatives(const MeasurePiece& p, bool atStart, int order) {
+    const size_t n1 = p.ctrl.size();
+    const bool rational = p.weights.size() == n1;
+    const double h = p.t1 - p.t0;
+    const Point ref = atStart ? p.ctrl.front() : p.ctrl.back();
+    std::vector<glm::dvec4> q(n1);
+    double radius = 0;
+    for (size_t i = 0; i < n1; ++i) {
+        const double w = rational ? p.weights[i] : 1.0;
+        q[i] = glm::dvec4((p.ctrl[i] - ref) * w, w);  // relative to the end: rounding judged against the piece's size
+        radius = std::max(radius, norm(p.ctrl[i] - ref));
+    }
+    std::vector<glm::dvec4> hom{atStart ? q.front() : q.back()};
+    std::vector<double> bound{radius};
+    for (int k = 1; k <= order; ++k) {
+        const double f = static_cast<double>(static_cast<int>(n1) - k) / h;  // (n - k + 1) / h
+        for (size_t i = 0; i + 1 < q.size(); ++i) q[i] = f * (q[i + 1] - q[i]);
+        if (!q.empty()) q.pop_back();
+        hom.push_back(q.empty() ? glm::dvec4(0.0) : (atStart ? q.front() : q.back()));
+        bound.push_back(2.0 * std::abs(f) * bound.back());
+    }
+    EndDerivatives e;
+    for (int k = 0; k <= order; ++k) {
+        Point c = Point(hom[static_cast<size_t>(k)]);
+        for (int i = 1; i <= k; ++i) c -= binomial(k, i) * hom[static_cast<size_t>(i)].w * e.d[static_cast<size_t>(k - i)];
+        e.d.push_back(c / hom[0].w);
+        e.bound.push_back(std::max(bound[static_cast<size_t>(k)], norm(e.d.back())));
+    }
+    e.d[0] += ref;
+    return e;
+}
+
+// Above C2: the highest order k up to the pieces' degree at which the one-sided derivatives still agree, each to
+// kJointRelTol of the larger bound on its terms (derivatives of order k scale as 1 / h^k: one absolute tolerance
+// cannot serve every order).
+int parametricOrderAboveTwo(const MeasurePiece& left, const MeasurePiece& right) {
+    const int degree = static_cast<int>(std::max(left.ctrl.size(), right.ctrl.size())) - 1;
+    if (degree <= 2) return 2;
+    const EndDerivatives l = endDerivatives(left, false, degree), r = endDerivatives(right, true, degree);
+    int k = 2;
+    while (k < degree) {
+        const size_t next = static_cast<size_t>(k + 1);
+        if (!(norm(l.d[next] - r.d[next]) <= kJointRelTol * std::max(l.bound[next], r.bound[next]))) break;
+        ++k;
+    }
+    return k;
+}
+
 JointContinuity classify(const MeasurePiece& left, const MeasurePiece& right, double t, double diag) {
     const Jet l = pieceJet(left, 1.0), r = pieceJet(right, 0.0);
     const double tol = kJointRelTol * diag;
@@ -233,7 +341,7 @@ JointContinuity classify(const MeasurePiece& left, const MeasurePiece& right, do
     j.parametric = 0;
     if (norm(l.d1 - r.d1) <= tol) {
         j.parametric = 1;
-        if (norm(l.d2 - r.d2) <= tol) j.parametric = 2;
+        if (norm(l.d2 - r.d2) <= tol) j.parametric = parametricOrderAboveTwo(left, right);
     }
     j.geometric = 0;
     const Point tl = endTangent(left, false, 1e-14 * diag), tr = endTangent(right, true, 1e-14 * diag);
@@ -244,12 +352,18 @@ JointContinuity classify(const MeasurePiece& left, const MeasurePiece& right, do
         // A curvature of 1e-12 of the curve's size's reciprocal is none: straight pieces agree at G2.
         if (norm(kl - kr) <= std::max(kJointRelTol * size, 1e-12 / std::max(diag, 1e-300))) j.geometric = 2;
     }
+    // Ck at a point of non-zero speed is Gk (the arc-length parametrisation is as smooth); G2 says the speed is
+    // not zero there, so above 2 the geometric class is the parametric one.
+    if (j.geometric == 2 && j.parametric > 2) j.geometric = j.parametric;
     return j;
 }
 
 double diagonal(const Bounds3& b) { return norm(b.max - b.min); }
 
 }  // namespace
+
+std::string continuityName(int parametric) { return parametric >= 0 ? "C" + std::to_string(parametric) : "none"; }
+std::string geometricName(int geometric) { return geometric >= 0 ? "G" + std::to_string(geometric) : "none"; }
 
 std::vector<JointContinuity> curveJointContinuity(const PiecedCurve& pc) {
     std::vector<JointContinuity> out;

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "curves/arc_length.hpp"
@@ -39,16 +40,20 @@ struct Inflection {
 // zero up to rounding (straight) has none.
 std::vector<Inflection> curveInflections(const PiecedCurve& pc);
 
-// Continuity of a joint: parametric C0..C2 (one-sided derivatives in t agree up to order k to kJointRelTol of the
-// curve's bounding-box diagonal) and geometric G0..G2 (unit tangents agree to kJointRelTol; for G2 the curvature
-// vectors too, to kJointRelTol of the larger). -1 when even the positions differ.
+// Continuity of a joint: parametric Ck, the highest k up to the pieces' degree (at least 2: two lines meeting
+// C1 are C2) at which the one-sided derivatives in t agree up to order k: orders 1 and 2 to kJointRelTol of the
+// curve's bounding-box diagonal, higher orders to kJointRelTol of a bound on their terms; geometric G0..G2 (unit
+// tangents agree to kJointRelTol; for G2 the curvature vectors too, to kJointRelTol of the larger), and Gk = Ck
+// above that (Ck at non-zero speed is Gk). -1 when even the positions differ.
 inline constexpr double kJointRelTol = 1e-9;
 struct JointContinuity {
     double t;
     Point point;
-    int parametric;  // 0, 1, 2 (C2 is the top class)
-    int geometric;   // 0, 1, 2
+    int parametric;  // 0 .. max(2, degree): a degree-4 bspline's simple knot is C3
+    int geometric;   // 0, 1, 2, and the parametric class above 2
 };
+std::string continuityName(int parametric);  // "C0", "C1", "C2", "C3", ...; "none" for -1
+std::string geometricName(int geometric);    // "G0", "G1", "G2", "G3", ...; "none" for -1
 // Every interior joint of a jointed curve in order, and for a closed curve its closing knot first, at the start of
 // the domain.
 std::vector<JointContinuity> curveJointContinuity(const PiecedCurve& pc);

@@ -6,16 +6,6 @@
 
 namespace splinelab {
 
-std::string_view continuityName(int parametric) {
-    static constexpr std::string_view names[] = {"C0", "C1", "C2"};
-    return parametric >= 0 && parametric <= 2 ? names[parametric] : "none";
-}
-
-std::string_view geometricName(int geometric) {
-    static constexpr std::string_view names[] = {"G0", "G1", "G2"};
-    return geometric >= 0 && geometric <= 2 ? names[geometric] : "none";
-}
-
 namespace {
 
 constexpr char kAxes[] = {'x', 'y', 'z'};

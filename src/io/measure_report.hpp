@@ -16,7 +16,4 @@ std::string measureReportJson(const Document& doc, std::span<const size_t> which
 // The same facts, one paragraph per curve.
 std::string measureReportText(const Document& doc, std::span<const size_t> which);
 
-std::string_view continuityName(int parametric);  // "C0", "C1", "C2"; "none" for -1
-std::string_view geometricName(int geometric);    // "G0", "G1", "G2"; "none" for -1
-
 }  // namespace splinelab

@@ -300,6 +300,139 @@ TEST(Inflections, AtTheDesignedSignChangesOnly) {
     EXPECT_EQ(j[0].t, 1.0);
 }
 
+// Issue 24, item 5: an inflection is a sign change of the signed curvature strictly inside the domain.
+TEST(Inflections, ANaturalCubicsEndsAreNone) {
+    // The natural cubic's second derivative is zero at both ends by construction: the curvature is zero there, and
+    // an end cannot be a sign change. The knots (the bundled examples' natural cubics) have no three collinear. The
+    // inflections are exactly the sign changes of x'y'' - y'x'' over a dense grid, C'' by central differences of the
+    // curve's own derivative (another route than the pieces).
+    const std::vector<std::vector<Point>> knotSets{
+        {Point(60, 300, 0), Point(180, 440, 0), Point(300, 280, 0), Point(420, 420, 0), Point(540, 300, 0)},
+        {Point(0, -3, 0), Point(3, -1.5, 0), Point(6, -2.5, 0), Point(9, -1.5, 0), Point(12, -3, 0)},
+        {Point(1, 6.5, 0), Point(3.5, 9, 0), Point(6, 7, 0), Point(8, 8.5, 0), Point(11, 6, 0), Point(15, 8.5, 0)}};
+    for (const auto& knots : knotSets) {
+        const Curve c = makeCurve(CurveKind::NaturalCubic, knots);
+        const Domain d = curveDomain(c);
+        const auto got = curveInflections(piecedCurve(c));
+        auto cross = [&](double t) {
+            const double h = 1e-6;
+            const Point v = curveDeriv(c, t), a = (curveDeriv(c, t + h) - curveDeriv(c, t - h)) / (2 * h);
+            return v.x * a.y - v.y * a.x;
+        };
+        std::vector<double> dense;
+        const int n = 40000;
+        double prev = cross(d.t0 + 1e-3);
+        for (int i = 1; i <= n; ++i) {
+            const double t = d.t0 + 1e-3 + (d.t1 - d.t0 - 2e-3) * i / n, v = cross(t);
+            if (v * prev < 0) dense.push_back(t);
+            prev = v;
+        }
+        ASSERT_GE(dense.size(), 1u);
+        ASSERT_EQ(got.size(), dense.size()) << knots.front().x;
+        for (size_t k = 0; k < got.size(); ++k) {
+            EXPECT_NEAR(got[k].t, dense[k], 2 * (d.t1 - d.t0) / n) << k;
+            EXPECT_GT(got[k].t, d.t0 + 0.1);
+            EXPECT_LT(got[k].t, d.t1 - 0.1);
+        }
+    }
+}
+
+TEST(Inflections, AStraightTwoKnotCurveHasNone) {
+    // A two-knot hermite and catmull-rom are the line from one knot to the other: C' x C'' is zero identically.
+    for (CurveKind k : {CurveKind::Hermite, CurveKind::CatmullRom})
+        for (const Point& end : {Point(3, 1, 0), Point(1, 0, 0), Point(-7.3, 250.1, 0)})
+            EXPECT_TRUE(curveInflections(piecedCurve(makeCurve(k, {Point(0.2, 0.1, 0), end}))).empty()) << kindName(k);
+}
+
+TEST(Inflections, AnSCurveHasOneWhereTheCrossProductsNumeratorVanishes) {
+    // For a cubic with legs a, b, c: x'y'' - y'x'' = 18 (A (1 - mu)^2 + B mu (1 - mu) + C mu^2), A = a x b,
+    // B = a x c, C = b x c; here -5, -2, 8: one root in (0, 1), of (A - B + C) mu^2 + (B - 2 A) mu + A.
+    const std::vector<Point> P{Point(0, 0, 0), Point(1, 2, 0), Point(2, -1, 0), Point(4, 1, 0)};
+    auto cr = [](const Point& u, const Point& v) { return u.x * v.y - u.y * v.x; };
+    const double A = cr(P[1] - P[0], P[2] - P[1]), B = cr(P[1] - P[0], P[3] - P[2]), C = cr(P[2] - P[1], P[3] - P[2]);
+    const double qa = A - B + C, qb = B - 2 * A, qc = A;
+    const double mu = (-qb + std::sqrt(qb * qb - 4 * qa * qc)) / (2 * qa);
+    ASSERT_GT(mu, 0.4);
+    ASSERT_LT(mu, 0.5);
+    const auto got = curveInflections(piecedCurve(makeCurve(CurveKind::Bezier, P)));
+    ASSERT_EQ(got.size(), 1u);
+    EXPECT_NEAR(got[0].t, mu, 1e-14);
+}
+
+TEST(Inflections, AStraightPatchBetweenOppositeBendsHoldsOne) {
+    // A right-turning patch (legs' crosses -0.5, -1.5, -1), a straight patch, a left-turning one (0.5, 1, 0.5): the
+    // curvature changes sign across the straight patch, and the one inflection is inside it, at its middle.
+    const Curve c = makeCurve(CurveKind::BezierSpline, {Point(0, 0, 0), Point(1, 1, 0), Point(2, 1.5, 0), Point(3, 1, 0),
+                                                         Point(4, 1, 0), Point(5, 1, 0), Point(6, 1, 0),
+                                                         Point(7, 1, 0), Point(8, 1.5, 0), Point(9, 2.5, 0)});
+    const auto got = curveInflections(piecedCurve(c));
+    ASSERT_EQ(got.size(), 1u);
+    EXPECT_EQ(got[0].t, 1.5);
+    EXPECT_NEAR(dist(got[0].point, Point(4.5, 1, 0)), 0.0, 1e-14);
+    // The same bend on both sides: no sign change, none.
+    Curve same = c;
+    for (size_t i = 7; i < 10; ++i) same.points[i].y = 2 - same.points[i].y;
+    EXPECT_TRUE(curveInflections(piecedCurve(same)).empty());
+}
+
+// The k-th derivative of a B-spline at a knot from the left or the right, written here from the definitions
+// (the derivative's control points p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1}) on the knots without their ends, then
+// de Boor's recursion on the span left or right of t), independently of the library's Bezier pieces.
+Point bsplineDerivativeAt(std::vector<Point> P, std::vector<double> u, int p, int k, double t, bool fromLeft) {
+    for (int d = 0; d < k; ++d) {
+        std::vector<Point> Q;
+        for (size_t i = 0; i + 1 < P.size(); ++i) {
+            const double den = u[i + static_cast<size_t>(p) + 1] - u[i + 1];
+            Q.push_back(den > 0 ? (double(p) / den) * (P[i + 1] - P[i]) : Point(0.0));
+        }
+        P = Q;
+        u = std::vector<double>(u.begin() + 1, u.end() - 1);
+        --p;
+    }
+    // The span [u_s, u_{s+1}) holding t (from the right), or (u_s, u_{s+1}] (from the left).
+    size_t s = static_cast<size_t>(p);
+    while (s + 1 < P.size() && (fromLeft ? u[s + 1] < t : u[s + 1] <= t)) ++s;
+    std::vector<Point> d(P.begin() + static_cast<long>(s) - p, P.begin() + static_cast<long>(s) + 1);
+    for (int r = 1; r <= p; ++r)
+        for (int j = p; j >= r; --j) {
+            const size_t i = s - static_cast<size_t>(p) + static_cast<size_t>(j);
+            const double a = (t - u[i]) / (u[i + static_cast<size_t>(p) + 1 - static_cast<size_t>(r)] - u[i]);
+            d[static_cast<size_t>(j)] = (1 - a) * d[static_cast<size_t>(j) - 1] + a * d[static_cast<size_t>(j)];
+        }
+    return d[static_cast<size_t>(p)];
+}
+
+TEST(Joints, ABSplinesSimpleKnotIsCOfDegreeMinusOne) {
+    // Degree p at a simple knot: C^(p-1), and the p-th derivatives jump. Measure reports C3 for degree 4 and C4
+    // for degree 5 (not C2, where it used to stop), each checked against the one-sided derivatives above.
+    for (int p : {4, 5}) {
+        Curve c = makeCurve(CurveKind::BSpline, {Point(0, 0, 0), Point(1, 2, 0), Point(3, 1, 0), Point(4, 3, 0),
+                                                 Point(6, 0, 0), Point(7, 2, 0), Point(8, 1, 0), Point(9, 3, 0)});
+        c.degree = p;
+        c.knots.assign(static_cast<size_t>(p) + 1, 0.0);
+        const std::vector<double> inner = p == 4 ? std::vector<double>{1.0, 2.5, 3.0} : std::vector<double>{1.0, 2.5};
+        c.knots.insert(c.knots.end(), inner.begin(), inner.end());
+        c.knots.resize(c.points.size() + static_cast<size_t>(p) + 1, 4.0);
+        ASSERT_FALSE(curveProblem(c).has_value()) << *curveProblem(c);
+        const auto joints = curveJointContinuity(piecedCurve(c));
+        ASSERT_EQ(joints.size(), inner.size());
+        for (size_t k = 0; k < inner.size(); ++k) {
+            const double t = inner[k];
+            EXPECT_EQ(joints[k].t, t);
+            for (int order = 0; order <= p; ++order) {
+                const Point l = bsplineDerivativeAt(c.points, c.knots, p, order, t, true);
+                const Point r = bsplineDerivativeAt(c.points, c.knots, p, order, t, false);
+                const double size = std::max(dist(l, Point(0.0)), dist(r, Point(0.0)));
+                if (order < p) EXPECT_LE(dist(l, r), 1e-12 * size) << "degree " << p << " order " << order;
+                else EXPECT_GT(dist(l, r), 0.1 * size) << "degree " << p << ": the p-th derivative jumps";
+            }
+            EXPECT_EQ(joints[k].parametric, p - 1) << "degree " << p << " at t = " << t;
+            EXPECT_EQ(joints[k].geometric, p - 1) << "degree " << p << " at t = " << t;
+            EXPECT_EQ(continuityName(joints[k].parametric), "C" + std::to_string(p - 1));
+        }
+    }
+}
+
 TEST(Joints, ContinuityClassesOfDesignedChains) {
     auto joint = [](std::vector<Point> pts) {
         const auto j = curveJointContinuity(piecedCurve(makeCurve(CurveKind::BezierSpline, std::move(pts))));
@@ -328,8 +461,9 @@ TEST(Joints, ContinuityClassesOfDesignedChains) {
         std::vector<Point> chain = h.left;
         chain.insert(chain.end(), h.right.begin() + 1, h.right.end());
         j = joint(chain);
-        EXPECT_EQ(j.parametric, at == 0.5 ? 2 : 0) << at;
-        EXPECT_EQ(j.geometric, 2) << at;
+        // At 1/2 the two halves are the same cubic: every derivative agrees, C3 (the degree: no higher is claimed).
+        EXPECT_EQ(j.parametric, at == 0.5 ? 3 : 0) << at;
+        EXPECT_EQ(j.geometric, at == 0.5 ? 3 : 2) << at;
     }
 }
 
