@@ -587,6 +587,38 @@ LoadResult loadDocument(const std::string& path) {
     }
 }
 
+EditLoadResult loadDocumentOrStartNew(const std::string& path) {
+    EditLoadResult r;
+    try {
+        std::error_code ec;
+        const auto link = std::filesystem::symlink_status(path, ec);
+        if (ec && ec != std::errc::no_such_file_or_directory) {
+            r.loaded = failed(path, "cannot open: " + ec.message());
+            return r;
+        }
+        if (std::filesystem::exists(link)) {  // something is there (a dangling link too): loading says what
+            r.loaded = loadDocument(path);
+            return r;
+        }
+        std::filesystem::path folder = std::filesystem::path(path).parent_path();
+        if (folder.empty()) folder = ".";
+        const auto fs = std::filesystem::status(folder, ec);
+        if (ec || !std::filesystem::exists(fs)) {
+            r.loaded = failed(path, "cannot start a new document: no folder " + folder.string());
+            return r;
+        }
+        if (!std::filesystem::is_directory(fs)) {
+            r.loaded = failed(path, "cannot start a new document: " + folder.string() + " is not a folder");
+            return r;
+        }
+        r.loaded.document = Document{};
+        r.isNew = true;
+    } catch (const std::exception& e) {
+        r.loaded = failed(path, std::string("cannot open: ") + e.what());
+    }
+    return r;
+}
+
 //-----------------------------------------------------------------------------
 // [SECTION] Saving
 //-----------------------------------------------------------------------------

@@ -28,6 +28,14 @@ struct LoadResult {
 
 LoadResult parseDocument(std::string_view text, std::string_view sourceName);
 LoadResult loadDocument(const std::string& path);
+// The editor's start on `path`: loadDocument's, except that nothing at all at `path`, in a folder that exists, is
+// a new, empty document there (`isNew`; saving creates the file). A missing folder, a path through a file, a
+// folder or an unreadable file fail, located: "new/doc.json: cannot start a new document: no folder new".
+struct EditLoadResult {
+    LoadResult loaded;
+    bool isNew = false;
+};
+EditLoadResult loadDocumentOrStartNew(const std::string& path);
 
 std::string serializeDocument(const Document& doc);  // pretty, stable, exact (round-trip) numbers
 

@@ -179,7 +179,16 @@ protected:
 TEST_P(HostileDocument, ExportToAFile) { expectRefused(run("export " + file() + " -f svg -o out.svg")); }
 TEST_P(HostileDocument, ExportToStandardOutput) { expectRefused(run("export " + file())); }
 TEST_P(HostileDocument, Render) { expectRefused(run("render " + file() + " --size 64x48 -o out.png")); }
-TEST_P(HostileDocument, EditorCommandLine) { expectRefused(run(file())); }
+TEST_P(HostileDocument, EditorCommandLine) {
+    if (std::string(GetParam().name) != "Missing") return expectRefused(run(file()));
+    // Issue 24, item 4: a missing file is a new document in the editor (EditorNewDocument below): here, without a
+    // display, the editor gets past the document and stops at the window, and writes nothing.
+    const RunResult r = run(file());
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(r.err.find("no such file"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("window"), std::string::npos) << r.err;
+    EXPECT_EQ(dir_.entries(), before_) << "nothing written";
+}
 
 TEST_P(HostileDocument, EditorOpenLeavesTheOpenDocumentUntouched) {
     Document original = *parseDocument(kValid, "original.json").document;
@@ -206,6 +215,56 @@ TEST_P(HostileDocument, EditorOpenLeavesTheOpenDocumentUntouched) {
 
 INSTANTIATE_TEST_SUITE_P(EveryKind, HostileDocument, ::testing::ValuesIn(hostileDocuments()),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// Issue 24, item 4: `splinelab missing.json` starts a new, empty document there, which saving creates.
+TEST(EditorNewDocument, AMissingFileStartsANewDocumentThatSavingCreates) {
+    ScratchDir dir;
+    const std::string path = (dir / "new.json").string();
+    EditLoadResult r = loadDocumentOrStartNew(path);
+    ASSERT_TRUE(r.loaded.document.has_value()) << r.loaded.error;
+    EXPECT_TRUE(r.isNew);
+    EXPECT_TRUE(r.loaded.document->curves.empty());
+    EditorState s = makeEditorState(std::move(*r.loaded.document), path, {640, 480});
+    newDocumentAt(s, path);
+    EXPECT_EQ(s.path, path);
+    EXPECT_EQ(s.displayName, "new.json");
+    EXPECT_EQ(s.status.text, "a new document: add a curve from the Curve menu; saving (Ctrl+S) creates " + path);
+    EXPECT_TRUE(dir.entries().empty()) << "nothing written before the save";
+    ASSERT_TRUE(addCurve(s, CurveKind::Bezier)) << s.status.text;
+    ASSERT_TRUE(saveDocument(s)) << s.status.text;
+    const LoadResult back = loadDocument(path);
+    ASSERT_TRUE(back.document.has_value()) << back.error;
+    EXPECT_EQ(*back.document, s.doc);
+    EXPECT_EQ(back.document->curves.size(), 1u);
+    // An existing document loads as before, and is not new.
+    const EditLoadResult again = loadDocumentOrStartNew(path);
+    EXPECT_FALSE(again.isNew);
+    ASSERT_TRUE(again.loaded.document.has_value());
+    EXPECT_EQ(*again.loaded.document, s.doc);
+}
+
+// Where no new document can start, the editor's command line refuses, located, with exit status 2 and nothing
+// written: a missing folder, a path through a file, a dangling link (something is there), an unreadable file.
+TEST(EditorNewDocument, WhereNoneCanStartTheCommandLineRefusesLocated) {
+    ScratchDir dir;
+    writeText(dir / "plain.txt", "not a folder");
+    std::filesystem::create_symlink(dir / "gone.json", dir / "link.json");
+    writeText(dir / "locked.json", kValid);
+    std::filesystem::permissions(dir / "locked.json", std::filesystem::perms::none);
+    const std::vector<std::string> before = dir.entries();
+    auto run = [&](const std::string& doc) {
+        return runShell("cd " + shellQuote(dir.path().string()) + " && env -u DISPLAY -u WAYLAND_DISPLAY timeout -k 5 60 " +
+                            shellQuote(SPLINELAB_EXE) + " " + shellQuote(doc),
+                        dir.path());
+    };
+    expectBadInput(run("no-folder/new.json"), "no-folder/new.json: cannot start a new document: no folder no-folder");
+    expectBadInput(run("plain.txt/new.json"), "plain.txt/new.json: cannot open: ");
+    expectBadInput(run("link.json"), "link.json: cannot open: no such file");
+    if (::geteuid() != 0) expectBadInput(run("locked.json"), "locked.json: cannot open: Permission denied");  // root reads it
+    EXPECT_EQ(dir.entries(), before) << "nothing written";
+    for (const char* doc : {"no-folder/new.json", "plain.txt/new.json", "link.json"})
+        EXPECT_FALSE(loadDocumentOrStartNew((dir / doc).string()).loaded.document.has_value()) << doc;
+}
 
 // The harness itself: a valid document passes each command, so the refusals above are the documents' doing.
 TEST(HostileDocumentControl, AValidDocumentIsAccepted) {

@@ -1,4 +1,5 @@
-// `splinelab [DOC] [--window WxH] [--recover]`: loads the document (or the bundled tour) and opens the editor.
+// `splinelab [DOC] [--window WxH] [--recover]`: loads the document (a new one where DOC is missing, or the bundled
+// tour) and opens the editor.
 #include <CLI/CLI.hpp>
 
 #include "commands/commands.hpp"
@@ -27,9 +28,14 @@ void addEditorOptions(CLI::App& app, EditorArgs& args) {
 int runEditor(const EditorArgs& args) {
     EditorState s;
     if (!args.doc.empty()) {
-        std::optional<Document> loaded = loadOrReport(args.doc);
-        if (!loaded) return kExitBadInput;
-        s = makeEditorState(std::move(*loaded), args.doc, args.window);
+        // A missing file in a folder that exists is a new document there, as the README promises.
+        EditLoadResult r = loadDocumentOrStartNew(args.doc);
+        if (!r.loaded.document) {
+            reportError(r.loaded.error);
+            return kExitBadInput;
+        }
+        s = makeEditorState(std::move(*r.loaded.document), args.doc, args.window);
+        if (r.isNew) newDocumentAt(s, args.doc);
     } else {
         TourResult tour = bundledTour();
         if (!tour.error.empty()) {

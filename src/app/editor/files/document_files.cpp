@@ -52,13 +52,16 @@ bool openDocument(EditorState& s, const std::string& path) {
     return true;
 }
 
-void newDocument(EditorState& s) {
+void newDocument(EditorState& s) { newDocumentAt(s, ""); }
+
+void newDocumentAt(EditorState& s, const std::string& path) {
     s.tour.clear();
     s.tourIndex = -1;
     Document doc;
     doc.view = Box2{{0, 0}, {16, 10}};
-    adoptDocument(s, std::move(doc), "");
-    setStatus(s, "a new document: add a curve from the Curve menu");
+    adoptDocument(s, std::move(doc), path);
+    setStatus(s, path.empty() ? "a new document: add a curve from the Curve menu"
+                              : "a new document: add a curve from the Curve menu; saving (Ctrl+S) creates " + path);
 }
 
 bool saveDocument(EditorState& s) {

@@ -18,6 +18,8 @@ EditorState makeEditorState(Document doc, std::string path, PixelRect canvas);
 bool openDocument(EditorState& s, const std::string& path);
 // File > New: an empty untitled document (view [0, 16] x [0, 10]) in place of the open one, leaving the tour.
 void newDocument(EditorState& s);
+// The same, to be saved at path (the command line's missing file: saving creates it).
+void newDocumentAt(EditorState& s, const std::string& path);
 // Replaces the open document by an already loaded one (a new history). The labels and weights layers are set by
 // labelsShownByDefault, the comb's scale to defaultCombScale of its curves
 // in its view.
