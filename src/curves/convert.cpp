@@ -408,17 +408,22 @@ ShapeConversion convertKeepingShape(const Curve& c, CurveKind target) {
 
 std::optional<Curve> convertKeepShape(const Curve& c, CurveKind target) { return convertKeepingShape(c, target).curve; }
 
-Curve reinterpretKeepPoints(const Curve& c, CurveKind target) {
+KeptPoints reinterpretKeepingPoints(const Curve& c, CurveKind target) {
     std::vector<Point> pts = c.points;
-    auto midpointAppend = [&pts]() {
+    size_t added = 0;
+    // A point short: the last leg's end moves halfway along it and the old end is appended again, so the k-th
+    // point added lies at 1 - 2^-k of the last leg (1/2, 3/4, ...), the old last point stays last.
+    auto midpointAppend = [&pts, &added]() {
         if (pts.empty()) pts.push_back(Point(0.0));
         if (pts.size() == 1) pts.push_back(pts[0] + Point(1.0, 0.0, 0.0));
         const Point a = pts[pts.size() - 2], b = pts.back();
         pts.back() = 0.5 * (a + b);
         pts.push_back(b);
+        ++added;
     };
     // The target's count rule: points appended up to the first count it allows, or evenly kept down to its most
     // (the ends and, of three, the middle one).
+    std::string dropped;
     const PointCount& count = kindFacts(target).count;
     const size_t least = target == CurveKind::BSpline ? 4 : count.min;  // a bspline's degree 3 needs 4
     while (pts.size() < least || (!count.allows(pts.size()) && (count.max == 0 || pts.size() < count.max)))
@@ -426,14 +431,35 @@ Curve reinterpretKeepPoints(const Curve& c, CurveKind target) {
     if (count.max >= 2 && pts.size() > count.max) {
         const size_t n = pts.size(), keep = count.max;
         std::vector<Point> kept;
-        for (size_t i = 0; i < keep; ++i) kept.push_back(pts[(2 * i * (n - 1) + keep - 1) / (2 * (keep - 1))]);
+        dropped = "kept";
+        for (size_t i = 0; i < keep; ++i) {
+            const size_t at = (2 * i * (n - 1) + keep - 1) / (2 * (keep - 1));
+            kept.push_back(pts[at]);
+            dropped += (i == 0 ? " P" : i + 1 == keep ? " and P" : ", P") + std::to_string(at);
+        }
+        dropped += " of the " + std::to_string(n) + " points (" + article(target) + " has " + std::to_string(keep) + ")";
         pts = std::move(kept);
     }
-    Curve r = withPoints(c, target, std::move(pts));
-    if (target == CurveKind::Parabola) r.dim = 2;
+    KeptPoints r{withPoints(c, target, std::move(pts)), std::move(dropped)};
+    if (target == CurveKind::Parabola) r.curve.dim = 2;
     if (target == CurveKind::Parabola)
-        for (Point& p : r.points) p.z = 0.0;
+        for (Point& p : r.curve.points) p.z = 0.0;
+    const size_t n = c.points.size();
+    if (added > 0 && n >= 2) {
+        std::string at;
+        for (size_t k = 1; k <= added; ++k) {
+            at += k == 1 ? "" : (k == added ? " and " : ", ");
+            at += std::to_string((size_t(1) << k) - 1) + "/" + std::to_string(size_t(1) << k);
+        }
+        const std::string from = "P" + std::to_string(n - 2), to = "P" + std::to_string(n - 1);
+        r.change = "added " + std::to_string(added) + (added == 1 ? " point" : " points") + " on the last leg, " + from +
+                   " to " + to + ", at " + at + " of the way (" + to + " is now P" + std::to_string(n - 1 + added) + ")";
+    } else if (added > 0) {
+        r.change = "added " + std::to_string(r.curve.points.size() - n) + " points to a curve of " + std::to_string(n);
+    }
     return r;
 }
+
+Curve reinterpretKeepPoints(const Curve& c, CurveKind target) { return reinterpretKeepingPoints(c, target).curve; }
 
 }  // namespace splinelab

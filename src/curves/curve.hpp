@@ -125,7 +125,17 @@ struct ShapeConversion {
 };
 ShapeConversion convertKeepingShape(const Curve& c, CurveKind target);
 std::optional<Curve> convertKeepShape(const Curve& c, CurveKind target);  // convertKeepingShape(c, target).curve
-// The same points read as another kind (counts adjusted minimally so the result is valid).
-Curve reinterpretKeepPoints(const Curve& c, CurveKind target);
+// The same points read as another kind, counts adjusted minimally so the result is valid: where the target needs
+// more points (a bezier-spline 3k + 1 >= 4, a bspline of degree 3 four, a quadratic or parabola three, any kind
+// two), they are added on the last leg P[n-2] P[n-1], the k-th at 1 - 2^-k of the way (1/2, 3/4, ...), the last
+// point staying last; a quadratic or parabola from more than three keeps P0, P[n/2] and P[n-1]. `change` says
+// which, for a user ("added 2 points on the last leg, P0 to P1, at 1/2 and 3/4 of the way (P1 is now P3)");
+// empty when the points are the curve's own.
+struct KeptPoints {
+    Curve curve;
+    std::string change;
+};
+KeptPoints reinterpretKeepingPoints(const Curve& c, CurveKind target);
+Curve reinterpretKeepPoints(const Curve& c, CurveKind target);  // reinterpretKeepingPoints(c, target).curve
 
 }  // namespace splinelab

@@ -350,6 +350,38 @@ TEST(EditorKinds, KeepShapeAndKeepPoints) {
     EXPECT_EQ(s.doc.curves[0], h);
 }
 
+TEST(EditorKinds, KeepPointsSaysWhichPointsItAddedAndWhere) {
+    // Issue 24, item 8. A two-point bezier as a bspline (4 control points) and an 8-point bspline as a
+    // bezier-spline (3k + 1: 10): the points added lie on the last leg at 1/2 and 3/4 of the way, the last stays last.
+    const Point a(1, 2, 0), b(9, 6, 0);
+    EditorState s = stateWith({makeCurve(CurveKind::Bezier, {a, b})});
+    ASSERT_TRUE(changeKind(s, 0, CurveKind::BSpline, false)) << s.status.text;
+    EXPECT_EQ(s.doc.curves[0].points, (std::vector<Point>{a, a + 0.5 * (b - a), a + 0.75 * (b - a), b}));
+    EXPECT_EQ(s.status.text, "the points read as bspline, added 2 points on the last leg, P0 to P1, at 1/2 and 3/4 of "
+                             "the way (P1 is now P3): see how the curve changes");
+    std::vector<Point> eight;
+    for (int i = 0; i < 8; ++i) eight.push_back(Point(i, (i * 5) % 3, 0));
+    s = stateWith({makeCurve(CurveKind::BSpline, eight)});
+    ASSERT_TRUE(changeKind(s, 0, CurveKind::BezierSpline, false)) << s.status.text;
+    std::vector<Point> want(eight.begin(), eight.end() - 1);
+    want.push_back(eight[6] + 0.5 * (eight[7] - eight[6]));
+    want.push_back(eight[6] + 0.75 * (eight[7] - eight[6]));
+    want.push_back(eight[7]);
+    EXPECT_EQ(s.doc.curves[0].points, want);
+    EXPECT_EQ(s.status.text, "the points read as bezier-spline, added 2 points on the last leg, P6 to P7, at 1/2 and "
+                             "3/4 of the way (P7 is now P9): see how the curve changes");
+    // Nothing added: the status says nothing of points.
+    s = stateWith({makeCurve(CurveKind::Bezier, {a, b, Point(4, 0, 0), Point(0, 5, 0)})});
+    ASSERT_TRUE(changeKind(s, 0, CurveKind::Hermite, false));
+    EXPECT_EQ(s.status.text, "the same points read as hermite: see how the curve changes");
+    // A quadratic from five: P0, P2 and P4 kept.
+    s = stateWith({makeCurve(CurveKind::Bezier, {a, b, Point(4, 0, 0), Point(0, 5, 0), Point(3, 3, 0)})});
+    ASSERT_TRUE(changeKind(s, 0, CurveKind::Quadratic, false));
+    EXPECT_EQ(s.doc.curves[0].points, (std::vector<Point>{a, Point(4, 0, 0), Point(3, 3, 0)}));
+    EXPECT_EQ(s.status.text, "the points read as quadratic, kept P0, P2 and P4 of the 5 points (a quadratic has 3): "
+                             "see how the curve changes");
+}
+
 TEST(EditorKinds, NoExactConversionIsRefused) {
     const Curve c = makeCurve(CurveKind::Bezier, {Point(100, 100, 0), Point(200, 500, 0), Point(300, 100, 0), Point(400, 500, 0),
                                                   Point(500, 100, 0)});

@@ -103,7 +103,8 @@ bool changeKind(EditorState& s, int curve, CurveKind kind, bool keepShape) {
     const std::string from(kindName(c.kind)), to(kindName(kind));
     if (c.kind == kind) return false;
     ShapeConversion shape = keepShape ? convertKeepingShape(c, kind) : ShapeConversion{};
-    std::optional<Curve> r = keepShape ? std::move(shape.curve) : std::optional<Curve>(reinterpretKeepPoints(c, kind));
+    KeptPoints kept = keepShape ? KeptPoints{} : reinterpretKeepingPoints(c, kind);
+    std::optional<Curve> r = keepShape ? std::move(shape.curve) : std::optional<Curve>(std::move(kept.curve));
     if (!r) {  // convertKeepingShape says why, in a line for the user
         setStatus(s, shape.reason.empty() ? "no exact conversion from " + from + " to " + to + " for this curve" : shape.reason, true);
         return false;
@@ -115,8 +116,9 @@ bool changeKind(EditorState& s, int curve, CurveKind kind, bool keepShape) {
     recordCurveChange(s, curve, std::move(*r), (keepShape ? "convert to " : "reinterpret as ") + to);
     s.focus.selection.points.clear();
     validateSelection(s);
-    setStatus(s, keepShape ? from + " converted to " + to + ": the same shape"
-                           : "the same points read as " + to + ": see how the curve changes");
+    setStatus(s, keepShape          ? from + " converted to " + to + ": the same shape"
+                 : kept.change.empty() ? "the same points read as " + to + ": see how the curve changes"
+                                       : "the points read as " + to + ", " + kept.change + ": see how the curve changes");
     return true;
 }
 
