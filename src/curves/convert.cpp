@@ -11,6 +11,7 @@
 #include "curves/curve.hpp"
 #include "curves/hermite.hpp"
 #include "curves/interpolate.hpp"
+#include "curves/joint_modes.hpp"
 #include "curves/kind_facts.hpp"
 #include "curves/measure.hpp"
 #include "curves/natural_cubic.hpp"
@@ -224,9 +225,7 @@ void setJointModesFromContinuity(Curve& chain, bool closed) {
     pc.closed = closed;  // its closing knot is then measured, first
     const std::vector<JointContinuity> joints = curveJointContinuity(pc);
     if (joints.size() != (closed ? 1 : 0) + (k > 0 ? k - 1 : 0)) return;
-    auto modeOf = [](const JointContinuity& j) {
-        return j.parametric >= 1 ? JointMode::Symmetric : j.geometric >= 1 ? JointMode::Smooth : JointMode::Corner;
-    };
+    auto modeOf = [](const JointContinuity& j) { return jointModeForContinuity(j.parametric, j.geometric); };
     std::vector<JointMode> modes(k + 1, JointMode::Corner);
     const size_t first = closed ? 1 : 0;
     if (closed) modes[0] = modes[k] = modeOf(joints[0]);

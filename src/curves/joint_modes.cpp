@@ -45,6 +45,10 @@ std::optional<JointMode> jointModeFromName(std::string_view name) {
     return std::nullopt;
 }
 
+JointMode jointModeForContinuity(int parametric, int geometric) {
+    return parametric >= 1 ? JointMode::Symmetric : geometric >= 1 ? JointMode::Smooth : JointMode::Corner;
+}
+
 JointMode jointModeAt(const Curve& c, size_t joint) {
     if (c.kind != CurveKind::BezierSpline || joint >= c.jointModes.size()) return JointMode::Corner;
     return c.jointModes[joint];

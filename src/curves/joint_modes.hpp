@@ -18,6 +18,10 @@ inline constexpr JointMode kAllJointModes[] = {JointMode::Corner, JointMode::Smo
 std::string_view jointModeName(JointMode m);  // "corner", "smooth", "symmetric", "auto"
 std::optional<JointMode> jointModeFromName(std::string_view name);
 
+// The mode that keeps a joint's measured continuity (measure's classes) when it is next edited: C1 symmetric, G1
+// smooth, otherwise corner. A chain converted from a smoother kind and a patch split by a double-click get theirs
+// by it.
+JointMode jointModeForContinuity(int parametric, int geometric);
 // Joint i's mode: corner when the curve has none (jointModes empty) or is not a bezier-spline.
 JointMode jointModeAt(const Curve& c, size_t joint);
 // The joint a point of a bezier-spline belongs to: index / 3 for a joint and its outgoing handle, index / 3 + 1 for

@@ -7,6 +7,7 @@
 
 #include "editor/model/curve_edits.hpp"
 #include "curves/hermite.hpp"
+#include "curves/joint_modes.hpp"
 #include "editor_test_support.hpp"
 
 namespace splinelab {
@@ -93,6 +94,45 @@ TEST(InsertPoint, BezierSplineSplitsThePatchExactly) {
         EXPECT_LT(dist(curveEval(*r.curve, v), curveEval(c, u)), 1e-9) << u;
     }
     for (int k : {0, 3, 9}) EXPECT_EQ(r.curve->points[static_cast<size_t>(k)], c.points[static_cast<size_t>(k == 9 ? 6 : k)]);
+}
+
+TEST(InsertPoint, TheNewJointKeepsTheSplitsContinuityWhenEdited) {
+    // Issue 24, item 6: the split's new joint has collinear handles (G1), of equal length at mu = 1/2 (C1 in t):
+    // it becomes smooth, or symmetric at the middle, so that dragging one of its handles keeps the curve
+    // unkinked (the other handle turns with it: collinear through the joint), where a corner would kink it.
+    // The same for a long chain (the O(1) splice) and a cubic bezier becoming a bezier-spline.
+    std::vector<Point> longChain{Point(0, 0, 0)};
+    for (int j = 0; j < 30; ++j)
+        longChain.insert(longChain.end(), {Point(3 * j + 1, 2, 0), Point(3 * j + 2, -1, 0), Point(3 * j + 3, 0, 0)});
+    const std::vector<Curve> curves{sampleSpline(), makeCurve(CurveKind::BezierSpline, longChain),
+                                    makeCurve(CurveKind::Bezier, {Point(0, 0, 0), Point(1, 2, 0), Point(3, 2, 0), Point(4, 0, 0)})};
+    for (const Curve& c : curves)
+        for (const double mu : {0.5, 0.3}) {
+            const double t = (c.kind == CurveKind::Bezier ? 0.0 : 1.0) + mu;
+            CurveSpliceResult sp = insertSpliceAt(c, t);
+            Curve r = c;
+            ASSERT_TRUE(sp.splice || sp.curve) << sp.message;
+            if (sp.splice) {
+                applySplice(r, *sp.splice, true);
+            } else {
+                r = *sp.curve;
+            }
+            ASSERT_FALSE(curveProblem(r).has_value()) << *curveProblem(r);
+            const size_t joint = (c.kind == CurveKind::Bezier ? 1 : 2);
+            const JointMode want = mu == 0.5 ? JointMode::Symmetric : JointMode::Smooth;
+            EXPECT_EQ(jointModeAt(r, joint), want) << c.points.size() << " points, mu " << mu;
+            for (size_t k = 0; k < r.points.size() / 3 + 1; ++k) {
+                if (k == joint) continue;
+                EXPECT_EQ(jointModeAt(r, k), JointMode::Corner) << k;
+            }
+            EXPECT_NE(sp.message.find(std::string(jointModeName(want))), std::string::npos) << sp.message;
+            // Drag the incoming handle off its line: the outgoing one follows onto the same line through the joint.
+            const Point J = r.points[3 * joint];
+            moveChainPoint(r, 3 * joint - 1, r.points[3 * joint - 1] + Point(0.2, 0.7, 0));
+            const Point in = J - r.points[3 * joint - 1], out = r.points[3 * joint + 1] - J;
+            EXPECT_NEAR(in.x * out.y - in.y * out.x, 0.0, 1e-12) << "the joint kinked";
+            EXPECT_GT(glm::dot(in, out), 0.0);
+        }
 }
 
 TEST(InsertPoint, BezierSplineRefusesAtAJoint) {

@@ -256,7 +256,8 @@ TEST(Splice, DirectSplicesOfLongChainsAreTheFullCopyEdits) {
         Curve h = wave(CurveKind::Hermite, 120, closed);
         Curve s = wave(CurveKind::BezierSpline, 121);
         s.jointModes.assign(41, JointMode::Smooth);
-        for (const Curve& c : {h, s}) {
+        const Curve bare = wave(CurveKind::BezierSpline, 121);  // no modes: a split allocates them, undo drops them
+        for (const Curve& c : {h, s, bare}) {
             if (closed && c.kind == CurveKind::BezierSpline) continue;
             const double end = static_cast<double>(patchCount(c));
             for (int k = 0; k < 200; ++k) {

@@ -12,7 +12,9 @@
 #include "curves/bezier.hpp"
 #include "curves/bspline.hpp"
 #include "curves/hermite.hpp"
+#include "curves/joint_modes.hpp"
 #include "curves/kind_facts.hpp"
+#include "curves/measure.hpp"
 #include "curves/patches.hpp"
 
 namespace splinelab {
@@ -50,9 +52,21 @@ CurveSpliceResult splitChainSplice(const Curve& c, double t) {
     PointSplice sp;
     // The old joints stay exactly (the split's arithmetic may round them): only the handles between them change.
     sp.points = {static_cast<size_t>(3 * j + 1), {*(first + 1), *(first + 2)}, {mid.begin() + 1, mid.end() - 1}};
-    // The new joint's handles are collinear (a point of one cubic): smooth, when the curve has modes at all.
-    if (!c.jointModes.empty()) sp.jointModes = {static_cast<size_t>(j + 1), {}, {JointMode::Smooth}};
-    return {std::move(sp), std::nullopt, "patch split at the click: the same curve, one more joint", 3 * j + 3, std::nullopt};
+    // The new joint keeps the split's continuity when it is next edited (as convert's chains do): its handles are
+    // collinear (G1, smooth), and of equal length at mu = 1/2 (C1 in t, symmetric); a corner only where the cubic
+    // stops (a cusp). A curve without modes gets them, corners but this one.
+    std::vector<MeasurePiece> halves{{h.left, {}, 0.0, 1.0}, {h.right, {}, 1.0, 2.0}};
+    const std::vector<JointContinuity> split = curveJointContinuity(piecedCurve(std::move(halves), c.dim));
+    const JointMode mode = split.size() == 1 ? jointModeForContinuity(split[0].parametric, split[0].geometric) : JointMode::Corner;
+    if (!c.jointModes.empty()) {
+        sp.jointModes = {static_cast<size_t>(j + 1), {}, {mode}};
+    } else if (mode != JointMode::Corner) {
+        sp.jointModes = {static_cast<size_t>(j + 1), {}, {mode}};
+        sp.jointModesAllocated = true;
+    }
+    return {std::move(sp), std::nullopt,
+            "patch split at the click: the same curve, one more joint, " + std::string(jointModeName(mode)), 3 * j + 3,
+            std::nullopt};
 }
 
 CurveEditResult appliedToCopy(const Curve& c, CurveSpliceResult r) {
@@ -217,7 +231,9 @@ void applySplice(Curve& c, const PointSplice& s, bool forward) {
     }
     applyRun(c.weights, s.weights, forward);
     applyRun(c.knots, s.knots, forward);
+    if (s.jointModesAllocated && forward) c.jointModes.assign((before - 1) / 3 + 1, JointMode::Corner);
     applyRun(c.jointModes, s.jointModes, forward);
+    if (s.jointModesAllocated && !forward) c.jointModes.clear();
 }
 
 std::optional<PointSplice> spliceBetween(const Curve& a, const Curve& b) {
@@ -309,7 +325,9 @@ CurveEditResult insertPointAt(const Curve& c, double t, std::optional<Point> cli
                 Curve spline = c;
                 spline.kind = CurveKind::BezierSpline;
                 CurveEditResult r = splitChainPatch(spline, t);
-                if (r.curve) r.message = "cubic bezier split at the click: now a bezier-spline of two patches, the same curve";
+                if (r.curve)
+                    r.message = "cubic bezier split at the click: now a bezier-spline of two patches, the same curve, its joint " +
+                                std::string(jointModeName(jointModeAt(*r.curve, 1)));
                 return r;
             }
             // The click is a place on screen (x, y): in 3D the curve's own point stands for it.

@@ -39,6 +39,9 @@ struct PointSplice {
     bool tangentsStoredBefore = false, tangentsStoredAfter = false;
     SpliceRun<double> weights, knots;     // bspline: indices into weights and knots
     SpliceRun<JointMode> jointModes;      // bezier-spline: indices into jointModes
+    // The curve has no modes before the edit (every joint a corner): forwards they are allocated, all corners, before
+    // the run applies; backwards emptied again after it (O(1) in the history for a long chain's first mode).
+    bool jointModesAllocated = false;
     bool operator==(const PointSplice&) const = default;
     std::ptrdiff_t pointDelta() const {
         return static_cast<std::ptrdiff_t>(points.inserted.size()) - static_cast<std::ptrdiff_t>(points.removed.size());
