@@ -32,8 +32,9 @@ target_compile_definitions(editor_robustness_tests PRIVATE SPLINELAB_EXE="$<TARG
 # tour stop and bundled example at 900x600 and 1600x1000 and checks that every marker is on the canvas, then
 # one document at content scale 2 (Xft.dpi 192 through xrdb): the window, bars and sidebar twice as large. The
 # typing test types mixed-case text and quick taps at machine speed into the Open dialog (issue 24).
-# The new-document test starts the editor on a missing file, adds a curve and saves: Ctrl+S creates it.
-foreach(e2e recovery tour_recovery window selection layout files typing new_document)
+# The new-document test starts the editor on a missing file, adds a curve and saves: Ctrl+S creates it. The
+# kind test double-clicks Keep the shape: one conversion.
+foreach(e2e recovery tour_recovery window selection layout files typing new_document kind_double_click)
   add_test(NAME ${e2e}_e2e
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${e2e}_e2e_test.sh $<TARGET_FILE:splinelab-test> ${CMAKE_CURRENT_BINARY_DIR}/${e2e}-e2e)
   # The window tests drive the built-in file browser, never a desktop chooser that may be installed.

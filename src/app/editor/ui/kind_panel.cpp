@@ -65,15 +65,18 @@ void kindPanel(EditorState& s, KindPanel& panel) {
     const std::string to(kindName(choice.target));
     ImGui::Text("Convert to %s:", to.c_str());
     const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2;
+    // Each button acts on a first click only: after it converts, the panel offers the new kind's counterpart, and
+    // the second click of a double-click would convert again (issue 24, item 6).
+    const bool firstClick = ImGui::GetIO().MouseClickedLastCount[ImGuiMouseButton_Left] < 2;
     ImGui::BeginDisabled(!choice.keepShape.possible);
-    if (ImGui::Button("Keep the shape", ImVec2(half, 0))) changeKind(s, ci, choice.target, true);
+    if (ImGui::Button("Keep the shape", ImVec2(half, 0)) && firstClick) changeKind(s, ci, choice.target, true);
     ImGui::EndDisabled();
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
         ImGui::SetTooltip("%s", choice.keepShape.possible ? ("the same curve as a " + to + ", exactly: other points").c_str()
                                                           : choice.keepShape.reason.c_str());
     ImGui::SameLine();
     ImGui::BeginDisabled(!choice.keepPoints.possible);
-    if (ImGui::Button("Keep the points", ImVec2(half, 0))) changeKind(s, ci, choice.target, false);
+    if (ImGui::Button("Keep the points", ImVec2(half, 0)) && firstClick) changeKind(s, ci, choice.target, false);
     ImGui::EndDisabled();
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
         ImGui::SetTooltip("%s", choice.keepPoints.possible ? ("the same points read as a " + to + ": the curve changes").c_str()
