@@ -1,7 +1,10 @@
 // Bezier curves of any degree, by de Casteljau's construction (stable at any degree).
 #include "curves/bezier.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include <glm/geometric.hpp>
 
 namespace splinelab {
 
@@ -139,6 +142,56 @@ std::vector<Point> bezierElevate(std::span<const Point> P) {
         Q[i] = a * P[i - 1] + (1.0 - a) * P[i];
     }
     return Q;
+}
+
+std::array<Point, 2> fitCubicToChain(std::span<const Point> chain) {
+    const size_t m = (chain.size() - 1) / 3;
+    if (m <= 1) return {chain[1], chain[2]};
+    auto length = [](const Point& v) { return std::sqrt(glm::dot(v, v)); };
+    // Patch k's share of the cubic's parameter: at joint k the handles are d_k C'(u) / 3 and d_{k+1} C'(u) / 3.
+    std::vector<double> share(m, 1.0);
+    for (size_t k = 1; k < m; ++k) {
+        const double a = length(chain[3 * k] - chain[3 * k - 1]), b = length(chain[3 * k + 1] - chain[3 * k]);
+        const double ratio = a > 0 && b > 0 ? std::clamp(b / a, 1e-3, 1e3) : 1.0;  // a handle on its joint: even
+        share[k] = share[k - 1] * ratio;
+    }
+    double total = 0;
+    for (double d : share) total += d;
+    // The unknowns are the handles' lengths alpha, beta along the run's end directions (P1 = P0 + alpha d0,
+    // P2 = P3 + beta d3): the neighbouring patches keep their tangents at the ends. A handle on its end has no
+    // direction and stays there.
+    const Point P0 = chain.front(), P3 = chain.back();
+    const double l0 = length(chain[1] - P0), l3 = length(chain[chain.size() - 2] - P3);
+    const Point d0 = l0 > 0 ? (chain[1] - P0) / l0 : Point(0.0), d3 = l3 > 0 ? (chain[chain.size() - 2] - P3) / l3 : Point(0.0);
+    double a11 = 0, a12 = 0, a22 = 0, r1 = 0, r2 = 0;
+    constexpr int kPerPatch = 16;
+    double u0 = 0;
+    for (size_t k = 0; k < m; ++k) {
+        const std::span<const Point> patch = chain.subspan(3 * k, 4);
+        for (int i = 0; i < kPerPatch; ++i) {
+            const double mu = (i + 0.5) / kPerPatch, u = (u0 + share[k] * mu) / total, v = 1 - u;
+            const double b0 = v * v * v, b1 = 3 * u * v * v, b2 = 3 * u * u * v, b3 = u * u * u;
+            const Point rest = bezierEval(patch, mu) - (b0 + b1) * P0 - (b2 + b3) * P3;
+            const Point e1 = b1 * d0, e2 = b2 * d3;
+            a11 += glm::dot(e1, e1);
+            a12 += glm::dot(e1, e2);
+            a22 += glm::dot(e2, e2);
+            r1 += glm::dot(e1, rest);
+            r2 += glm::dot(e2, rest);
+        }
+        u0 += share[k];
+    }
+    double alpha = 0, beta = 0;
+    const double det = a11 * a22 - a12 * a12;
+    if (a11 > 0 && a22 > 0 && det > 1e-12 * a11 * a22) {
+        alpha = (a22 * r1 - a12 * r2) / det;
+        beta = (a11 * r2 - a12 * r1) / det;
+    } else if (a11 > 0) {  // one direction only (or both along one line): fit that one
+        alpha = r1 / a11;
+    } else if (a22 > 0) {
+        beta = r2 / a22;
+    }
+    return {P0 + alpha * d0, P3 + beta * d3};
 }
 
 }  // namespace splinelab

@@ -1,7 +1,8 @@
 // Bezier curves of any degree: de Casteljau evaluation and construction, Bernstein weights,
-// derivative, exact splitting and sub-segments, degree elevation.
+// derivative, exact splitting and sub-segments, degree elevation, the cubic fit to a run of patches.
 #pragma once
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -29,5 +30,12 @@ struct BezierHalves {
 BezierHalves bezierSplit(std::span<const Point> P, double mu);  // exact (de Casteljau), left.back() == right.front()
 std::vector<Point> bezierSubsegment(std::span<const Point> P, double a, double b);  // the curve on [a, b] as a Bezier
 std::vector<Point> bezierElevate(std::span<const Point> P);     // same curve, one degree higher
+
+// The cubic through a bezier-spline run's two ends (3m + 1 points, m >= 1 patches) that fits the run best, its
+// handles along the run's end handles (the neighbouring patches keep their tangents there): least squares in the
+// two handle lengths over 16 points per patch (mu = (i + 1/2) / 16), each at its place in the cubic's parameter by
+// the patches' shares of it, taken from the two handle lengths at every inner joint (a : b, as a de Casteljau split
+// leaves them, so that a run split from one cubic gives that cubic back). Its two inner control points.
+std::array<Point, 2> fitCubicToChain(std::span<const Point> chain);
 
 }  // namespace splinelab

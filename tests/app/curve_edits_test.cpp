@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "editor/model/curve_edits.hpp"
+#include "curves/bezier.hpp"
 #include "curves/hermite.hpp"
 #include "curves/joint_modes.hpp"
 #include "editor_test_support.hpp"
@@ -318,7 +319,16 @@ TEST(DeletePoints, BezierSplineJointTakesItsHandles) {
     const int joint[] = {3};
     const CurveEditResult r = deletePoints(c, joint, {});
     ASSERT_TRUE(r.curve) << r.message;
-    EXPECT_EQ(r.curve->points, (std::vector<Point>{c.points[0], c.points[1], c.points[5], c.points[6]}));
+    ASSERT_EQ(r.curve->points.size(), 4u);  // the ends kept, the outer handles refitted along their directions
+    EXPECT_EQ(r.curve->points[0], c.points[0]);
+    EXPECT_EQ(r.curve->points[3], c.points[6]);
+    auto along = [](const Point& from, const Point& to, const Point& p) {
+        const Point u = to - from, v = p - from;
+        return std::abs(u.x * v.y - u.y * v.x) <= 1e-12 * glm::dot(u, u) && glm::dot(u, v) > 0;
+    };
+    EXPECT_TRUE(along(c.points[0], c.points[1], r.curve->points[1]));
+    EXPECT_TRUE(along(c.points[6], c.points[5], r.curve->points[2]));
+    ASSERT_TRUE(r.shapeChange.has_value());
     const int end[] = {6};
     const CurveEditResult e = deletePoints(c, end, {});
     ASSERT_TRUE(e.curve) << e.message;
@@ -327,6 +337,65 @@ TEST(DeletePoints, BezierSplineJointTakesItsHandles) {
     EXPECT_FALSE(deletePoints(c, handle, {}).curve);
     const int both[] = {0, 6};
     EXPECT_FALSE(deletePoints(c, both, {}).curve);  // nothing would be left of either patch
+}
+
+TEST(DeletePoints, ABezierSplineJointsPatchesMergeIntoTheBestCubic) {
+    // Issue 24, item 6. A chain split from one cubic by de Casteljau (at 0.3 and then 0.6 of the rest): deleting a
+    // joint gives that cubic's own piece back, exactly, and deleting both inner joints the cubic itself.
+    const std::vector<Point> cubic{Point(0, 0, 0), Point(2, 5, 0), Point(7, -2, 0), Point(9, 3, 0)};
+    const BezierHalves first = bezierSplit(cubic, 0.3), rest = bezierSplit(first.right, 0.6);
+    std::vector<Point> chain = first.left;
+    chain.insert(chain.end(), rest.left.begin() + 1, rest.left.end());
+    chain.insert(chain.end(), rest.right.begin() + 1, rest.right.end());
+    const Curve c = makeCurve(CurveKind::BezierSpline, chain);
+    const int both[] = {3, 6};
+    const CurveEditResult all = deletePoints(c, both, {});
+    ASSERT_TRUE(all.curve) << all.message;
+    ASSERT_EQ(all.curve->points.size(), 4u);
+    for (size_t k = 0; k < 4; ++k) EXPECT_LT(dist(all.curve->points[k], cubic[k]), 1e-12) << k;
+    EXPECT_LT(*all.shapeChange, 1e-4);  // the same curve: only the two sample polylines' chords differ
+    const int second[] = {6};
+    const CurveEditResult one = deletePoints(c, second, {});
+    ASSERT_TRUE(one.curve) << one.message;
+    for (size_t k = 0; k < 4; ++k) EXPECT_LT(dist(one.curve->points[3 + k], first.right[k]), 1e-12) << k;
+    // Any two patches: the handles are the least-squares optimum over the samples the fit defines (16 per patch at
+    // mu = (i + 1/2) / 16, the cubic's parameter split by the handle lengths at the joint, a : b): changing either
+    // length along its direction makes the sum of squared distances larger.
+    const Curve d = sampleSpline();
+    const int joint[] = {3};
+    const CurveEditResult r = deletePoints(d, joint, {});
+    ASSERT_TRUE(r.curve) << r.message;
+    const double a = dist(d.points[3], d.points[2]), b = dist(d.points[4], d.points[3]), split = a / (a + b);
+    auto cost = [&](double dAlpha, double dBeta) {
+        std::vector<Point> q = r.curve->points;
+        q[1] += dAlpha * (d.points[1] - d.points[0]) / dist(d.points[1], d.points[0]);
+        q[2] += dBeta * (d.points[5] - d.points[6]) / dist(d.points[5], d.points[6]);
+        double sum = 0;
+        for (int patch = 0; patch < 2; ++patch)
+            for (int i = 0; i < 16; ++i) {
+                const double mu = (i + 0.5) / 16, u = patch == 0 ? split * mu : split + (1 - split) * mu;
+                const Point old = bezierEval(std::span<const Point>(d.points.data() + 3 * patch, 4), mu);
+                const Point now = bezierEval(q, u);
+                sum += glm::dot(old - now, old - now);
+            }
+        return sum;
+    };
+    const double best = cost(0, 0);
+    for (double e : {1e-3, -1e-3}) {
+        EXPECT_GT(cost(e, 0), best);
+        EXPECT_GT(cost(0, e), best);
+    }
+    // The old rule (keep the outer handles) is farther from the curve than the refit.
+    std::vector<Point> kept{d.points[0], d.points[1], d.points[5], d.points[6]};
+    const std::vector<Point> refit = r.curve->points;
+    double keptCost = 0;
+    for (int patch = 0; patch < 2; ++patch)
+        for (int i = 0; i < 16; ++i) {
+            const double mu = (i + 0.5) / 16, u = patch == 0 ? split * mu : split + (1 - split) * mu;
+            const Point old = bezierEval(std::span<const Point>(d.points.data() + 3 * patch, 4), mu), now = bezierEval(kept, u);
+            keptCost += glm::dot(old - now, old - now);
+        }
+    EXPECT_LT(best, keptCost);
 }
 
 TEST(DeletePoints, HermiteKnotAndHandle) {

@@ -382,6 +382,18 @@ TEST(EditorKinds, KeepPointsSaysWhichPointsItAddedAndWhere) {
                              "see how the curve changes");
 }
 
+TEST(EditorDelete, ABezierSplineJointsRefitIsToldInTheStatus) {
+    // Issue 24, item 6: the merged patches' refit and how far it moved the curve (curve_edits_test checks the fit).
+    EditorState s = stateWith({makeCurve(CurveKind::BezierSpline, {Point(100, 100, 0), Point(150, 300, 0), Point(250, 300, 0),
+                                                                   Point(300, 100, 0), Point(350, -100, 0), Point(450, 0, 0),
+                                                                   Point(500, 100, 0)})});
+    s.style.selection.points = {PointRef{0, 3, false}};
+    ASSERT_TRUE(deleteSelection(s)) << s.status.text;
+    EXPECT_EQ(s.doc.curves[0].points.size(), 4u);
+    EXPECT_EQ(s.status.text.rfind("3 points deleted; the merged patches refitted as one cubic, within ", 0), 0u) << s.status.text;
+    EXPECT_NE(s.status.text.find(" of the old curve"), std::string::npos) << s.status.text;
+}
+
 TEST(EditorKinds, NoExactConversionIsRefused) {
     const Curve c = makeCurve(CurveKind::Bezier, {Point(100, 100, 0), Point(200, 500, 0), Point(300, 100, 0), Point(400, 500, 0),
                                                   Point(500, 100, 0)});

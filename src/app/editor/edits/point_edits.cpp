@@ -74,6 +74,9 @@ bool deleteSelection(EditorState& s) {
             return false;
         }
         message = r.message;
+        if (r.shapeChange)  // a bezier-spline's patches merged: the refit is told, as an insertion's shape change is
+            message += "; the merged patches refitted as one cubic, within " + pixelsText(*r.shapeChange * s.view.scale) +
+                       " of the old curve";
         if (r.splice) changes.push_back(SpliceEdit{ci, std::move(*r.splice)});
         else changes.push_back(CurveEdit{ci, curveAt(s, ci), std::move(*r.curve)});
     }

@@ -2,6 +2,7 @@
 #include "editor/model/curve_edits.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -127,6 +128,28 @@ double polylineDeviation(std::span<const Point> a, std::span<const Point> b) {
 // Samples per patch for the shape change: the polylines' chords then err by about (length / 256)^2 x curvature
 // / 8, far below a pixel on any patch that fits on a screen.
 constexpr int kDeviationSamples = 256;
+
+// Deleting bezier-spline joints a + 3 .. b - 3 merges patches a .. b into one: the best cubic with the run's ends
+// and end directions (fitCubicToChain; drawing programs do the same), and how far it strays from the run.
+struct MergedPatch {
+    Point h1, h2;  // the new points[a + 1] and points[b - 1]
+    double deviation;
+};
+MergedPatch mergedPatch(const Curve& c, size_t a, size_t b) {
+    const std::span<const Point> run(c.points.data() + a, b - a + 1);
+    const std::array<Point, 2> h = fitCubicToChain(run);
+    MergedPatch m{flat(c, h[0]), flat(c, h[1]), 0.0};
+    const std::array<Point, 4> patch{run.front(), m.h1, m.h2, run.back()};
+    const size_t patches = (b - a) / 3;
+    std::vector<Point> before, after;
+    for (size_t k = 0; k < patches; ++k)
+        for (int i = 0; i < kDeviationSamples; ++i) before.push_back(bezierEval(run.subspan(3 * k, 4), double(i) / kDeviationSamples));
+    before.push_back(run.back());
+    const double samples = static_cast<double>(kDeviationSamples * patches);
+    for (size_t i = 0; i <= kDeviationSamples * patches; ++i) after.push_back(bezierEval(patch, double(i) / samples));
+    m.deviation = polylineDeviation(before, after);
+    return m;
+}
 
 // A new knot in hermite patch j at s: the neighbours' gradients frozen (explicit), the new knot's the best split
 // gradient. As a splice of knots j, j + 1 by j, the new knot, j + 1 with their gradients; a closed curve's last
@@ -288,9 +311,18 @@ CurveSpliceResult deleteSplice(const Curve& c, std::span<const int> points, std:
             if (i % 3 != 0)
                 return {std::nullopt, std::nullopt,
                         "a bezier-spline handle cannot go alone: delete a joint to merge its two patches", -1, std::nullopt};
-            const size_t lo = i == n - 1 ? i - 2 : (i == 0 ? 0 : i - 1);
-            sp.points = {lo, {c.points.begin() + static_cast<std::ptrdiff_t>(lo), c.points.begin() + static_cast<std::ptrdiff_t>(lo + 3)}, {}};
+            std::optional<double> shapeChange;
+            if (i > 0 && i < n - 1) {  // the two patches merge: their outer handles refitted (deletePoints)
+                const MergedPatch m = mergedPatch(c, i - 3, i + 3);
+                const auto from = c.points.begin() + static_cast<std::ptrdiff_t>(i - 2);
+                sp.points = {i - 2, {from, from + 5}, {m.h1, m.h2}};
+                shapeChange = m.deviation;
+            } else {
+                const size_t lo = i == n - 1 ? i - 2 : 0;
+                sp.points = {lo, {c.points.begin() + static_cast<std::ptrdiff_t>(lo), c.points.begin() + static_cast<std::ptrdiff_t>(lo + 3)}, {}};
+            }
             if (!c.jointModes.empty()) sp.jointModes = {i / 3, {c.jointModes[i / 3]}, {}};
+            return {std::move(sp), std::nullopt, "1 point deleted", -1, shapeChange};
         }
         return {std::move(sp), std::nullopt, "1 point deleted", -1, std::nullopt};
     }
@@ -450,6 +482,24 @@ CurveEditResult deletePoints(const Curve& c, std::span<const int> points, std::s
         }
     }
     Curve r = c;
+    // A run of deleted inner joints merges its patches into one, whose outer handles are refitted to them (before
+    // the erasures: their indices stay). Not where the run reaches a deleted end joint (nothing to merge into).
+    std::optional<double> shapeChange;
+    if (c.kind == CurveKind::BezierSpline) {
+        const std::set<int> asked(points.begin(), points.end());
+        auto inner = [&](int j) { return j > 0 && j < n - 1 && asked.count(j) > 0; };
+        for (int j : asked) {
+            if (j % 3 != 0 || !inner(j) || inner(j - 3)) continue;  // a run starts here
+            int e = j;
+            while (inner(e + 3)) e += 3;
+            const int a = j - 3, b = e + 3;
+            if (asked.count(a) || asked.count(b)) continue;
+            const MergedPatch m = mergedPatch(c, static_cast<size_t>(a), static_cast<size_t>(b));
+            r.points[static_cast<size_t>(a + 1)] = m.h1;
+            r.points[static_cast<size_t>(b - 1)] = m.h2;
+            shapeChange = std::max(shapeChange.value_or(0.0), m.deviation);
+        }
+    }
     std::vector<std::optional<Point>> tangents = c.tangents;
     for (int i : handles)
         if (i >= 0 && static_cast<size_t>(i) < tangents.size()) tangents[static_cast<size_t>(i)] = std::nullopt;
@@ -470,7 +520,7 @@ CurveEditResult deletePoints(const Curve& c, std::span<const int> points, std::s
     const size_t removed = remove.size();
     std::string what = removed == 1 ? "1 point deleted" : std::to_string(removed) + " points deleted";
     if (removed == 0) what = "gradient reset to the default";
-    return CurveEditResult{std::move(r), what, -1, std::nullopt};
+    return CurveEditResult{std::move(r), what, -1, shapeChange};
 }
 
 Point pointPosition(const Curve& c, const PointRef& ref) {

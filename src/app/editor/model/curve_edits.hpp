@@ -95,8 +95,9 @@ CurveEditResult raiseDegree(const Curve& c);
 CurveEditResult appendPoint(const Curve& c, const Point& p);
 
 // Deletes points (indices into points) and resets handles (knot indices whose explicit gradient goes back
-// to the default). A bezier-spline joint takes its two handles with it (the patches around it merge); a
-// bezier-spline handle alone cannot go. Refuses when the result would be invalid (a parabola keeps 3 points).
+// to the default). A bezier-spline joint takes its two handles with it (the patches around it merge into the one
+// cubic that fits them best along their outer handles' directions, fitCubicToChain: those two handles are refitted,
+// and shapeChange says how far the curve moved); a bezier-spline handle alone cannot go. Refuses when the result would be invalid (a parabola keeps 3 points).
 CurveEditResult deletePoints(const Curve& c, std::span<const int> points, std::span<const int> handles);
 
 // The world position of a pickable point: points[index], or the knot's gradient handle (knotHandle).

@@ -23,7 +23,7 @@ const Shortcut kShortcuts[] = {
     {"Mouse", "Middle-drag, or Space+left-drag", "pan"},
     {"Mouse", "Drop a file on the window", "open it"},
     {"Mouse", "Click a row of the Measure panel", "centre the view on that extremum, inflection, joint or largest curvature; mu moves to its t"},
-    {"Keys", "Delete / Backspace", "delete the selected points (a selected handle: default gradient)", EditorCommand::Delete},
+    {"Keys", "Delete / Backspace", "delete the selected points (a selected handle: default gradient; a bezier-spline joint: its two patches become the cubic that fits them best)", EditorCommand::Delete},
     {"Keys", "Arrows (Shift: x10)", "nudge the selection by a pixel"},
     {"Keys", "Ctrl+A", "select every point of every visible curve", EditorCommand::SelectAll},
     {"Keys", "Shift+C / Shift+S / Shift+Y / Shift+A", "make the selected bezier-spline joints corner / smooth / symmetric / auto"},
