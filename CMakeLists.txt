@@ -47,9 +47,14 @@ include(cmake/TestSeams.cmake)
 enable_testing()
 
 if(SPLINELAB_FUZZ)
-  # A fuzzing build needs only the layers a document passes through.
+  # A fuzzing build needs only the layers a document and an edit pass through (the editor's logic without its
+  # window: platform is configured for the window library's sake, never built).
   add_subdirectory(src/curves)
+  add_subdirectory(src/scene)
   add_subdirectory(src/io)
+  add_subdirectory(src/render)
+  add_subdirectory(src/platform)
+  add_subdirectory(src/app/editor)
   add_subdirectory(tests/fuzz)
   return()
 endif()

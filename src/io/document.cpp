@@ -470,7 +470,10 @@ LoadResult failed(std::string_view source, const std::string& placeAndMessage) {
 
 // Saving's helpers.
 void appendNumber(std::string& out, double v) {
-    if (std::isfinite(v)) appendShortest(out, v);
+    // -0 as 0: JSON's "-0" is read as the integer 0 (nlohmann's rule, which the loader follows), so "-0" would load
+    // as 0 and save as other bytes; the two are the same coordinate.
+    if (v == 0) out += '0';
+    else if (std::isfinite(v)) appendShortest(out, v);
     else out += "null";  // not representable in JSON; the loader refuses it, saveDocumentAtomic refuses earlier
 }
 

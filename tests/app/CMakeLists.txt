@@ -62,3 +62,20 @@ splinelab_test(command_line_tests
 add_dependencies(command_line_tests splinelab)
 target_include_directories(command_line_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
 target_compile_definitions(command_line_tests PRIVATE SPLINELAB_EXE="$<TARGET_FILE:splinelab>")
+
+# Issue 24, the edits as a property: random sequences of every edit on random documents (edit_sequences.hpp, shared
+# with tests/fuzz/edit_fuzz.cpp); fewer of them in the sanitizer build.
+splinelab_test(editor_property_tests
+  SOURCES edit_property_test.cpp edit_sequences.cpp
+  LIBS splinelab_editor)
+if(SPLINELAB_SANITIZE)
+  target_compile_definitions(editor_property_tests PRIVATE SPLINELAB_SANITIZED=1)
+endif()
+
+# Issue 24, the soak: two minutes of random input to splinelab-test under Xvfb, SIGKILLs and recoveries included
+# (scripts/soak.sh). Opt-in, as it takes its two minutes whatever else runs: SPLINELAB_SOAK=1 ctest -R '^soak$'.
+add_test(NAME soak
+         COMMAND sh -c "[ \"\${SPLINELAB_SOAK:-0}\" = 1 ] || { echo 'SKIPPED: set SPLINELAB_SOAK=1'; exit 77; }; exec sh \"$0\" 2"
+                 ${PROJECT_SOURCE_DIR}/scripts/soak.sh)
+set_tests_properties(soak PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 400
+                     ENVIRONMENT "SPLINELAB_SOAK_EXE=$<TARGET_FILE:splinelab-test>;SPLINELAB_EXE=$<TARGET_FILE:splinelab>;SPLINELAB_SOAK_WORK=${CMAKE_CURRENT_BINARY_DIR}/soak")

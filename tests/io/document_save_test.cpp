@@ -176,6 +176,21 @@ TEST(SaveDocument, NumbersAreShortest) {
     EXPECT_NE(text.find("[1e+21, 0.3333333333333333]"), std::string::npos) << text;
 }
 
+// Issue 24 (found by the edit property test): a coordinate typed as "-0" was saved as -0, which JSON readers (the
+// loader among them) read as the integer 0, so the document loaded back as other bytes. -0 and 0 are one coordinate:
+// it is written as 0, and saving is stable.
+TEST(SaveDocument, NegativeZeroIsWrittenAsZeroAndSavingIsStable) {
+    Document d;
+    d.curves.push_back(curve(CurveKind::Bezier, {Point(-0.0, 1, 0), Point(2, -0.0, 0)}));
+    d.curves[0].name = "signed zeros";
+    const std::string saved = serializeDocument(d);
+    EXPECT_EQ(saved.find("-0"), std::string::npos) << saved;
+    const LoadResult back = parseDocument(saved, "saved.json");
+    ASSERT_TRUE(back.document) << back.error;
+    EXPECT_TRUE(*back.document == d);  // -0 == 0
+    EXPECT_EQ(serializeDocument(*back.document), saved);
+}
+
 TEST(SaveDocumentAtomic, WritesAFileThatLoadsBack) {
     ScratchDir dir;
     const auto path = (dir / "doc.json").string();
