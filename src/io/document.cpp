@@ -53,6 +53,13 @@ using nlohmann::json;
 
 inline constexpr std::uintmax_t kMaxDocumentBytes = 256u << 20;  // 256 MiB
 inline constexpr double kMaxCoordinate = 1e100;
+inline constexpr double kMinWeight = 1e-100;
+
+// The message of a number beyond the loader's range (readNumber, readNumbers, documentRangeProblem).
+std::string outOfRange(double v, const char* what, bool lowerLimit) {
+    return formatShortest(v) + " is out of range (" + what + " are limited to " + (lowerLimit ? "1e-100 .. " : "") +
+           "1e100 in magnitude)";
+}
 
 //-----------------------------------------------------------------------------
 // [SECTION] Messages and places
@@ -100,7 +107,7 @@ std::optional<Problem> readNumber(const json& j, const std::string& place, doubl
     out = j.get<double>();
     if (!std::isfinite(out)) return Problem{place, "expected a finite number"};
     if (std::abs(out) > kMaxCoordinate)
-        return Problem{place, formatShortest(out) + " is out of range (coordinates are limited to 1e100 in magnitude)"};
+        return Problem{place, outOfRange(out, "coordinates", false)};
     return std::nullopt;
 }
 
@@ -230,9 +237,7 @@ std::optional<Problem> readNumbers(const json& j, const std::string& place, cons
         out[i] = v.get<double>();
         const double a = std::abs(out[i]);
         if (!std::isfinite(out[i])) return Problem{at(place, i), "expected a finite number"};
-        if (a > kMaxCoordinate || (a > 0 && a < minPositive))
-            return Problem{at(place, i), formatShortest(out[i]) + " is out of range (" + what + " are limited to " +
-                                             (minPositive > 0 ? "1e-100 .. " : "") + "1e100 in magnitude)"};
+        if (a > kMaxCoordinate || (a > 0 && a < minPositive)) return Problem{at(place, i), outOfRange(out[i], what, minPositive > 0)};
     }
     return std::nullopt;
 }
@@ -257,7 +262,7 @@ std::optional<Problem> readFamilyKeys(const json& j, const std::string& base, co
             return p;
     if (const auto it = j.find("weights"); it != j.end())
         if (auto p = readNumbers(*it, member(base, "weights"), "weights", "leave \"weights\" out for a non-rational bspline",
-                                 1e-100, c.weights))
+                                 kMinWeight, c.weights))
             return p;
     if (const auto it = j.find("alpha"); it != j.end()) {
         if (!it->is_number())
@@ -745,6 +750,28 @@ Box2 effectiveView(const Document& doc) {
         margin = std::max(1.0, 1e-3 * magnitude);
     }
     return Box2{lo - margin, hi + margin};
+}
+
+std::optional<std::string> documentRangeProblem(const Curve& c) {
+    auto place = [](const char* what, size_t i) { return std::string(what) + "[" + std::to_string(i) + "]: "; };
+    auto beyond = [](const Point& p) -> std::optional<double> {
+        for (int a = 0; a < 3; ++a)
+            if (std::abs(p[a]) > kMaxCoordinate) return p[a];
+        return std::nullopt;
+    };
+    for (size_t i = 0; i < c.points.size(); ++i)
+        if (auto v = beyond(c.points[i])) return place("points", i) + outOfRange(*v, "coordinates", false);
+    for (size_t i = 0; i < c.tangents.size(); ++i)
+        if (auto v = c.tangents[i] ? beyond(*c.tangents[i]) : std::nullopt) return place("tangents", i) + outOfRange(*v, "coordinates", false);
+    for (size_t i = 0; i < c.endTangents.size(); ++i)
+        if (auto v = c.endTangents[i] ? beyond(*c.endTangents[i]) : std::nullopt)
+            return place("end_tangents", i) + outOfRange(*v, "coordinates", false);
+    for (size_t i = 0; i < c.knots.size(); ++i)
+        if (std::abs(c.knots[i]) > kMaxCoordinate) return place("knots", i) + outOfRange(c.knots[i], "knots", false);
+    for (size_t i = 0; i < c.weights.size(); ++i)
+        if (std::abs(c.weights[i]) > kMaxCoordinate || std::abs(c.weights[i]) < kMinWeight)
+            return place("weights", i) + outOfRange(c.weights[i], "weights", true);
+    return std::nullopt;
 }
 
 std::optional<size_t> findCurve(const Document& doc, std::string_view which) {

@@ -47,6 +47,12 @@ struct SaveResult {
 };
 SaveResult saveDocumentAtomic(const Document& doc, const std::string& path);
 
+// The loader's limits that curveProblem does not know: every coordinate, gradient, end tangent and knot at most 1e100
+// in magnitude, every weight in 1e-100 .. 1e100 (so that squared distances, w P and knot differences stay finite). The
+// first number of c beyond them, placed as the loader places it ("points[2]: 1e+300 is out of range (coordinates are
+// limited to 1e100 in magnitude)"); nullopt when a saved document holding c loads back.
+std::optional<std::string> documentRangeProblem(const Curve& c);
+
 // The view to show: the document's, or all points fitted with a margin (never empty).
 Box2 effectiveView(const Document& doc);
 

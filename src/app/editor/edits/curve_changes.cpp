@@ -109,7 +109,7 @@ bool changeKind(EditorState& s, int curve, CurveKind kind, bool keepShape) {
         setStatus(s, shape.reason.empty() ? "no exact conversion from " + from + " to " + to + " for this curve" : shape.reason, true);
         return false;
     }
-    if (auto problem = curveProblem(*r)) {
+    if (auto problem = savedCurveProblem(*r)) {
         setStatus(s, "refused: as " + to + ", " + *problem, true);
         return false;
     }
@@ -124,7 +124,7 @@ bool changeKind(EditorState& s, int curve, CurveKind kind, bool keepShape) {
 
 bool replaceCurve(EditorState& s, int curve, Curve replacement, const std::string& label) {
     if (!validCurveIndex(s, curve)) return false;
-    if (auto problem = curveProblem(replacement)) {
+    if (auto problem = savedCurveProblem(replacement)) {
         setStatus(s, "refused: " + *problem, true);
         return false;
     }

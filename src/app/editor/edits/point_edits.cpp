@@ -104,7 +104,7 @@ bool setPoint(EditorState& s, const PointRef& ref, const Point& value) {
     } else {
         c.points[i] = c.dim == 2 ? Point(value.x, value.y, 0.0) : value;
     }
-    if (auto problem = curveProblem(c)) {
+    if (auto problem = savedCurveProblem(c)) {
         setStatus(s, "refused: " + *problem, true);
         return false;
     }
@@ -174,7 +174,7 @@ bool setWeight(EditorState& s, int curve, int index, double weight) {
     }
     c.weights[static_cast<size_t>(index)] = weight;
     if (std::all_of(c.weights.begin(), c.weights.end(), [](double w) { return w == 1.0; })) c.weights.clear();
-    if (auto problem = curveProblem(c)) {
+    if (auto problem = savedCurveProblem(c)) {
         setStatus(s, "refused: " + *problem, true);
         return false;
     }

@@ -1,6 +1,8 @@
 // The editor's model: the change notes that keep the caches in step, the status line, the selection.
 #include "editor/model/editor_state.hpp"
 
+#include "io/document.hpp"
+
 #include <algorithm>
 #include <filesystem>
 
@@ -68,6 +70,11 @@ void noteStep(EditorState& s, const HistoryStep& step, bool forward) {
 }
 
 bool validCurveIndex(const EditorState& s, int i) { return i >= 0 && i < static_cast<int>(s.doc.curves.size()); }
+
+std::optional<std::string> savedCurveProblem(const Curve& c) {
+    if (auto problem = curveProblem(c)) return problem;
+    return documentRangeProblem(c);
+}
 
 void noteEdit(EditorState& s, const SceneEdit& e) {
     s.pickIndex.apply(s.doc.curves, e);

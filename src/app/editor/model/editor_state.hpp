@@ -98,6 +98,9 @@ std::string fileNameOf(const std::string& path);
 
 // The document's parts by index, checked or not.
 bool validCurveIndex(const EditorState& s, int curve);
+// Why a curve cannot be the result of an edit: it is invalid, or a saved document holding it would not load back (a
+// coordinate typed beyond the loader's 1e100, a weight below its 1e-100), which would lose the work at the next open.
+std::optional<std::string> savedCurveProblem(const Curve& c);
 bool refExists(const Document& doc, const PointRef& ref);  // a point, or a hermite knot's handle, of the document
 inline Curve& curveAt(EditorState& s, int curve) { return s.doc.curves[static_cast<size_t>(curve)]; }
 // True when a and b draw and pick the same (a rename or a hide changes neither index nor strokes).
