@@ -36,7 +36,9 @@ std::pair<int, int> chunkPoints(const Curve& c, const CurvePatches& cp, int p0, 
     if (c.kind == CurveKind::BezierSpline) return {3 * p0, 3 * p1 + (last ? 1 : 0) - 3 * p0};
     if (hasKnotVector(c.kind)) {  // patch j (knot span s) uses control points s - p .. s: the last chunk takes the rest
         auto firstPoint = [&](int j) { return static_cast<int>(cp.knotSpan(static_cast<std::size_t>(j))) - c.degree; };
-        const int a = firstPoint(p0);
+        // and the first chunk the points before: where the domain's first knot repeats (u_p = u_p+1), the first patch's
+        // span is past p, and the points before it bear on no patch but are still drawn.
+        const int a = p0 == 0 ? 0 : firstPoint(p0);
         return {a, (last ? static_cast<int>(c.points.size()) : firstPoint(p1)) - a};
     }
     return {p0, p1 + (last && !c.closed ? 1 : 0) - p0};  // knot j starts patch j

@@ -437,6 +437,27 @@ TEST(StrokeCache, ZoomedInOnlyChunksInViewAreFlattened) {
 }
 
 // Random edits, each either followed (SceneEdits) or found by comparison; views and tolerances change too.
+// Issue 24 (found by the edit property test): a bspline whose domain's first knot repeats (u_3 = u_4, a knot dragged
+// onto its neighbour) has its first patch on span 4, whose control points start at 1; the first chunk then drew from
+// point 1, and point 0, which bears on no patch, had no marker. Every point belongs to a chunk, in order, from 0.
+TEST(StrokeCache, EveryBSplinePointIsInAChunkWhenTheDomainStartsWithARepeatedKnot) {
+    Curve c;
+    c.kind = CurveKind::BSpline;
+    c.degree = 3;
+    for (int i = 0; i < 8; ++i) c.points.push_back(Point(100 * i + 50, i % 2 ? 400 : 200, 0));
+    c.knots = {0, 1, 2, 3, 3, 4, 5, 6, 7, 8, 9, 10};
+    ASSERT_FALSE(curveProblem(c));
+    const std::vector<Curve> curves{c};
+    StrokeCache cache;
+    cache.update(curves, ViewTransform::fit(Box2{{0, 0}, {1000, 600}}, {1000, 600}), 0.25, nullptr);
+    int points = 0;
+    for (const StrokeChunk& k : cache.curve(0).chunks) {
+        EXPECT_EQ(k.firstPoint, points);
+        points += k.pointCount;
+    }
+    EXPECT_EQ(points, 8);
+}
+
 TEST(StrokeCache, MatchesAFreshFlatteningAfterRandomEdits) {
     for (bool followed : {true, false}) {
         Rng r(followed ? 21 : 22);
