@@ -392,6 +392,49 @@ TEST(EditorDelete, ABezierSplineJointsRefitIsToldInTheStatus) {
     EXPECT_EQ(s.doc.curves[0].points.size(), 4u);
     EXPECT_EQ(s.status.text.rfind("3 points deleted; the merged patches refitted as one cubic, within ", 0), 0u) << s.status.text;
     EXPECT_NE(s.status.text.find(" of the old curve"), std::string::npos) << s.status.text;
+// Issue 24 (found by the edit property test): a coordinate typed as 1e300, or a weight of 1e-200, was taken, and the
+// saved document then could not be opened again (the loader limits numbers to 1e100, weights to 1e-100 at least).
+// Such values are refused with the loader's own message, and the document stays as it was.
+TEST(EditorTyped, NumbersTheSavedDocumentCouldNotHoldAreRefused) {
+    Curve nurbs = makeCurve(CurveKind::BSpline, {Point(100, 100, 0), Point(300, 500, 0), Point(500, 100, 0), Point(700, 500, 0)});
+    EditorState s = stateWith({makeCurve(CurveKind::Bezier, {Point(100, 100, 0), Point(400, 500, 0), Point(700, 100, 0)}), nurbs});
+    const Document before = s.doc;
+    EXPECT_FALSE(setPoint(s, {0, 1, false}, Point(1e300, 5, 0)));
+    EXPECT_NE(s.status.text.find("1e+300 is out of range"), std::string::npos) << s.status.text;
+    EXPECT_FALSE(setPoint(s, {0, 1, false}, Point(5, -1e101, 0)));
+    EXPECT_FALSE(setWeight(s, 1, 2, 1e-200));
+    EXPECT_NE(s.status.text.find("weights are limited to 1e-100 .. 1e100"), std::string::npos) << s.status.text;
+    EXPECT_FALSE(setWeight(s, 1, 2, 1e200));
+    EXPECT_TRUE(s.doc == before);
+    EXPECT_FALSE(s.history.canUndo());
+    // The limits themselves are taken, and load back.
+    ASSERT_TRUE(setPoint(s, {0, 1, false}, Point(1e100, -1e100, 0))) << s.status.text;
+    ASSERT_TRUE(setWeight(s, 1, 2, 1e-100)) << s.status.text;
+    const LoadResult back = parseDocument(serializeDocument(s.doc), "saved.json");
+    ASSERT_TRUE(back.document) << back.error;
+    EXPECT_TRUE(*back.document == s.doc);
+}
+
+// Issue 24 (found by the edit property test): undoing the removal of a curve told the caches that a curve was removed
+// (and undoing an addition that one was added), so the ones that follow edits shifted their curves the wrong way: the
+// cursor readout's arc-length table of one curve was then taken for another's (a wrong length in the status bar).
+TEST(EditorHistory, UndoingARemovalOrAnAdditionTellsTheCachesWhatHappened) {
+    const Curve a = makeCurve(CurveKind::Bezier, {Point(100, 100, 0), Point(200, 100, 0)}, "a");
+    const Curve b = makeCurve(CurveKind::Bezier, {Point(100, 200, 0), Point(400, 200, 0)}, "b");
+    const Curve c = makeCurve(CurveKind::Bezier, {Point(100, 300, 0), Point(700, 300, 0)}, "c");
+    EditorState s = stateWith({a, b, c});
+    ASSERT_TRUE(removeCurve(s, 0));  // b, c
+    EXPECT_TRUE(s.readoutLengths.of(s.doc.curves, 1).curve.points == c.points);
+    ASSERT_TRUE(undo(s));            // a, b, c: the kept table is c's, now curve 2
+    EXPECT_TRUE(s.readoutLengths.of(s.doc.curves, 0).curve.points == a.points);
+    EXPECT_DOUBLE_EQ(s.readoutLengths.of(s.doc.curves, 2).length.total(), 600);
+    ASSERT_TRUE(addCurve(s, CurveKind::Bezier));  // a, b, c, new
+    EXPECT_DOUBLE_EQ(s.readoutLengths.of(s.doc.curves, 2).length.total(), 600);
+    ASSERT_TRUE(undo(s));  // the new curve goes: c stays curve 2
+    EXPECT_DOUBLE_EQ(s.readoutLengths.of(s.doc.curves, 2).length.total(), 600);
+    ASSERT_TRUE(redo(s));
+    ASSERT_TRUE(undo(s));
+    EXPECT_TRUE(s.readoutLengths.of(s.doc.curves, 1).curve.points == b.points);
 }
 
 TEST(EditorKinds, NoExactConversionIsRefused) {

@@ -62,9 +62,10 @@ void noteStep(EditorState& s, const HistoryStep& step, bool forward) {
             noteEdit(s, spliceSceneEdit(sp->curve, sp->splice, forward));
             continue;
         }
+        // A curve added is removed again by its undo, a curve removed comes back: the direction decides which.
         const auto& e = std::get<CurveEdit>(c);
-        if (!e.before) noteEdit(s, {SceneEdit::Kind::Inserted, e.index, 0, -1});
-        else if (!e.after) noteEdit(s, {SceneEdit::Kind::Removed, e.index, 0, -1});
+        if (!(forward ? e.before : e.after)) noteEdit(s, {SceneEdit::Kind::Inserted, e.index, 0, -1});
+        else if (!(forward ? e.after : e.before)) noteEdit(s, {SceneEdit::Kind::Removed, e.index, 0, -1});
         else if (!sameGeometry(*e.before, *e.after)) noteCurve(s, e.index);
     }
 }
