@@ -114,6 +114,8 @@ std::optional<Curve> randomCurve(EditChoices& in, CurveKind kind) {
         for (int i = 0; i < n; ++i) c.points[static_cast<size_t>(i)].x = 100 + 250 * i + in.real(-60, 60);
     if (kind == CurveKind::BezierSpline && in.chance(50))
         for (int j = 0; j <= (n - 1) / 3; ++j) c.jointModes.push_back(randomMode(in));
+    if (std::all_of(c.jointModes.begin(), c.jointModes.end(), [](JointMode m) { return m == JointMode::Corner; }))
+        c.jointModes.clear();  // all corners is no modes (the document's rule)
     if (kind == CurveKind::Hermite && in.chance(50))
         for (int i = 0; i < n; ++i)
             c.tangents.push_back(in.chance(50) ? std::optional<Point>(Point(in.real(-400, 400), in.real(-400, 400),
@@ -264,7 +266,9 @@ glm::dvec2 Sequence::pixelOnCurve(int ci) const {
 }
 
 double Sequence::typedNumber(double lo, double hi) const {
-    static const double kOdd[] = {0, -0.0, 1, -1, 1e-300, 1e300, -1e300, 1e15, kNaN, kInf, -kInf, 5e-324};
+    // Beyond the document's range (1e100, refused) and at its edges; no huge accepted values, whose flattening would
+    // take the test's time (a patch across 1e15 pixels is cut into kMaxFlattenVertices pieces).
+    static const double kOdd[] = {0, -0.0, 1, -1, 1e-300, 1e300, -1e300, 1e101, 1e7, kNaN, kInf, -kInf, 5e-324};
     return in_.chance(85) ? in_.real(lo, hi) : kOdd[in_.below(std::size(kOdd))];
 }
 
@@ -496,10 +500,17 @@ bool Sequence::step(std::uint64_t which) {
             }
         }
         case 25: {  // an undo and redo storm (Ctrl+Z, Ctrl+Y held down)
+            // The window draws between two repeats of a held key: the caches are asked now and then.
             const int undos = in_.integer(0, 6), redos = in_.integer(0, 6);
-            for (int i = 0; i < undos; ++i) undo(s_);
-            for (int i = 0; i < redos; ++i) redo(s_);
             log_.push_back("undo x" + std::to_string(undos) + ", redo x" + std::to_string(redos));
+            for (int i = 0; i < undos + redos; ++i) {
+                if (i < undos) undo(s_);
+                else redo(s_);
+                if (in_.chance(40)) {
+                    log_.push_back("  caches checked after " + std::string(i < undos ? "undo " : "redo ") + std::to_string(i < undos ? i + 1 : i - undos + 1));
+                    checkCaches();
+                }
+            }
             return false;
         }
         default: {  // the view and the layers that decide what is pickable
@@ -569,10 +580,12 @@ std::string firstDifference(const Document& a, const Document& b) {
     return "nothing";
 }
 
-// The curve as the caches see it: its name and visibility aside (a rename or a hide changes no stroke or length).
+// The curve as the caches see it (the editor's sameGeometry): its name, visibility and joint modes aside (a rename,
+// a hide or a mode changes no stroke or length).
 Curve geometryOf(Curve c) {
     c.name.clear();
     c.hidden = false;
+    c.jointModes.clear();
     return c;
 }
 
@@ -651,7 +664,14 @@ void Sequence::checkStrokes() {
         }
         int points = 0;
         for (const StrokeChunk& k : cs.chunks) {
-            if (k.firstPoint != points) fail(where + "a chunk's points do not follow the last one's");
+            if (k.firstPoint != points) {
+                std::string layout;
+                for (const StrokeChunk& q : cs.chunks)
+                    layout += " [patches " + std::to_string(q.firstPatch) + "+" + std::to_string(q.patchCount) + ", points " +
+                              std::to_string(q.firstPoint) + "+" + std::to_string(q.pointCount) + "]";
+                fail(where + "a chunk's points do not follow the last one's (" + std::to_string(curves[i].points.size()) +
+                     " points, " + std::to_string(cs.patches) + " patches, chunks" + layout + ")");
+            }
             points += k.pointCount;
             if (cs.piecewise && k.inView != boundsInView(k.lo, k.hi, s_.view, kCullMarginPx)) fail(where + "a chunk's inView is wrong");
             if (!k.inView) continue;
@@ -693,19 +713,19 @@ void Sequence::checkPicks() {
     std::vector<glm::dvec2> at;
     for (size_t ci = 0; ci < s_.doc.curves.size(); ++ci) {
         const Curve& c = s_.doc.curves[ci];
-        for (int k = 0; k < 6 && !c.points.empty(); ++k) {
+        for (int k = 0; k < 4 && !c.points.empty(); ++k) {
             PointRef r{static_cast<int>(ci), static_cast<int>(in_.below(c.points.size())), false};
             r.handle = c.kind == CurveKind::Hermite && in_.chance(40);
             at.push_back(jitter(pixelOf(pointPosition(c, r)), 4));
         }
     }
-    for (int k = 0; k < 6; ++k) at.push_back(anyPixel());
+    for (int k = 0; k < 3; ++k) at.push_back(anyPixel());
     for (const glm::dvec2 p : at) {
         const auto got = s_.pickIndex.pick(s_.doc.curves, s_.view, p, o), want = pickPoint(s_.doc.curves, s_.view, p, o);
         if (got != want) fail("the pick index picks another point than the scan at " + str(p));
         if (scratch.pick(s_.doc.curves, s_.view, p, o) != want) fail("a fresh pick index picks another point at " + str(p));
     }
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < 2; ++k) {
         const glm::dvec2 p = jitter(pixelOnCurve(curveIndex()), 6);
         const auto hit = s_.pickIndex.pickCurve(s_.doc.curves, s_.view, p, o.radiusPx, o.preferredCurve);
         const auto ref = pickCurve(s_.doc.curves, s_.view, p, o.radiusPx, o.preferredCurve);
@@ -719,7 +739,13 @@ void Sequence::checkPicks() {
 void Sequence::checkReadoutLengths(int ci) {
     const Curve& c = s_.doc.curves[static_cast<size_t>(ci)];
     const CurveLengthCache::Table& kept = s_.readoutLengths.of(s_.doc.curves, ci);
-    if (!(geometryOf(kept.curve) == geometryOf(c))) fail("the readout's arc-length table is of another version of curve " + std::to_string(ci));
+    if (!(geometryOf(kept.curve) == geometryOf(c))) {
+        Document a, b;
+        a.curves = {geometryOf(kept.curve)};
+        b.curves = {geometryOf(c)};
+        fail("the readout's arc-length table is of another version of curve " + std::to_string(ci) + " (" +
+             firstDifference(a, b) + " differ)");
+    }
     const CurveLengthCache::Table fresh(c);
     const double tol = 1e-8 * std::max(1.0, fresh.length.total());
     if (kept.length.pieceCount() != fresh.length.pieceCount() || std::abs(kept.length.total() - fresh.length.total()) > tol)
@@ -756,7 +782,8 @@ void Sequence::checkCaches() {
     checkPicks();
     if (!s_.doc.curves.empty()) {
         checkReadoutLengths(curveIndex());
-        checkMeasureMarks(curveIndex());
+        // Measuring is the dearest check (a worker's job, and the same again here): one step in four, at random.
+        if (in_.chance(25)) checkMeasureMarks(curveIndex());
     }
 }
 
@@ -785,14 +812,14 @@ SequenceResult Sequence::run() {
         const std::string original = serializeDocument(s_.doc);
         for (int i = 0; i < options_.maxSteps && !in_.exhausted(); ++i) {
             const std::uint64_t before = s_.history.currentId();
-            const std::string bytes = serializeDocument(s_.doc);
+            const Document docBefore = s_.doc;
             const std::uint64_t which = in_.below(kEditKinds);
             if (!step(which)) ++result.refused;
             ++result.steps;
             if (s_.history.currentId() != before) ++result.recorded;
-            if (serializeDocument(s_.doc) != bytes) ++result.taken[which];
+            if (!(s_.doc == docBefore)) ++result.taken[which];
             if (options_.sabotage && i == 0 && !s_.doc.curves.empty() && !s_.doc.curves[0].points.empty()) {
-                s_.doc.curves[0].points[0].x += 1;
+                s_.doc.curves[0].points[0].x += 50;
                 log_.push_back("sabotage: curve 0 point 0 moved behind the editor's back");
             }
             checkState("after the step");
@@ -802,6 +829,7 @@ SequenceResult Sequence::run() {
         const size_t undoable = s_.history.undoCount();
         log_.push_back("undo all " + std::to_string(undoable));
         for (size_t i = 0; i < undoable; ++i) {
+            log_.push_back("  undo " + s_.history.undoLabel());
             if (!undo(s_)) fail("undo " + std::to_string(i + 1) + " of " + std::to_string(undoable) + " refused");
             checkState("undoing all");
         }

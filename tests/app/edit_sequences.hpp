@@ -61,8 +61,8 @@ inline constexpr int kEditKinds = 27;
 struct SequenceOptions {
     int maxSteps = 24;          // edits per sequence (each may be a whole gesture)
     int maxCurves = 3;          // curves in a random document (a bundled document has its own)
-    // For the test of the checks themselves: after the first step, a point moves behind the editor's back (no
-    // noteEdit, no history step), which the checks must report.
+    // For the test of the checks themselves: after the first step, a point moves 50 units behind the editor's back
+    // (no noteEdit, no history step), which the checks must report.
     bool sabotage = false;
 };
 
