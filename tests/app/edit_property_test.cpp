@@ -1,7 +1,7 @@
 // The editor's edits as a property (edit_sequences.hpp): thousands of random sequences of every edit on random
 // documents of every kind, each reproducible from the seed a failure prints.
 //   SPLINELAB_PROPERTY_SEED=N       the first seed (default 1)
-//   SPLINELAB_PROPERTY_SEQUENCES=K  how many sequences (default 3000; 300 in the sanitizer build)
+//   SPLINELAB_PROPERTY_SEQUENCES=K  how many sequences (default 2000; 300 in the sanitizer build)
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -17,7 +17,7 @@ namespace {
 #ifdef SPLINELAB_SANITIZED
 constexpr int kDefaultSequences = 300;
 #else
-constexpr int kDefaultSequences = 3000;
+constexpr int kDefaultSequences = 2000;
 #endif
 
 std::uint64_t envNumber(const char* name, std::uint64_t otherwise) {

@@ -589,12 +589,24 @@ Curve geometryOf(Curve c) {
     return c;
 }
 
+// The document as the loader reads what it saved: joint modes that are all corners are none, gradients that are all
+// default are none (the document format's rules; the editor may keep either form after an edit, and both save alike).
+Document canonical(Document d) {
+    for (Curve& c : d.curves) {
+        if (std::all_of(c.jointModes.begin(), c.jointModes.end(), [](JointMode m) { return m == JointMode::Corner; }))
+            c.jointModes.clear();
+        if (std::none_of(c.tangents.begin(), c.tangents.end(), [](const auto& t) { return t.has_value(); })) c.tangents.clear();
+    }
+    return d;
+}
+
 void Sequence::checkRoundTrip() {
     const std::string bytes = serializeDocument(s_.doc);
     const LoadResult back = parseDocument(bytes, "saved.json");
     if (!back.document) fail("the saved document does not load: " + back.error + "\n" + bytes.substr(0, 4000));
-    if (!(*back.document == s_.doc))
-        fail("the saved document loads as another document (" + firstDifference(s_.doc, *back.document) + ")\n" + bytes.substr(0, 4000));
+    if (!(*back.document == canonical(s_.doc)))
+        fail("the saved document loads as another document (" + firstDifference(canonical(s_.doc), *back.document) + ")\n" +
+             bytes.substr(0, 4000));
     if (serializeDocument(*back.document) != bytes)
         fail("the loaded document saves as other bytes\n" + bytes.substr(0, 4000) + "\nagain:\n" + serializeDocument(*back.document).substr(0, 4000));
     for (size_t i = 0; i < s_.doc.curves.size(); ++i)
