@@ -395,6 +395,13 @@ def main():
                 random_action(ed)
                 ed.alive_or_fail("taking input")
                 check_log()
+            for _ in range(5):  # an edit to recover: a point dragged (a drag on a marker moves it, unless refused)
+                if not ed.doc or "*" in ed.title():
+                    break
+                xdo("key", "Escape")
+                frm = ed.marker_point()
+                drag(ed, frm, (frm[0] + rng.uniform(-60, 60), frm[1] + rng.uniform(-60, 60)))
+                time.sleep(0.2)
             if ed.doc and "*" in ed.title():
                 time.sleep(1.6)  # past the recovery throttle: the copy holds the last edit
             if ed.doc:
