@@ -296,7 +296,7 @@ TEST(InfluenceLayer, AWholeCurvesHighlighterIsItsKeptStroke) {
 }
 
 TEST(InfluenceLayer, SelectRefusesBadValuesWithOneLocatedLine) {
-    const fs::path dir = fs::path(test::buildPath("influence-layer/bad/x")).parent_path();
+    const fs::path dir = fs::path(test::buildPath("influence-layer-bad/x")).parent_path();
     fs::remove_all(dir);
     fs::create_directories(dir);
     const std::string out = (dir / "out.png").string(), err = (dir / "stderr.txt").string();
