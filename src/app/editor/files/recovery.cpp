@@ -278,6 +278,27 @@ void RecoveryKeeper::discard() {
 // [SECTION] Offering it back
 // ---------------------------------------------------------------------------------------------------------
 
+namespace {
+
+// The process that wrote a copy no longer runs, or is being torn down: /proc/PID/stat is gone, its state is Z or X,
+// or its flags have PF_EXITING (0x4).
+bool writerIsEnding(std::int64_t pid) {
+    if (pid <= 0) return true;
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string line;
+    if (!std::getline(stat, line)) return true;
+    const std::size_t close = line.rfind(')');
+    if (close == std::string::npos) return true;
+    std::istringstream fields(line.substr(close + 1));
+    std::string state;
+    long long ppid = 0, pgrp = 0, session = 0, tty = 0, tpgid = 0;
+    unsigned long long flags = 0;
+    fields >> state >> ppid >> pgrp >> session >> tty >> tpgid >> flags;
+    return state == "Z" || state == "X" || (flags & 0x4) != 0;
+}
+
+}  // namespace
+
 RecoveryLookup findRecovery(const std::filesystem::path& folder, const std::string& documentPath, const Document& open) {
     RecoveryLookup r;
     if (folder.empty()) return r;
@@ -291,6 +312,13 @@ RecoveryLookup findRecovery(const std::filesystem::path& folder, const std::stri
     }
     if (read.copy->documentPath != absoluteDocumentPath(documentPath)) return r;
     std::shared_ptr<RecoveryLock> lock = RecoveryLock::acquire(file);
+    // A killed editor holds its lock until the kernel has torn it down (64-224 ms seen under load): while the copy's
+    // writer is gone, a zombie or exiting, its lock is about to go, so wait for it (up to 2 s) rather than take the
+    // copy for a running editor's.
+    for (int i = 0; !lock && i < 100 && writerIsEnding(read.copy->pid); ++i) {
+        ::usleep(20000);
+        lock = RecoveryLock::acquire(file);
+    }
     if (!lock) return r;  // kept by an editor that is running: not a crash's leftover
     if (read.copy->document == open) {
         removeRecovery(file);
