@@ -56,11 +56,13 @@ TEST(EditProperties, RandomSequencesKeepEveryProperty) {
     std::cout << count << " sequences from seed " << first << ": " << total.steps << " edits, " << total.recorded
               << " undo steps, " << total.refused << " refused, in " << seconds << " s (the slowest, seed " << slowestSeed
               << ": " << slowest << " s)\n";
-    // Every kind of edit changed a document somewhere (the undo storms and the view change none): a driver that
+    // Every kind of edit changed a document somewhere (the selection, the undo storms and the view change none): a driver that
     // stopped reaching an edit would otherwise pass without testing it.
     if (count >= 200) {
         for (int k = 0; k < kEditKinds; ++k) {
-            if (k == 25 || k == 26) continue;
+            // 5: clicks and Ctrl+A select, and change no document (before the editor's rooms a click on a point
+            // committed an empty drag, which could refresh an auto joint).
+            if (k == 5 || k == 25 || k == 26) continue;
             EXPECT_GT(total.taken[static_cast<size_t>(k)], 0) << "edit kind " << k << " never changed a document";
         }
     }

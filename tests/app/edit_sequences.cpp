@@ -11,15 +11,19 @@
 #include <vector>
 
 #include "curves/joint_modes.hpp"
-#include "editor/bundled.hpp"
-#include "editor/curve_edits.hpp"
-#include "editor/curve_length_cache.hpp"
-#include "editor/curve_params.hpp"
-#include "editor/editor_state.hpp"
-#include "editor/measure_worker.hpp"
-#include "editor/mu_readout.hpp"
-#include "editor/picking.hpp"
-#include "editor/point_index.hpp"
+#include "editor/tour/bundled.hpp"
+#include "editor/model/curve_edits.hpp"
+#include "editor/model/curve_length_cache.hpp"
+#include "editor/edits/curve_params.hpp"
+#include "editor/model/editor_state.hpp"
+#include "editor/model/view.hpp"
+#include "editor/edits/edits.hpp"
+#include "editor/files/document_files.hpp"
+#include "editor/tools/gestures.hpp"
+#include "editor/readouts/measure_worker.hpp"
+#include "editor/readouts/mu_readout.hpp"
+#include "editor/model/picking.hpp"
+#include "editor/model/point_index.hpp"
 #include "io/document.hpp"
 #include "render/scene_geometry.hpp"
 #include "render/stroke_cache.hpp"
@@ -717,7 +721,7 @@ void Sequence::checkStrokes() {
 
 void Sequence::checkPicks() {
     PickOptions o = s_.pick;
-    o.preferredCurve = s_.style.selection.curve;
+    o.preferredCurve = s_.focus.selection.curve;
     o.points = s_.style.layers.points;
     o.handles = s_.style.layers.tangents;
     PointIndex scratch;
@@ -801,7 +805,7 @@ void Sequence::checkCaches() {
 
 void Sequence::checkState(const char* when) {
     try {
-        if (gestureInProgress(s_) || s_.curveDrag || s_.weightDrag) fail("a gesture is still in progress");
+        if (gestureInProgress(s_)) fail("a gesture is still in progress");
         checkRoundTrip();
         checkHistoryId();
         checkCaches();

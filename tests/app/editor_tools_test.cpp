@@ -387,11 +387,13 @@ TEST(EditorDelete, ABezierSplineJointsRefitIsToldInTheStatus) {
     EditorState s = stateWith({makeCurve(CurveKind::BezierSpline, {Point(100, 100, 0), Point(150, 300, 0), Point(250, 300, 0),
                                                                    Point(300, 100, 0), Point(350, -100, 0), Point(450, 0, 0),
                                                                    Point(500, 100, 0)})});
-    s.style.selection.points = {PointRef{0, 3, false}};
+    s.focus.selection.points = {PointRef{0, 3, false}};
     ASSERT_TRUE(deleteSelection(s)) << s.status.text;
     EXPECT_EQ(s.doc.curves[0].points.size(), 4u);
     EXPECT_EQ(s.status.text.rfind("3 points deleted; the merged patches refitted as one cubic, within ", 0), 0u) << s.status.text;
     EXPECT_NE(s.status.text.find(" of the old curve"), std::string::npos) << s.status.text;
+}
+
 // Issue 24 (found by the edit property test): a coordinate typed as 1e300, or a weight of 1e-200, was taken, and the
 // saved document then could not be opened again (the loader limits numbers to 1e100, weights to 1e-100 at least).
 // Such values are refused with the loader's own message, and the document stays as it was.
