@@ -450,7 +450,7 @@ KeptPoints reinterpretKeepingPoints(const Curve& c, CurveKind target) {
             at += k == 1 ? "" : (k == added ? " and " : ", ");
             at += std::to_string((size_t(1) << k) - 1) + "/" + std::to_string(size_t(1) << k);
         }
-        const std::string from = "P" + std::to_string(n - 2), to = "P" + std::to_string(n - 1);
+        const std::string from = 'P' + std::to_string(n - 2), to = 'P' + std::to_string(n - 1);
         r.change = "added " + std::to_string(added) + (added == 1 ? " point" : " points") + " on the last leg, " + from +
                    " to " + to + ", at " + at + " of the way (" + to + " is now P" + std::to_string(n - 1 + added) + ")";
     } else if (added > 0) {

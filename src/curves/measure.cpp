@@ -362,8 +362,8 @@ double diagonal(const Bounds3& b) { return norm(b.max - b.min); }
 
 }  // namespace
 
-std::string continuityName(int parametric) { return parametric >= 0 ? "C" + std::to_string(parametric) : "none"; }
-std::string geometricName(int geometric) { return geometric >= 0 ? "G" + std::to_string(geometric) : "none"; }
+std::string continuityName(int parametric) { return parametric >= 0 ? 'C' + std::to_string(parametric) : "none"; }
+std::string geometricName(int geometric) { return geometric >= 0 ? 'G' + std::to_string(geometric) : "none"; }
 
 std::vector<JointContinuity> curveJointContinuity(const PiecedCurve& pc) {
     std::vector<JointContinuity> out;

@@ -428,7 +428,7 @@ TEST(Joints, ABSplinesSimpleKnotIsCOfDegreeMinusOne) {
             }
             EXPECT_EQ(joints[k].parametric, p - 1) << "degree " << p << " at t = " << t;
             EXPECT_EQ(joints[k].geometric, p - 1) << "degree " << p << " at t = " << t;
-            EXPECT_EQ(continuityName(joints[k].parametric), "C" + std::to_string(p - 1));
+            EXPECT_EQ(continuityName(joints[k].parametric), 'C' + std::to_string(p - 1));
         }
     }
 }
