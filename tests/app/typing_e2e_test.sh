@@ -28,14 +28,15 @@ fail() { echo "FAIL: $*"; echo "--- editor log"; cat "$WORK/editor.log"; exit 1;
 WID=$(xdotool search --sync --name 'first.json' | head -1)
 sleep 1
 xdotool mousemove --window "$WID" 300 300
-wait_for() {  # wait_for DESCRIPTION COMMAND...: up to 10 s
+wait_for() {  # wait_for DESCRIPTION COMMAND...: up to 60 s (queued input drains a frame or two a key; a sanitizer
+  # build under load draws few frames a second)
   _what=$1
   shift
   _n=0
   until "$@" >/dev/null 2>&1; do
     kill -0 "$PID" 2>/dev/null || fail "the editor died ($_what)"
     _n=$((_n + 1))
-    [ $_n -lt 100 ] || fail "$_what"
+    [ $_n -lt 600 ] || fail "$_what"
     sleep 0.1
   done
 }
